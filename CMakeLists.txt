@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(acda VERSION 0.1.0 DESCRIPTION "Directional antenna control for UAV-to-UAV links" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ACDA_BUILD_APPS "Build the acda command line" ON)
+option(ACDA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ACDA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ACDA_WITH_CERES "Build the Ceres solver back-end" ON)
+option(ACDA_WITH_NLOPT "Build the NLopt solver back-end" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# Warnings for every target of ours (not exported).
+add_library(acda_warnings INTERFACE)
+target_compile_options(acda_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(lib)
+add_subdirectory(solvers)
+if(ACDA_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(ACDA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ACDA_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

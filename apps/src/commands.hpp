@@ -1,0 +1,11 @@
+#pragma once
+// Each subcommand of `acda` is one file, command_<name>.cpp, which adds itself to the CLI11 app here.
+// A subcommand's callback does the work; errors of user input are thrown as acda::InvalidArgument (or
+// acda::app::UsageError) and printed once by main().
+#include <CLI/CLI.hpp>
+
+namespace acda::app {
+
+// (add_<name>_command declarations are added here by each subcommand's file)
+
+}  // namespace acda::app

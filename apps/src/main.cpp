@@ -1,0 +1,23 @@
+// acda: the command line of the framework. Subcommands live in command_*.cpp (see commands.hpp).
+#include <exception>
+#include <iostream>
+
+#include "acda/error.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"acda: directional antenna control for UAV-to-UAV links (Liu et al., IEEE TVT 2020)"};
+  app.require_subcommand(1);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const acda::InvalidArgument& e) {
+    std::cerr << "acda: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "acda: failed: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,42 @@
+# acda::core: models, uncertainty, estimation, learning, control, simulation. Public interface: Eigen only.
+#
+# Each module is its own library (acda_<module>), linked only to the modules below it, so the one-way
+# arrows of ARCHITECTURE.md (sim -> control -> {estimation, learning} -> {uq, model}) are enforced by the
+# linker: a module that calls upwards does not link. acda::core is all of them together.
+set(ACDA_MODULES model uq estimation learning control sim)
+set(ACDA_DEPS_model)
+set(ACDA_DEPS_uq)
+set(ACDA_DEPS_estimation acda_model acda_uq)
+set(ACDA_DEPS_learning acda_model acda_uq)
+set(ACDA_DEPS_control acda_estimation acda_learning acda_model acda_uq)
+set(ACDA_DEPS_sim acda_control acda_estimation acda_learning acda_model acda_uq)
+
+find_package(Boost 1.71 REQUIRED)  # Boost.Random's Sobol sequence: header-only, used inside src/uq only.
+
+add_library(acda_core INTERFACE)
+add_library(acda::core ALIAS acda_core)
+set_target_properties(acda_core PROPERTIES EXPORT_NAME core)
+
+foreach(module ${ACDA_MODULES})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/*.cpp)
+  if(sources)
+    add_library(acda_${module} STATIC ${sources})
+    target_link_libraries(acda_${module} PUBLIC ${ACDA_DEPS_${module}} Eigen3::Eigen PRIVATE acda_warnings)
+    set_target_properties(acda_${module} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${module})
+    set(scope PUBLIC)
+  else()
+    add_library(acda_${module} INTERFACE)
+    target_link_libraries(acda_${module} INTERFACE ${ACDA_DEPS_${module}} Eigen3::Eigen)
+    set_target_properties(acda_${module} PROPERTIES EXPORT_NAME ${module})
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(acda_${module} ${scope} $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                     $<INSTALL_INTERFACE:include>)
+  target_compile_features(acda_${module} ${scope} cxx_std_20)
+  add_library(acda::${module} ALIAS acda_${module})
+  target_link_libraries(acda_core INTERFACE acda_${module})
+endforeach()
+get_target_property(uq_type acda_uq TYPE)
+if(NOT uq_type STREQUAL "INTERFACE_LIBRARY")
+  target_link_libraries(acda_uq PRIVATE Boost::headers)
+endif()

@@ -1,0 +1,63 @@
+#pragma once
+// The interface through which a UAV drives its antenna, and the two trivial controllers (hold, oracle).
+// Decentralised: each UAV has its own controller and sees only its own observation.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "acda/model/link.hpp"
+#include "acda/model/mobility.hpp"
+
+namespace acda::control {
+
+/// What one UAV has at step k when it chooses its antenna's rate for the step k -> k+1.
+struct ControllerInput {
+  int step = 0;
+  double time_s = 0.0;
+  double step_s = 1.0;
+  // Measurements this UAV has (remote GPS arrives over the link).
+  std::optional<Eigen::Vector2d> own_gps_m;
+  std::optional<Eigen::Vector2d> remote_gps_m;
+  double rssi_measured_dbm = 0.0;
+  // What this UAV knows of itself: its own maneuver (Section III-A1) and its antenna heading.
+  model::Maneuver own_maneuver;
+  double antenna_heading_rad = 0.0;
+  // Truth, for the oracle and for evaluation only: a learned controller must not read it.
+  model::UavState own_true_state = model::UavState::Zero();
+  model::UavState remote_true_state = model::UavState::Zero();
+  model::Maneuver remote_true_maneuver;
+};
+
+class AntennaController {
+ public:
+  virtual ~AntennaController() = default;
+  virtual std::string name() const = 0;
+  /// Called once before step 0 of each realisation.
+  virtual void reset() {}
+  /// The commanded antenna rate omega' (rad/s) for the coming step; the motor limit is applied by the plant.
+  virtual double command(const ControllerInput& input) = 0;
+};
+
+/// Keeps the antenna's rate at zero: its heading then turns with the UAV (eq. 8).
+class HoldHeadingController final : public AntennaController {
+ public:
+  std::string name() const override { return "hold"; }
+  double command(const ControllerInput&) override { return 0.0; }
+};
+
+/// The upper limit: from the true states and true current maneuvers it computes both UAVs' positions at k+1
+/// (eq. 4) and commands the rate that brings the antenna onto the true optimal heading gamma[k+1]
+/// (eqs. 12-13, with the true environment shift of its own antenna).
+class OracleController final : public AntennaController {
+ public:
+  explicit OracleController(double environment_shift_rad) : environment_shift_rad_(environment_shift_rad) {}
+  std::string name() const override { return "oracle"; }
+  double command(const ControllerInput& input) override;
+
+ private:
+  double environment_shift_rad_;
+};
+
+}  // namespace acda::control

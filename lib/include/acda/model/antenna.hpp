@@ -1,0 +1,34 @@
+#pragma once
+// Directional antenna: heading dynamics (eq. 8) and the Hansen-Woodyard end-fire gain pattern (eq. 11 in
+// the corrected form of PAPER-NOTES).
+#include <string>
+
+namespace acda::model {
+
+/// Gain pattern of one end-fire array antenna, normalised so the gain is gain_max_dbi on the beam axis.
+/// gain(a) = (gain_max - gain_min) * AF(a) + gain_min, with
+///   AF(a) = sin(pi/(2n)) sin(n psi/2) / sin(psi/2),  psi = k_a d_a (cos a - 1) - pi/n,  k_a d_a = 2 pi d/lambda.
+/// With n = 8, d = lambda/10, AF < 0 between about +-68 and +-151 degrees (minimum about -0.36 near +-100
+/// degrees), so the gain dips below gain_min there: the paper's linear form, kept on purpose.
+struct AntennaPattern {
+  int element_count = 8;                     ///< n of eq. (11).
+  double element_spacing_wavelengths = 0.1;  ///< d_a / lambda.
+  double gain_max_dbi = 13.0;                ///< G_max: NanoStation loco M5 datasheet.
+  double gain_min_dbi = -10.0;               ///< G_min: gives a -3 dB beamwidth of about 45 degrees.
+
+  /// AF(offset), offset = gamma - theta (rad, any value); AF(0) = 1.
+  double array_factor(double offset_rad) const;
+  /// Gain in dBi at `offset_rad` from the beam axis.
+  double gain_dbi(double offset_rad) const;
+  void validate(const std::string& prefix) const;
+};
+
+/// eq. (8): theta[k+1] = theta[k] + (omega'[k] + omega[k]) delta, wrapped. `control_rate_radps` is the
+/// motor's rate omega' (already within its limit), `uav_turn_rate_radps` the UAV's own omega.
+double step_antenna_heading(double heading_rad, double control_rate_radps, double uav_turn_rate_radps,
+                            double step_s);
+
+/// The motor limit |omega'| <= max_rate; NaN commands give 0 (the motor holds).
+double clamp_control_rate(double control_rate_radps, double max_rate_radps);
+
+}  // namespace acda::model

@@ -1,0 +1,47 @@
+#pragma once
+// The RSSI of the UAV-to-UAV link: Friis free space (eq. 10) with both antennas' gains (eq. 11) and the
+// environment's shifts of each antenna's best direction (eqs. 12-13, atan2 form).
+#include <string>
+
+#include <Eigen/Core>
+
+#include "acda/model/antenna.hpp"
+
+namespace acda::model {
+
+/// Radio parameters shared by both ends of the link.
+struct LinkBudget {
+  double tx_power_dbm = 20.0;             ///< P_t.
+  double carrier_frequency_hz = 5.8e9;    ///< 5 GHz radio: lambda = 0.0517 m.
+  double min_distance_m = 1.0;            ///< distances below this are clamped (Friis holds in the far field only).
+
+  double wavelength_m() const;
+  /// 20 log10(lambda) - 20 log10(4 pi) - 20 log10(d): the free-space term of eq. (10), d clamped.
+  double free_space_gain_db(double distance_m) const;
+  void validate(const std::string& prefix) const;
+};
+
+/// One antenna in its environment: its pattern (G_max, G_min are environment-specific, Section II-B2) and
+/// theta_env, the shift of its best direction away from the line of sight.
+struct AntennaInEnvironment {
+  AntennaPattern pattern;
+  double environment_shift_rad = 0.0;
+  void validate(const std::string& prefix) const;
+};
+
+/// gamma of eqs. (12)-(13): the antenna heading at `own_position` that maximises the gain towards
+/// `other_position`: atan2(dy, dx) + shift, wrapped to (-pi, pi].
+double optimal_antenna_heading(const Eigen::Vector2d& own_position, const Eigen::Vector2d& other_position,
+                               double environment_shift_rad);
+
+/// The end of the link at one UAV: where it is, where its antenna points, and the antenna.
+struct LinkEnd {
+  Eigen::Vector2d position_m;
+  double antenna_heading_rad;
+  const AntennaInEnvironment* antenna;
+};
+
+/// Noise-free RSSI of eq. (10) in dBm; the link is reciprocal, so the value is the same at both ends.
+double rssi_dbm(const LinkBudget& link, const LinkEnd& a, const LinkEnd& b);
+
+}  // namespace acda::model

@@ -1,0 +1,63 @@
+#pragma once
+// Smooth-turn random mobility (paper Section II-A1, eqs. 1-7, with PAPER-NOTES' corrections):
+// a maneuver is (speed, curvature); speed ~ U[speed_min, speed_max], curvature kappa = 1/r ~ N(mean, std^2),
+// the duration of a maneuver ~ Exp(switch_rate). Turn rate omega = speed * curvature (eq. 5, corrected).
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "acda/random.hpp"
+
+namespace acda::model {
+
+/// Planar state of one UAV: [x (m), y (m), heading phi (rad, wrapped)], eq. (4).
+using UavState = Eigen::Vector3d;
+inline constexpr int kStateX = 0;
+inline constexpr int kStateY = 1;
+inline constexpr int kStateHeading = 2;
+
+/// Type-1 random variables of one maneuver (eqs. 2, 3, 6, 7).
+struct Maneuver {
+  double speed_mps = 0.0;
+  double curvature_per_m = 0.0;  ///< 1/r; 0 is straight flight.
+  double turn_rate_radps() const { return speed_mps * curvature_per_m; }  ///< eq. (5): omega = v kappa.
+};
+
+/// How `step_smooth_turn` integrates a maneuver over one sampling period.
+enum class MotionIntegrator {
+  kPaperEuler,  ///< eq. (4) as printed: position moves along the heading at the start of the step.
+  kExactArc,    ///< exact arc of radius 1/|kappa| (the continuous smooth turn); straight line at kappa = 0.
+};
+
+/// One step of the dynamics f of eq. (4); the heading of the result is wrapped to (-pi, pi].
+UavState step_smooth_turn(const UavState& state, const Maneuver& maneuver, double step_s,
+                          MotionIntegrator integrator = MotionIntegrator::kPaperEuler);
+
+/// The pdfs of one UAV's maneuvers (eqs. 1-3). Defaults: Table III's real values (PAPER-NOTES).
+struct MobilityModel {
+  double speed_min_mps = 10.0;
+  double speed_max_mps = 15.0;
+  double curvature_mean_per_m = 0.0;
+  double curvature_std_per_m = 0.01;
+  double switch_rate_per_s = 0.5;  ///< lambda of eq. (1); the mean maneuver duration is 1 / lambda.
+
+  double mean_duration_s() const { return 1.0 / switch_rate_per_s; }
+  /// P = lambda * delta of eq. (21); requires lambda * delta <= 1 (validated by the scenario).
+  double switch_probability(double step_s) const { return switch_rate_per_s * step_s; }
+  /// Throws acda::InvalidArgument naming `prefix` + the field when a value is out of range.
+  void validate(const std::string& prefix) const;
+};
+
+/// Draws a new maneuver from the pdfs of eqs. (2)-(3).
+Maneuver draw_maneuver(const MobilityModel& model, Rng& rng);
+
+/// The maneuver in force at each step k = 0..steps-1 of the sampling grid t = k * step_s. Switching times
+/// are drawn in continuous time from Exp(switch_rate); a step takes the maneuver in force at its start.
+struct ManeuverSchedule {
+  std::vector<Maneuver> maneuvers;
+  std::vector<char> switched;  ///< switched[k] != 0: a new maneuver starts at step k (never at k = 0).
+};
+ManeuverSchedule sample_maneuver_schedule(const MobilityModel& model, int steps, double step_s, Rng& rng);
+
+}  // namespace acda::model

@@ -1,0 +1,37 @@
+#pragma once
+// Small validation helpers: each throws acda::InvalidArgument naming the field, its value and the range.
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "acda/error.hpp"
+
+namespace acda {
+
+/// Full-precision text of a number, for messages.
+inline std::string to_text(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+inline void require_finite(const std::string& field, double value) {
+  if (!std::isfinite(value)) throw InvalidArgument(field, to_text(value), "must be a finite number");
+}
+
+inline void require_positive(const std::string& field, double value) {
+  if (!(value > 0.0) || !std::isfinite(value)) throw InvalidArgument(field, to_text(value), "must be > 0");
+}
+
+inline void require_non_negative(const std::string& field, double value) {
+  if (!(value >= 0.0) || !std::isfinite(value)) throw InvalidArgument(field, to_text(value), "must be >= 0");
+}
+
+/// lo <= value <= hi.
+inline void require_in_range(const std::string& field, double value, double lo, double hi) {
+  if (!(value >= lo && value <= hi))
+    throw InvalidArgument(field, to_text(value), "must be in [" + to_text(lo) + ", " + to_text(hi) + "]");
+}
+
+}  // namespace acda

@@ -1,0 +1,49 @@
+#pragma once
+// Every parameter of one study, with its documented default (PAPER-NOTES' tables). The default-constructed
+// Scenario is the paper's study of Section V: T = 45 s, delta = 1 s, two UAVs 40 m apart.
+#include <array>
+#include <string>
+
+#include "acda/model/antenna.hpp"
+#include "acda/model/gps.hpp"
+#include "acda/model/link.hpp"
+#include "acda/model/mobility.hpp"
+
+namespace acda::sim {
+
+inline constexpr int kUavCount = 2;
+
+/// One UAV: how it flies, where it starts, its antenna and its GPS.
+struct UavConfig {
+  model::MobilityModel mobility;
+  model::UavState initial_state = model::UavState::Zero();  ///< x (m), y (m), heading (rad).
+  model::AntennaInEnvironment antenna;
+  double antenna_initial_heading_rad = 0.0;
+  double antenna_max_rate_radps = 1.5707963267948966;  ///< gear-motor limit |omega'| (pi/2 rad/s).
+  model::GpsModel gps;
+
+  void validate(const std::string& prefix) const;
+};
+
+struct Scenario {
+  double duration_s = 45.0;  ///< T of Tables I-II.
+  double step_s = 1.0;       ///< delta, the sampling period.
+  std::array<UavConfig, kUavCount> uavs = default_uavs();
+  model::LinkBudget link;
+  double rssi_noise_std_db = 2.0;  ///< RSSI measurement noise (typical Wi-Fi jitter).
+
+  /// Number of sampled steps: round(duration / step); step k is at time k * step_s, k = 0..count-1.
+  int step_count() const;
+  /// Throws acda::InvalidArgument naming the offending field (e.g. "uav2.mobility.speed_min_mps") when a
+  /// value is out of range or the values contradict each other (speed_min > speed_max, lambda delta > 1).
+  void validate() const;
+
+  /// UAV 1 at the origin heading +x, UAV 2 40 m ahead on the x axis; antennas pointing at each other;
+  /// theta_env 0.3 rad for UAV 1's antenna and -0.2 rad for UAV 2's.
+  static std::array<UavConfig, kUavCount> default_uavs();
+};
+
+/// The dotted names of the two UAVs in configs and messages: "uav1", "uav2".
+std::string uav_key(int uav_index);
+
+}  // namespace acda::sim
