@@ -17,15 +17,18 @@ inline std::string to_text(double value) {
 }
 
 inline void require_finite(const std::string& field, double value) {
-  if (!std::isfinite(value)) throw InvalidArgument(field, to_text(value), "must be a finite number");
+  if (!std::isfinite(value))
+    throw InvalidArgument(field, to_text(value), "must be a finite number");
 }
 
 inline void require_positive(const std::string& field, double value) {
-  if (!(value > 0.0) || !std::isfinite(value)) throw InvalidArgument(field, to_text(value), "must be > 0");
+  if (!(value > 0.0) || !std::isfinite(value))
+    throw InvalidArgument(field, to_text(value), "must be > 0");
 }
 
 inline void require_non_negative(const std::string& field, double value) {
-  if (!(value >= 0.0) || !std::isfinite(value)) throw InvalidArgument(field, to_text(value), "must be >= 0");
+  if (!(value >= 0.0) || !std::isfinite(value))
+    throw InvalidArgument(field, to_text(value), "must be >= 0");
 }
 
 /// lo <= value <= hi.

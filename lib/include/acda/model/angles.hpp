@@ -10,7 +10,9 @@ inline constexpr double kPi = 3.14159265358979323846;
 double wrap_angle(double angle_rad);
 
 /// The signed smallest rotation from `from_rad` to `to_rad`, in (-pi, pi].
-inline double angle_difference(double to_rad, double from_rad) { return wrap_angle(to_rad - from_rad); }
+inline double angle_difference(double to_rad, double from_rad) {
+  return wrap_angle(to_rad - from_rad);
+}
 
 /// Weighted circular mean atan2(sum w sin a, sum w cos a), wrapped. Weights may be negative (unscented
 /// weights are); if the resultant vector vanishes the first angle is returned.

@@ -7,7 +7,8 @@ namespace acda::model {
 
 /// Gain pattern of one end-fire array antenna, normalised so the gain is gain_max_dbi on the beam axis.
 /// gain(a) = (gain_max - gain_min) * AF(a) + gain_min, with
-///   AF(a) = sin(pi/(2n)) sin(n psi/2) / sin(psi/2),  psi = k_a d_a (cos a - 1) - pi/n,  k_a d_a = 2 pi d/lambda.
+///   AF(a) = sin(pi/(2n)) sin(n psi/2) / sin(psi/2),  psi = k_a d_a (cos a - 1) - pi/n,  k_a d_a = 2 pi
+///   d/lambda.
 /// With n = 8, d = lambda/10, AF < 0 between about +-68 and +-151 degrees (minimum about -0.36 near +-100
 /// degrees), so the gain dips below gain_min there: the paper's linear form, kept on purpose.
 struct AntennaPattern {

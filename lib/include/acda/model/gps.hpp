@@ -30,6 +30,7 @@ struct GpsModel {
 
 /// The measured position, or nothing when GPS is denied at `time_s`. Draws two normals from `rng` whether or
 /// not GPS is available, so a denied window does not shift the noise of later steps.
-std::optional<Eigen::Vector2d> measure_gps(const UavState& state, const GpsModel& gps, double time_s, Rng& rng);
+std::optional<Eigen::Vector2d> measure_gps(const UavState& state, const GpsModel& gps, double time_s,
+                                           Rng& rng);
 
 }  // namespace acda::model

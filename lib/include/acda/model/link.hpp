@@ -11,9 +11,9 @@ namespace acda::model {
 
 /// Radio parameters shared by both ends of the link.
 struct LinkBudget {
-  double tx_power_dbm = 20.0;             ///< P_t.
-  double carrier_frequency_hz = 5.8e9;    ///< 5 GHz radio: lambda = 0.0517 m.
-  double min_distance_m = 1.0;            ///< distances below this are clamped (Friis holds in the far field only).
+  double tx_power_dbm = 20.0;           ///< P_t.
+  double carrier_frequency_hz = 5.8e9;  ///< 5 GHz radio: lambda = 0.0517 m.
+  double min_distance_m = 1.0;  ///< distances below this are clamped (Friis holds in the far field only).
 
   double wavelength_m() const;
   /// 20 log10(lambda) - 20 log10(4 pi) - 20 log10(d): the free-space term of eq. (10), d clamped.

@@ -20,7 +20,7 @@ inline constexpr int kStateHeading = 2;
 /// Type-1 random variables of one maneuver (eqs. 2, 3, 6, 7).
 struct Maneuver {
   double speed_mps = 0.0;
-  double curvature_per_m = 0.0;  ///< 1/r; 0 is straight flight.
+  double curvature_per_m = 0.0;                                           ///< 1/r; 0 is straight flight.
   double turn_rate_radps() const { return speed_mps * curvature_per_m; }  ///< eq. (5): omega = v kappa.
 };
 

@@ -32,8 +32,8 @@ struct StepRecord {
   std::array<double, kUavCount> antenna_heading_rad{};
   std::array<double, kUavCount> optimal_heading_rad{};  ///< gamma of eqs. (12)-(13), true shifts.
   std::array<std::optional<Eigen::Vector2d>, kUavCount> gps_m;
-  std::array<double, kUavCount> rssi_measured_dbm{};  ///< at UAV i's receiver, with its own noise.
-  double rssi_true_dbm = 0.0;                         ///< noise-free, the same at both ends.
+  std::array<double, kUavCount> rssi_measured_dbm{};   ///< at UAV i's receiver, with its own noise.
+  double rssi_true_dbm = 0.0;                          ///< noise-free, the same at both ends.
   std::array<double, kUavCount> control_rate_radps{};  ///< applied (after the motor limit).
 };
 
@@ -42,8 +42,8 @@ struct Realization {
   std::vector<StepRecord> steps;
 };
 
-/// Runs one realisation. `controllers[i]` drives UAV i+1's antenna; both are reset first. The scenario must be
-/// valid (Scenario::validate).
+/// Runs one realisation. `controllers[i]` drives UAV i+1's antenna; both are reset first. The scenario must
+/// be valid (Scenario::validate).
 Realization simulate(const Scenario& scenario, std::uint64_t seed,
                      const std::array<control::AntennaController*, kUavCount>& controllers);
 

@@ -1,0 +1,30 @@
+#include "acda/model/angles.hpp"
+
+#include <cmath>
+
+namespace acda::model {
+
+double wrap_angle(double angle_rad) {
+  if (angle_rad > -kPi && angle_rad <= kPi)
+    return angle_rad;
+  // remainder() gives a result in [-pi, pi] exactly (no drift for large arguments); map -pi to +pi.
+  double wrapped = std::remainder(angle_rad, 2.0 * kPi);
+  if (wrapped <= -kPi)
+    wrapped += 2.0 * kPi;
+  return wrapped;
+}
+
+double circular_mean(const Eigen::Ref<const Eigen::VectorXd>& angles_rad,
+                     const Eigen::Ref<const Eigen::VectorXd>& weights) {
+  double sin_sum = 0.0;
+  double cos_sum = 0.0;
+  for (Eigen::Index i = 0; i < angles_rad.size(); ++i) {
+    sin_sum += weights[i] * std::sin(angles_rad[i]);
+    cos_sum += weights[i] * std::cos(angles_rad[i]);
+  }
+  if (sin_sum == 0.0 && cos_sum == 0.0)
+    return angles_rad.size() > 0 ? wrap_angle(angles_rad[0]) : 0.0;
+  return wrap_angle(std::atan2(sin_sum, cos_sum));
+}
+
+}  // namespace acda::model

@@ -1,0 +1,51 @@
+#include "acda/model/link.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "acda/model/angles.hpp"
+#include "acda/require.hpp"
+
+namespace acda::model {
+
+namespace {
+constexpr double kSpeedOfLightMps = 299792458.0;
+}
+
+double LinkBudget::wavelength_m() const {
+  return kSpeedOfLightMps / carrier_frequency_hz;
+}
+
+double LinkBudget::free_space_gain_db(double distance_m) const {
+  const double d = std::max(distance_m, min_distance_m);
+  return 20.0 * std::log10(wavelength_m() / (4.0 * kPi * d));  // eq. (10), the three log terms together
+}
+
+void LinkBudget::validate(const std::string& prefix) const {
+  require_finite(prefix + "tx_power_dbm", tx_power_dbm);
+  require_positive(prefix + "carrier_frequency_hz", carrier_frequency_hz);
+  require_positive(prefix + "min_distance_m", min_distance_m);
+}
+
+void AntennaInEnvironment::validate(const std::string& prefix) const {
+  pattern.validate(prefix);
+  require_in_range(prefix + "environment_shift_rad", environment_shift_rad, -kPi, kPi);
+}
+
+double optimal_antenna_heading(const Eigen::Vector2d& own_position, const Eigen::Vector2d& other_position,
+                               double environment_shift_rad) {
+  const Eigen::Vector2d towards = other_position - own_position;
+  return wrap_angle(std::atan2(towards.y(), towards.x()) + environment_shift_rad);  // eqs. (12)-(13)
+}
+
+double rssi_dbm(const LinkBudget& link, const LinkEnd& a, const LinkEnd& b) {
+  const double gamma_a =
+      optimal_antenna_heading(a.position_m, b.position_m, a.antenna->environment_shift_rad);
+  const double gamma_b =
+      optimal_antenna_heading(b.position_m, a.position_m, b.antenna->environment_shift_rad);
+  const double gains_dbi = a.antenna->pattern.gain_dbi(gamma_a - a.antenna_heading_rad) +
+                           b.antenna->pattern.gain_dbi(gamma_b - b.antenna_heading_rad);  // eq. (11)
+  return link.tx_power_dbm + link.free_space_gain_db((a.position_m - b.position_m).norm()) + gains_dbi;
+}
+
+}  // namespace acda::model

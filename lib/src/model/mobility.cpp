@@ -1,0 +1,94 @@
+#include "acda/model/mobility.hpp"
+
+#include <cmath>
+
+#include "acda/model/angles.hpp"
+#include "acda/require.hpp"
+
+namespace acda::model {
+
+namespace {
+
+// sin(x)/x and (1 - cos x)/x, stable near x = 0 (series to the order where the remainder is below 1e-17).
+double sinc(double x) {
+  if (std::abs(x) < 1e-4)
+    return 1.0 - x * x / 6.0;
+  return std::sin(x) / x;
+}
+double versinc(double x) {
+  if (std::abs(x) < 1e-4)
+    return x / 2.0 - x * x * x / 24.0;
+  return (1.0 - std::cos(x)) / x;
+}
+
+}  // namespace
+
+UavState step_smooth_turn(const UavState& state, const Maneuver& maneuver, double step_s,
+                          MotionIntegrator integrator) {
+  const double heading = state[kStateHeading];
+  const double distance = maneuver.speed_mps * step_s;
+  const double turn = maneuver.turn_rate_radps() * step_s;
+  const double c = std::cos(heading);
+  const double s = std::sin(heading);
+  UavState next;
+  if (integrator == MotionIntegrator::kPaperEuler) {
+    // eq. (4): the position advances along the heading at the start of the step.
+    next[kStateX] = state[kStateX] + distance * c;
+    next[kStateY] = state[kStateY] + distance * s;
+  } else {
+    // Exact arc: integral of v (cos, sin)(phi + omega t) dt over the step, written so kappa = 0 is exact.
+    const double along = distance * sinc(turn);
+    const double across = distance * versinc(turn);
+    next[kStateX] = state[kStateX] + along * c - across * s;
+    next[kStateY] = state[kStateY] + along * s + across * c;
+  }
+  next[kStateHeading] = wrap_angle(heading + turn);
+  return next;
+}
+
+void MobilityModel::validate(const std::string& prefix) const {
+  require_positive(prefix + "speed_min_mps", speed_min_mps);
+  require_positive(prefix + "speed_max_mps", speed_max_mps);
+  if (!(speed_min_mps <= speed_max_mps))
+    throw InvalidArgument(prefix + "speed_min_mps", to_text(speed_min_mps),
+                          "must be <= speed_max_mps (" + to_text(speed_max_mps) + ")");
+  require_finite(prefix + "curvature_mean_per_m", curvature_mean_per_m);
+  require_non_negative(prefix + "curvature_std_per_m", curvature_std_per_m);
+  require_non_negative(prefix + "switch_rate_per_s", switch_rate_per_s);
+}
+
+Maneuver draw_maneuver(const MobilityModel& model, Rng& rng) {
+  std::uniform_real_distribution<double> speed(model.speed_min_mps, model.speed_max_mps);
+  std::normal_distribution<double> curvature(model.curvature_mean_per_m, model.curvature_std_per_m);
+  Maneuver maneuver;
+  maneuver.speed_mps = speed(rng);
+  maneuver.curvature_per_m = model.curvature_std_per_m > 0.0 ? curvature(rng) : model.curvature_mean_per_m;
+  return maneuver;
+}
+
+ManeuverSchedule sample_maneuver_schedule(const MobilityModel& model, int steps, double step_s, Rng& rng) {
+  ManeuverSchedule schedule;
+  schedule.maneuvers.resize(static_cast<std::size_t>(steps));
+  schedule.switched.assign(static_cast<std::size_t>(steps), 0);
+  if (steps <= 0)
+    return schedule;
+  std::exponential_distribution<double> duration(model.switch_rate_per_s > 0.0 ? model.switch_rate_per_s
+                                                                               : 1.0);
+  Maneuver current = draw_maneuver(model, rng);
+  double next_switch_s = model.switch_rate_per_s > 0.0 ? duration(rng) : INFINITY;
+  for (int k = 0; k < steps; ++k) {
+    const double time_s = k * step_s;
+    bool switched = false;
+    // Every switch up to the start of step k draws a new maneuver; the last one drawn is in force (eq. 6-7).
+    while (next_switch_s <= time_s) {
+      current = draw_maneuver(model, rng);
+      next_switch_s += duration(rng);
+      switched = true;
+    }
+    schedule.maneuvers[static_cast<std::size_t>(k)] = current;
+    schedule.switched[static_cast<std::size_t>(k)] = (switched && k > 0) ? 1 : 0;
+  }
+  return schedule;
+}
+
+}  // namespace acda::model

@@ -1,0 +1,57 @@
+#include "acda/sim/scenario.hpp"
+
+#include <cmath>
+
+#include "acda/model/angles.hpp"
+#include "acda/require.hpp"
+
+namespace acda::sim {
+
+std::string uav_key(int uav_index) {
+  return "uav" + std::to_string(uav_index + 1);
+}
+
+void UavConfig::validate(const std::string& prefix) const {
+  mobility.validate(prefix + "mobility.");
+  for (int i = 0; i < 3; ++i)
+    require_finite(prefix + "initial_state[" + std::to_string(i) + "]", initial_state[i]);
+  antenna.validate(prefix + "antenna.");
+  require_finite(prefix + "antenna_initial_heading_rad", antenna_initial_heading_rad);
+  require_positive(prefix + "antenna_max_rate_radps", antenna_max_rate_radps);
+  gps.validate(prefix + "gps.");
+}
+
+int Scenario::step_count() const {
+  return static_cast<int>(std::lround(duration_s / step_s));
+}
+
+void Scenario::validate() const {
+  require_positive("duration_s", duration_s);
+  require_positive("step_s", step_s);
+  if (step_count() < 1)
+    throw InvalidArgument("duration_s", to_text(duration_s), "must hold at least one step of step_s");
+  link.validate("link.");
+  require_positive("rssi_noise_std_db", rssi_noise_std_db);
+  for (int i = 0; i < kUavCount; ++i) {
+    const std::string prefix = uav_key(i) + ".";
+    uavs[static_cast<std::size_t>(i)].validate(prefix);
+    // P = lambda delta is a probability (eq. 21).
+    const double rate = uavs[static_cast<std::size_t>(i)].mobility.switch_rate_per_s;
+    if (rate * step_s > 1.0)
+      throw InvalidArgument(prefix + "mobility.switch_rate_per_s", to_text(rate),
+                            "switch_rate_per_s * step_s must be <= 1 (step_s = " + to_text(step_s) + ")");
+  }
+}
+
+std::array<UavConfig, kUavCount> Scenario::default_uavs() {
+  std::array<UavConfig, kUavCount> uavs;
+  uavs[0].initial_state = model::UavState(0.0, 0.0, 0.0);
+  uavs[0].antenna.environment_shift_rad = 0.3;
+  uavs[0].antenna_initial_heading_rad = 0.0;
+  uavs[1].initial_state = model::UavState(40.0, 0.0, 0.0);
+  uavs[1].antenna.environment_shift_rad = -0.2;
+  uavs[1].antenna_initial_heading_rad = model::kPi;
+  return uavs;
+}
+
+}  // namespace acda::sim

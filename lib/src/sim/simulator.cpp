@@ -1,0 +1,95 @@
+#include "acda/sim/simulator.hpp"
+
+#include "acda/model/angles.hpp"
+
+namespace acda::sim {
+
+namespace {
+
+Rng stream(std::uint64_t seed, RandomStream purpose) {
+  return make_stream(seed, static_cast<std::uint64_t>(purpose));
+}
+
+}  // namespace
+
+Realization simulate(const Scenario& scenario, std::uint64_t seed,
+                     const std::array<control::AntennaController*, kUavCount>& controllers) {
+  const int steps = scenario.step_count();
+  const double dt = scenario.step_s;
+  Rng maneuver_rng[kUavCount] = {stream(seed, RandomStream::kUav1Maneuvers),
+                                 stream(seed, RandomStream::kUav2Maneuvers)};
+  Rng gps_rng[kUavCount] = {stream(seed, RandomStream::kUav1Gps), stream(seed, RandomStream::kUav2Gps)};
+  Rng rssi_rng[kUavCount] = {stream(seed, RandomStream::kRssiAtUav1),
+                             stream(seed, RandomStream::kRssiAtUav2)};
+  std::normal_distribution<double> rssi_noise(0.0, scenario.rssi_noise_std_db);
+
+  std::array<model::ManeuverSchedule, kUavCount> schedules;
+  std::array<model::UavState, kUavCount> state;
+  std::array<double, kUavCount> antenna_heading{};
+  for (int i = 0; i < kUavCount; ++i) {
+    const UavConfig& uav = scenario.uavs[static_cast<std::size_t>(i)];
+    schedules[static_cast<std::size_t>(i)] =
+        model::sample_maneuver_schedule(uav.mobility, steps, dt, maneuver_rng[i]);
+    state[static_cast<std::size_t>(i)] = uav.initial_state;
+    state[static_cast<std::size_t>(i)][model::kStateHeading] =
+        model::wrap_angle(uav.initial_state[model::kStateHeading]);
+    antenna_heading[static_cast<std::size_t>(i)] = model::wrap_angle(uav.antenna_initial_heading_rad);
+    if (controllers[static_cast<std::size_t>(i)] != nullptr)
+      controllers[static_cast<std::size_t>(i)]->reset();
+  }
+
+  Realization realization;
+  realization.seed = seed;
+  realization.steps.resize(static_cast<std::size_t>(steps));
+  for (int k = 0; k < steps; ++k) {
+    StepRecord& record = realization.steps[static_cast<std::size_t>(k)];
+    record.time_s = k * dt;
+    std::array<model::LinkEnd, kUavCount> ends;
+    for (std::size_t i = 0; i < kUavCount; ++i) {
+      record.true_state[i] = state[i];
+      record.maneuver[i] = schedules[i].maneuvers[static_cast<std::size_t>(k)];
+      record.antenna_heading_rad[i] = antenna_heading[i];
+      ends[i] = {state[i].head<2>(), antenna_heading[i], &scenario.uavs[i].antenna};
+      record.gps_m[i] = model::measure_gps(state[i], scenario.uavs[i].gps, record.time_s, gps_rng[i]);
+    }
+    for (std::size_t i = 0; i < kUavCount; ++i) {
+      const std::size_t other = 1 - i;
+      record.optimal_heading_rad[i] = model::optimal_antenna_heading(
+          ends[i].position_m, ends[other].position_m, scenario.uavs[i].antenna.environment_shift_rad);
+    }
+    record.rssi_true_dbm = model::rssi_dbm(scenario.link, ends[0], ends[1]);
+    for (std::size_t i = 0; i < kUavCount; ++i)
+      record.rssi_measured_dbm[i] = record.rssi_true_dbm + rssi_noise(rssi_rng[i]);
+
+    for (std::size_t i = 0; i < kUavCount; ++i) {
+      const std::size_t other = 1 - i;
+      double command = 0.0;
+      if (controllers[i] != nullptr) {
+        control::ControllerInput input;
+        input.step = k;
+        input.time_s = record.time_s;
+        input.step_s = dt;
+        input.own_gps_m = record.gps_m[i];
+        input.remote_gps_m = record.gps_m[other];
+        input.rssi_measured_dbm = record.rssi_measured_dbm[i];
+        input.own_maneuver = record.maneuver[i];
+        input.antenna_heading_rad = antenna_heading[i];
+        input.own_true_state = state[i];
+        input.remote_true_state = state[other];
+        input.remote_true_maneuver = record.maneuver[other];
+        command = controllers[i]->command(input);
+      }
+      record.control_rate_radps[i] =
+          model::clamp_control_rate(command, scenario.uavs[i].antenna_max_rate_radps);
+    }
+    for (std::size_t i = 0; i < kUavCount; ++i) {
+      const model::Maneuver& maneuver = record.maneuver[i];
+      state[i] = model::step_smooth_turn(state[i], maneuver, dt);
+      antenna_heading[i] = model::step_antenna_heading(antenna_heading[i], record.control_rate_radps[i],
+                                                       maneuver.turn_rate_radps(), dt);
+    }
+  }
+  return realization;
+}
+
+}  // namespace acda::sim
