@@ -11,7 +11,10 @@ set(ACDA_DEPS_learning acda_model acda_uq)
 set(ACDA_DEPS_control acda_estimation acda_learning acda_model acda_uq)
 set(ACDA_DEPS_sim acda_control acda_estimation acda_learning acda_model acda_uq)
 
-find_package(Boost 1.71 REQUIRED)  # Boost.Random's Sobol sequence: header-only, used inside src/uq only.
+# PCG (libpcg-cpp-dev, header-only): the engine of acda::Rng, part of the public interface (acda/random.hpp).
+find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
+# Boost.Random (header-only): distributions and the Sobol sequence, used inside lib/src only.
+find_package(Boost 1.71 REQUIRED)
 
 add_library(acda_core INTERFACE)
 add_library(acda::core ALIAS acda_core)
@@ -32,11 +35,11 @@ foreach(module ${ACDA_MODULES})
   endif()
   target_include_directories(acda_${module} ${scope} $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                      $<INSTALL_INTERFACE:include>)
+  target_include_directories(acda_${module} SYSTEM ${scope} $<BUILD_INTERFACE:${PCG_INCLUDE_DIR}>)
   target_compile_features(acda_${module} ${scope} cxx_std_20)
+  if(scope STREQUAL "PUBLIC")
+    target_link_libraries(acda_${module} PRIVATE Boost::headers)
+  endif()
   add_library(acda::${module} ALIAS acda_${module})
   target_link_libraries(acda_core INTERFACE acda_${module})
 endforeach()
-get_target_property(uq_type acda_uq TYPE)
-if(NOT uq_type STREQUAL "INTERFACE_LIBRARY")
-  target_link_libraries(acda_uq PRIVATE Boost::headers)
-endif()

@@ -2,19 +2,28 @@
 // Explicit randomness: every random draw in acda comes from a generator the caller seeds.
 // Independent streams for independent purposes are derived from (seed, stream id), so that a result
 // depends on the seed alone, never on thread count or evaluation order.
+//
+// The engine is PCG64 (O'Neill 2014, Debian's libpcg-cpp-dev): 32 bytes of state, built in nanoseconds, with
+// 2^127 selectable streams; a Mersenne Twister costs ~2 us to seed, which dominated a 45-step realisation.
+// Inside acda, draws use Boost.Random's distributions (ziggurat normal), which give the same numbers on every
+// standard library, unlike std::normal_distribution.
 #include <cstdint>
-#include <random>
+
+#include <pcg_random.hpp>
 
 namespace acda {
 
-using Rng = std::mt19937_64;
+using Rng = pcg64;
 
-/// A generator for one purpose (`stream`) of one realisation (`seed`). Different (seed, stream) pairs give
-/// statistically independent generators (std::seed_seq mixes both words into the whole state).
-inline Rng make_stream(std::uint64_t seed, std::uint64_t stream) {
-  std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                         static_cast<std::uint32_t>(stream), static_cast<std::uint32_t>(stream >> 32)};
-  return Rng(sequence);
+/// SplitMix64's finaliser (Steele, Lea, Flood 2014): a bijective mix of 64 bits with full avalanche.
+inline std::uint64_t mix_bits(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
 }
+
+/// The generator for one purpose (`stream`) of one realisation (`seed`): PCG's own stream selector keeps
+/// the streams of one seed distinct sequences; the seed is mixed so nearby seeds start far apart.
+inline Rng make_stream(std::uint64_t seed, std::uint64_t stream) { return Rng(mix_bits(seed), stream); }
 
 }  // namespace acda

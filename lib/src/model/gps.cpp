@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <boost/random/normal_distribution.hpp>
+
 #include "acda/require.hpp"
 
 namespace acda::model {
@@ -26,7 +28,7 @@ void GpsModel::validate(const std::string& prefix) const {
 
 std::optional<Eigen::Vector2d> measure_gps(const UavState& state, const GpsModel& gps, double time_s,
                                            Rng& rng) {
-  std::normal_distribution<double> noise(0.0, gps.noise_std_m);
+  boost::random::normal_distribution<double> noise(0.0, gps.noise_std_m);
   const double noise_x = noise(rng);  // drawn in a fixed order (argument order is unspecified)
   const double noise_y = noise(rng);
   const Eigen::Vector2d measured(state[kStateX] + noise_x, state[kStateY] + noise_y);  // eq. (9)

@@ -39,12 +39,15 @@ double optimal_antenna_heading(const Eigen::Vector2d& own_position, const Eigen:
 }
 
 double rssi_dbm(const LinkBudget& link, const LinkEnd& a, const LinkEnd& b) {
-  const double gamma_a =
-      optimal_antenna_heading(a.position_m, b.position_m, a.antenna->environment_shift_rad);
-  const double gamma_b =
-      optimal_antenna_heading(b.position_m, a.position_m, b.antenna->environment_shift_rad);
-  const double gains_dbi = a.antenna->pattern.gain_dbi(gamma_a - a.antenna_heading_rad) +
-                           b.antenna->pattern.gain_dbi(gamma_b - b.antenna_heading_rad);  // eq. (11)
+  return rssi_dbm(link, a, b,
+                  optimal_antenna_heading(a.position_m, b.position_m, a.antenna->environment_shift_rad),
+                  optimal_antenna_heading(b.position_m, a.position_m, b.antenna->environment_shift_rad));
+}
+
+double rssi_dbm(const LinkBudget& link, const LinkEnd& a, const LinkEnd& b, double gamma_a_rad,
+                double gamma_b_rad) {
+  const double gains_dbi = a.antenna->pattern.gain_dbi(gamma_a_rad - a.antenna_heading_rad) +
+                           b.antenna->pattern.gain_dbi(gamma_b_rad - b.antenna_heading_rad);  // eq. (11)
   return link.tx_power_dbm + link.free_space_gain_db((a.position_m - b.position_m).norm()) + gains_dbi;
 }
 

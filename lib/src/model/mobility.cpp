@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#include <boost/random/exponential_distribution.hpp>
+#include <boost/random/normal_distribution.hpp>
+#include <boost/random/uniform_real_distribution.hpp>
+
 #include "acda/model/angles.hpp"
 #include "acda/require.hpp"
 
@@ -58,8 +62,8 @@ void MobilityModel::validate(const std::string& prefix) const {
 }
 
 Maneuver draw_maneuver(const MobilityModel& model, Rng& rng) {
-  std::uniform_real_distribution<double> speed(model.speed_min_mps, model.speed_max_mps);
-  std::normal_distribution<double> curvature(model.curvature_mean_per_m, model.curvature_std_per_m);
+  boost::random::uniform_real_distribution<double> speed(model.speed_min_mps, model.speed_max_mps);
+  boost::random::normal_distribution<double> curvature(model.curvature_mean_per_m, model.curvature_std_per_m);
   Maneuver maneuver;
   maneuver.speed_mps = speed(rng);
   maneuver.curvature_per_m = model.curvature_std_per_m > 0.0 ? curvature(rng) : model.curvature_mean_per_m;
@@ -72,8 +76,8 @@ ManeuverSchedule sample_maneuver_schedule(const MobilityModel& model, int steps,
   schedule.switched.assign(static_cast<std::size_t>(steps), 0);
   if (steps <= 0)
     return schedule;
-  std::exponential_distribution<double> duration(model.switch_rate_per_s > 0.0 ? model.switch_rate_per_s
-                                                                               : 1.0);
+  boost::random::exponential_distribution<double> duration(
+      model.switch_rate_per_s > 0.0 ? model.switch_rate_per_s : 1.0);
   Maneuver current = draw_maneuver(model, rng);
   double next_switch_s = model.switch_rate_per_s > 0.0 ? duration(rng) : INFINITY;
   for (int k = 0; k < steps; ++k) {

@@ -1,5 +1,7 @@
 #include "acda/sim/simulator.hpp"
 
+#include <boost/random/normal_distribution.hpp>
+
 #include "acda/model/angles.hpp"
 
 namespace acda::sim {
@@ -21,7 +23,7 @@ Realization simulate(const Scenario& scenario, std::uint64_t seed,
   Rng gps_rng[kUavCount] = {stream(seed, RandomStream::kUav1Gps), stream(seed, RandomStream::kUav2Gps)};
   Rng rssi_rng[kUavCount] = {stream(seed, RandomStream::kRssiAtUav1),
                              stream(seed, RandomStream::kRssiAtUav2)};
-  std::normal_distribution<double> rssi_noise(0.0, scenario.rssi_noise_std_db);
+  boost::random::normal_distribution<double> rssi_noise(0.0, scenario.rssi_noise_std_db);
 
   std::array<model::ManeuverSchedule, kUavCount> schedules;
   std::array<model::UavState, kUavCount> state;
@@ -57,7 +59,8 @@ Realization simulate(const Scenario& scenario, std::uint64_t seed,
       record.optimal_heading_rad[i] = model::optimal_antenna_heading(
           ends[i].position_m, ends[other].position_m, scenario.uavs[i].antenna.environment_shift_rad);
     }
-    record.rssi_true_dbm = model::rssi_dbm(scenario.link, ends[0], ends[1]);
+    record.rssi_true_dbm = model::rssi_dbm(scenario.link, ends[0], ends[1], record.optimal_heading_rad[0],
+                                           record.optimal_heading_rad[1]);
     for (std::size_t i = 0; i < kUavCount; ++i)
       record.rssi_measured_dbm[i] = record.rssi_true_dbm + rssi_noise(rssi_rng[i]);
 

@@ -44,4 +44,8 @@ struct LinkEnd {
 /// Noise-free RSSI of eq. (10) in dBm; the link is reciprocal, so the value is the same at both ends.
 double rssi_dbm(const LinkBudget& link, const LinkEnd& a, const LinkEnd& b);
 
+/// The same, with both ends' optimal headings gamma (eqs. 12-13) already known, saving their atan2.
+double rssi_dbm(const LinkBudget& link, const LinkEnd& a, const LinkEnd& b, double gamma_a_rad,
+                double gamma_b_rad);
+
 }  // namespace acda::model

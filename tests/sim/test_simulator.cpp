@@ -1,0 +1,141 @@
+#include "acda/sim/simulator.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "acda/error.hpp"
+#include "acda/model/angles.hpp"
+
+namespace acda::sim {
+namespace {
+
+Realization run(const Scenario& scenario, std::uint64_t seed, control::AntennaController& a,
+                control::AntennaController& b) {
+  return simulate(scenario, seed, {&a, &b});
+}
+
+TEST(Simulator, SameSeedGivesTheSameRealisationBitForBit) {
+  Scenario scenario;
+  control::OracleController a(0.3), b(-0.2);
+  const Realization first = run(scenario, 42, a, b);
+  const Realization second = run(scenario, 42, a, b);
+  ASSERT_EQ(first.steps.size(), 45u);
+  for (std::size_t k = 0; k < first.steps.size(); ++k) {
+    for (int i = 0; i < kUavCount; ++i) {
+      EXPECT_EQ(first.steps[k].true_state[i], second.steps[k].true_state[i]);
+      EXPECT_EQ(first.steps[k].antenna_heading_rad[i], second.steps[k].antenna_heading_rad[i]);
+      EXPECT_EQ(first.steps[k].rssi_measured_dbm[i], second.steps[k].rssi_measured_dbm[i]);
+    }
+  }
+  const Realization other = run(scenario, 43, a, b);
+  EXPECT_NE(first.steps.back().true_state[0], other.steps.back().true_state[0]);
+}
+
+TEST(Simulator, ControllersOnTheSameSeedSeeTheSameFlightAndNoise) {
+  Scenario scenario;
+  control::OracleController a(0.3), b(-0.2);
+  control::HoldHeadingController hold_a, hold_b;
+  const Realization oracle = run(scenario, 5, a, b);
+  const Realization hold = run(scenario, 5, hold_a, hold_b);
+  for (std::size_t k = 0; k < oracle.steps.size(); ++k) {
+    const StepRecord& o = oracle.steps[k];
+    const StepRecord& h = hold.steps[k];
+    for (int i = 0; i < kUavCount; ++i) {
+      EXPECT_EQ(o.true_state[i], h.true_state[i]);
+      EXPECT_EQ(o.gps_m[i].has_value(), h.gps_m[i].has_value());
+      if (o.gps_m[i]) {
+        EXPECT_EQ(*o.gps_m[i], *h.gps_m[i]);
+      }
+      // The RSSI noise draws are paired: measured minus true is the same noise sample.
+      EXPECT_NEAR(o.rssi_measured_dbm[i] - o.rssi_true_dbm, h.rssi_measured_dbm[i] - h.rssi_true_dbm, 1e-9);
+    }
+  }
+}
+
+TEST(Simulator, OracleKeepsBothAntennasOnTheirOptimalHeadings) {
+  Scenario scenario;
+  control::OracleController a(0.3), b(-0.2);
+  control::HoldHeadingController hold_a, hold_b;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    const Realization oracle = run(scenario, seed, a, b);
+    const Realization hold = run(scenario, seed, hold_a, hold_b);
+    // Step 0 starts from the configured headings; from step 1 on the oracle is on gamma unless the motor
+    // saturated.
+    for (std::size_t k = 1; k < oracle.steps.size(); ++k) {
+      const StepRecord& o = oracle.steps[k];
+      for (int i = 0; i < kUavCount; ++i) {
+        const bool saturated =
+            std::abs(oracle.steps[k - 1].control_rate_radps[i]) >= scenario.uavs[i].antenna_max_rate_radps;
+        if (!saturated) {
+          EXPECT_NEAR(model::angle_difference(o.antenna_heading_rad[i], o.optimal_heading_rad[i]), 0.0, 1e-9);
+        }
+      }
+      EXPECT_GE(o.rssi_true_dbm, hold.steps[k].rssi_true_dbm - 1e-9);
+    }
+  }
+}
+
+TEST(Simulator, TheMotorLimitIsRespected) {
+  Scenario scenario;
+  scenario.uavs[0].antenna_initial_heading_rad =
+      3.0;  // far from gamma: the oracle asks for more than the motor gives
+  control::OracleController a(0.3), b(-0.2);
+  const Realization r = run(scenario, 1, a, b);
+  EXPECT_DOUBLE_EQ(std::abs(r.steps[0].control_rate_radps[0]), scenario.uavs[0].antenna_max_rate_radps);
+  for (const StepRecord& s : r.steps)
+    for (int i = 0; i < kUavCount; ++i)
+      EXPECT_LE(std::abs(s.control_rate_radps[i]), scenario.uavs[i].antenna_max_rate_radps);
+}
+
+TEST(Simulator, GpsIsMissingInsideDeniedWindowsOnly) {
+  Scenario scenario;
+  scenario.uavs[1].gps.denied_windows = {{10.0, 20.0}};
+  control::HoldHeadingController a, b;
+  const Realization r = run(scenario, 3, a, b);
+  for (const StepRecord& s : r.steps) {
+    EXPECT_TRUE(s.gps_m[0].has_value());
+    EXPECT_EQ(s.gps_m[1].has_value(), s.time_s < 10.0 || s.time_s >= 20.0);
+  }
+}
+
+TEST(Scenario, DefaultIsValidAndHasThePaperValues) {
+  Scenario scenario;
+  EXPECT_NO_THROW(scenario.validate());
+  EXPECT_EQ(scenario.step_count(), 45);
+  EXPECT_DOUBLE_EQ((scenario.uavs[1].initial_state - scenario.uavs[0].initial_state).head<2>().norm(), 40.0);
+  EXPECT_DOUBLE_EQ(scenario.uavs[0].antenna.environment_shift_rad, 0.3);
+  EXPECT_DOUBLE_EQ(scenario.uavs[1].antenna.environment_shift_rad, -0.2);
+}
+
+TEST(Scenario, RejectsOutOfRangeValuesNamingTheField) {
+  auto field_of = [](const Scenario& s) {
+    try {
+      s.validate();
+    } catch (const InvalidArgument& e) {
+      return e.field();
+    }
+    return std::string("(accepted)");
+  };
+  Scenario s;
+  s.step_s = 0.0;
+  EXPECT_EQ(field_of(s), "step_s");
+  s = Scenario{};
+  s.uavs[1].mobility.speed_min_mps = -3.0;
+  EXPECT_EQ(field_of(s), "uav2.mobility.speed_min_mps");
+  s = Scenario{};
+  s.uavs[0].mobility.switch_rate_per_s = 2.0;  // lambda delta > 1
+  EXPECT_EQ(field_of(s), "uav1.mobility.switch_rate_per_s");
+  s = Scenario{};
+  s.rssi_noise_std_db = 0.0;
+  EXPECT_EQ(field_of(s), "rssi_noise_std_db");
+  s = Scenario{};
+  s.uavs[0].gps.noise_std_m = -1.0;
+  EXPECT_EQ(field_of(s), "uav1.gps.noise_std_m");
+  s = Scenario{};
+  s.uavs[0].initial_state[2] = std::nan("");
+  EXPECT_EQ(field_of(s), "uav1.initial_state[2]");
+}
+
+}  // namespace
+}  // namespace acda::sim
