@@ -8,6 +8,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"acda: directional antenna control for UAV-to-UAV links (Liu et al., IEEE TVT 2020)"};
   app.require_subcommand(1);
+  acda::app::add_config_command(app);
+  acda::app::add_simulate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

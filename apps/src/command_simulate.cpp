@@ -1,0 +1,77 @@
+// `acda simulate`: one realisation of the two UAVs under the chosen antenna controller, written as
+// trajectory.csv and summary.json.
+#include <array>
+#include <cstdint>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "acda/control/antenna_controller.hpp"
+#include "acda/sim/simulator.hpp"
+#include "commands.hpp"
+#include "config_file.hpp"
+#include "output_files.hpp"
+#include "output_summary.hpp"
+#include "output_trajectory.hpp"
+
+namespace acda::app {
+namespace {
+
+struct SimulateOptions {
+  std::string config_file;
+  std::uint64_t seed = 1;
+  std::string controller = "oracle";
+  std::string out_dir = "out/simulate";
+};
+
+std::unique_ptr<control::AntennaController> make_controller(const std::string& name,
+                                                            const sim::UavConfig& uav) {
+  if (name == "hold")
+    return std::make_unique<control::HoldHeadingController>();
+  return std::make_unique<control::OracleController>(uav.antenna.environment_shift_rad);
+}
+
+void run_simulate(const SimulateOptions& options) {
+  const Config config = load_config_or_defaults(options.config_file);
+  std::array<std::unique_ptr<control::AntennaController>, sim::kUavCount> controllers;
+  std::array<control::AntennaController*, sim::kUavCount> driving{};
+  for (std::size_t uav = 0; uav < sim::kUavCount; ++uav) {
+    controllers[uav] = make_controller(options.controller, config.scenario.uavs[uav]);
+    driving[uav] = controllers[uav].get();
+  }
+  const sim::Realization realization = sim::simulate(config.scenario, options.seed, driving);
+
+  const SimulationRun run{config, options.config_file, options.controller, realization};
+  const SimulationMetrics metrics = simulation_metrics(realization);
+  write_output_files(options.out_dir, "--out",
+                     {{"trajectory.csv", trajectory_csv(realization)},
+                      {"summary.json", simulation_summary_json(run, metrics).dump(2) + "\n"}});
+  std::cout << simulation_summary_line(run, metrics) << " -> " << options.out_dir
+            << "/{trajectory.csv,summary.json}\n";
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* command = app.add_subcommand(
+      "simulate",
+      "Simulate one realisation of both UAVs, antennas and measurements; write trajectory.csv and "
+      "summary.json");
+  add_config_option(*command, options->config_file);
+  command->add_option("--seed", options->seed, "Seed of the realisation; the same seed gives the same files")
+      ->capture_default_str();
+  command
+      ->add_option(
+          "--controller", options->controller,
+          "Antenna controller of both UAVs: oracle (points at the true optimal heading gamma) or hold "
+          "(motor at rest, the antenna turns with its UAV)")
+      ->check(CLI::IsMember({"oracle", "hold"}))
+      ->capture_default_str();
+  command->add_option("--out", options->out_dir, "Output directory (created if missing)")
+      ->type_name("DIR")
+      ->capture_default_str();
+  command->callback([options] { run_simulate(*options); });
+}
+
+}  // namespace acda::app

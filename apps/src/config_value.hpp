@@ -1,0 +1,33 @@
+#pragma once
+// The kinds of value a config key can hold, and how each is read from TOML and written back.
+// A new kind of value: add an alternative to ConfigField and its branch in config_value.cpp.
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "acda/model/gps.hpp"
+#include "acda/model/mobility.hpp"
+
+namespace acda::app {
+
+/// The field a config key refers to, inside a Config.
+///   double*                    a TOML float or integer
+///   int*                       a TOML integer
+///   model::UavState*           [x_m, y_m, heading_rad]
+///   std::vector<TimeWindow>*   [[begin_s, end_s], ...]
+using ConfigField = std::variant<double*, int*, model::UavState*, std::vector<model::TimeWindow>*>;
+
+/// Reads `node` into `field`. Throws acda::InvalidArgument(key, the node as TOML text, the expected kind)
+/// when the node has the wrong type or shape; ranges are checked later, by the structs' validate().
+void read_config_value(const toml::node& node, const std::string& key, ConfigField field);
+
+/// Inserts the field's value into `table` under the bare key `leaf`.
+void write_config_value(toml::table& table, const std::string& leaf, ConfigField field);
+
+/// A node in TOML syntax, numbers in their shortest exact form: 0.1, 45.0, "fast", [1, 2.5], [[10.0, 20.0]].
+/// For printing the configuration and for messages.
+std::string toml_text(const toml::node& node);
+
+}  // namespace acda::app

@@ -1,0 +1,72 @@
+#include "output_summary.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "acda/model/angles.hpp"
+#include "config_file.hpp"
+
+namespace acda::app {
+namespace {
+
+// The parameters as JSON, nested like the config file's tables (toml++ writes the JSON).
+nlohmann::json parameters_json(const Config& config) {
+  std::ostringstream json;
+  json << toml::json_formatter{config_table(config)};
+  return nlohmann::json::parse(json.str());
+}
+
+// {"uav1": values[0], "uav2": values[1]}
+template <class T>
+nlohmann::json per_uav(const std::array<T, sim::kUavCount>& values) {
+  nlohmann::json object = nlohmann::json::object();
+  for (int uav = 0; uav < sim::kUavCount; ++uav)
+    object[sim::uav_key(uav)] = values[static_cast<std::size_t>(uav)];
+  return object;
+}
+
+}  // namespace
+
+SimulationMetrics simulation_metrics(const sim::Realization& realization) {
+  SimulationMetrics metrics;
+  const double steps = static_cast<double>(realization.steps.size());
+  for (const sim::StepRecord& step : realization.steps) {
+    metrics.rssi_true_mean_dbm += step.rssi_true_dbm / steps;
+    for (std::size_t uav = 0; uav < sim::kUavCount; ++uav) {
+      metrics.rssi_measured_mean_dbm[uav] += step.rssi_measured_dbm[uav] / steps;
+      metrics.antenna_error_mean_abs_rad[uav] +=
+          std::abs(model::angle_difference(step.antenna_heading_rad[uav], step.optimal_heading_rad[uav])) /
+          steps;
+      metrics.gps_available_steps[uav] += step.gps_m[uav].has_value() ? 1 : 0;
+    }
+  }
+  return metrics;
+}
+
+nlohmann::json simulation_summary_json(const SimulationRun& run, const SimulationMetrics& metrics) {
+  return {
+      {"command", "simulate"},
+      {"seed", run.realization.seed},
+      {"controller", run.controller},
+      {"config_file", run.config_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(run.config_file)},
+      {"parameters", parameters_json(run.config)},
+      {"step_count", run.realization.steps.size()},
+      {"rssi_measured_mean_dbm", per_uav(metrics.rssi_measured_mean_dbm)},
+      {"rssi_true_mean_dbm", metrics.rssi_true_mean_dbm},
+      {"antenna_error_mean_abs_rad", per_uav(metrics.antenna_error_mean_abs_rad)},
+      {"gps_available_steps", per_uav(metrics.gps_available_steps)},
+  };
+}
+
+std::string simulation_summary_line(const SimulationRun& run, const SimulationMetrics& metrics) {
+  std::ostringstream line;
+  line.setf(std::ios::fixed);
+  line.precision(3);
+  line << "simulate: seed " << run.realization.seed << ", controller " << run.controller << ", "
+       << run.realization.steps.size() << " steps; mean RSSI " << metrics.rssi_true_mean_dbm
+       << " dBm (noise-free); mean |antenna - gamma| " << metrics.antenna_error_mean_abs_rad[0]
+       << " rad (uav1), " << metrics.antenna_error_mean_abs_rad[1] << " rad (uav2)";
+  return line.str();
+}
+
+}  // namespace acda::app
