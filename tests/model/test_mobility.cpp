@@ -73,6 +73,8 @@ TEST(ManeuverSchedule, SwitchesOnAStepWithProbabilityOneMinusExpOfMinusRateDelta
   const double p = 1.0 - std::exp(-0.5);
   const double fraction = static_cast<double>(switches) / (steps - 1);
   EXPECT_NEAR(fraction, p, 4.0 * std::sqrt(p * (1 - p) / (steps - 1)));
+  EXPECT_NEAR(model.switch_probability_exact(1.0), p, 1e-15);
+  EXPECT_DOUBLE_EQ(model.switch_probability(1.0), 0.5);  // eq. (21)'s first-order form
 }
 
 TEST(ManeuverSchedule, ZeroRateNeverSwitches) {

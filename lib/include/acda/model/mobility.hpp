@@ -2,6 +2,7 @@
 // Smooth-turn random mobility (paper Section II-A1, eqs. 1-7, with PAPER-NOTES' corrections):
 // a maneuver is (speed, curvature); speed ~ U[speed_min, speed_max], curvature kappa = 1/r ~ N(mean, std^2),
 // the duration of a maneuver ~ Exp(switch_rate). Turn rate omega = speed * curvature (eq. 5, corrected).
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -43,8 +44,13 @@ struct MobilityModel {
   double switch_rate_per_s = 0.5;  ///< lambda of eq. (1); the mean maneuver duration is 1 / lambda.
 
   double mean_duration_s() const { return 1.0 / switch_rate_per_s; }
-  /// P = lambda * delta of eq. (21); requires lambda * delta <= 1 (validated by the scenario).
+  /// P = lambda * delta of eq. (21), the paper's first-order form; requires lambda * delta <= 1 (validated by
+  /// the scenario).
   double switch_probability(double step_s) const { return switch_rate_per_s * step_s; }
+  /// 1 - exp(-lambda * delta): the exact probability that at least one switch falls in a step of the
+  /// continuous-time Exp(lambda) durations that sample_maneuver_schedule draws (0.39 against eq. 21's 0.5 at
+  /// the defaults).
+  double switch_probability_exact(double step_s) const { return -std::expm1(-switch_rate_per_s * step_s); }
   /// Throws acda::InvalidArgument naming `prefix` + the field when a value is out of range.
   void validate(const std::string& prefix) const;
 };
