@@ -17,9 +17,13 @@ option(ACDA_WITH_NLOPT "Build the NLopt solver back-end" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-# Warnings for every target of ours (not exported).
+include(GNUInstallDirs)
+
+# Warnings for every target of ours, linked PRIVATE. It is in the export set only because static libraries
+# name their private links there ($<LINK_ONLY:...>); it carries no flags to a consumer.
 add_library(acda_warnings INTERFACE)
-target_compile_options(acda_warnings INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(acda_warnings INTERFACE $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic>)
+install(TARGETS acda_warnings EXPORT acdaTargets)
 
 add_subdirectory(lib)
 add_subdirectory(solvers)
@@ -33,3 +37,13 @@ endif()
 if(ACDA_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The CMake package: find_package(acda) gives acda::core (and acda::<module>, acda::solvers_<name>).
+include(CMakePackageConfigHelpers)
+set(ACDA_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/acda)
+install(EXPORT acdaTargets NAMESPACE acda:: DESTINATION ${ACDA_CMAKE_DIR})
+configure_package_config_file(cmake/acdaConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/acdaConfig.cmake
+                              INSTALL_DESTINATION ${ACDA_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/acdaConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/acdaConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/acdaConfigVersion.cmake
+        DESTINATION ${ACDA_CMAKE_DIR})
