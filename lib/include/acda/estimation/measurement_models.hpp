@@ -1,0 +1,82 @@
+#pragma once
+// The local UAV's measurements of the remote UAV (paper Sections II-B, III-B), as measurement models of the
+// UKF (ukf.hpp) on any state whose components 0, 1 are the remote position (m):
+//   GpsMeasurement:   z = [x, y] (eq. 9), the remote UAV's GPS received over the link, R = std^2 I;
+//   RssiMeasurement:  z = RSSI (dBm) of eq. (10)-(13) at the local UAV, a function of the remote position
+//   given
+//                     the local position and both antennas' headings, with given or learned environment
+//                     parameters (G_max, G_min, theta_env of each antenna); R = rssi std^2;
+//   FusedMeasurement: z = [x, y, RSSI], both in one joint update (R block diagonal: independent noises).
+// The same classes serve any filter that needs h and R (a particle filter's likelihood included).
+#include <string>
+
+#include <Eigen/Core>
+
+#include "acda/estimation/state_space.hpp"
+#include "acda/model/link.hpp"
+
+namespace acda::estimation {
+
+/// The RSSI model the estimator assumes: the link budget, both antennas in their environment (true values
+/// when "given", a fitter's output when "learned"), and the RSSI noise.
+struct RssiModel {
+  model::LinkBudget link;
+  model::AntennaInEnvironment local_antenna;
+  model::AntennaInEnvironment remote_antenna;
+  double noise_std_db = 2.0;
+  /// Throws acda::InvalidArgument naming `prefix` + the field.
+  void validate(const std::string& prefix) const;
+};
+
+/// What the RSSI depends on besides the remote position, at one step.
+struct LinkGeometry {
+  Eigen::Vector2d local_position_m = Eigen::Vector2d::Zero();  ///< the local UAV's (estimated) position
+  double local_antenna_heading_rad = 0.0;
+  double remote_antenna_heading_rad = 0.0;
+};
+
+/// Noise-free RSSI (dBm) of eq. (10) at the local UAV for the remote UAV at `remote_position_m`.
+double predicted_rssi_dbm(const RssiModel& rssi, const LinkGeometry& geometry,
+                          const Eigen::Vector2d& remote_position_m);
+
+template <int N>
+struct GpsMeasurement {
+  static constexpr int kSize = 2;
+  double noise_std_m = 1.0;
+  Vector<2> predict(const Vector<N>& state) const { return state.template head<2>(); }
+  Matrix<2> noise_covariance() const { return noise_std_m * noise_std_m * Matrix<2>::Identity(); }
+  AngleComponents<2> angles() const { return {}; }
+};
+
+template <int N>
+struct RssiMeasurement {
+  static constexpr int kSize = 1;
+  const RssiModel* rssi = nullptr;
+  LinkGeometry geometry;
+  Vector<1> predict(const Vector<N>& state) const {
+    return Vector<1>(predicted_rssi_dbm(*rssi, geometry, state.template head<2>()));
+  }
+  Matrix<1> noise_covariance() const { return Matrix<1>(rssi->noise_std_db * rssi->noise_std_db); }
+  AngleComponents<1> angles() const { return {}; }
+};
+
+template <int N>
+struct FusedMeasurement {
+  static constexpr int kSize = 3;
+  GpsMeasurement<N> gps;
+  RssiMeasurement<N> rssi;
+  Vector<3> predict(const Vector<N>& state) const {
+    Vector<3> z;
+    z << gps.predict(state), rssi.predict(state);
+    return z;
+  }
+  Matrix<3> noise_covariance() const {
+    Matrix<3> r = Matrix<3>::Zero();
+    r.template topLeftCorner<2, 2>() = gps.noise_covariance();
+    r(2, 2) = rssi.noise_covariance()(0, 0);
+    return r;
+  }
+  AngleComponents<3> angles() const { return {}; }
+};
+
+}  // namespace acda::estimation

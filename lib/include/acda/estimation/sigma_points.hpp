@@ -1,0 +1,53 @@
+#pragma once
+// The sigma points of the UKF (paper Step 3(a), (c) as corrected by PAPER-NOTES): mean, mean +- sqrt(n +
+// lambda) L_i, with L_i the i-th column of the lower Cholesky factor of the covariance. The scheme (Julier's
+// kappa, the paper's default kappa = 3 - n; Merwe's scaled alpha, beta) and its weights come from uq's
+// unscented transform (acda/uq/unscented.hpp), evaluated once on N(0, I): points are then mean + L * unit
+// points.
+//
+// A sigma-point rule is any class with the members of UnscentedSigmaPoints (kCount, Points, Weights,
+// mean_weights(), covariance_weights(), place()); the UKF takes it as a template parameter.
+#include <Eigen/Core>
+
+#include "acda/estimation/state_space.hpp"
+#include "acda/uq/unscented.hpp"
+
+namespace acda::estimation {
+
+template <int N>
+class UnscentedSigmaPoints {
+ public:
+  static constexpr int kCount = 2 * N + 1;
+  using Points = Eigen::Matrix<double, N, kCount>;
+  using Weights = Eigen::Matrix<double, kCount, 1>;
+
+  /// Throws acda::InvalidArgument (naming the field) when `options` do not fit an N-state.
+  explicit UnscentedSigmaPoints(const uq::UnscentedOptions& options = {}) {
+    options.validate(N);
+    const uq::WeightedPoints unit =
+        uq::unscented_points(Eigen::VectorXd::Zero(N), Eigen::MatrixXd::Identity(N, N), options);
+    unit_points_ = unit.points;
+    mean_weights_ = unit.weights;
+    covariance_weights_ = unit.weights_of_covariance();
+  }
+
+  const Weights& mean_weights() const { return mean_weights_; }
+  const Weights& covariance_weights() const { return covariance_weights_; }
+
+  /// The points of N(mean, L L^T), angle components wrapped.
+  Points place(const Vector<N>& mean, const Matrix<N>& lower_factor, const AngleComponents<N>& angles) const {
+    Points points = (lower_factor * unit_points_).colwise() + mean;
+    for (int i = 0; i < N; ++i)
+      if (angles.is_angle[static_cast<std::size_t>(i)])
+        for (int j = 0; j < kCount; ++j)
+          points(i, j) = model::wrap_angle(points(i, j));
+    return points;
+  }
+
+ private:
+  Points unit_points_;
+  Weights mean_weights_;
+  Weights covariance_weights_;
+};
+
+}  // namespace acda::estimation

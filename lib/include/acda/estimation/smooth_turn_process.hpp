@@ -1,0 +1,38 @@
+#pragma once
+// The process of the paper's 3-state filters: one step of the smooth-turn dynamics f of eq. (4) under a given
+// maneuver (speed, curvature), plus additive process noise Q (our choice: the simulated flight has none, but
+// a filter needs Q > 0 for model errors such as an estimated maneuver, Remark 1).
+#include <string>
+
+#include <Eigen/Core>
+
+#include "acda/estimation/state_space.hpp"
+#include "acda/model/mobility.hpp"
+
+namespace acda::estimation {
+
+/// The heading (component 2) is the one angle of the UAV state [x, y, heading].
+inline AngleComponents<3> uav_state_angles() {
+  return AngleComponents<3>::only(model::kStateHeading);
+}
+
+/// f(x) = step_smooth_turn(x, maneuver, step_s, integrator).
+struct SmoothTurnProcess {
+  model::Maneuver maneuver;
+  double step_s = 1.0;
+  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;
+  Vector<3> operator()(const Vector<3>& state) const {
+    return model::step_smooth_turn(state, maneuver, step_s, integrator);
+  }
+};
+
+/// Q = diag(position_std^2, position_std^2, heading_std^2), per step.
+struct ProcessNoise {
+  double position_std_m = 0.05;
+  double heading_std_rad = 0.005;
+  Matrix<3> covariance() const;
+  /// Throws acda::InvalidArgument naming `prefix` + the field.
+  void validate(const std::string& prefix) const;
+};
+
+}  // namespace acda::estimation

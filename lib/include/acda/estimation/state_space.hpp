@@ -1,0 +1,95 @@
+#pragma once
+// Vectors with angle components (headings, rad): the residual a - b and the weighted mean that every filter
+// of acda::estimation uses in place of plain arithmetic, so that a heading near +-pi is handled on the circle
+// (FilterPy's residual_x / x_mean_fn hooks, fixed here by a mask known to each state or measurement model).
+#include <array>
+
+#include <Eigen/Core>
+
+#include "acda/model/angles.hpp"
+
+namespace acda::estimation {
+
+template <int N>
+using Vector = Eigen::Matrix<double, N, 1>;
+template <int N>
+using Matrix = Eigen::Matrix<double, N, N>;
+
+/// Which components of an N-vector are angles, wrapped to (-pi, pi].
+template <int N>
+struct AngleComponents {
+  std::array<bool, N> is_angle{};
+  static AngleComponents only(int index) {
+    AngleComponents angles;
+    angles.is_angle[static_cast<std::size_t>(index)] = true;
+    return angles;
+  }
+};
+
+/// A Gaussian estimate of an N-vector.
+template <int N>
+struct Gaussian {
+  Vector<N> mean = Vector<N>::Zero();
+  Matrix<N> covariance = Matrix<N>::Identity();
+};
+
+/// a - b with angle components wrapped: the signed smallest rotation from b to a.
+template <int N>
+Vector<N> residual(const Vector<N>& a, const Vector<N>& b, const AngleComponents<N>& angles) {
+  Vector<N> r = a - b;
+  for (int i = 0; i < N; ++i)
+    if (angles.is_angle[static_cast<std::size_t>(i)])
+      r[i] = model::wrap_angle(r[i]);
+  return r;
+}
+
+/// x + step with angle components wrapped.
+template <int N>
+Vector<N> add(const Vector<N>& x, const Vector<N>& step, const AngleComponents<N>& angles) {
+  Vector<N> sum = x + step;
+  for (int i = 0; i < N; ++i)
+    if (angles.is_angle[static_cast<std::size_t>(i)])
+      sum[i] = model::wrap_angle(sum[i]);
+  return sum;
+}
+
+/// sum_j w_j x_j over the columns: linear for plain components, the circular mean for angles. Weights sum to
+/// 1 and may be negative (unscented weights).
+template <int N, int Count>
+Vector<N> weighted_mean(const Eigen::Matrix<double, N, Count>& points,
+                        const Eigen::Matrix<double, Count, 1>& weights, const AngleComponents<N>& angles) {
+  Vector<N> mean = points * weights;
+  for (int i = 0; i < N; ++i) {
+    if (!angles.is_angle[static_cast<std::size_t>(i)])
+      continue;
+    const Eigen::Matrix<double, Count, 1> row = points.row(i).transpose();
+    mean[i] = model::circular_mean(row, weights);
+  }
+  return mean;
+}
+
+/// sum_j w_j r_j s_j^T with r_j = residual(x_j, x_mean), s_j = residual(z_j, z_mean): the (cross-)covariance
+/// of two weighted point sets of the same size (x = z gives the covariance).
+template <int N, int M, int Count>
+Eigen::Matrix<double, N, M> weighted_cross_covariance(
+    const Eigen::Matrix<double, N, Count>& x, const Vector<N>& x_mean, const AngleComponents<N>& x_angles,
+    const Eigen::Matrix<double, M, Count>& z, const Vector<M>& z_mean, const AngleComponents<M>& z_angles,
+    const Eigen::Matrix<double, Count, 1>& weights) {
+  Eigen::Matrix<double, N, Count> dx(x.rows(), x.cols());
+  Eigen::Matrix<double, M, Count> dz(z.rows(), z.cols());
+  for (Eigen::Index j = 0; j < x.cols(); ++j) {
+    dx.col(j) = residual<N>(x.col(j), x_mean, x_angles);
+    dz.col(j) = residual<M>(z.col(j), z_mean, z_angles);
+  }
+  return dx * weights.asDiagonal() * dz.transpose();
+}
+
+/// The covariance sum_j w_j r_j r_j^T, r_j = residual(x_j, mean).
+template <int N, int Count>
+Matrix<N> weighted_covariance(const Eigen::Matrix<double, N, Count>& points, const Vector<N>& mean,
+                              const AngleComponents<N>& angles,
+                              const Eigen::Matrix<double, Count, 1>& weights) {
+  return weighted_cross_covariance<N, N, Count>(points, mean, angles, points, mean, angles, weights);
+}
+
+}  // namespace acda::estimation
