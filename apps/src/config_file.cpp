@@ -38,9 +38,12 @@ void read_table(const toml::table& table, const std::string& prefix, Config& con
   }
 }
 
-// The line where `key` stands in the document, if it is there.
+// The line where `key` stands in the document, if it is there. A field inside a value
+// ("uav1.gps.denied_windows[0].begin_s") stands where that element of the array does.
 std::optional<int> line_of(const toml::table& document, const std::string& key) {
   const toml::node* node = toml::at_path(document, key).node();
+  if (node == nullptr && key.find(']') != std::string::npos)
+    node = toml::at_path(document, key.substr(0, key.rfind(']') + 1)).node();
   if (node == nullptr || node->source().begin.line == 0)
     return std::nullopt;
   return static_cast<int>(node->source().begin.line);

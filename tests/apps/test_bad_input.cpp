@@ -1,0 +1,89 @@
+// Bad input to `acda simulate` and `acda config`, end to end: exit status 2, a message naming the file, the
+// key and the value, and no output file.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "acda_process.hpp"
+
+namespace acda::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct BadConfig {
+  std::string name;     ///< the case, for the test's name
+  std::string text;     ///< the config file
+  std::string message;  ///< what stderr must hold besides "acda: error: bad.toml"
+};
+
+class BadConfigFile : public ::testing::TestWithParam<BadConfig> {};
+
+TEST_P(BadConfigFile, SimulateExits2NamingFileKeyValueAndWritesNothing) {
+  AcdaSandbox sandbox;
+  write_text(sandbox.work() / "bad.toml", GetParam().text);
+  const AcdaResult result = sandbox.run("simulate --config bad.toml --out out");
+  EXPECT_EQ(result.exit_status, 2);
+  EXPECT_EQ(result.out, "");
+  EXPECT_THAT(result.err, HasSubstr("acda: error: bad.toml:"));
+  EXPECT_THAT(result.err, HasSubstr(GetParam().message));
+  EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
+}
+
+TEST_P(BadConfigFile, ConfigCommandExits2AndPrintsNothing) {
+  AcdaSandbox sandbox;
+  write_text(sandbox.work() / "bad.toml", GetParam().text);
+  const AcdaResult result = sandbox.run("config --config bad.toml");
+  EXPECT_EQ(result.exit_status, 2);
+  EXPECT_EQ(result.out, "");
+  EXPECT_THAT(result.err, HasSubstr(GetParam().message));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadConfigFile,
+    ::testing::Values(
+        BadConfig{"UnknownKey", "[uav2.mobility]\nspeed_minimum_mps = 12\n",
+                  "2: uav2.mobility.speed_minimum_mps = 12: unknown key; did you mean "
+                  "uav2.mobility.speed_min_mps?"},
+        BadConfig{"WrongType", "duration_s = \"45 s\"\n", "1: duration_s = '45 s': must be a number"},
+        BadConfig{"NegativeSpeed", "uav1.mobility.speed_min_mps = -3\n",
+                  "1: uav1.mobility.speed_min_mps = -3: must be > 0"},
+        BadConfig{"SpeedMinAboveMax", "[uav2.mobility]\nspeed_max_mps = 11\nspeed_min_mps = 12.5\n",
+                  "3: uav2.mobility.speed_min_mps = 12.5"},
+        BadConfig{"ZeroStep", "step_s = 0\n", "1: step_s = 0: must be > 0"},
+        BadConfig{"NegativeStep", "step_s = -0.5\n", "1: step_s = -0.5: must be > 0"},
+        BadConfig{"ZeroRssiNoise", "rssi_noise_std_db = 0.0\n", "1: rssi_noise_std_db = 0: must be > 0"},
+        BadConfig{"NegativeGpsNoise", "\n\nuav2.gps.noise_std_m = -1\n",
+                  "3: uav2.gps.noise_std_m = -1: must be > 0"},
+        BadConfig{"MalformedToml", "[uav1.mobility\nspeed_min_mps = 3\n", "1: TOML syntax error"}),
+    [](const ::testing::TestParamInfo<BadConfig>& info) { return info.param.name; });
+
+TEST(BadInput, MissingConfigFileIsNamed) {
+  AcdaSandbox sandbox;
+  const AcdaResult result = sandbox.run("simulate --config missing.toml --out out");
+  EXPECT_EQ(result.exit_status, 2);
+  EXPECT_THAT(result.err, HasSubstr("acda: error: --config = missing.toml: must name a readable TOML file"));
+  EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
+}
+
+TEST(BadInput, FailedRunLeavesEarlierOutputUntouched) {
+  AcdaSandbox sandbox;
+  ASSERT_EQ(sandbox.run("simulate --out out").exit_status, 0);
+  const std::string trajectory = read_text(sandbox.work() / "out/trajectory.csv");
+  const std::string summary = read_text(sandbox.work() / "out/summary.json");
+  write_text(sandbox.work() / "bad.toml", "step_s = 0\n");
+  EXPECT_EQ(sandbox.run("simulate --config bad.toml --seed 9 --out out").exit_status, 2);
+  EXPECT_EQ(read_text(sandbox.work() / "out/trajectory.csv"), trajectory);
+  EXPECT_EQ(read_text(sandbox.work() / "out/summary.json"), summary);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(sandbox.work() / "out"), {}), 2);
+}
+
+TEST(BadInput, UnwritableOutputDirectoryIsNamed) {
+  AcdaSandbox sandbox;
+  write_text(sandbox.work() / "blocker", "a file, not a directory");
+  const AcdaResult result = sandbox.run("simulate --out blocker/run");
+  EXPECT_EQ(result.exit_status, 2);
+  EXPECT_THAT(result.err, HasSubstr("acda: error: --out = blocker/run: must be a writable directory"));
+}
+
+}  // namespace
+}  // namespace acda::test
