@@ -1,0 +1,46 @@
+#pragma once
+// One uncertain input: a probability distribution on the real line. Concrete families are in
+// distributions.hpp; any other pdf is a PdfOnInterval. Every distribution can give the recurrence of
+// its orthogonal polynomials (for Gauss rules), its quantile (for quasi-Monte Carlo) and samples.
+#include <limits>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "acda/random.hpp"
+#include "acda/uq/recurrence.hpp"
+
+namespace acda::uq {
+
+/// A writable row of a dimension x count point matrix: the values of one input at every point.
+using InputRow = Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>>;
+
+struct Support {
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+};
+
+class Distribution {
+ public:
+  virtual ~Distribution() = default;
+
+  /// The family and parameters as the command line writes them, e.g. "uniform:10,15".
+  virtual std::string describe() const = 0;
+  virtual Support support() const = 0;
+  virtual double mean() const = 0;
+  virtual double variance() const = 0;
+  virtual double pdf(double x) const = 0;
+  /// Inverse of the cdf for probability in (0, 1).
+  virtual double quantile(double probability) const = 0;
+  /// Fills `out` with independent draws from `rng`. The default is the quantile of uniform draws.
+  virtual void sample(Rng& rng, InputRow out) const;
+  /// Recurrence coefficients alpha_0..alpha_{count-1}, beta_0..beta_{count-1} (recurrence.hpp).
+  virtual RecurrenceCoefficients recurrence(int count) const = 0;
+};
+
+/// A uniform draw in the open interval (0, 1) from 53 random bits of `rng`.
+inline double open_unit_uniform(Rng& rng) {
+  return (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53;
+}
+
+}  // namespace acda::uq

@@ -1,0 +1,53 @@
+#pragma once
+// The one shape of every uncertainty backend (as OpenTURNS' WeightedExperiment): a joint distribution in,
+// a weighted point set out. E[g(X)] ~ sum_j w_j g(x_j) whatever made the points; expectation.hpp holds
+// the helpers that evaluate a function over a set.
+#include <chrono>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "acda/uq/joint_distribution.hpp"
+
+namespace acda::uq {
+
+struct WeightedPoints {
+  Eigen::MatrixXd points;   ///< dimension x size; column j is point j
+  Eigen::VectorXd weights;  ///< size; sum to 1 (unscented and Smolyak weights may be negative)
+  /// Weights of the covariance when they differ from `weights` (scaled unscented transform); else empty.
+  Eigen::VectorXd covariance_weights;
+  /// True when the points are independent draws (Monte Carlo): then a standard error is meaningful.
+  bool independent_draws = false;
+
+  Eigen::Index size() const { return points.cols(); }
+  Eigen::Index dimension() const { return points.rows(); }
+  const Eigen::VectorXd& weights_of_covariance() const {
+    return covariance_weights.size() > 0 ? covariance_weights : weights;
+  }
+};
+
+/// What a backend did to build its point set.
+struct GenerationSummary {
+  std::string backend;      ///< e.g. "mpcm 5x5"
+  Eigen::Index points = 0;  ///< size of the set
+  double seconds = 0.0;     ///< wall time of generate()
+  std::string details;      ///< backend-specific: rules, design, seed, ...
+  std::string report() const;
+};
+
+/// The backend interface. generate() is deterministic: random backends draw from their options' seed.
+class PointSetBackend {
+ public:
+  virtual ~PointSetBackend() = default;
+  /// A short name with its size, e.g. "mpcm 5x5", "monte-carlo 1000".
+  virtual std::string name() const = 0;
+  /// The weighted point set of `joint`; fills `summary` when given. Throws acda::InvalidArgument when the
+  /// backend's options do not fit the joint (e.g. a size per input for a different number of inputs).
+  WeightedPoints generate(const JointDistribution& joint, GenerationSummary* summary = nullptr) const;
+
+ protected:
+  /// The work of generate(); `details` receives the backend-specific part of the summary.
+  virtual WeightedPoints build(const JointDistribution& joint, std::string& details) const = 0;
+};
+
+}  // namespace acda::uq

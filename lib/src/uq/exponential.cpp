@@ -1,0 +1,37 @@
+#include <cmath>
+
+#include "acda/require.hpp"
+#include "acda/uq/distributions.hpp"
+
+namespace acda::uq {
+
+Exponential::Exponential(double rate) : rate_(rate) {
+  require_positive("exponential.rate", rate);
+}
+
+std::string Exponential::describe() const {
+  return "exponential:" + to_text(rate_);
+}
+
+Support Exponential::support() const {
+  return {0.0, std::numeric_limits<double>::infinity()};
+}
+
+double Exponential::pdf(double x) const {
+  return x < 0.0 ? 0.0 : rate_ * std::exp(-rate_ * x);
+}
+
+double Exponential::quantile(double probability) const {
+  return -std::log1p(-probability) / rate_;
+}
+
+void Exponential::sample(Rng& rng, InputRow out) const {
+  for (Eigen::Index j = 0; j < out.size(); ++j)
+    out[j] = -std::log(open_unit_uniform(rng)) / rate_;
+}
+
+RecurrenceCoefficients Exponential::recurrence(int count) const {
+  return affine_image(laguerre_recurrence(count), 0.0, 1.0 / rate_);
+}
+
+}  // namespace acda::uq

@@ -1,0 +1,36 @@
+#include <random>
+
+#include "acda/require.hpp"
+#include "acda/uq/distributions.hpp"
+#include "standard_normal.hpp"
+
+namespace acda::uq {
+
+Normal::Normal(double mean, double std) : mean_(mean), std_(std) {
+  require_finite("normal.mean", mean);
+  require_positive("normal.sigma", std);
+}
+
+std::string Normal::describe() const {
+  return "normal:" + to_text(mean_) + "," + to_text(std_);
+}
+
+double Normal::pdf(double x) const {
+  return detail::standard_normal_pdf((x - mean_) / std_) / std_;
+}
+
+double Normal::quantile(double probability) const {
+  return mean_ + std_ * detail::standard_normal_quantile(probability);
+}
+
+void Normal::sample(Rng& rng, InputRow out) const {
+  std::normal_distribution<double> draw(mean_, std_);
+  for (Eigen::Index j = 0; j < out.size(); ++j)
+    out[j] = draw(rng);
+}
+
+RecurrenceCoefficients Normal::recurrence(int count) const {
+  return affine_image(hermite_recurrence(count), mean_, std_);
+}
+
+}  // namespace acda::uq

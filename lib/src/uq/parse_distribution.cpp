@@ -1,0 +1,46 @@
+#include <cstdlib>
+#include <sstream>
+#include <vector>
+
+#include "acda/error.hpp"
+#include "acda/uq/distributions.hpp"
+
+namespace acda::uq {
+
+namespace {
+constexpr const char* kAllowed = "must be uniform:LO,HI | normal:MU,SIGMA | exponential:RATE | beta:A,B";
+
+std::vector<double> parse_numbers(const std::string& field, const std::string& whole,
+                                  const std::string& list) {
+  std::vector<double> numbers;
+  std::stringstream items(list);
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    char* end = nullptr;
+    const double value = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size())
+      throw InvalidArgument(field, whole, kAllowed);
+    numbers.push_back(value);
+  }
+  return numbers;
+}
+}  // namespace
+
+std::shared_ptr<const Distribution> parse_distribution(const std::string& field, const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos)
+    throw InvalidArgument(field, text, kAllowed);
+  const std::string family = text.substr(0, colon);
+  const std::vector<double> p = parse_numbers(field, text, text.substr(colon + 1));
+  if (family == "uniform" && p.size() == 2)
+    return std::make_shared<Uniform>(p[0], p[1]);
+  if (family == "normal" && p.size() == 2)
+    return std::make_shared<Normal>(p[0], p[1]);
+  if (family == "exponential" && p.size() == 1)
+    return std::make_shared<Exponential>(p[0]);
+  if (family == "beta" && p.size() == 2)
+    return std::make_shared<Beta>(p[0], p[1]);
+  throw InvalidArgument(field, text, kAllowed);
+}
+
+}  // namespace acda::uq

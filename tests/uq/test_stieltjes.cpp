@@ -1,0 +1,102 @@
+// The discretised Stieltjes path against closed forms on classical pdfs, and its failure modes.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "acda/error.hpp"
+#include "acda/uq/distributions.hpp"
+#include "acda/uq/gauss_rule.hpp"
+#include "acda/uq/stieltjes.hpp"
+
+namespace acda::uq {
+namespace {
+
+void expect_same_recurrence(const RecurrenceCoefficients& computed, const RecurrenceCoefficients& closed,
+                            double scale, double tolerance) {
+  ASSERT_EQ(computed.size(), closed.size());
+  for (Eigen::Index k = 0; k < closed.size(); ++k) {
+    EXPECT_NEAR(computed.alpha[k], closed.alpha[k], tolerance * scale) << "alpha_" << k;
+    EXPECT_NEAR(computed.beta[k], closed.beta[k], tolerance * closed.beta[k]) << "beta_" << k;
+  }
+}
+
+TEST(DiscretisedStieltjes, ReproducesHermiteOnANormalPdfGivenAsAFunction) {
+  // N(0, 1e-3^2) as an unnormalised function on [-1, 1]: the case OpenTURNS needs 1.1 s for at 32 points.
+  const double sigma = 1e-3;
+  auto pdf = [sigma](double x) { return std::exp(-0.5 * x * x / (sigma * sigma)); };
+  StieltjesSummary summary;
+  const RecurrenceCoefficients computed = discretised_stieltjes(pdf, -1.0, 1.0, 32, {}, &summary);
+  EXPECT_TRUE(summary.converged) << summary.report();
+  expect_same_recurrence(computed, affine_image(hermite_recurrence(32), 0.0, sigma), sigma, 1e-12);
+}
+
+TEST(DiscretisedStieltjes, ReproducesJacobiOnABetaPdfGivenAsAFunction) {
+  const Beta beta(2.0, 3.5);
+  const PdfOnInterval tabulated([](double t) { return t * std::pow(1.0 - t, 2.5); }, 0.0, 1.0, "beta-shaped");
+  StieltjesSummary summary;
+  expect_same_recurrence(tabulated.recurrence(12, summary), beta.recurrence(12), 1.0, 1e-12);
+  EXPECT_TRUE(summary.converged) << summary.report();
+  EXPECT_NEAR(tabulated.mean(), beta.mean(), 1e-14);
+  EXPECT_NEAR(tabulated.variance(), beta.variance(), 1e-14);
+  for (double p : {1e-6, 0.1, 0.5, 0.9, 0.999})
+    EXPECT_NEAR(tabulated.quantile(p), beta.quantile(p), 1e-12) << p;
+}
+
+TEST(DiscretisedStieltjes, TruncatedNormalFarFromItsBoundsIsTheNormal) {
+  const TruncatedNormal wide(12.5, 1.5, -100.0, 100.0);
+  expect_same_recurrence(wide.recurrence(10), Normal(12.5, 1.5).recurrence(10), 12.5, 1e-12);
+}
+
+TEST(DiscretisedStieltjes, GaussRuleOfATruncatedNormalIntegratesItsMoments) {
+  // Half-normal: E[X] = sqrt(2/pi), E[X^2] = 1, E[X^3] = 2 sqrt(2/pi).
+  const TruncatedNormal half(0.0, 1.0, 0.0, std::numeric_limits<double>::infinity());
+  const GaussRule rule = gauss_rule(half, 2);
+  const double c = std::sqrt(2.0 / M_PI);
+  EXPECT_NEAR(rule.weights.dot(rule.nodes), c, 1e-13);
+  EXPECT_NEAR(rule.weights.dot(rule.nodes.array().square().matrix()), 1.0, 1e-13);
+  EXPECT_NEAR(rule.weights.dot(rule.nodes.array().cube().matrix()), 2.0 * c, 1e-13);
+}
+
+TEST(DiscretisedStieltjes, RejectsAPdfWithNoMass) {
+  EXPECT_THROW(discretised_stieltjes([](double) { return 0.0; }, 0.0, 1.0, 3), InvalidArgument);
+  // Mass so small it underflows: exp(-x^2 / 2) far out in the tail.
+  EXPECT_THROW(PdfOnInterval([](double x) { return std::exp(-0.5 * x * x); }, 40.0, 41.0), InvalidArgument);
+}
+
+TEST(DiscretisedStieltjes, RejectsANegativeOrNonFinitePdf) {
+  EXPECT_THROW(discretised_stieltjes([](double x) { return x - 0.5; }, 0.0, 1.0, 3), InvalidArgument);
+  EXPECT_THROW(discretised_stieltjes([](double x) { return 1.0 / x; }, -1.0, 1.0, 3), InvalidArgument);
+}
+
+TEST(DiscretisedStieltjes, RejectsMorePointsThanADiscreteMeasureHas) {
+  DiscreteMeasure three{Eigen::Vector3d(0.0, 1.0, 2.0), Eigen::Vector3d(1.0, 2.0, 1.0), {}};
+  EXPECT_NO_THROW(stieltjes(three, 3));
+  EXPECT_THROW(stieltjes(three, 4), InvalidArgument);
+}
+
+TEST(DiscretisedStieltjes, SaysWhenItDidNotConverge) {
+  StieltjesOptions coarse;
+  coarse.initial_panels = 1;
+  coarse.nodes_per_panel = 2;
+  coarse.max_panels = 1;
+  coarse.max_refinements = 1;
+  StieltjesSummary summary;
+  discretised_stieltjes([](double x) { return std::exp(-50.0 * x * x); }, -1.0, 1.0, 8, coarse, &summary);
+  EXPECT_FALSE(summary.converged);
+  EXPECT_GT(summary.last_change, coarse.tolerance);
+  EXPECT_NE(summary.report().find("NOT converged"), std::string::npos);
+}
+
+TEST(DiscretisedStieltjes, OptionsAreValidatedNamingTheField) {
+  StieltjesOptions bad;
+  bad.nodes_per_panel = 1;
+  try {
+    bad.validate();
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "stieltjes.nodes_per_panel");
+  }
+}
+
+}  // namespace
+}  // namespace acda::uq
