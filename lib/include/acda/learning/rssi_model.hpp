@@ -1,0 +1,59 @@
+#pragma once
+// The RSSI model a fitter learns: eq. (10) with eq. (11)'s gains and eq. (13)'s shift, as a function of the
+// own antenna's environment parameters, with its analytic derivative (the Jacobian of Newton's method and of
+// the least-squares fits).
+//
+// What the data can identify (measured in tests/learning/test_identifiability.cpp):
+// - Only the sum of the two antennas' gains enters eq. (10). With `RemoteAntennaModel::same_type` (the
+//   paper: both antennas of one type, so the remote's G_max, G_min are the learned ones) and the remote at
+//   its optimum, z = const + G_max (1 + AF_own) + G_min (1 - AF_own): G_max and G_min are told apart only
+//   through the variation of AF_own. With `known_pattern` the remote's gain is a known offset.
+// - The remote's theta_env is not identifiable from the own antenna's data: it is a model input
+//   (`remote_antenna.environment_shift_rad`), used only when a sample carries the remote heading.
+// - Pointing steadily at the optimum (AF_own = 1, dAF/da = 0) identifies G_max alone: the columns of G_min
+//   and theta_env in the Jacobian vanish. Pointing steadily at the line of sight (offset theta_env, constant)
+//   gives one equation repeated: rank 1, and +theta_env and -theta_env fit equally (AF is even). All three
+//   parameters need the offset gamma - theta to vary, i.e. the antenna to move across its beam.
+#include <string>
+
+#include <Eigen/Core>
+
+#include "acda/learning/environment_parameters.hpp"
+#include "acda/learning/rssi_sample.hpp"
+#include "acda/model/link.hpp"
+
+namespace acda::learning {
+
+enum class RemoteAntennaModel {
+  same_type,      ///< the remote antenna has the learned G_max, G_min (paper, Section II-B2).
+  known_pattern,  ///< the remote antenna's gains are `RssiModel::remote_antenna.pattern`'s: not learned.
+};
+
+/// Parses "same_type" / "known_pattern"; anything else is an InvalidArgument naming `field`.
+RemoteAntennaModel remote_antenna_model_from_name(const std::string& field, const std::string& name);
+const char* to_string(RemoteAntennaModel model);
+
+struct RssiModel {
+  model::LinkBudget link;
+  /// The own antenna's element count and spacing (eq. 11); its gains are the learned parameters, not these.
+  model::AntennaPattern own_pattern_shape;
+  RemoteAntennaModel remote_model = RemoteAntennaModel::same_type;
+  /// The remote antenna: its shift (used with a sample's remote heading), its shape, and for
+  /// `known_pattern` its gains.
+  model::AntennaInEnvironment remote_antenna;
+
+  /// z_R of eq. (10) without noise, in dBm, with `parameters` for the own antenna.
+  double predict_rssi_dbm(const EnvironmentParameters& parameters, const RssiSample& sample) const;
+  /// The same, and d z_R / d(G_max, G_min, theta_env) in `jacobian` (analytic).
+  double predict_rssi_dbm(const EnvironmentParameters& parameters, const RssiSample& sample,
+                          Eigen::RowVector3d& jacobian) const;
+  /// The own antenna with `parameters`, for model::rssi_dbm (the simulator's form of the same model).
+  model::AntennaInEnvironment own_antenna(const EnvironmentParameters& parameters) const;
+  void validate(const std::string& prefix) const;
+};
+
+/// dAF/da of eq. (11) at offset a (rad), from the Dirichlet-sum form of sin(n x)/sin(x), so that it has no
+/// removable singularity.
+double array_factor_derivative(const model::AntennaPattern& shape, double offset_rad);
+
+}  // namespace acda::learning

@@ -1,0 +1,36 @@
+#include "acda/learning/identifiability.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include "acda/require.hpp"
+
+namespace acda::learning {
+
+Identifiability assess_identifiability(const RssiModel& model, const EnvironmentParameters& parameters,
+                                       std::span<const RssiSample> samples, double rssi_noise_sigma_db,
+                                       double rank_tolerance) {
+  require_positive("rssi_noise_sigma_db", rssi_noise_sigma_db);
+  Identifiability result;
+  Eigen::RowVector3d row;
+  for (const RssiSample& sample : samples) {
+    model.predict_rssi_dbm(parameters, sample, row);
+    result.fisher_information.noalias() += row.transpose() * row;
+  }
+  result.fisher_information /= rssi_noise_sigma_db * rssi_noise_sigma_db;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(result.fisher_information);
+  result.eigenvalues = eigen.eigenvalues().cwiseMax(0.0);
+  const double largest = result.eigenvalues[2];
+  if (!(largest > 0.0))
+    return result;
+  result.reciprocal_condition = result.eigenvalues[0] / largest;
+  result.rank = static_cast<int>((result.eigenvalues.array() > rank_tolerance * largest).count());
+  if (result.rank == 3) {
+    result.covariance_bound = eigen.eigenvectors() * result.eigenvalues.cwiseInverse().asDiagonal() *
+                              eigen.eigenvectors().transpose();
+    result.standard_deviation_bound = result.covariance_bound.diagonal().cwiseSqrt();
+  }
+  return result;
+}
+
+}  // namespace acda::learning
