@@ -16,26 +16,28 @@ struct BadConfig {
   std::string message;  ///< what stderr must hold besides "acda: error: bad.toml"
 };
 
-class BadConfigFile : public ::testing::TestWithParam<BadConfig> {};
+class BadConfigFile : public ::testing::TestWithParam<BadConfig> {
+ protected:
+  // Runs `acda <command> --config bad.toml ...`, bad.toml holding the case's text; checks what every such
+  // run must show: exit status 2, nothing on stdout, the file and the case's message on stderr.
+  void expect_rejected(const std::string& arguments) {
+    write_text(sandbox_.work() / "bad.toml", GetParam().text);
+    const AcdaResult result = sandbox_.run(arguments);
+    EXPECT_EQ(result.exit_status, 2) << arguments;
+    EXPECT_EQ(result.out, "") << arguments;
+    EXPECT_THAT(result.err, HasSubstr("acda: error: bad.toml:")) << arguments;
+    EXPECT_THAT(result.err, HasSubstr(GetParam().message)) << arguments;
+  }
+  AcdaSandbox sandbox_;
+};
 
 TEST_P(BadConfigFile, SimulateExits2NamingFileKeyValueAndWritesNothing) {
-  AcdaSandbox sandbox;
-  write_text(sandbox.work() / "bad.toml", GetParam().text);
-  const AcdaResult result = sandbox.run("simulate --config bad.toml --out out");
-  EXPECT_EQ(result.exit_status, 2);
-  EXPECT_EQ(result.out, "");
-  EXPECT_THAT(result.err, HasSubstr("acda: error: bad.toml:"));
-  EXPECT_THAT(result.err, HasSubstr(GetParam().message));
-  EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
+  expect_rejected("simulate --config bad.toml --out out");
+  EXPECT_FALSE(std::filesystem::exists(sandbox_.work() / "out"));
 }
 
 TEST_P(BadConfigFile, ConfigCommandExits2AndPrintsNothing) {
-  AcdaSandbox sandbox;
-  write_text(sandbox.work() / "bad.toml", GetParam().text);
-  const AcdaResult result = sandbox.run("config --config bad.toml");
-  EXPECT_EQ(result.exit_status, 2);
-  EXPECT_EQ(result.out, "");
-  EXPECT_THAT(result.err, HasSubstr(GetParam().message));
+  expect_rejected("config --config bad.toml");
 }
 
 INSTANTIATE_TEST_SUITE_P(
