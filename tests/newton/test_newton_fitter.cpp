@@ -80,6 +80,7 @@ TEST(NewtonFitter, NoisyEstimatesSpreadAsTheLinearisedCovarianceSays) {
     const Eigen::Vector3d error = summary.parameters.as_vector() - kTruth.as_vector();
     sum += error.dot(summary.covariance->ldlt().solve(error));
   }
+  std::printf("normalised squared error over %d seeds: %.3f (chi-square(3) mean 3)\n", kSeeds, sum / kSeeds);
   EXPECT_NEAR(sum / kSeeds, 3.0, 4.0 * std::sqrt(6.0 / kSeeds));
 }
 

@@ -1,0 +1,49 @@
+#pragma once
+// Environment fitting by nonlinear least squares over a sliding window of the latest samples (Ceres Solver,
+// trust region with bounds): minimise sum_i rho((z_i - model(p; sample_i))^2) over p = (G_max, G_min,
+// theta_env) within learning::ParameterBounds, warm-started from the previous fit. The residuals are eqs.
+// (10)-(13) with the analytic Jacobian of learning::RssiModel. rho is a robust loss when outliers are
+// expected. With more samples than unknowns the noise averages out, unlike the paper's three-sample solve
+// (solvers/newton); the excitation still decides what is identified (learning/rssi_model.hpp).
+#include <cstddef>
+#include <string>
+
+#include "acda/learning/environment_fitter.hpp"
+
+namespace acda::solvers::ceres {
+
+enum class RobustLoss {
+  none,    ///< plain least squares.
+  huber,   ///< rho(s) = s for sqrt(s) <= scale, linear beyond.
+  cauchy,  ///< rho(s) = scale^2 log(1 + s / scale^2).
+};
+/// Parses "none" / "huber" / "cauchy"; anything else is an InvalidArgument naming `field`.
+RobustLoss robust_loss_from_name(const std::string& field, const std::string& name);
+const char* to_string(RobustLoss loss);
+
+struct CeresFitterOptions {
+  learning::FitSetup setup;
+  std::size_t window_length = 20;  ///< the latest samples a fit sees, >= min_samples.
+  std::size_t min_samples = 3;     ///< the first fit waits for this many, >= 3.
+  RobustLoss loss = RobustLoss::none;
+  double loss_scale_db = 3.0;          ///< where the robust loss leaves the quadratic, > 0 (dB of residual).
+  int max_iterations = 50;             ///< Ceres' max_num_iterations, >= 1.
+  double function_tolerance = 1e-12;   ///< Ceres' relative cost-change tolerance, > 0.
+  double gradient_tolerance = 1e-14;   ///< Ceres' projected-gradient tolerance, > 0.
+  double parameter_tolerance = 1e-12;  ///< Ceres' relative step tolerance, > 0.
+  void validate() const;               ///< throws InvalidArgument naming the field and its range.
+};
+
+class CeresFitter final : public learning::EnvironmentFitter {
+ public:
+  explicit CeresFitter(CeresFitterOptions options = {});
+  std::string name() const override;  ///< "ceres" or "ceres-huber", "ceres-cauchy".
+  const CeresFitterOptions& options() const { return options_; }
+
+ private:
+  void fit(std::span<const learning::RssiSample> window, Eigen::Vector3d& estimate,
+           learning::FitSummary& summary) override;
+  CeresFitterOptions options_;
+};
+
+}  // namespace acda::solvers::ceres
