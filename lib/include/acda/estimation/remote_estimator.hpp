@@ -1,0 +1,77 @@
+#pragma once
+// The interface of every estimator of the remote UAV's state [x, y, heading] (the paper's MPCM-UKF, the IMM
+// and raw GPS references, a particle filter to come), so that all run on the same data.
+//
+// At each step the local UAV has the remote GPS fix (over the link, absent when denied) and its RSSI. The
+// measurement mode says which of the two an estimator may use (Table I's columns); an estimator uses what
+// its observation holds: both -> the fused update, one -> that update, none -> a predict-only step.
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "acda/estimation/measurement_models.hpp"
+#include "acda/model/mobility.hpp"
+
+namespace acda::estimation {
+
+enum class MeasurementMode { kGps, kRssi, kFused };
+/// "gps", "rssi", "fused".
+std::string to_string(MeasurementMode mode);
+
+/// What the local UAV has at one step about the remote UAV.
+struct RemoteObservation {
+  std::optional<Eigen::Vector2d> gps_m;  ///< the remote UAV's GPS fix
+  std::optional<double> rssi_dbm;        ///< RSSI measured at the local UAV
+  LinkGeometry geometry;                 ///< what the RSSI depends on besides the remote position
+};
+
+/// The observation with only what `mode` allows.
+RemoteObservation restrict_to(const RemoteObservation& observation, MeasurementMode mode);
+
+class RemoteEstimator {
+ public:
+  virtual ~RemoteEstimator() = default;
+  virtual std::string name() const = 0;
+  /// Step 1: the estimate at step 0 (before any measurement).
+  virtual void initialize(const model::UavState& mean, const Eigen::Matrix3d& covariance) = 0;
+  /// From step k-1 to k with the step-k observation.
+  virtual void step(const RemoteObservation& observation) = 0;
+  virtual model::UavState state() const = 0;
+  virtual Eigen::Matrix3d covariance() const = 0;
+  /// What the estimator did, one "name: value" per line.
+  virtual std::string report() const = 0;
+};
+
+/// Runs `estimator` from `initial` over `observations` (steps 1..K; step 0 is the initial estimate), each
+/// restricted to `mode`; returns the K + 1 estimates.
+std::vector<model::UavState> estimate_track(RemoteEstimator& estimator, const model::UavState& initial_mean,
+                                            const Eigen::Matrix3d& initial_covariance,
+                                            const std::vector<RemoteObservation>& observations,
+                                            MeasurementMode mode);
+
+/// The measurement update an observation calls for, handed to `update(model, z)` for the GPS, RSSI or fused
+/// model (state size N), or `nothing()` when no usable measurement is left. Non-finite GPS or RSSI values are
+/// dropped here and counted in `rejected`.
+template <int N, class Update, class Nothing>
+void visit_measurement(const RemoteObservation& observation, const RssiModel& rssi, double gps_noise_std_m,
+                       long& rejected, Update&& update, Nothing&& nothing) {
+  const bool gps = observation.gps_m.has_value() && observation.gps_m->allFinite();
+  const bool rssi_usable = observation.rssi_dbm.has_value() && std::isfinite(*observation.rssi_dbm);
+  rejected += (observation.gps_m && !gps ? 1 : 0) + (observation.rssi_dbm && !rssi_usable ? 1 : 0);
+  const GpsMeasurement<N> gps_model{gps_noise_std_m};
+  const RssiMeasurement<N> rssi_model{&rssi, observation.geometry};
+  if (gps && rssi_usable)
+    update(FusedMeasurement<N>{gps_model, rssi_model},
+           Vector<3>(observation.gps_m->x(), observation.gps_m->y(), *observation.rssi_dbm));
+  else if (gps)
+    update(gps_model, Vector<2>(*observation.gps_m));
+  else if (rssi_usable)
+    update(rssi_model, Vector<1>(*observation.rssi_dbm));
+  else
+    nothing();
+}
+
+}  // namespace acda::estimation

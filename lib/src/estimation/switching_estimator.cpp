@@ -1,0 +1,191 @@
+#include "acda/estimation/switching_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "acda/require.hpp"
+#include "acda/uq/distributions.hpp"
+#include "acda/uq/mpcm.hpp"
+
+namespace acda::estimation {
+
+namespace {
+
+uq::JointDistribution new_maneuver_distribution(const model::MobilityModel& mobility) {
+  return uq::JointDistribution(
+      {std::make_shared<uq::Uniform>(mobility.speed_min_mps, mobility.speed_max_mps),
+       std::make_shared<uq::Normal>(mobility.curvature_mean_per_m, mobility.curvature_std_per_m)},
+      {"speed_mps", "curvature_per_m"});
+}
+
+std::shared_ptr<const uq::PointSetBackend> backend_or_default(
+    const std::shared_ptr<const uq::PointSetBackend>& backend) {
+  if (backend)
+    return backend;
+  uq::MpcmOptions mpcm;
+  mpcm.default_points = 3;
+  return std::make_shared<uq::MpcmBackend>(mpcm);
+}
+
+/// log sum_j exp(a_j) without overflow.
+double log_sum_exp(const Eigen::VectorXd& a) {
+  const double top = a.maxCoeff();
+  return top + std::log((a.array() - top).exp().sum());
+}
+
+}  // namespace
+
+std::string to_string(BranchWeighting weighting) {
+  return weighting == BranchWeighting::kPrior ? "prior weights" : "posterior weights";
+}
+
+void SwitchingEstimatorOptions::validate(const std::string& prefix) const {
+  mobility.validate(prefix + "mobility.");
+  if (!(mobility.speed_min_mps < mobility.speed_max_mps))
+    throw InvalidArgument(prefix + "mobility.speed_min_mps", to_text(mobility.speed_min_mps),
+                          "must be < speed_max_mps for the new-maneuver pdf");
+  require_positive(prefix + "mobility.curvature_std_per_m", mobility.curvature_std_per_m);
+  require_positive(prefix + "step_s", step_s);
+  if (switch_probability == SwitchProbabilityForm::kPaper && mobility.switch_probability(step_s) > 1.0)
+    throw InvalidArgument(prefix + "mobility.switch_rate_per_s", to_text(mobility.switch_rate_per_s),
+                          "switch_rate_per_s * step_s must be <= 1 (eq. 21)");
+  process_noise.validate(prefix + "process_noise.");
+  require_positive(prefix + "gps_noise_std_m", gps_noise_std_m);
+  rssi.validate(prefix + "rssi.");
+  ukf.validate(3, prefix + "ukf.");
+}
+
+std::string SwitchingEstimatorSummary::report() const {
+  std::ostringstream out;
+  out << "new-maneuver point set: " << point_set << " (" << new_maneuver_points << " points)"
+      << "\nswitch probability: " << switch_probability << "\nsteps: " << steps
+      << "\npredict-only steps: " << predict_only_steps << "\nbranch UKF steps: " << branch_steps
+      << "\nrejected measurements (NaN/Inf): " << rejected_measurements << "\n"
+      << ukf.report();
+  return out.str();
+}
+
+RandomSwitchingEstimator::RandomSwitchingEstimator(const SwitchingEstimatorOptions& options)
+    : options_((options.validate(), options)),
+      ukf_(options.ukf, uav_state_angles()),
+      process_noise_(options.process_noise.covariance()) {
+  const auto backend = backend_or_default(options_.backend);
+  new_maneuvers_ = backend->generate(new_maneuver_distribution(options_.mobility));  // Step 2, once
+  point_set_name_ = backend->name();
+  switched_branches_.resize(static_cast<std::size_t>(new_maneuvers_.size()));
+  switched_log_likelihood_ = Eigen::VectorXd::Zero(new_maneuvers_.size());
+  switch_probability_ = options_.switch_probability == SwitchProbabilityForm::kPaper
+                            ? options_.mobility.switch_probability(options_.step_s)
+                            : options_.mobility.switch_probability_exact(options_.step_s);
+  estimate_.covariance = Matrix<3>::Identity();
+}
+
+std::string RandomSwitchingEstimator::name() const {
+  return "mpcm-ukf (" + point_set_name_ + ", " + to_string(options_.covariance_mixing) + ", " +
+         to_string(options_.branch_weighting) + ")";
+}
+
+void RandomSwitchingEstimator::initialize(const model::UavState& mean, const Eigen::Matrix3d& covariance) {
+  estimate_.mean = add<3>(mean, Vector<3>::Zero(), uav_state_angles());
+  estimate_.covariance = covariance;
+  earlier_mean_.reset();
+}
+
+model::Maneuver RandomSwitchingEstimator::remark1_maneuver() const {
+  if (!earlier_mean_) {  // no two estimates yet: the mean maneuver of the pdfs
+    const model::MobilityModel& m = options_.mobility;
+    return {0.5 * (m.speed_min_mps + m.speed_max_mps), m.curvature_mean_per_m};
+  }
+  const Vector<3>& earlier = *earlier_mean_;
+  const double speed = (estimate_.mean.head<2>() - earlier.head<2>()).norm() / options_.step_s;
+  const double turn_rate =
+      model::angle_difference(estimate_.mean[model::kStateHeading], earlier[model::kStateHeading]) /
+      options_.step_s;  // PAPER-NOTES: the heading phi, and the difference wrapped
+  model::Maneuver maneuver{speed, speed > 0.0 ? turn_rate / speed : 0.0};
+  if (options_.clamp_estimated_maneuver) {
+    const model::MobilityModel& m = options_.mobility;
+    maneuver.speed_mps = std::clamp(maneuver.speed_mps, m.speed_min_mps, m.speed_max_mps);
+    maneuver.curvature_per_m =
+        std::clamp(maneuver.curvature_per_m, m.curvature_mean_per_m - 4.0 * m.curvature_std_per_m,
+                   m.curvature_mean_per_m + 4.0 * m.curvature_std_per_m);
+  }
+  return maneuver;
+}
+
+Eigen::VectorXd RandomSwitchingEstimator::branch_weights(const Eigen::VectorXd& prior,
+                                                         const Eigen::VectorXd& log_likelihood) const {
+  if (options_.branch_weighting == BranchWeighting::kPrior || (prior.array() < 0.0).any())
+    return prior / prior.sum();  // negative (unscented) weights are no probabilities: kept as they are
+  const Eigen::VectorXd log_weight = prior.array().log().matrix() + log_likelihood;
+  return (log_weight.array() - log_sum_exp(log_weight)).exp().matrix();
+}
+
+void RandomSwitchingEstimator::step(const RemoteObservation& observation) {
+  visit_measurement<3>(
+      observation, options_.rssi, options_.gps_noise_std_m, rejected_measurements_,
+      [this](const auto& model, const auto& z) { advance(&model, &z); },
+      [this] {
+        ++predict_only_steps_;
+        advance<GpsMeasurement<3>>(nullptr, nullptr);
+      });
+}
+
+template <class Model>
+void RandomSwitchingEstimator::advance(const Model* model, const Vector<Model::kSize>* z) {
+  ++steps_;
+  previous_maneuver_ = given_maneuver_ ? *given_maneuver_ : remark1_maneuver();
+  Gaussian<3> prior = estimate_;
+  const auto points = ukf_.sigma_points_of(prior);
+  const auto branch = [&](const model::Maneuver& maneuver, double& log_likelihood) {
+    ++branch_steps_;
+    Gaussian<3> estimate = ukf_.propagate(
+        prior, points, SmoothTurnProcess{maneuver, options_.step_s, options_.integrator}, process_noise_);
+    log_likelihood = 0.0;
+    if (model != nullptr) {
+      const auto outcome = ukf_.correct(estimate, *model, *z);
+      log_likelihood = outcome.accepted ? outcome.log_likelihood : 0.0;
+    }
+    return estimate;
+  };
+  double unchanged_log_likelihood = 0.0;
+  const Gaussian<3> unchanged = branch(previous_maneuver_, unchanged_log_likelihood);  // Step 3
+  if (switch_probability_ > 0.0) {
+    for (Eigen::Index j = 0; j < new_maneuvers_.size(); ++j)  // Step 4 (a)
+      switched_branches_[static_cast<std::size_t>(j)] =
+          branch({new_maneuvers_.points(0, j), new_maneuvers_.points(1, j)}, switched_log_likelihood_[j]);
+    const AngleComponents<3> angles = uav_state_angles();
+    const Eigen::VectorXd point_weights = branch_weights(new_maneuvers_.weights, switched_log_likelihood_);
+    const Gaussian<3> switched = mix_gaussians<3>(switched_branches_, point_weights, angles,
+                                                  options_.covariance_mixing);  // Step 4 (b)-(c)
+    // The switched hypothesis' likelihood: the point set's mean of its branches' likelihoods.
+    const Eigen::VectorXd prior_weights = new_maneuvers_.weights / new_maneuvers_.weights.sum();
+    const double switched_log_likelihood =
+        (prior_weights.array() > 0.0).all()
+            ? log_sum_exp(prior_weights.array().log().matrix() + switched_log_likelihood_)
+            : 0.0;
+    const Eigen::VectorXd step_weights =
+        branch_weights(Eigen::Vector2d(1.0 - switch_probability_, switch_probability_),
+                       Eigen::Vector2d(unchanged_log_likelihood, switched_log_likelihood));
+    estimate_ = mix_gaussians<3>({unchanged, switched}, step_weights, angles,
+                                 options_.covariance_mixing);  // Step 5, eqs. (23)-(24)
+  } else {
+    estimate_ = unchanged;
+  }
+  earlier_mean_ = prior.mean;
+}
+
+SwitchingEstimatorSummary RandomSwitchingEstimator::summary() const {
+  SwitchingEstimatorSummary s;
+  s.point_set = point_set_name_;
+  s.new_maneuver_points = new_maneuvers_.size();
+  s.switch_probability = switch_probability_;
+  s.steps = steps_;
+  s.predict_only_steps = predict_only_steps_;
+  s.branch_steps = branch_steps_;
+  s.rejected_measurements = rejected_measurements_;
+  s.ukf = ukf_.summary();
+  return s;
+}
+
+}  // namespace acda::estimation
