@@ -9,5 +9,6 @@ namespace acda::app {
 // (add_<name>_command declarations are added here by each subcommand's file)
 void add_config_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
+void add_uq_command(CLI::App& app);
 
 }  // namespace acda::app

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   acda::app::add_config_command(app);
   acda::app::add_simulate_command(app);
+  acda::app::add_uq_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -80,13 +80,15 @@ TEST(GaussHermite, MatchesPublishedPhysicistsTableConvertedToProbabilists) {
       sqrt2, inv_sqrt_pi, 1e-13);
 }
 
-// Classical Laguerre polynomial L_n by its own recurrence (k+1) L_{k+1} = (2k+1-x) L_k - k L_{k-1}.
-std::pair<double, double> laguerre_and_previous(int n, double x) {
-  double previous = 1.0, current = 1.0 - x;
+// Classical Laguerre polynomial L_n and L_{n-1} by their own recurrence
+// (k+1) L_{k+1} = (2k+1-x) L_k - k L_{k-1}, in extended precision so that the closed forms below are
+// truth to well beyond double precision.
+std::pair<long double, long double> laguerre_and_previous(int n, long double x) {
+  long double previous = 1.0L, current = 1.0L - x;
   if (n == 0)
-    return {1.0, 0.0};
+    return {1.0L, 0.0L};
   for (int k = 1; k < n; ++k) {
-    const double next = ((2.0 * k + 1.0 - x) * current - k * previous) / (k + 1.0);
+    const long double next = ((2.0L * k + 1.0L - x) * current - k * previous) / (k + 1.0L);
     previous = current;
     current = next;
   }
@@ -97,13 +99,17 @@ TEST(GaussLaguerre, NodesAreRootsOfLaguerrePolynomialAndWeightsFollowTheClosedFo
   for (int n : {2, 5, 10}) {
     const GaussRule rule = gauss_rule(Exponential(1.0), n);
     for (Eigen::Index i = 0; i < n; ++i) {
-      const double x = rule.nodes[i];
-      const auto [value, previous] = laguerre_and_previous(n, x);
-      const double derivative = n * (value - previous) / x;  // x L_n' = n (L_n - L_{n-1})
-      EXPECT_LT(std::abs(value / derivative), 1e-13 * std::max(1.0, x)) << "n = " << n << ", node " << i;
-      const double next = laguerre_and_previous(n + 1, x).first;
-      const double weight =
-          x / ((n + 1.0) * (n + 1.0) * next * next);  // w_i = x_i / ((n+1)^2 L_{n+1}(x_i)^2)
+      // The root itself, by Newton's method on L_n from our node (x L_n' = n (L_n - L_{n-1})).
+      long double root = rule.nodes[i];
+      for (int iteration = 0; iteration < 4; ++iteration) {
+        const auto [value, previous] = laguerre_and_previous(n, root);
+        root -= value / (n * (value - previous) / root);
+      }
+      EXPECT_NEAR(rule.nodes[i], double(root), 1e-13 * std::max(1.0L, root)) << "n = " << n << ", node " << i;
+      // w_i = x_i / ((n+1)^2 L_{n+1}(x_i)^2) at the root: it varies fast near small roots, so not at our
+      // node.
+      const long double next = laguerre_and_previous(n + 1, root).first;
+      const double weight = double(root / ((n + 1.0L) * (n + 1.0L) * next * next));
       EXPECT_NEAR(rule.weights[i], weight, 1e-13 * std::max(weight, 1e-3)) << "n = " << n << ", weight " << i;
     }
   }

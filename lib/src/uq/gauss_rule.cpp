@@ -24,6 +24,27 @@ void require_valid(const RecurrenceCoefficients& r) {
       throw InvalidArgument("recurrence.beta[" + std::to_string(k) + "]", to_text(r.beta[k]), "must be > 0");
   }
 }
+
+/// The Christoffel weight 1 / sum_{k<n} p_k(x)^2 (p_k orthonormal): full relative accuracy, unlike the
+/// squared eigenvector components. The sum is rescaled as it grows, so that tails underflow to 0 instead
+/// of overflowing.
+double christoffel_weight(const RecurrenceCoefficients& r, double x) {
+  double previous = 0.0, current = 1.0, sum = 1.0, log_rescaled = 0.0;
+  for (Eigen::Index k = 0; k + 1 < r.size(); ++k) {
+    const double next =
+        ((x - r.alpha[k]) * current - std::sqrt(r.beta[k]) * previous) / std::sqrt(r.beta[k + 1]);
+    previous = current;
+    current = next;
+    sum += current * current;
+    if (std::abs(current) > 1e100) {
+      previous *= 1e-100;
+      current *= 1e-100;
+      sum *= 1e-200;
+      log_rescaled += 200.0 * std::log(10.0);
+    }
+  }
+  return std::exp(-std::log(sum) - log_rescaled);
+}
 }  // namespace
 
 GaussRule golub_welsch(const RecurrenceCoefficients& recurrence) {
@@ -32,16 +53,22 @@ GaussRule golub_welsch(const RecurrenceCoefficients& recurrence) {
   if (n == 1)
     return {recurrence.alpha, Eigen::VectorXd::Ones(1)};
   const Eigen::VectorXd off_diagonal = recurrence.beta.tail(n - 1).cwiseSqrt();
+  // Solved for J - alpha_0 I: the solver's error scales with the matrix norm, which the shift to the
+  // measure's mean makes the spread of the nodes instead of their distance from zero (U[10, 15]: 12.5).
+  const double shift = recurrence.alpha[0];
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver;
-  solver.computeFromTridiagonal(recurrence.alpha, off_diagonal, Eigen::ComputeEigenvectors);
+  solver.computeFromTridiagonal((recurrence.alpha.array() - shift).matrix(), off_diagonal,
+                                Eigen::EigenvaluesOnly);
   if (solver.info() != Eigen::Success)
     throw NumericalFailure("golub_welsch: the tridiagonal eigen-solver did not converge (" +
                            std::to_string(n) + " points)");
-  GaussRule rule{solver.eigenvalues(), solver.eigenvectors().row(0).transpose().cwiseAbs2()};
+  GaussRule rule{(solver.eigenvalues().array() + shift).matrix(), Eigen::VectorXd(n)};
+  for (Eigen::Index j = 0; j < n; ++j)
+    rule.weights[j] = christoffel_weight(recurrence, rule.nodes[j]);
   const double total = rule.weights.sum();
   if (!rule.nodes.allFinite() || !rule.weights.allFinite() || !(total > 0.0))
     throw NumericalFailure("golub_welsch: non-finite nodes or weights (" + std::to_string(n) + " points)");
-  rule.weights /= total;  // a probability measure: exactly one, whatever the rounding of the eigenvectors
+  rule.weights /= total;  // a probability measure: exactly one, whatever the rounding
   return rule;
 }
 

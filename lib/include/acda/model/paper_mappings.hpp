@@ -13,7 +13,8 @@ namespace acda::model {
 UavState predict_after_switch(const UavState& state, double speed_mps, double curvature_per_m, double step_s,
                               MotionIntegrator integrator = MotionIntegrator::kPaperEuler);
 
-/// The state after `steps` steps (>= 0) of the same maneuver.
+/// The state after `steps` steps (>= 0) of the same maneuver. Its heading is wrapped to (-pi, pi]: a
+/// linear mean of it is meaningful only while the heading stays away from +-pi over the inputs' support.
 UavState predict_steps(const UavState& state, double speed_mps, double curvature_per_m, double step_s,
                        int steps, MotionIntegrator integrator = MotionIntegrator::kPaperEuler);
 

@@ -1,7 +1,8 @@
 #pragma once
 // Gauss rules from recurrence coefficients by Golub-Welsch: the nodes are the eigenvalues of the
-// symmetric tridiagonal Jacobi matrix (alpha on the diagonal, sqrt(beta_k) off it), the weights the
-// squared first components of its eigenvectors. A rule of n points integrates polynomials of degree
+// symmetric tridiagonal Jacobi matrix (alpha on the diagonal, sqrt(beta_k) off it); the weights, equal
+// to the squared first components of its eigenvectors, are computed as Christoffel numbers
+// 1 / sum_k p_k(x_j)^2 for full relative accuracy. A rule of n points integrates polynomials of degree
 // <= 2n - 1 exactly against its measure. Weights sum to one.
 #include <stdexcept>
 #include <string>
