@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every command-line error exits 2, as a bad config does.
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const acda::InvalidArgument& e) {
     std::cerr << "acda: error: " << e.what() << "\n";
     return 2;
