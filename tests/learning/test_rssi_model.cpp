@@ -51,7 +51,10 @@ TEST(RssiModel, ArrayFactorDerivativeMatchesCentralDifferences) {
       for (double offset = -3.1; offset <= 3.1; offset += 0.173) {
         const double h = 1e-6;
         const double difference = (shape.array_factor(offset + h) - shape.array_factor(offset - h)) / (2 * h);
-        EXPECT_NEAR(array_factor_derivative(shape, offset), difference, 1e-7)
+        double derivative;
+        EXPECT_NEAR(array_factor_with_derivative(shape, offset, derivative), shape.array_factor(offset),
+                    1e-13);
+        EXPECT_NEAR(derivative, difference, 1e-7)
             << "n " << elements << ", d " << spacing << ", offset " << offset;
       }
     }

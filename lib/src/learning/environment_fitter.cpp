@@ -16,11 +16,11 @@ void FitSetup::validate(const std::string& prefix) const {
 }
 
 double rms_residual_db(const RssiModel& model, const EnvironmentParameters& parameters,
-                       std::span<const RssiSample> samples) {
+                       std::span<const PreparedSample> samples) {
   if (samples.empty())
     return 0.0;
   double sum = 0.0;
-  for (const RssiSample& sample : samples) {
+  for (const PreparedSample& sample : samples) {
     const double residual = sample.rssi_dbm - model.predict_rssi_dbm(parameters, sample);
     sum += residual * residual;
   }
@@ -58,12 +58,12 @@ FitSummary EnvironmentFitter::update(const RssiSample& sample) {
   } else {
     if (window_.size() == window_length_)
       window_.erase(window_.begin());
-    window_.push_back(sample);
+    window_.push_back(setup_.model.prepare(sample));
     summary.samples_used = static_cast<int>(window_.size());
     if (window_.size() < min_samples_) {
       summary.termination = FitTermination::waiting_for_samples;
     } else {
-      const std::span<const RssiSample> window(window_);
+      const std::span<const PreparedSample> window(window_);
       summary.initial_rms_residual_db = rms_residual_db(setup_.model, parameters_, window);
       Eigen::Vector3d estimate = parameters_.as_vector();
       fit(window, estimate, summary);

@@ -18,23 +18,40 @@ const char* to_string(RemoteAntennaModel model) {
   return model == RemoteAntennaModel::same_type ? "same_type" : "known_pattern";
 }
 
-double array_factor_derivative(const model::AntennaPattern& shape, double offset_rad) {
-  // AF = sin(pi/2n) D(x), x = psi/2, D(x) = sin(n x)/sin(x) = sum_{m=0}^{n-1} cos((n-1-2m) x), so
-  // dD/dx = -sum_m (n-1-2m) sin((n-1-2m) x); sin(j x) for j = 1, 2, ... by the Chebyshev recurrence.
+double array_factor_with_derivative(const model::AntennaPattern& shape, double offset_rad,
+                                    double& derivative) {
+  // AF = sin(pi/2n) D(x), x = psi/2, D(x) = sin(n x)/sin(x) = sum_{m=0}^{n-1} cos(j_m x), j_m = n-1-2m, so
+  // dD/dx = -sum_m j_m sin(j_m x). Each |j| > 0 occurs twice (m and n-1-m), j = 0 once (n odd); cos(j x)
+  // and sin(j x) for j = 1, 2, ... come from the Chebyshev recurrence: two trigonometric calls in all.
   const int n = shape.element_count;
   const double ka_da = 2.0 * model::kPi * shape.element_spacing_wavelengths;
   const double x = 0.5 * (ka_da * (std::cos(offset_rad) - 1.0) - model::kPi / n);
   const double dx_da = -0.5 * ka_da * std::sin(offset_rad);
-  const double sin_x = std::sin(x), two_cos_x = 2.0 * std::cos(x);
-  double sin_previous = 0.0, sin_current = sin_x, d_dirichlet = 0.0;  // sin(0 x), sin(1 x)
+  const double two_cos_x = 2.0 * std::cos(x);
+  double cos_previous = 1.0, cos_current = 0.5 * two_cos_x;  // cos(0 x), cos(1 x)
+  double sin_previous = 0.0, sin_current = std::sin(x);      // sin(0 x), sin(1 x)
+  double dirichlet = n % 2 == 1 ? 1.0 : 0.0, d_dirichlet = 0.0;
   for (int j = 1; j <= n - 1; ++j) {
-    if ((n - 1 - j) % 2 == 0)  // j = n-1-2m for m = (n-1-j)/2 and, mirrored, m' = n-1-m: twice
+    if ((n - 1 - j) % 2 == 0) {
+      dirichlet += 2.0 * cos_current;
       d_dirichlet -= 2.0 * j * sin_current;
+    }
+    const double cos_next = two_cos_x * cos_current - cos_previous;
     const double sin_next = two_cos_x * sin_current - sin_previous;
+    cos_previous = cos_current;
+    cos_current = cos_next;
     sin_previous = sin_current;
     sin_current = sin_next;
   }
-  return std::sin(model::kPi / (2.0 * n)) * d_dirichlet * dx_da;
+  const double scale = std::sin(model::kPi / (2.0 * n));
+  derivative = scale * d_dirichlet * dx_da;
+  return scale * dirichlet;
+}
+
+double array_factor_derivative(const model::AntennaPattern& shape, double offset_rad) {
+  double derivative;
+  array_factor_with_derivative(shape, offset_rad, derivative);
+  return derivative;
 }
 
 namespace {
@@ -50,32 +67,53 @@ double remote_array_factor(const RssiModel& rssi, const RssiSample& sample) {
 
 }  // namespace
 
+PreparedSample RssiModel::prepare(const RssiSample& sample) const {
+  PreparedSample prepared;
+  prepared.line_of_sight_rad =
+      model::optimal_antenna_heading(sample.own_position_m, sample.remote_position_m, 0.0);
+  prepared.own_antenna_heading_rad = sample.own_antenna_heading_rad;
+  prepared.remote_array_factor = remote_array_factor(*this, sample);
+  const double distance = (sample.own_position_m - sample.remote_position_m).norm();
+  prepared.fixed_dbm = link.tx_power_dbm + link.free_space_gain_db(distance);  // eq. (10)
+  if (remote_model == RemoteAntennaModel::known_pattern) {
+    const model::AntennaPattern& remote = remote_antenna.pattern;
+    prepared.fixed_dbm += (remote.gain_max_dbi - remote.gain_min_dbi) * prepared.remote_array_factor +
+                          remote.gain_min_dbi;  // eq. (11), remote half
+  }
+  prepared.rssi_dbm = sample.rssi_dbm;
+  return prepared;
+}
+
 double RssiModel::predict_rssi_dbm(const EnvironmentParameters& parameters, const RssiSample& sample) const {
-  Eigen::RowVector3d unused;
-  return predict_rssi_dbm(parameters, sample, unused);
+  return predict_rssi_dbm(parameters, prepare(sample));
 }
 
 double RssiModel::predict_rssi_dbm(const EnvironmentParameters& parameters, const RssiSample& sample,
                                    Eigen::RowVector3d& jacobian) const {
+  return predict_rssi_dbm(parameters, prepare(sample), &jacobian);
+}
+
+double RssiModel::predict_rssi_dbm(const EnvironmentParameters& parameters, const PreparedSample& sample,
+                                   Eigen::RowVector3d* jacobian) const {
   const double gain_span = parameters.gain_max_dbi - parameters.gain_min_dbi;
-  const double own_offset = model::optimal_antenna_heading(sample.own_position_m, sample.remote_position_m,
-                                                           parameters.environment_shift_rad) -
-                            sample.own_antenna_heading_rad;  // gamma_t - theta_t, eq. (13)
-  const double own_af = own_pattern_shape.array_factor(own_offset);
-  const double remote_af = remote_array_factor(*this, sample);
-  const double own_gain = gain_span * own_af + parameters.gain_min_dbi;  // eq. (11), own half
-  double remote_gain;
-  if (remote_model == RemoteAntennaModel::same_type) {
-    remote_gain = gain_span * remote_af + parameters.gain_min_dbi;
-    jacobian << own_af + remote_af, 2.0 - own_af - remote_af, 0.0;
-  } else {
-    const model::AntennaPattern& remote = remote_antenna.pattern;
-    remote_gain = (remote.gain_max_dbi - remote.gain_min_dbi) * remote_af + remote.gain_min_dbi;
-    jacobian << own_af, 1.0 - own_af, 0.0;
+  // gamma_t - theta_t (eq. 13); AF depends on it through cos and sin only, so it needs no wrapping.
+  const double own_offset =
+      sample.line_of_sight_rad + parameters.environment_shift_rad - sample.own_antenna_heading_rad;
+  double own_af_derivative = 0.0;
+  const double own_af = jacobian != nullptr
+                            ? array_factor_with_derivative(own_pattern_shape, own_offset, own_af_derivative)
+                            : own_pattern_shape.array_factor(own_offset);
+  const bool same_type = remote_model == RemoteAntennaModel::same_type;
+  const double remote_af = same_type ? sample.remote_array_factor : 0.0;  // known: already in fixed_dbm
+  double gains_dbi = gain_span * own_af + parameters.gain_min_dbi;        // eq. (11), own half
+  if (same_type)
+    gains_dbi += gain_span * remote_af + parameters.gain_min_dbi;
+  if (jacobian != nullptr) {
+    const double remote_min_weight = same_type ? 1.0 - remote_af : 0.0;
+    *jacobian << own_af + remote_af, 1.0 - own_af + remote_min_weight,
+        gain_span * own_af_derivative;  // d offset / d shift = 1
   }
-  jacobian[2] = gain_span * array_factor_derivative(own_pattern_shape, own_offset);  // d offset/d shift = 1
-  const double distance = (sample.own_position_m - sample.remote_position_m).norm();
-  return link.tx_power_dbm + link.free_space_gain_db(distance) + own_gain + remote_gain;  // eq. (10)
+  return sample.fixed_dbm + gains_dbi;
 }
 
 model::AntennaInEnvironment RssiModel::own_antenna(const EnvironmentParameters& parameters) const {

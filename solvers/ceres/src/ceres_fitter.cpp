@@ -14,21 +14,23 @@ namespace {
 /// One sample's residual z - model(p) and its analytic derivative.
 class RssiResidual final : public ::ceres::SizedCostFunction<1, 3> {
  public:
-  RssiResidual(const learning::RssiModel& model, const learning::RssiSample& sample)
+  RssiResidual(const learning::RssiModel& model, const learning::PreparedSample& sample)
       : model_(model), sample_(sample) {}
 
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
     const learning::EnvironmentParameters p{parameters[0][0], parameters[0][1], parameters[0][2]};
+    const bool with_jacobian = jacobians != nullptr && jacobians[0] != nullptr;
     Eigen::RowVector3d jacobian;
-    residuals[0] = sample_.rssi_dbm - model_.predict_rssi_dbm(p, sample_, jacobian);
-    if (jacobians != nullptr && jacobians[0] != nullptr)
+    residuals[0] =
+        sample_.rssi_dbm - model_.predict_rssi_dbm(p, sample_, with_jacobian ? &jacobian : nullptr);
+    if (with_jacobian)
       Eigen::Map<Eigen::RowVector3d>{jacobians[0]} = -jacobian;
     return std::isfinite(residuals[0]);
   }
 
  private:
   const learning::RssiModel& model_;
-  const learning::RssiSample& sample_;
+  const learning::PreparedSample& sample_;
 };
 
 std::unique_ptr<::ceres::LossFunction> make_loss(RobustLoss loss, double scale) {
@@ -98,14 +100,14 @@ std::string CeresFitter::name() const {
   return options_.loss == RobustLoss::none ? "ceres" : std::string("ceres-") + to_string(options_.loss);
 }
 
-void CeresFitter::fit(std::span<const learning::RssiSample> window, Eigen::Vector3d& estimate,
+void CeresFitter::fit(std::span<const learning::PreparedSample> window, Eigen::Vector3d& estimate,
                       learning::FitSummary& summary) {
   const std::unique_ptr<::ceres::LossFunction> loss = make_loss(options_.loss, options_.loss_scale_db);
   ::ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ::ceres::DO_NOT_TAKE_OWNERSHIP;
   ::ceres::Problem problem(problem_options);
   double* parameters = estimate.data();
-  for (const learning::RssiSample& sample : window)
+  for (const learning::PreparedSample& sample : window)
     problem.AddResidualBlock(new RssiResidual(setup().model, sample), loss.get(), parameters);
   const Eigen::Vector3d lower = setup().bounds.lower(), upper = setup().bounds.upper();
   for (int i = 0; i < 3; ++i) {
@@ -113,7 +115,7 @@ void CeresFitter::fit(std::span<const learning::RssiSample> window, Eigen::Vecto
     problem.SetParameterUpperBound(parameters, i, upper[i]);
   }
   ::ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ::ceres::DENSE_QR;
+  solver_options.linear_solver_type = ::ceres::DENSE_NORMAL_CHOLESKY;
   solver_options.max_num_iterations = options_.max_iterations;
   solver_options.function_tolerance = options_.function_tolerance;
   solver_options.gradient_tolerance = options_.gradient_tolerance;

@@ -1,6 +1,7 @@
 #include "acda/solvers/newton/newton_fitter.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -39,7 +40,7 @@ NewtonFitter::NewtonFitter(NewtonFitterOptions options)
     : EnvironmentFitter((options.validate(), options.setup), kEquations, kEquations),
       options_(std::move(options)) {}
 
-void NewtonFitter::fit(std::span<const learning::RssiSample> window, Eigen::Vector3d& estimate,
+void NewtonFitter::fit(std::span<const learning::PreparedSample> window, Eigen::Vector3d& estimate,
                        learning::FitSummary& summary) {
   const learning::RssiModel& model = setup().model;
   const learning::ParameterBounds& bounds = setup().bounds;
@@ -48,16 +49,24 @@ void NewtonFitter::fit(std::span<const learning::RssiSample> window, Eigen::Vect
   Eigen::Matrix3d jacobian;
   Eigen::RowVector3d row;
   summary.termination = learning::FitTermination::max_iterations;
+  double previous_residual_norm = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
     const auto parameters = learning::EnvironmentParameters::from_vector(estimate);
     for (std::size_t i = 0; i < kEquations; ++i) {
-      residual[i] = model.predict_rssi_dbm(parameters, window[i], row) - window[i].rssi_dbm;
+      residual[i] = model.predict_rssi_dbm(parameters, window[i], &row) - window[i].rssi_dbm;
       jacobian.row(i) = row;
     }
     if (residual.lpNorm<Eigen::Infinity>() < options_.residual_tolerance_db) {
       summary.termination = learning::FitTermination::converged;
       break;
     }
+    const double residual_norm = residual.norm();
+    if (iteration > 0 && bounds.on_bound(estimate) && residual_norm >= previous_residual_norm) {
+      summary.termination = learning::FitTermination::converged;
+      summary.message = "stalled on a bound: the three equations have no solution inside the bounds";
+      break;
+    }
+    previous_residual_norm = residual_norm;
     summary.iterations = iteration + 1;
     const Eigen::PartialPivLU<Eigen::Matrix3d> lu(jacobian);
     Eigen::Vector3d step;

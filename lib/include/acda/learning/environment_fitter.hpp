@@ -58,22 +58,23 @@ class EnvironmentFitter {
   /// how many it needs. `setup` is validated here.
   EnvironmentFitter(FitSetup setup, std::size_t window_length, std::size_t min_samples);
 
-  /// One fit on `window` (chronological, size >= min_samples) from `estimate`, which it overwrites with
-  /// the result (inside the bounds). It sets termination, message, iterations, ill_conditioned_steps;
-  /// the base class fills in the rest of `summary`.
-  virtual void fit(std::span<const RssiSample> window, Eigen::Vector3d& estimate, FitSummary& summary) = 0;
+  /// One fit on `window` (prepared samples, chronological, size >= min_samples) from `estimate`, which it
+  /// overwrites with the result (inside the bounds). It sets termination, message, iterations,
+  /// ill_conditioned_steps; the base class fills in the rest of `summary`.
+  virtual void fit(std::span<const PreparedSample> window, Eigen::Vector3d& estimate,
+                   FitSummary& summary) = 0;
 
  private:
   FitSetup setup_;
   std::size_t window_length_;
   std::size_t min_samples_;
-  std::vector<RssiSample> window_;
+  std::vector<PreparedSample> window_;
   EnvironmentParameters parameters_;
   FitterTotals totals_;
 };
 
 /// sqrt(mean of (z - predicted)^2) over `samples`, in dB.
 double rms_residual_db(const RssiModel& model, const EnvironmentParameters& parameters,
-                       std::span<const RssiSample> samples);
+                       std::span<const PreparedSample> samples);
 
 }  // namespace acda::learning

@@ -30,5 +30,8 @@ struct Identifiability {
 Identifiability assess_identifiability(const RssiModel& model, const EnvironmentParameters& parameters,
                                        std::span<const RssiSample> samples, double rssi_noise_sigma_db,
                                        double rank_tolerance = 1e-10);
+Identifiability assess_identifiability(const RssiModel& model, const EnvironmentParameters& parameters,
+                                       std::span<const PreparedSample> samples, double rssi_noise_sigma_db,
+                                       double rank_tolerance = 1e-10);
 
 }  // namespace acda::learning

@@ -33,6 +33,16 @@ enum class RemoteAntennaModel {
 RemoteAntennaModel remote_antenna_model_from_name(const std::string& field, const std::string& name);
 const char* to_string(RemoteAntennaModel model);
 
+/// What of a sample does not depend on the learned parameters, computed once per sample, since solvers
+/// evaluate the model on the same samples again and again.
+struct PreparedSample {
+  double line_of_sight_rad = 0.0;        ///< the bearing from the own UAV to the remote one.
+  double own_antenna_heading_rad = 0.0;  ///< theta of the own antenna.
+  double remote_array_factor = 1.0;      ///< AF of the remote antenna (1: assumed at its optimum).
+  double fixed_dbm = 0.0;  ///< P_t + the free-space terms of eq. (10) (+ the remote's gain if it is known).
+  double rssi_dbm = 0.0;   ///< the measurement.
+};
+
 struct RssiModel {
   model::LinkBudget link;
   /// The own antenna's element count and spacing (eq. 11); its gains are the learned parameters, not these.
@@ -42,18 +52,26 @@ struct RssiModel {
   /// `known_pattern` its gains.
   model::AntennaInEnvironment remote_antenna;
 
+  PreparedSample prepare(const RssiSample& sample) const;
   /// z_R of eq. (10) without noise, in dBm, with `parameters` for the own antenna.
   double predict_rssi_dbm(const EnvironmentParameters& parameters, const RssiSample& sample) const;
   /// The same, and d z_R / d(G_max, G_min, theta_env) in `jacobian` (analytic).
   double predict_rssi_dbm(const EnvironmentParameters& parameters, const RssiSample& sample,
                           Eigen::RowVector3d& jacobian) const;
+  /// The same on a prepared sample; the Jacobian only when `jacobian` is not null.
+  double predict_rssi_dbm(const EnvironmentParameters& parameters, const PreparedSample& sample,
+                          Eigen::RowVector3d* jacobian = nullptr) const;
   /// The own antenna with `parameters`, for model::rssi_dbm (the simulator's form of the same model).
   model::AntennaInEnvironment own_antenna(const EnvironmentParameters& parameters) const;
   void validate(const std::string& prefix) const;
 };
 
-/// dAF/da of eq. (11) at offset a (rad), from the Dirichlet-sum form of sin(n x)/sin(x), so that it has no
-/// removable singularity.
+/// AF of eq. (11) at offset a (rad), and dAF/da in `derivative`, from the Dirichlet-sum form of
+/// sin(n x)/sin(x): no removable singularity, two trigonometric calls (equal to AntennaPattern::array_factor
+/// to rounding).
+double array_factor_with_derivative(const model::AntennaPattern& shape, double offset_rad,
+                                    double& derivative);
+/// dAF/da alone.
 double array_factor_derivative(const model::AntennaPattern& shape, double offset_rad);
 
 }  // namespace acda::learning

@@ -26,12 +26,12 @@ struct CeresFitterOptions {
   std::size_t window_length = 20;  ///< the latest samples a fit sees, >= min_samples.
   std::size_t min_samples = 3;     ///< the first fit waits for this many, >= 3.
   RobustLoss loss = RobustLoss::none;
-  double loss_scale_db = 3.0;          ///< where the robust loss leaves the quadratic, > 0 (dB of residual).
-  int max_iterations = 50;             ///< Ceres' max_num_iterations, >= 1.
-  double function_tolerance = 1e-12;   ///< Ceres' relative cost-change tolerance, > 0.
-  double gradient_tolerance = 1e-14;   ///< Ceres' projected-gradient tolerance, > 0.
-  double parameter_tolerance = 1e-12;  ///< Ceres' relative step tolerance, > 0.
-  void validate() const;               ///< throws InvalidArgument naming the field and its range.
+  double loss_scale_db = 3.0;         ///< where the robust loss leaves the quadratic, > 0 (dB of residual).
+  int max_iterations = 50;            ///< Ceres' max_num_iterations, >= 1.
+  double function_tolerance = 1e-10;  ///< Ceres' relative cost-change tolerance, > 0.
+  double gradient_tolerance = 1e-10;  ///< Ceres' projected-gradient tolerance, > 0.
+  double parameter_tolerance = 1e-8;  ///< Ceres' relative step tolerance, > 0.
+  void validate() const;              ///< throws InvalidArgument naming the field and its range.
 };
 
 class CeresFitter final : public learning::EnvironmentFitter {
@@ -41,7 +41,7 @@ class CeresFitter final : public learning::EnvironmentFitter {
   const CeresFitterOptions& options() const { return options_; }
 
  private:
-  void fit(std::span<const learning::RssiSample> window, Eigen::Vector3d& estimate,
+  void fit(std::span<const learning::PreparedSample> window, Eigen::Vector3d& estimate,
            learning::FitSummary& summary) override;
   CeresFitterOptions options_;
 };

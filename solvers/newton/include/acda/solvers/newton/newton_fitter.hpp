@@ -3,10 +3,12 @@
 // come up with three equations to iteratively solve for the three parameters", solved by Newton's method.
 // The equations are z_R[i] = model(G_max, G_min, theta_env; sample i), i = k, k+1, k+2 (eqs. 10-13); the
 // Jacobian is analytic (learning::RssiModel). After each step the parameters are clamped to the bounds
-// (Section V). A step whose Jacobian is (near) singular -- three samples at one offset, or the antenna held
-// at the optimum where dz/dG_min = dz/dtheta_env = 0 -- is detected by LU's reciprocal-condition estimate and
-// either damped (Levenberg-Marquardt) or skipped, and counted. With noisy RSSI the three-sample solution
-// carries the full noise: its covariance is sigma^2 (J^T J)^-1 (reported in the summary).
+// (Section V); when the equations have no solution inside the bounds (noisy RSSI often does that to three
+// samples) the iteration stops on the bound as soon as the residual stops falling. A step whose Jacobian is
+// (near) singular -- three samples at one offset, or the antenna held at the optimum where dz/dG_min =
+// dz/dtheta_env = 0 -- is detected by LU's reciprocal-condition estimate and either damped
+// (Levenberg-Marquardt) or skipped, and counted. With noisy RSSI the three-sample solution carries the full
+// noise: its covariance is sigma^2 (J^T J)^-1 (reported in the summary).
 #include <string>
 
 #include "acda/learning/environment_fitter.hpp"
@@ -41,7 +43,7 @@ class NewtonFitter final : public learning::EnvironmentFitter {
   const NewtonFitterOptions& options() const { return options_; }
 
  private:
-  void fit(std::span<const learning::RssiSample> window, Eigen::Vector3d& estimate,
+  void fit(std::span<const learning::PreparedSample> window, Eigen::Vector3d& estimate,
            learning::FitSummary& summary) override;
   NewtonFitterOptions options_;
 };
