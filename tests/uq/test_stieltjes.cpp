@@ -87,6 +87,17 @@ TEST(DiscretisedStieltjes, SaysWhenItDidNotConverge) {
   EXPECT_NE(summary.report().find("NOT converged"), std::string::npos);
 }
 
+TEST(DiscretisedStieltjes, StopsAtTheRoundingFloorAndSaysSo) {
+  // 128 points of N(0, 1e-3^2) on [-1, 1]: changes stall near 1e-12, above the 1e-13 tolerance.
+  auto pdf = [](double x) { return std::exp(-0.5 * x * x / 1e-6); };
+  StieltjesSummary summary;
+  const RecurrenceCoefficients computed = discretised_stieltjes(pdf, -1.0, 1.0, 128, {}, &summary);
+  EXPECT_FALSE(summary.converged);
+  EXPECT_TRUE(summary.stagnated) << summary.report();
+  EXPECT_LT(summary.refinements, StieltjesOptions{}.max_refinements);
+  expect_same_recurrence(computed, affine_image(hermite_recurrence(128), 0.0, 1e-3), 1e-3, 1e-10);
+}
+
 TEST(DiscretisedStieltjes, OptionsAreValidatedNamingTheField) {
   StieltjesOptions bad;
   bad.nodes_per_panel = 1;

@@ -168,24 +168,39 @@ RecurrenceCoefficients stieltjes(const DiscreteMeasure& measure, int count) {
     throw InvalidArgument(
         "points", std::to_string(count),
         "must be <= " + std::to_string(support) + ", the nodes of positive weight of the discrete measure");
-  const Eigen::ArrayXd w = measure.weights.array() / measure.weights.sum();
-  const Eigen::ArrayXd& x = measure.nodes.array();
+  // Nodes of zero weight are left out: there the polynomials may overflow, and 0 * inf is NaN.
+  Eigen::VectorXd x(support), w(support);
+  for (Eigen::Index j = 0, kept = 0; j < measure.nodes.size(); ++j)
+    if (measure.weights[j] > 0.0) {
+      x[kept] = measure.nodes[j];
+      w[kept++] = measure.weights[j];
+    }
+  w /= w.sum();
+  const Eigen::Index size = support;
   RecurrenceCoefficients r{Eigen::VectorXd::Zero(count), Eigen::VectorXd::Zero(count)};
   // Orthonormal form of the Stieltjes procedure: p_{k+1} = ((x - alpha_k) p_k - sqrt(beta_k) p_{k-1}) /
-  // sqrt(beta_{k+1}), beta_{k+1} = || (x - alpha_k) p_k - sqrt(beta_k) p_{k-1} ||^2; no overflow.
-  Eigen::ArrayXd previous = Eigen::ArrayXd::Zero(x.size()), current = Eigen::ArrayXd::Ones(x.size());
+  // sqrt(beta_{k+1}), beta_{k+1} = || (x - alpha_k) p_k - sqrt(beta_k) p_{k-1} ||^2; no overflow. One
+  // fused pass per degree: p_{k-1} is overwritten by the unnormalised p_{k+1}.
+  Eigen::VectorXd previous = Eigen::VectorXd::Zero(size), current = Eigen::VectorXd::Ones(size);
   r.beta[0] = 1.0;
-  r.alpha[0] = (w * x).sum();
+  r.alpha[0] = w.dot(x);
   for (int k = 0; k + 1 < count; ++k) {
-    Eigen::ArrayXd next = (x - r.alpha[k]) * current - std::sqrt(r.beta[k]) * previous;
-    r.beta[k + 1] = (w * next.square()).sum();
-    if (!(r.beta[k + 1] > 0.0))
+    const double alpha = r.alpha[k], root_beta = std::sqrt(r.beta[k]);
+    double norm = 0.0, moment = 0.0;
+    for (Eigen::Index j = 0; j < size; ++j) {
+      const double next = (x[j] - alpha) * current[j] - root_beta * previous[j];
+      previous[j] = next;
+      const double mass = w[j] * next * next;
+      norm += mass;
+      moment += mass * x[j];
+    }
+    if (!(norm > 0.0))
       throw NumericalFailure("stieltjes: beta_" + std::to_string(k + 1) +
                              " vanished: the discrete measure has too few points");
-    next /= std::sqrt(r.beta[k + 1]);
-    r.alpha[k + 1] = (w * x * next.square()).sum();
-    previous = std::move(current);
-    current = std::move(next);
+    r.beta[k + 1] = norm;
+    r.alpha[k + 1] = moment / norm;
+    previous *= 1.0 / std::sqrt(norm);
+    previous.swap(current);
   }
   return r;
 }
@@ -202,10 +217,16 @@ RecurrenceCoefficients discretised_stieltjes(const PdfFunction& pdf, double lowe
   for (done.refinements = 1; done.refinements <= options.max_refinements; ++done.refinements) {
     measure = measure_on_panels(integrator, halved(measure.panel_edges));
     RecurrenceCoefficients fine = stieltjes(measure, count);
+    const double previous_change = done.last_change;
     done.last_change = relative_change(coarse, fine);
     coarse = std::move(fine);
     if (done.last_change <= options.tolerance) {
       done.converged = true;
+      break;
+    }
+    // Rounding in the procedure itself sets a floor (about 1e-12 at 128 points): stop at it.
+    if (done.refinements > 1 && done.last_change > 0.5 * previous_change) {
+      done.stagnated = true;
       break;
     }
   }

@@ -14,7 +14,7 @@ namespace acda::uq {
 
 struct StieltjesOptions {
   int initial_panels = 16;   ///< equal panels before adaptation, [1, 65536]
-  int nodes_per_panel = 12;  ///< Gauss-Legendre nodes per panel, [2, 64]
+  int nodes_per_panel = 20;  ///< Gauss-Legendre nodes per panel, [2, 64]
   double tolerance = 1e-13;  ///< largest relative change of alpha, beta between refinements, (0, 1e-2]
   int max_refinements = 8;   ///< halvings of every panel before giving up, [0, 16]
   int max_panels = 1 << 16;  ///< cap of the adaptive panel count, [initial_panels, 2^20]
@@ -29,6 +29,8 @@ struct StieltjesSummary {
   int refinements = 0;
   double last_change = 0.0;  ///< relative change at the last comparison
   bool converged = false;
+  bool stagnated =
+      false;  ///< stopped because the change no longer halved: the rounding floor, above tolerance
   std::string report() const;
 };
 
