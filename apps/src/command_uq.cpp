@@ -70,34 +70,31 @@ CompareSettings load_settings(const std::string& file) {
   } catch (const toml::parse_error& e) {
     throw InvalidArgument("--config", file, std::string("must be a readable TOML file: ") + e.what());
   }
+  // Each key reads its node into its field and says whether the node had the right type.
+  auto text = [](std::string& field) {
+    return [&field](const toml::node& node) {
+      const auto value = node.value<std::string>();
+      if (value)
+        field = *value;
+      return value.has_value();
+    };
+  };
+  auto integer = [](auto& field) {
+    return [&field](const toml::node& node) {
+      if (node.is_integer())
+        field = static_cast<std::decay_t<decltype(field)>>(*node.value<std::int64_t>());
+      return node.is_integer();
+    };
+  };
   const std::vector<std::pair<std::string, std::function<bool(const toml::node&)>>> keys = {
-      {"speed",
-       [&](const toml::node& n) {
-         return n.value<std::string>() && (s.speed = *n.value<std::string>(), true);
-       }},
-      {"curvature",
-       [&](const toml::node& n) {
-         return n.value<std::string>() && (s.curvature = *n.value<std::string>(), true);
-       }},
-      {"steps",
-       [&](const toml::node& n) { return n.is_integer() && (s.steps = int(*n.value<int64_t>()), true); }},
-      {"mpcm_max_points",
-       [&](const toml::node& n) {
-         return n.is_integer() && (s.mpcm_max_points = int(*n.value<int64_t>()), true);
-       }},
-      {"monte_carlo_max_exponent",
-       [&](const toml::node& n) {
-         return n.is_integer() && (s.monte_carlo_max_exponent = int(*n.value<int64_t>()), true);
-       }},
-      {"sobol_max_exponent",
-       [&](const toml::node& n) {
-         return n.is_integer() && (s.sobol_max_exponent = int(*n.value<int64_t>()), true);
-       }},
-      {"smolyak_max_level",
-       [&](const toml::node& n) {
-         return n.is_integer() && (s.smolyak_max_level = int(*n.value<int64_t>()), true);
-       }},
-      {"seed", [&](const toml::node& n) { return n.is_integer() && (s.seed = *n.value<int64_t>(), true); }},
+      {"speed", text(s.speed)},
+      {"curvature", text(s.curvature)},
+      {"steps", integer(s.steps)},
+      {"mpcm_max_points", integer(s.mpcm_max_points)},
+      {"monte_carlo_max_exponent", integer(s.monte_carlo_max_exponent)},
+      {"sobol_max_exponent", integer(s.sobol_max_exponent)},
+      {"smolyak_max_level", integer(s.smolyak_max_level)},
+      {"seed", integer(s.seed)},
   };
   for (const auto& [key, node] : table) {
     bool known = false;
