@@ -40,7 +40,7 @@ class UnscentedSigmaPoints {
     for (int i = 0; i < N; ++i)
       if (angles.is_angle[static_cast<std::size_t>(i)])
         for (int j = 0; j < kCount; ++j)
-          points(i, j) = model::wrap_angle(points(i, j));
+          points(i, j) = wrapped(points(i, j));
     return points;
   }
 

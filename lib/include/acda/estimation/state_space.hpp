@@ -33,13 +33,25 @@ struct Gaussian {
   Matrix<N> covariance = Matrix<N>::Identity();
 };
 
+/// `angle_rad` wrapped to (-pi, pi], inline for the common case of an angle already in range.
+inline double wrapped(double angle_rad) {
+  return (angle_rad > -model::kPi && angle_rad <= model::kPi) ? angle_rad : model::wrap_angle(angle_rad);
+}
+
+/// How the mean of an angle component over a weighted point set is taken.
+enum class AngleMean {
+  kCircular,  ///< atan2(sum w sin a, sum w cos a): exact on the circle, 2 trig calls per point
+  kTangent    ///< a_0 + sum w wrap(a_j - a_0) about the first point: no trig; equal to the circular mean to
+              ///< third order in the spread, for the small spreads of sigma points
+};
+
 /// a - b with angle components wrapped: the signed smallest rotation from b to a.
 template <int N>
 Vector<N> residual(const Vector<N>& a, const Vector<N>& b, const AngleComponents<N>& angles) {
   Vector<N> r = a - b;
   for (int i = 0; i < N; ++i)
     if (angles.is_angle[static_cast<std::size_t>(i)])
-      r[i] = model::wrap_angle(r[i]);
+      r[i] = wrapped(r[i]);
   return r;
 }
 
@@ -49,21 +61,29 @@ Vector<N> add(const Vector<N>& x, const Vector<N>& step, const AngleComponents<N
   Vector<N> sum = x + step;
   for (int i = 0; i < N; ++i)
     if (angles.is_angle[static_cast<std::size_t>(i)])
-      sum[i] = model::wrap_angle(sum[i]);
+      sum[i] = wrapped(sum[i]);
   return sum;
 }
 
-/// sum_j w_j x_j over the columns: linear for plain components, the circular mean for angles. Weights sum to
-/// 1 and may be negative (unscented weights).
+/// sum_j w_j x_j over the columns: linear for plain components, `angle_mean` for angles. Weights sum to 1 and
+/// may be negative (unscented weights).
 template <int N, int Count>
 Vector<N> weighted_mean(const Eigen::Matrix<double, N, Count>& points,
-                        const Eigen::Matrix<double, Count, 1>& weights, const AngleComponents<N>& angles) {
+                        const Eigen::Matrix<double, Count, 1>& weights, const AngleComponents<N>& angles,
+                        AngleMean angle_mean = AngleMean::kCircular) {
   Vector<N> mean = points * weights;
   for (int i = 0; i < N; ++i) {
     if (!angles.is_angle[static_cast<std::size_t>(i)])
       continue;
     const Eigen::Matrix<double, Count, 1> row = points.row(i).transpose();
-    mean[i] = model::circular_mean(row, weights);
+    if (angle_mean == AngleMean::kCircular) {
+      mean[i] = model::circular_mean(row, weights);
+    } else {
+      double offset = 0.0;
+      for (Eigen::Index j = 0; j < row.size(); ++j)
+        offset += weights[j] * wrapped(row[j] - row[0]);
+      mean[i] = wrapped(row[0] + offset);
+    }
   }
   return mean;
 }

@@ -91,7 +91,8 @@ class UnscentedKalmanFilter {
       predicted.covariance = prior.covariance + process_noise;
       return predicted;
     }
-    predicted.mean = weighted_mean<N, SigmaPoints::kCount>(points, rule_.mean_weights(), angles_);
+    predicted.mean =
+        weighted_mean<N, SigmaPoints::kCount>(points, rule_.mean_weights(), angles_, options_.angle_mean);
     predicted.covariance = weighted_covariance<N, SigmaPoints::kCount>(points, predicted.mean, angles_,
                                                                        rule_.covariance_weights()) +
                            process_noise;
@@ -114,7 +115,8 @@ class UnscentedKalmanFilter {
     for (int j = 0; j < kCount; ++j)
       predicted.col(j) = model.predict(Vector<N>(points.col(j)));
     const AngleComponents<M> z_angles = model.angles();
-    const Vector<M> z_mean = weighted_mean<M, kCount>(predicted, rule_.mean_weights(), z_angles);
+    const Vector<M> z_mean =
+        weighted_mean<M, kCount>(predicted, rule_.mean_weights(), z_angles, options_.angle_mean);
     const Matrix<M> pzz =
         weighted_covariance<M, kCount>(predicted, z_mean, z_angles, rule_.covariance_weights()) +
         model.noise_covariance();
@@ -140,7 +142,8 @@ class UnscentedKalmanFilter {
     const double log_det = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
     outcome.accepted = true;
     outcome.innovation_covariance = pzz;
-    outcome.log_likelihood = -0.5 * (whitened.squaredNorm() + log_det + M * std::log(2.0 * model::kPi));
+    constexpr double kLogTwoPi = 1.8378770664093453;
+    outcome.log_likelihood = -0.5 * (whitened.squaredNorm() + log_det + M * kLogTwoPi);
     ++summary_.updates;
     return outcome;
   }

@@ -3,6 +3,7 @@
 // Solver::Summary: documented defaults, validated in one place, a summary that prints itself.
 #include <string>
 
+#include "acda/estimation/state_space.hpp"
 #include "acda/uq/unscented.hpp"
 
 namespace acda::estimation {
@@ -10,6 +11,8 @@ namespace acda::estimation {
 struct UkfOptions {
   /// The sigma-point scheme: Julier with kappa = 3 - n, the paper's Step 3(a), unless set.
   uq::UnscentedOptions sigma_points;
+  /// The mean of angle components over the sigma points (state_space.hpp).
+  AngleMean angle_mean = AngleMean::kCircular;
   /// When a covariance fails its Cholesky factorisation it is symmetrised and `repair_jitter` times its
   /// largest diagonal entry is added to the diagonal, growing 100-fold per attempt, at most `repair_attempts`
   /// times; if that fails too, its eigenvalues are raised to `covariance_floor` (state units squared).
