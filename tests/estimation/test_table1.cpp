@@ -103,8 +103,18 @@ const Table& table_one() {
       model::UavState initial = data.remote_truth[0];
       initial += Eigen::Vector3d(normal(rng), normal(rng), 0.1 * normal(rng));
       for (MeasurementMode mode : {MeasurementMode::kGps, MeasurementMode::kRssi, MeasurementMode::kFused}) {
-        const auto observations =
-            testing::remote_observations(data, local_track(data, mode != MeasurementMode::kRssi));
+        const std::vector<model::UavState> local = local_track(data, mode != MeasurementMode::kRssi);
+        double local_error = 0.0;
+        for (int k = 1; k < data.steps(); ++k)
+          local_error += (local[static_cast<std::size_t>(k)] - data.local_truth[static_cast<std::size_t>(k)])
+                             .head<2>()
+                             .norm() /
+                         (data.steps() - 1);
+        if (mode != MeasurementMode::kFused)
+          errors["local ukf (own maneuver) / " +
+                 std::string(mode == MeasurementMode::kRssi ? "no gps" : "gps")]
+              .add(local_error);
+        const auto observations = testing::remote_observations(data, local);
         for (RemoteEstimator* estimator : std::initializer_list<RemoteEstimator*>{
                  &mpcm, &mpcm_matched, &mpcm_posterior, &mpcm_monte_carlo, &mpcm_unscented, &imm}) {
           const auto track = estimate_track(*estimator, initial, initial_covariance, observations, mode);

@@ -112,13 +112,8 @@ void ImmEstimator::initialize(const model::UavState& mean, const Eigen::Matrix3d
 }
 
 void ImmEstimator::step(const RemoteObservation& observation) {
-  visit_measurement<5>(
-      observation, options_.rssi, options_.gps_noise_std_m, rejected_measurements_,
-      [this](const auto& model, const auto& z) { advance(&model, &z); },
-      [this] {
-        ++predict_only_steps_;
-        advance<GpsMeasurement<5>>(nullptr, nullptr);
-      });
+  advance_with<5>(observation, options_.rssi, options_.gps_noise_std_m, rejected_measurements_,
+                  predict_only_steps_, [this](const auto* model, const auto* z) { advance(model, z); });
 }
 
 template <class Model>

@@ -122,13 +122,8 @@ Eigen::VectorXd RandomSwitchingEstimator::branch_weights(const Eigen::VectorXd& 
 }
 
 void RandomSwitchingEstimator::step(const RemoteObservation& observation) {
-  visit_measurement<3>(
-      observation, options_.rssi, options_.gps_noise_std_m, rejected_measurements_,
-      [this](const auto& model, const auto& z) { advance(&model, &z); },
-      [this] {
-        ++predict_only_steps_;
-        advance<GpsMeasurement<3>>(nullptr, nullptr);
-      });
+  advance_with<3>(observation, options_.rssi, options_.gps_noise_std_m, rejected_measurements_,
+                  predict_only_steps_, [this](const auto* model, const auto* z) { advance(model, z); });
 }
 
 template <class Model>

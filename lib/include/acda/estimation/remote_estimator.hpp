@@ -52,26 +52,32 @@ std::vector<model::UavState> estimate_track(RemoteEstimator& estimator, const mo
                                             const std::vector<RemoteObservation>& observations,
                                             MeasurementMode mode);
 
-/// The measurement update an observation calls for, handed to `update(model, z)` for the GPS, RSSI or fused
-/// model (state size N), or `nothing()` when no usable measurement is left. Non-finite GPS or RSSI values are
-/// dropped here and counted in `rejected`.
-template <int N, class Update, class Nothing>
-void visit_measurement(const RemoteObservation& observation, const RssiModel& rssi, double gps_noise_std_m,
-                       long& rejected, Update&& update, Nothing&& nothing) {
+/// One step of an estimator on state size N: calls `advance(&model, &z)` with the GPS, RSSI or fused model
+/// the observation calls for, or `advance(nullptr, nullptr)` (typed as the GPS model) when no usable
+/// measurement is left, counted in `predict_only`. Non-finite GPS or RSSI values are dropped and counted in
+/// `rejected`.
+template <int N, class Advance>
+void advance_with(const RemoteObservation& observation, const RssiModel& rssi, double gps_noise_std_m,
+                  long& rejected, long& predict_only, Advance&& advance) {
   const bool gps = observation.gps_m.has_value() && observation.gps_m->allFinite();
   const bool rssi_usable = observation.rssi_dbm.has_value() && std::isfinite(*observation.rssi_dbm);
   rejected += (observation.gps_m && !gps ? 1 : 0) + (observation.rssi_dbm && !rssi_usable ? 1 : 0);
   const GpsMeasurement<N> gps_model{gps_noise_std_m};
   const RssiMeasurement<N> rssi_model{&rssi, observation.geometry};
-  if (gps && rssi_usable)
-    update(FusedMeasurement<N>{gps_model, rssi_model},
-           Vector<3>(observation.gps_m->x(), observation.gps_m->y(), *observation.rssi_dbm));
-  else if (gps)
-    update(gps_model, Vector<2>(*observation.gps_m));
-  else if (rssi_usable)
-    update(rssi_model, Vector<1>(*observation.rssi_dbm));
-  else
-    nothing();
+  if (gps && rssi_usable) {
+    const FusedMeasurement<N> fused{gps_model, rssi_model};
+    const Vector<3> z(observation.gps_m->x(), observation.gps_m->y(), *observation.rssi_dbm);
+    advance(&fused, &z);
+  } else if (gps) {
+    const Vector<2> z = *observation.gps_m;
+    advance(&gps_model, &z);
+  } else if (rssi_usable) {
+    const Vector<1> z(*observation.rssi_dbm);
+    advance(&rssi_model, &z);
+  } else {
+    ++predict_only;
+    advance(static_cast<const GpsMeasurement<N>*>(nullptr), static_cast<const Vector<2>*>(nullptr));
+  }
 }
 
 }  // namespace acda::estimation
