@@ -1,6 +1,9 @@
 #include "acda/sim/simulator.hpp"
 
 #include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -109,32 +112,28 @@ TEST(Scenario, DefaultIsValidAndHasThePaperValues) {
 }
 
 TEST(Scenario, RejectsOutOfRangeValuesNamingTheField) {
-  auto field_of = [](const Scenario& s) {
-    try {
-      s.validate();
-    } catch (const InvalidArgument& e) {
-      return e.field();
-    }
-    return std::string("(accepted)");
+  struct Case {
+    std::function<void(Scenario&)> spoil;
+    std::string field;
   };
-  Scenario s;
-  s.step_s = 0.0;
-  EXPECT_EQ(field_of(s), "step_s");
-  s = Scenario{};
-  s.uavs[1].mobility.speed_min_mps = -3.0;
-  EXPECT_EQ(field_of(s), "uav2.mobility.speed_min_mps");
-  s = Scenario{};
-  s.uavs[0].mobility.switch_rate_per_s = 2.0;  // lambda delta > 1
-  EXPECT_EQ(field_of(s), "uav1.mobility.switch_rate_per_s");
-  s = Scenario{};
-  s.rssi_noise_std_db = 0.0;
-  EXPECT_EQ(field_of(s), "rssi_noise_std_db");
-  s = Scenario{};
-  s.uavs[0].gps.noise_std_m = -1.0;
-  EXPECT_EQ(field_of(s), "uav1.gps.noise_std_m");
-  s = Scenario{};
-  s.uavs[0].initial_state[2] = std::nan("");
-  EXPECT_EQ(field_of(s), "uav1.initial_state[2]");
+  const std::vector<Case> cases = {
+      {[](Scenario& s) { s.step_s = 0.0; }, "step_s"},
+      {[](Scenario& s) { s.uavs[1].mobility.speed_min_mps = -3.0; }, "uav2.mobility.speed_min_mps"},
+      {[](Scenario& s) { s.uavs[0].mobility.switch_rate_per_s = 2.0; }, "uav1.mobility.switch_rate_per_s"},
+      {[](Scenario& s) { s.rssi_noise_std_db = 0.0; }, "rssi_noise_std_db"},
+      {[](Scenario& s) { s.uavs[0].gps.noise_std_m = -1.0; }, "uav1.gps.noise_std_m"},
+      {[](Scenario& s) { s.uavs[0].initial_state[2] = std::nan(""); }, "uav1.initial_state[2]"},
+  };
+  for (const Case& c : cases) {
+    Scenario scenario;
+    c.spoil(scenario);
+    try {
+      scenario.validate();
+      ADD_FAILURE() << c.field << ": accepted";
+    } catch (const InvalidArgument& e) {
+      EXPECT_EQ(e.field(), c.field);
+    }
+  }
 }
 
 }  // namespace
