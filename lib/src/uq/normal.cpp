@@ -1,4 +1,4 @@
-#include <random>
+#include <boost/random/normal_distribution.hpp>
 
 #include "acda/require.hpp"
 #include "acda/uq/distributions.hpp"
@@ -24,7 +24,7 @@ double Normal::quantile(double probability) const {
 }
 
 void Normal::sample(Rng& rng, InputRow out) const {
-  std::normal_distribution<double> draw(mean_, std_);
+  boost::random::normal_distribution<double> draw(mean_, std_);  // ziggurat: ~4 ns a draw
   for (Eigen::Index j = 0; j < out.size(); ++j)
     out[j] = draw(rng);
 }
