@@ -88,20 +88,21 @@ Vector<N> weighted_mean(const Eigen::Matrix<double, N, Count>& points,
   return mean;
 }
 
-/// sum_j w_j r_j s_j^T with r_j = residual(x_j, x_mean), s_j = residual(z_j, z_mean): the (cross-)covariance
-/// of two weighted point sets of the same size (x = z gives the covariance).
-template <int N, int M, int Count>
-Eigen::Matrix<double, N, M> weighted_cross_covariance(
-    const Eigen::Matrix<double, N, Count>& x, const Vector<N>& x_mean, const AngleComponents<N>& x_angles,
-    const Eigen::Matrix<double, M, Count>& z, const Vector<M>& z_mean, const AngleComponents<M>& z_angles,
-    const Eigen::Matrix<double, Count, 1>& weights) {
-  Eigen::Matrix<double, N, Count> dx(x.rows(), x.cols());
-  Eigen::Matrix<double, M, Count> dz(z.rows(), z.cols());
-  for (Eigen::Index j = 0; j < x.cols(); ++j) {
-    dx.col(j) = residual<N>(x.col(j), x_mean, x_angles);
-    dz.col(j) = residual<M>(z.col(j), z_mean, z_angles);
-  }
-  return dx * weights.asDiagonal() * dz.transpose();
+/// The residuals residual(x_j, mean) of every column.
+template <int N, int Count>
+Eigen::Matrix<double, N, Count> residuals(const Eigen::Matrix<double, N, Count>& points,
+                                          const Vector<N>& mean, const AngleComponents<N>& angles) {
+  Eigen::Matrix<double, N, Count> d(points.rows(), points.cols());
+  for (Eigen::Index j = 0; j < points.cols(); ++j)
+    d.col(j) = residual<N>(points.col(j), mean, angles);
+  return d;
+}
+
+/// The covariance sum_j w_j r_j r_j^T of residuals r_j (columns of `residuals`).
+template <int N, int Count>
+Matrix<N> weighted_covariance(const Eigen::Matrix<double, N, Count>& residuals,
+                              const Eigen::Matrix<double, Count, 1>& weights) {
+  return residuals * weights.asDiagonal() * residuals.transpose();
 }
 
 /// The covariance sum_j w_j r_j r_j^T, r_j = residual(x_j, mean).
@@ -109,7 +110,7 @@ template <int N, int Count>
 Matrix<N> weighted_covariance(const Eigen::Matrix<double, N, Count>& points, const Vector<N>& mean,
                               const AngleComponents<N>& angles,
                               const Eigen::Matrix<double, Count, 1>& weights) {
-  return weighted_cross_covariance<N, N, Count>(points, mean, angles, points, mean, angles, weights);
+  return weighted_covariance<N, Count>(residuals<N, Count>(points, mean, angles), weights);
 }
 
 }  // namespace acda::estimation

@@ -117,11 +117,11 @@ class UnscentedKalmanFilter {
     const AngleComponents<M> z_angles = model.angles();
     const Vector<M> z_mean =
         weighted_mean<M, kCount>(predicted, rule_.mean_weights(), z_angles, options_.angle_mean);
+    const Eigen::Matrix<double, M, kCount> dz = residuals<M, kCount>(predicted, z_mean, z_angles);
+    const Eigen::Matrix<double, N, kCount> dx = residuals<N, kCount>(points, estimate.mean, angles_);
     const Matrix<M> pzz =
-        weighted_covariance<M, kCount>(predicted, z_mean, z_angles, rule_.covariance_weights()) +
-        model.noise_covariance();
-    const Eigen::Matrix<double, N, M> pxz = weighted_cross_covariance<N, M, kCount>(
-        points, estimate.mean, angles_, predicted, z_mean, z_angles, rule_.covariance_weights());
+        weighted_covariance<M, kCount>(dz, rule_.covariance_weights()) + model.noise_covariance();
+    const Eigen::Matrix<double, N, M> pxz = dx * rule_.covariance_weights().asDiagonal() * dz.transpose();
     const Eigen::LLT<Matrix<M>> llt(pzz);
     if (!predicted.allFinite() || llt.info() != Eigen::Success) {
       ++summary_.rejected_updates;
