@@ -4,6 +4,11 @@
 
 namespace acda::control {
 
+double rate_towards(double target_heading_rad, double heading_rad, double uav_turn_rate_radps,
+                    double step_s) {
+  return model::angle_difference(target_heading_rad, heading_rad) / step_s - uav_turn_rate_radps;
+}
+
 double OracleController::command(const ControllerInput& input) {
   const model::UavState own_next =
       model::step_smooth_turn(input.own_true_state, input.own_maneuver, input.step_s);
@@ -11,9 +16,8 @@ double OracleController::command(const ControllerInput& input) {
       model::step_smooth_turn(input.remote_true_state, input.remote_true_maneuver, input.step_s);
   const double gamma_next =
       model::optimal_antenna_heading(own_next.head<2>(), remote_next.head<2>(), environment_shift_rad_);
-  // eq. (8) solved for omega': theta[k+1] = gamma[k+1].
-  return model::angle_difference(gamma_next, input.antenna_heading_rad) / input.step_s -
-         input.own_maneuver.turn_rate_radps();
+  return rate_towards(gamma_next, input.antenna_heading_rad, input.own_maneuver.turn_rate_radps(),
+                      input.step_s);
 }
 
 }  // namespace acda::control

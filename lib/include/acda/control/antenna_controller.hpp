@@ -40,6 +40,10 @@ class AntennaController {
   virtual double command(const ControllerInput& input) = 0;
 };
 
+/// The motor rate that brings an antenna at `heading_rad` onto `target_heading_rad` one step later while its
+/// UAV turns at `uav_turn_rate_radps`: eq. (8) solved for omega' (before the motor limit).
+double rate_towards(double target_heading_rad, double heading_rad, double uav_turn_rate_radps, double step_s);
+
 /// Keeps the antenna's rate at zero: its heading then turns with the UAV (eq. 8).
 class HoldHeadingController final : public AntennaController {
  public:

@@ -1,0 +1,125 @@
+#pragma once
+// The paper's controller (Section III): RSSI-model learning, remote-state estimation and policy iteration on
+// the value function of eq. (25), all on one UAV's own observations (decentralised; the truth fields of
+// ControllerInput are never read). The paper's sequence within one realisation:
+//   learning phase (t < learning_duration_s, Section III-A): GPS is used; the own state comes from the local
+//     UKF (own GPS + known maneuver), the remote's from the MPCM-UKF on its GPS; every step feeds the fitter
+//     a sample (estimated positions, own antenna heading, measured RSSI) and the policy uses the model
+//     learned so far (eq. 26's z_{j,R});
+//   control phase (Section III-B): the learned model is frozen and also drives the remote estimator's RSSI
+//     measurement: `fused` uses GPS and RSSI, `rssi` is GPS-denied (own GPS and the remote's ignored: the own
+//     state is dead-reckoned from the known maneuver, the remote's tracked from RSSI alone).
+// GPS-denied windows of the scenario remove GPS from the observations whatever the phase.
+// Identifiability (learning/rssi_model.hpp): an antenna held at its estimated optimum excites theta_env and
+// G_min little. `probe_amplitude_rad` > 0 adds a probing sweep during the learning phase: the policy
+// maximises the value of pointing amplitude * sin(2 pi t / period) off the predicted optimum (off by
+// default).
+//
+// The fitter and the policy optimiser are handed in (solvers/ implement them); each controller owns its
+// own, so controllers of different realisations share no mutable state.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "acda/control/antenna_controller.hpp"
+#include "acda/control/policy_iteration.hpp"
+#include "acda/control/value_function.hpp"
+#include "acda/estimation/local_filter.hpp"
+#include "acda/estimation/remote_estimator.hpp"
+#include "acda/estimation/switching_estimator.hpp"
+#include "acda/learning/environment_fitter.hpp"
+
+namespace acda::control {
+
+struct LearnedControllerOptions {
+  /// What the remote estimator uses after the learning phase: kFused (RL-fusion) or kRssi (RL-RSSI,
+  /// GPS-denied). kGps is allowed (GPS only, no RSSI in the estimate).
+  estimation::MeasurementMode mode_after_learning = estimation::MeasurementMode::kFused;
+  double learning_duration_s = 15.0;             ///< >= 0; the first third of Table II's 45 s.
+  double probe_amplitude_rad = 0.0;              ///< >= 0, < pi/2; the probing sweep of the learning phase.
+  double probe_period_s = 7.0;                   ///< > 0.
+  double rate_limit_radps = 1.5707963267948966;  ///< the motor limit, the policy search's range, > 0.
+  double rssi_noise_std_db = 2.0;                ///< assumed by the remote estimator's RSSI update, > 0.
+  ValueFunctionOptions value;
+  PolicyIterationOptions policy_iteration;
+  /// The remote estimator (its `mobility` holds the remote's pdfs; `rssi` is replaced by the learned model).
+  /// Default: moment-matched covariance and posterior branch weights, the configuration that reproduces
+  /// Table I's ordering (tests/estimation/test_table1.cpp); the paper's eq. (24) + prior weights is
+  /// selectable.
+  estimation::SwitchingEstimatorOptions remote_estimator = default_remote_estimator();
+  estimation::LocalFilterOptions local_filter;
+  /// Throws InvalidArgument naming the field and its range.
+  void validate(const std::string& prefix = "controller.") const;
+  static estimation::SwitchingEstimatorOptions default_remote_estimator();
+};
+
+/// One step of a learned controller, for Figs. 5, 6 and 8.
+struct LearnedControlStep {
+  int step = 0;
+  double time_s = 0.0;
+  bool learning = true;      ///< in the learning phase.
+  bool initialized = false;  ///< the estimators had their two first fixes (else the command holds).
+  bool gps_used = false;
+  learning::EnvironmentParameters parameters;  ///< the learned model after this step's update.
+  learning::FitTermination fit = learning::FitTermination::waiting_for_samples;
+  model::UavState local_estimate = model::UavState::Zero();
+  model::UavState remote_estimate = model::UavState::Zero();
+  double derived_optimal_heading_rad = 0.0;  ///< gamma at step k from the estimates and the learned shift.
+  double commanded_rate_radps = 0.0;
+  PolicyIterationTermination policy = PolicyIterationTermination::converged;
+  int policy_iterations = 0;
+  int value_evaluations = 0;
+};
+
+struct LearnedControllerTotals {
+  long steps = 0;
+  long held_steps = 0;            ///< not yet initialised, or a non-finite input: the world heading held.
+  long non_finite_commands = 0;   ///< replaced by the hold command.
+  long policy_not_converged = 0;  ///< steps whose policy iteration hit its cap.
+  long optimizer_failures = 0;
+};
+
+class LearnedController final : public AntennaController {
+ public:
+  /// Validates `options`; `fitter` and `optimizer` must not be null. The value function's RSSI model is the
+  /// fitter's (`fitter->setup().model`), its remote mobility `options.remote_estimator.mobility`.
+  LearnedController(LearnedControllerOptions options, std::unique_ptr<learning::EnvironmentFitter> fitter,
+                    std::unique_ptr<PolicyOptimizer> optimizer);
+
+  std::string name() const override;  ///< "learned-fused", "learned-rssi", "learned-gps".
+  void reset() override;
+  double command(const ControllerInput& input) override;
+
+  const std::vector<LearnedControlStep>& trace() const { return trace_; }
+  const LearnedControllerTotals& totals() const { return totals_; }
+  const learning::EnvironmentFitter& fitter() const { return *fitter_; }
+  const LookAheadValueFunction& value_function() const { return value_; }
+
+ private:
+  struct Fix {
+    Eigen::Vector2d own_m, remote_m;
+    model::Maneuver own_maneuver;
+  };
+  bool initialize(const std::optional<Eigen::Vector2d>& own_gps,
+                  const std::optional<Eigen::Vector2d>& remote_gps, const ControllerInput& input);
+  void start_control_phase();
+  estimation::RemoteObservation observation(const std::optional<Eigen::Vector2d>& remote_gps,
+                                            const ControllerInput& input) const;
+  double hold(const ControllerInput& input, LearnedControlStep& record);
+
+  LearnedControllerOptions options_;
+  std::unique_ptr<learning::EnvironmentFitter> fitter_;
+  std::unique_ptr<PolicyOptimizer> optimizer_;
+  LookAheadValueFunction value_;
+  estimation::LocalUavFilter local_;
+  std::unique_ptr<estimation::RandomSwitchingEstimator> remote_;
+  std::optional<Fix> first_fix_;
+  bool initialized_ = false, control_phase_ = false;
+  model::Maneuver previous_own_maneuver_;
+  double previous_rate_radps_ = 0.0;
+  std::vector<LearnedControlStep> trace_;
+  LearnedControllerTotals totals_;
+};
+
+}  // namespace acda::control

@@ -1,0 +1,79 @@
+#pragma once
+// Experiments over many realisations (Section V, Table II): R realisations with seeds s..s+R-1 of several
+// controllers ("arms") on the same seeds, so that their metrics are paired. Every realisation gets freshly
+// made controllers: its result depends on its seed alone, and realisations share no mutable state (they
+// may run in any order, or in parallel).
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "acda/control/antenna_controller.hpp"
+#include "acda/sim/metrics.hpp"
+#include "acda/sim/scenario.hpp"
+#include "acda/sim/simulator.hpp"
+
+namespace acda::sim {
+
+/// Makes the controller of UAV `uav` (0 or 1) for one realisation of `scenario`.
+using ControllerFactory =
+    std::function<std::unique_ptr<control::AntennaController>(const Scenario& scenario, int uav)>;
+
+/// One controller design, run on both UAVs (each UAV its own instance).
+struct ExperimentArm {
+  std::string name;
+  ControllerFactory make;
+};
+
+struct ExperimentOptions {
+  std::uint64_t first_seed = 1;
+  int realizations = 10;      ///< R, >= 1 (the paper: 10).
+  int metrics_from_step = 0;  ///< the metrics average steps [from, K), >= 0.
+  void validate(const std::string& prefix = "experiment.") const;
+};
+
+/// One realisation with its controllers, which keep what they recorded (traces of learned controllers).
+struct RealizationRun {
+  Realization realization;
+  std::array<std::unique_ptr<control::AntennaController>, kUavCount> controllers;
+};
+RealizationRun run_realization(const Scenario& scenario, const ExperimentArm& arm, std::uint64_t seed);
+
+struct MeanWithError {
+  double mean = 0.0;
+  double standard_error = 0.0;  ///< of the mean: sample standard deviation / sqrt(R); 0 for R = 1.
+};
+MeanWithError mean_with_error(const std::vector<double>& values);
+
+struct ArmSummary {
+  std::string name;
+  MeanWithError rssi_true_dbm;
+  std::array<MeanWithError, kUavCount> rssi_measured_dbm;
+  std::array<MeanWithError, kUavCount> antenna_error_rad;
+  MeanWithError antenna_error_both_rad;  ///< of the per-realisation mean over both UAVs.
+};
+
+struct ExperimentResult {
+  std::vector<std::string> arms;
+  std::vector<std::uint64_t> seeds;
+  std::vector<std::vector<RealizationMetrics>> metrics;  ///< [arm][realisation]
+  std::vector<ArmSummary> summaries;                     ///< [arm]
+  double time_s = 0.0;
+
+  /// Arm a's mean noise-free RSSI minus arm b's, realisation by realisation (paired), with its error.
+  MeanWithError paired_rssi_difference(std::size_t a, std::size_t b) const;
+  std::string report() const;  ///< a table, one line per arm.
+};
+std::ostream& operator<<(std::ostream& out, const ExperimentResult& result);
+
+/// Called after each realisation of each arm: (completed, total).
+using ExperimentProgress = std::function<void(int completed, int total)>;
+
+/// Runs every arm on seeds first_seed .. first_seed + R - 1. Validates the scenario and the options.
+ExperimentResult run_experiment(const Scenario& scenario, const std::vector<ExperimentArm>& arms,
+                                const ExperimentOptions& options, const ExperimentProgress& progress = {});
+
+}  // namespace acda::sim

@@ -1,0 +1,231 @@
+#include "acda/control/learned_controller.hpp"
+
+#include <cmath>
+#include <utility>
+
+#include "acda/model/angles.hpp"
+#include "acda/model/link.hpp"
+#include "acda/require.hpp"
+
+namespace acda::control {
+
+namespace {
+
+std::optional<Eigen::Vector2d> usable(const std::optional<Eigen::Vector2d>& fix, bool allowed) {
+  return allowed && fix && fix->allFinite() ? fix : std::nullopt;
+}
+
+/// The learned model in the estimator's form; the remote antenna at its optimum (shift 0, and the geometry
+/// points it along the line of sight).
+estimation::RssiModel estimator_rssi_model(const learning::RssiModel& model,
+                                           const learning::EnvironmentParameters& parameters,
+                                           double noise_std_db) {
+  estimation::RssiModel rssi;
+  rssi.link = model.link;
+  rssi.local_antenna = model.own_antenna(parameters);
+  rssi.remote_antenna = model.remote_antenna;
+  rssi.remote_antenna.environment_shift_rad = 0.0;
+  if (model.remote_model == learning::RemoteAntennaModel::same_type) {
+    rssi.remote_antenna.pattern.gain_max_dbi = parameters.gain_max_dbi;
+    rssi.remote_antenna.pattern.gain_min_dbi = parameters.gain_min_dbi;
+  }
+  rssi.noise_std_db = noise_std_db;
+  return rssi;
+}
+
+}  // namespace
+
+estimation::SwitchingEstimatorOptions LearnedControllerOptions::default_remote_estimator() {
+  estimation::SwitchingEstimatorOptions options;
+  options.covariance_mixing = estimation::CovarianceMixing::kMomentMatched;
+  options.branch_weighting = estimation::BranchWeighting::kPosterior;
+  return options;
+}
+
+void LearnedControllerOptions::validate(const std::string& prefix) const {
+  require_non_negative(prefix + "learning_duration_s", learning_duration_s);
+  if (!(probe_amplitude_rad >= 0.0 && probe_amplitude_rad < 0.5 * model::kPi))
+    throw InvalidArgument(prefix + "probe_amplitude_rad", to_text(probe_amplitude_rad),
+                          "must be in [0, pi/2)");
+  require_positive(prefix + "probe_period_s", probe_period_s);
+  require_positive(prefix + "rate_limit_radps", rate_limit_radps);
+  require_positive(prefix + "rssi_noise_std_db", rssi_noise_std_db);
+  value.validate(prefix + "value.", remote_estimator.mobility);
+  policy_iteration.validate(prefix + "policy_iteration.");
+  remote_estimator.validate(prefix + "remote_estimator.");
+  local_filter.validate(prefix + "local_filter.");
+}
+
+LearnedController::LearnedController(LearnedControllerOptions options,
+                                     std::unique_ptr<learning::EnvironmentFitter> fitter,
+                                     std::unique_ptr<PolicyOptimizer> optimizer)
+    : options_((options.validate(), std::move(options))),
+      fitter_(fitter ? std::move(fitter) : throw InvalidArgument("fitter", "null", "must be given")),
+      optimizer_(optimizer ? std::move(optimizer)
+                           : throw InvalidArgument("optimizer", "null", "must be given")),
+      value_(options_.value, fitter_->setup().model, options_.remote_estimator.mobility),
+      local_(options_.local_filter) {
+  reset();
+}
+
+std::string LearnedController::name() const {
+  return "learned-" + estimation::to_string(options_.mode_after_learning);
+}
+
+void LearnedController::reset() {
+  fitter_->reset(fitter_->setup().initial_guess);
+  remote_ = std::make_unique<estimation::RandomSwitchingEstimator>(options_.remote_estimator);
+  local_ = estimation::LocalUavFilter(options_.local_filter);
+  first_fix_.reset();
+  initialized_ = control_phase_ = false;
+  previous_rate_radps_ = 0.0;
+  trace_.clear();
+  totals_ = {};
+}
+
+bool LearnedController::initialize(const std::optional<Eigen::Vector2d>& own_gps,
+                                   const std::optional<Eigen::Vector2d>& remote_gps,
+                                   const ControllerInput& input) {
+  if (!own_gps || !remote_gps) {
+    first_fix_.reset();  // the two fixes must be consecutive
+    return false;
+  }
+  if (!first_fix_) {
+    first_fix_ = Fix{*own_gps, *remote_gps, input.own_maneuver};
+    return false;
+  }
+  // Headings from two consecutive fixes (eq. 4: the position moves along the heading at the step's start).
+  const double dt = input.step_s;
+  const double gps_var = options_.local_filter.gps_noise_std_m * options_.local_filter.gps_noise_std_m;
+  const auto heading_variance = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+    const double travelled = std::max((to - from).norm(), 1.0);
+    return 2.0 * gps_var / (travelled * travelled);
+  };
+  const double own_heading =
+      model::wrap_angle(model::optimal_antenna_heading(first_fix_->own_m, *own_gps, 0.0) +
+                        first_fix_->own_maneuver.turn_rate_radps() * dt);
+  local_.initialize(
+      model::UavState(own_gps->x(), own_gps->y(), own_heading),
+      Eigen::Vector3d(gps_var, gps_var, heading_variance(first_fix_->own_m, *own_gps)).asDiagonal());
+  const model::MobilityModel& remote = options_.remote_estimator.mobility;
+  const double turn_std =
+      0.5 * (remote.speed_min_mps + remote.speed_max_mps) * remote.curvature_std_per_m * dt;
+  remote_->initialize(
+      model::UavState(remote_gps->x(), remote_gps->y(),
+                      model::optimal_antenna_heading(first_fix_->remote_m, *remote_gps, 0.0)),
+      Eigen::Vector3d(gps_var, gps_var,
+                      heading_variance(first_fix_->remote_m, *remote_gps) + turn_std * turn_std)
+          .asDiagonal());
+  return true;
+}
+
+void LearnedController::start_control_phase() {
+  control_phase_ = true;
+  estimation::SwitchingEstimatorOptions estimator = options_.remote_estimator;
+  estimator.rssi =
+      estimator_rssi_model(fitter_->setup().model, fitter_->parameters(), options_.rssi_noise_std_db);
+  auto next = std::make_unique<estimation::RandomSwitchingEstimator>(estimator);
+  next->initialize(remote_->state(), remote_->covariance());
+  remote_ = std::move(next);
+}
+
+estimation::RemoteObservation LearnedController::observation(const std::optional<Eigen::Vector2d>& remote_gps,
+                                                             const ControllerInput& input) const {
+  estimation::RemoteObservation o;
+  o.gps_m = remote_gps;
+  if (std::isfinite(input.rssi_measured_dbm))
+    o.rssi_dbm = input.rssi_measured_dbm;
+  // The remote antenna is assumed at its optimum: along the line of sight from where the remote should be.
+  const model::UavState remote_predicted =
+      model::step_smooth_turn(remote_->state(), remote_->last_previous_maneuver(), input.step_s);
+  o.geometry = {local_.state().head<2>(), input.antenna_heading_rad,
+                model::optimal_antenna_heading(remote_predicted.head<2>(), local_.state().head<2>(), 0.0)};
+  return restrict_to(o, control_phase_ ? options_.mode_after_learning : estimation::MeasurementMode::kGps);
+}
+
+double LearnedController::hold(const ControllerInput& input, LearnedControlStep& record) {
+  ++totals_.held_steps;
+  const double turn_rate = input.own_maneuver.turn_rate_radps();
+  record.commanded_rate_radps = std::isfinite(turn_rate) ? -turn_rate : 0.0;
+  previous_rate_radps_ = 0.0;
+  trace_.push_back(record);
+  return record.commanded_rate_radps;
+}
+
+double LearnedController::command(const ControllerInput& input) {
+  ++totals_.steps;
+  LearnedControlStep record;
+  record.step = input.step;
+  record.time_s = input.time_s;
+  record.learning = input.time_s < options_.learning_duration_s;
+  if (!record.learning && !control_phase_ && initialized_)
+    start_control_phase();
+  const bool gps_allowed =
+      record.learning || options_.mode_after_learning != estimation::MeasurementMode::kRssi;
+  const auto own_gps = usable(input.own_gps_m, gps_allowed);
+  const auto remote_gps = usable(input.remote_gps_m, gps_allowed);
+  record.gps_used = own_gps.has_value();
+  const bool finite_input = std::isfinite(input.antenna_heading_rad) &&
+                            std::isfinite(input.own_maneuver.turn_rate_radps()) && input.step_s > 0.0;
+  if (!finite_input)
+    return hold(input, record);
+
+  if (!initialized_) {
+    initialized_ = initialize(own_gps, remote_gps, input);
+    if (!initialized_)
+      return hold(input, record);
+    if (!record.learning)
+      start_control_phase();
+  } else {
+    local_.step(previous_own_maneuver_, own_gps);
+    remote_->step(observation(remote_gps, input));
+  }
+  previous_own_maneuver_ = input.own_maneuver;
+  record.initialized = true;
+  record.local_estimate = local_.state();
+  record.remote_estimate = remote_->state();
+
+  if (record.learning && std::isfinite(input.rssi_measured_dbm)) {
+    learning::RssiSample sample;
+    sample.own_position_m = local_.state().head<2>();
+    sample.remote_position_m = remote_->state().head<2>();
+    sample.own_antenna_heading_rad = input.antenna_heading_rad;
+    sample.rssi_dbm = input.rssi_measured_dbm;
+    record.fit = fitter_->update(sample).termination;
+  }
+  record.parameters = fitter_->parameters();
+
+  ValueInputs inputs;
+  inputs.local_state = local_.state();
+  inputs.local_maneuver = input.own_maneuver;
+  inputs.local_antenna_heading_rad = input.antenna_heading_rad;
+  inputs.remote_state = remote_->state();
+  inputs.remote_maneuver = remote_->last_previous_maneuver();
+  inputs.own_parameters = record.parameters;
+  if (record.learning && options_.probe_amplitude_rad > 0.0)
+    inputs.aim_offset_rad =
+        options_.probe_amplitude_rad *
+        std::sin(2.0 * model::kPi * (input.time_s + input.step_s) / options_.probe_period_s);
+  if (!inputs.local_state.allFinite() || !inputs.remote_state.allFinite())
+    return hold(input, record);
+  const PreparedValue value = value_.prepare(inputs);
+  record.derived_optimal_heading_rad = value.optimal_heading_now_rad();
+  const PolicyIterationSummary policy =
+      iterate_policy(value.objective(), *optimizer_, options_.rate_limit_radps, previous_rate_radps_,
+                     options_.policy_iteration);
+  record.policy = policy.termination;
+  record.policy_iterations = policy.iterations;
+  record.value_evaluations = policy.evaluations;
+  totals_.policy_not_converged += policy.termination == PolicyIterationTermination::converged ? 0 : 1;
+  totals_.optimizer_failures += policy.optimizer_failures;
+  if (!std::isfinite(policy.rate_radps)) {
+    ++totals_.non_finite_commands;
+    return hold(input, record);
+  }
+  record.commanded_rate_radps = policy.rate_radps;
+  previous_rate_radps_ = policy.rate_radps;
+  trace_.push_back(record);
+  return policy.rate_radps;
+}
+
+}  // namespace acda::control

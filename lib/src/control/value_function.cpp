@@ -1,0 +1,145 @@
+#include "acda/control/value_function.hpp"
+
+#include <cmath>
+#include <utility>
+
+#include "acda/model/link.hpp"
+#include "acda/require.hpp"
+#include "acda/uq/distributions.hpp"
+#include "acda/uq/mpcm.hpp"
+
+namespace acda::control {
+
+const char* to_string(SwitchProbability form) {
+  return form == SwitchProbability::paper ? "paper" : "exact";
+}
+
+uq::JointDistribution new_maneuver_distribution(const model::MobilityModel& mobility) {
+  return uq::JointDistribution(
+      {std::make_shared<uq::Uniform>(mobility.speed_min_mps, mobility.speed_max_mps),
+       std::make_shared<uq::Normal>(mobility.curvature_mean_per_m, mobility.curvature_std_per_m)},
+      {"speed_mps", "curvature_per_m"});
+}
+
+namespace {
+
+double switch_probability_of(SwitchProbability form, const model::MobilityModel& mobility, double step_s) {
+  return form == SwitchProbability::paper ? mobility.switch_probability(step_s)
+                                          : mobility.switch_probability_exact(step_s);
+}
+
+std::shared_ptr<const uq::PointSetBackend> backend_or_default(
+    const std::shared_ptr<const uq::PointSetBackend>& backend) {
+  if (backend)
+    return backend;
+  uq::MpcmOptions mpcm;
+  mpcm.default_points = 3;
+  return std::make_shared<uq::MpcmBackend>(mpcm);
+}
+
+}  // namespace
+
+void ValueFunctionOptions::validate(const std::string& prefix,
+                                    const model::MobilityModel& remote_mobility) const {
+  window.validate(prefix + "window.");
+  remote_mobility.validate(prefix + "remote_mobility.");
+  const double p = switch_probability_of(switch_probability, remote_mobility, window.step_s);
+  if (!(p >= 0.0 && p <= 1.0))
+    throw InvalidArgument(prefix + "remote_mobility.switch_rate_per_s",
+                          to_text(remote_mobility.switch_rate_per_s),
+                          "switch_rate_per_s * window.step_s must be in [0, 1] (eq. 21)");
+}
+
+LookAheadValueFunction::LookAheadValueFunction(ValueFunctionOptions options, learning::RssiModel model,
+                                               model::MobilityModel remote_mobility)
+    : options_(std::move(options)), model_(std::move(model)), remote_mobility_(remote_mobility) {
+  options_.validate("value_function.", remote_mobility_);
+  model_.validate("value_function.model.");
+  const auto backend = backend_or_default(options_.backend);
+  new_maneuvers_ = backend->generate(new_maneuver_distribution(remote_mobility_));
+  point_set_name_ = backend->name();
+  switch_probability_ =
+      switch_probability_of(options_.switch_probability, remote_mobility_, options_.window.step_s);
+}
+
+PreparedValue LookAheadValueFunction::prepare(const ValueInputs& in) const {
+  const model::LookAheadWindow& w = options_.window;
+  const int n = w.steps;
+  PreparedValue value;
+  value.model_ = &model_;
+  value.parameters_ = in.own_parameters;
+  value.antenna_heading_rad_ = in.local_antenna_heading_rad;
+  value.local_turn_rate_radps_ = in.local_maneuver.turn_rate_radps();
+
+  std::vector<model::UavState> local(static_cast<std::size_t>(n) + 1), remote(local.size());
+  local[0] = in.local_state;
+  remote[0] = in.remote_state;
+  for (std::size_t l = 1; l < local.size(); ++l) {
+    local[l] = model::step_smooth_turn(local[l - 1], in.local_maneuver, w.step_s, w.integrator);
+    remote[l] = model::step_smooth_turn(remote[l - 1], in.remote_maneuver, w.step_s, w.integrator);
+  }
+  std::vector<double> discount(local.size(), 1.0);
+  for (std::size_t l = 1; l < local.size(); ++l)
+    discount[l] = discount[l - 1] * w.discount;
+
+  const auto add_term = [&](std::size_t l, const model::UavState& remote_state, double weight) {
+    learning::RssiSample sample;  // remote heading empty: the remote antenna is at its optimum (u_2^*)
+    sample.own_position_m = local[l].head<2>();
+    sample.remote_position_m = remote_state.head<2>();
+    PreparedValue::Term term{model_.prepare(sample), weight * discount[l], static_cast<double>(l) * w.step_s};
+    term.sample.line_of_sight_rad -= in.aim_offset_rad;
+    value.terms_.push_back(term);
+  };
+  const double p = switch_probability_;
+  // Branches whose remote has not switched by step l share the no-switch position there: one term of
+  // weight (1 - P)^l.
+  for (std::size_t l = 0; l < local.size(); ++l)
+    add_term(l, remote[l], std::pow(1.0 - p, static_cast<double>(l)));
+  // A first switch at transition s (probability (1 - P)^s P), new maneuver j of the point set.
+  for (int s = 0; s < n && p > 0.0; ++s) {
+    const double branch = std::pow(1.0 - p, s) * p;
+    for (Eigen::Index j = 0; j < new_maneuvers_.size(); ++j) {
+      const model::Maneuver maneuver{new_maneuvers_.points(0, j), new_maneuvers_.points(1, j)};
+      model::UavState state = remote[static_cast<std::size_t>(s)];
+      for (int l = s + 1; l <= n; ++l) {
+        state = model::step_smooth_turn(state, maneuver, w.step_s, w.integrator);
+        add_term(static_cast<std::size_t>(l), state, branch * new_maneuvers_.weights[j]);
+      }
+    }
+  }
+  value.optimal_heading_now_rad_ = model::optimal_antenna_heading(
+      in.local_state.head<2>(), in.remote_state.head<2>(), in.own_parameters.environment_shift_rad);
+  return value;
+}
+
+double PreparedValue::evaluate(double rate_radps, double* derivative) const {
+  const double heading_rate = rate_radps + local_turn_rate_radps_;
+  double sum = 0.0, slope = 0.0;
+  Eigen::RowVector3d jacobian;
+  for (const Term& term : terms_) {
+    learning::PreparedSample sample = term.sample;
+    sample.own_antenna_heading_rad = antenna_heading_rad_ + term.heading_steps * heading_rate;
+    sum += term.weight * model_->predict_rssi_dbm(parameters_, sample, derivative ? &jacobian : nullptr);
+    // dz/dtheta = -dz/d(offset) = -dz/d(theta_env); dtheta/du = l delta.
+    if (derivative)
+      slope -= term.weight * jacobian[2] * term.heading_steps;
+  }
+  if (derivative)
+    *derivative = slope;
+  return sum;
+}
+
+double PreparedValue::value(double rate_radps) const {
+  return evaluate(rate_radps, nullptr);
+}
+
+double PreparedValue::value_and_derivative(double rate_radps, double& derivative) const {
+  return evaluate(rate_radps, &derivative);
+}
+
+ScalarObjective PreparedValue::objective() const {
+  return {[this](double u) { return value(u); },
+          [this](double u, double& derivative) { return value_and_derivative(u, derivative); }};
+}
+
+}  // namespace acda::control

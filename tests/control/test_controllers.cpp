@@ -1,0 +1,114 @@
+// The decentralised controllers never command NaN, whatever is missing or non-finite in their measurements.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "acda/control/golden_section_optimizer.hpp"
+#include "acda/control/gps_alignment_controller.hpp"
+#include "acda/control/learned_controller.hpp"
+
+namespace acda::control {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// A fitter that keeps its first guess: the controller's plumbing without a solver back-end.
+class KeepGuessFitter final : public learning::EnvironmentFitter {
+ public:
+  KeepGuessFitter() : EnvironmentFitter(learning::FitSetup{}, 3, 3) {}
+  std::string name() const override { return "keep-guess"; }
+
+ private:
+  void fit(std::span<const learning::PreparedSample>, Eigen::Vector3d&,
+           learning::FitSummary& summary) override {
+    summary.termination = learning::FitTermination::converged;
+  }
+};
+
+ControllerInput input_at(int k) {
+  ControllerInput in;
+  in.step = k;
+  in.time_s = k;
+  in.own_gps_m = Eigen::Vector2d(12.0 * k, 0.0);
+  in.remote_gps_m = Eigen::Vector2d(40.0 + 12.0 * k, 5.0);
+  in.rssi_measured_dbm = -40.0;
+  in.own_maneuver = {12.0, 0.0};
+  in.antenna_heading_rad = 0.1;
+  // Truth fields deliberately absurd: a decentralised controller must not read them.
+  in.own_true_state = model::UavState::Constant(kNaN);
+  in.remote_true_state = model::UavState::Constant(kNaN);
+  return in;
+}
+
+std::unique_ptr<LearnedController> learned(estimation::MeasurementMode mode) {
+  LearnedControllerOptions options;
+  options.mode_after_learning = mode;
+  options.learning_duration_s = 5.0;
+  options.probe_amplitude_rad = 0.2;
+  return std::make_unique<LearnedController>(options, std::make_unique<KeepGuessFitter>(),
+                                             std::make_unique<GoldenSectionOptimizer>());
+}
+
+TEST(Controllers, NeverCommandNaNUnderNaNOrMissingMeasurements) {
+  auto rssi = learned(estimation::MeasurementMode::kRssi);
+  auto fused = learned(estimation::MeasurementMode::kFused);
+  GpsAlignmentController alignment;
+  for (AntennaController* controller :
+       std::initializer_list<AntennaController*>{rssi.get(), fused.get(), &alignment}) {
+    controller->reset();
+    for (int k = 0; k < 20; ++k) {
+      ControllerInput in = input_at(k);
+      switch (k % 5) {
+        case 1:
+          in.own_gps_m = Eigen::Vector2d(kNaN, 0.0);
+          break;
+        case 2:
+          in.remote_gps_m.reset();
+          break;
+        case 3:
+          in.rssi_measured_dbm = kNaN;
+          break;
+        case 4:
+          in.own_gps_m.reset();
+          in.remote_gps_m = Eigen::Vector2d(kNaN, kNaN);
+          in.rssi_measured_dbm = kNaN;
+          break;
+        default:
+          break;
+      }
+      const double command = controller->command(in);
+      EXPECT_TRUE(std::isfinite(command)) << controller->name() << " step " << k;
+    }
+  }
+  EXPECT_GT(fused->totals().held_steps, 0);
+  EXPECT_EQ(fused->trace().size(), 20u);
+}
+
+TEST(Controllers, LearnedHoldsUntilItHasTwoConsecutiveFixes) {
+  auto controller = learned(estimation::MeasurementMode::kFused);
+  ControllerInput in = input_at(0);
+  in.own_maneuver = {12.0, 0.01};
+  EXPECT_DOUBLE_EQ(controller->command(in), -0.12);  // keeps its world heading
+  EXPECT_FALSE(controller->trace().back().initialized);
+  EXPECT_TRUE(std::isfinite(controller->command(input_at(1))));
+  EXPECT_TRUE(controller->trace().back().initialized);
+}
+
+TEST(Controllers, GpsAlignmentPointsAtTheRemoteGps) {
+  GpsAlignmentController alignment;
+  ControllerInput in = input_at(0);
+  in.antenna_heading_rad = 0.0;
+  in.remote_gps_m = Eigen::Vector2d(10.0, 10.0);
+  in.own_gps_m = Eigen::Vector2d(0.0, 0.0);
+  in.own_maneuver = {10.0, 0.0};
+  EXPECT_NEAR(alignment.command(in), 0.25 * 3.14159265358979323846, 1e-12);
+}
+
+TEST(Controllers, NamesSayTheMeasurements) {
+  EXPECT_EQ(learned(estimation::MeasurementMode::kRssi)->name(), "learned-rssi");
+  EXPECT_EQ(learned(estimation::MeasurementMode::kFused)->name(), "learned-fused");
+}
+
+}  // namespace
+}  // namespace acda::control

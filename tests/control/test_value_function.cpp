@@ -1,0 +1,127 @@
+// The value function of eq. (25) against a brute-force Monte Carlo expectation of the same mapping (the
+// at-most-one-switch law of the header, the RSSI from model::rssi_dbm, an implementation independent of
+// learning::RssiModel), and its derivative against a central difference.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <boost/random/normal_distribution.hpp>
+#include <boost/random/uniform_real_distribution.hpp>
+
+#include "acda/control/value_function.hpp"
+#include "acda/error.hpp"
+#include "acda/model/link.hpp"
+#include "acda/uq/mpcm.hpp"
+
+namespace acda::control {
+namespace {
+
+learning::RssiModel same_type_model() {
+  learning::RssiModel model;
+  model.remote_model = learning::RemoteAntennaModel::same_type;
+  return model;
+}
+
+ValueInputs some_inputs() {
+  ValueInputs in;
+  in.local_state = model::UavState(0.0, 0.0, 0.2);
+  in.local_maneuver = {12.0, 0.01};
+  in.local_antenna_heading_rad = 0.4;
+  in.remote_state = model::UavState(40.0, 10.0, -0.5);
+  in.remote_maneuver = {13.0, -0.008};
+  in.own_parameters = {12.0, -9.0, 0.25};
+  return in;
+}
+
+/// sum_l alpha^l z_R[l] for one draw of the remote's future: the first switch at transition `first_switch`
+/// (window.steps: never) to `new_maneuver`.
+double discounted_rssi(const ValueInputs& in, const model::LookAheadWindow& w, double rate, int first_switch,
+                       const model::Maneuver& new_maneuver) {
+  const learning::RssiModel model = same_type_model();
+  const model::AntennaInEnvironment own = model.own_antenna(in.own_parameters);
+  model::AntennaInEnvironment remote = own;  // same type, at its optimum (shift 0, pointed along the LOS)
+  remote.environment_shift_rad = 0.0;
+  model::UavState local = in.local_state, far = in.remote_state;
+  double heading = in.local_antenna_heading_rad, sum = 0.0, weight = 1.0;
+  for (int l = 0; l <= w.steps; ++l) {
+    const double remote_heading = model::optimal_antenna_heading(far.head<2>(), local.head<2>(), 0.0);
+    sum += weight * model::rssi_dbm(model.link, {local.head<2>(), heading, &own},
+                                    {far.head<2>(), remote_heading, &remote});
+    weight *= w.discount;
+    heading += (rate + in.local_maneuver.turn_rate_radps()) * w.step_s;
+    local = model::step_smooth_turn(local, in.local_maneuver, w.step_s);
+    far = model::step_smooth_turn(far, l >= first_switch ? new_maneuver : in.remote_maneuver, w.step_s);
+  }
+  return sum;
+}
+
+TEST(ValueFunction, EqualsBruteForceMonteCarloOfTheSameMapping) {
+  const model::MobilityModel mobility;  // P = 0.5 per step: switching matters
+  const LookAheadValueFunction value(ValueFunctionOptions{}, same_type_model(), mobility);
+  const ValueInputs in = some_inputs();
+  const PreparedValue prepared = value.prepare(in);
+  const model::LookAheadWindow w;
+  EXPECT_EQ(prepared.terms(), static_cast<std::size_t>((w.steps + 1) + 9 * w.steps * (w.steps + 1) / 2));
+
+  Rng rng = make_stream(7, 0);
+  boost::random::uniform_real_distribution<double> unit(0.0, 1.0),
+      speed(mobility.speed_min_mps, mobility.speed_max_mps);
+  boost::random::normal_distribution<double> curvature(mobility.curvature_mean_per_m,
+                                                       mobility.curvature_std_per_m);
+  const double p = mobility.switch_probability(w.step_s);
+  for (double rate : {-0.3, 0.0, 0.2}) {
+    const int draws = 200000;
+    double sum = 0.0, squares = 0.0;
+    for (int i = 0; i < draws; ++i) {
+      int first_switch = 0;
+      while (first_switch < w.steps && unit(rng) >= p)
+        ++first_switch;
+      const double y = discounted_rssi(in, w, rate, first_switch, {speed(rng), curvature(rng)});
+      sum += y;
+      squares += y * y;
+    }
+    const double mean = sum / draws;
+    const double standard_error = std::sqrt((squares / draws - mean * mean) / (draws - 1));
+    EXPECT_NEAR(prepared.value(rate), mean, 4.0 * standard_error)
+        << "rate " << rate << ", se " << standard_error;
+  }
+}
+
+TEST(ValueFunction, NoSwitchingIsTheDeterministicSum) {
+  model::MobilityModel mobility;
+  mobility.switch_rate_per_s = 0.0;
+  const LookAheadValueFunction value(ValueFunctionOptions{}, same_type_model(), mobility);
+  const ValueInputs in = some_inputs();
+  EXPECT_NEAR(value.prepare(in).value(0.1), discounted_rssi(in, {}, 0.1, 5, {}), 1e-9);
+}
+
+TEST(ValueFunction, DerivativeMatchesCentralDifference) {
+  const LookAheadValueFunction value(ValueFunctionOptions{}, same_type_model(), model::MobilityModel{});
+  const PreparedValue prepared = value.prepare(some_inputs());
+  for (double rate : {-1.0, -0.2, 0.0, 0.3, 1.2}) {
+    double derivative = 0.0;
+    const double v = prepared.value_and_derivative(rate, derivative);
+    EXPECT_DOUBLE_EQ(v, prepared.value(rate));
+    const double h = 1e-6;
+    EXPECT_NEAR(derivative, (prepared.value(rate + h) - prepared.value(rate - h)) / (2 * h), 1e-4);
+  }
+}
+
+TEST(ValueFunction, PointSetIsBuiltOnceWithTheChosenBackend) {
+  ValueFunctionOptions options;
+  uq::MpcmOptions mpcm;
+  mpcm.default_points = 4;
+  options.backend = std::make_shared<uq::MpcmBackend>(mpcm);
+  const LookAheadValueFunction value(options, same_type_model(), model::MobilityModel{});
+  EXPECT_EQ(value.new_maneuver_points().size(), 16);
+  EXPECT_EQ(value.point_set_name(), "mpcm 4 per input");
+}
+
+TEST(ValueFunction, RejectsASwitchProbabilityAboveOne) {
+  model::MobilityModel mobility;
+  mobility.switch_rate_per_s = 2.0;
+  EXPECT_THROW(LookAheadValueFunction(ValueFunctionOptions{}, same_type_model(), mobility), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace acda::control
