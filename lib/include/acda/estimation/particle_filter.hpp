@@ -1,0 +1,107 @@
+#pragma once
+// Reference: a bootstrap particle filter (Gordon, Salmond, Smith 1993) of the remote UAV on the true
+// random-switching model, the accuracy ceiling the MPCM-UKF is measured against (issue 4). Each particle is
+// [x, y, heading, speed, curvature]. From step k-1 to k every particle
+//   - keeps its maneuver or, with the per-step switch probability (eq. 21's lambda delta, or the exact
+//     1 - exp(-lambda delta) of the simulator's Exp(lambda) durations), draws a new one from the pdfs
+//     (speed ~ U[min, max], eq. 2; curvature ~ N(mean, std^2), eq. 3); step 0's maneuver is drawn at
+//     initialize and kept over the first step, as in the simulator;
+//   - moves by the smooth turn of eq. (4) (plus the optional roughening below);
+//   - is weighted by the Gaussian likelihood N(z; h(x), R) of the same GPS / RSSI / fused models as the UKF
+//     (measurement_models.hpp).
+// Systematic resampling when the effective sample size 1 / sum w^2 falls below a fraction of the count.
+// The estimate is the weighted mean, the heading by the circular mean; its covariance uses wrapped heading
+// residuals. All draws come from the filter's own generator, re-seeded from the options at initialize, so a
+// run depends on its options (seed included) and its data alone.
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "acda/estimation/measurement_models.hpp"
+#include "acda/estimation/remote_estimator.hpp"
+#include "acda/estimation/switching_estimator.hpp"
+#include "acda/random.hpp"
+
+namespace acda::estimation {
+
+struct ParticleFilterOptions {
+  /// The remote UAV's maneuver pdfs and switch rate (speed_min <= speed_max; curvature std >= 0).
+  model::MobilityModel mobility;
+  double step_s = 1.0;  ///< delta, > 0
+  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;
+  /// Default: exact, the probability of the simulated flight (the paper's form must have lambda delta <= 1).
+  SwitchProbabilityForm switch_probability = SwitchProbabilityForm::kExact;
+  int particle_count = 5000;        ///< >= 1
+  double resample_threshold = 0.5;  ///< resample when ESS < threshold * count; in [0, 1] (0: never)
+  /// Gaussian noise added to each particle's position and heading every step, >= 0 (0: the exact model,
+  /// whose flight is noise-free). A little keeps copies made by resampling apart (sample impoverishment).
+  double roughening_position_std_m = 0.0;
+  double roughening_heading_std_rad = 0.0;
+  double gps_noise_std_m = 1.0;  ///< > 0
+  RssiModel rssi;                ///< used when observations carry RSSI
+  std::uint64_t seed = 1;
+  /// Throws acda::InvalidArgument naming `prefix` + the field.
+  void validate(const std::string& prefix = "particle_filter.") const;
+};
+
+struct ParticleFilterSummary {
+  long particle_count = 0;
+  double switch_probability = 0.0;
+  long steps = 0;
+  long predict_only_steps = 0;     ///< no usable measurement
+  long rejected_measurements = 0;  ///< non-finite GPS/RSSI values dropped
+  long resamples = 0;
+  /// Updates where no particle of non-zero weight had a non-zero likelihood (all zero, or NaN predictions):
+  /// the measurement was ignored and the weights kept. Weights are combined in logs, so no update underflows.
+  long degenerate_updates = 0;
+  long nonfinite_likelihoods = 0;          ///< particles whose likelihood was NaN (weighted zero)
+  double min_effective_sample_size = 0.0;  ///< over the updates, before resampling
+  std::string report() const;
+};
+
+class ParticleFilter final : public RemoteEstimator {
+ public:
+  using Particles = Eigen::Matrix<double, 5, Eigen::Dynamic>;  // rows: x, y, heading, speed, curvature
+  static constexpr int kSpeedRow = 3;
+  static constexpr int kCurvatureRow = 4;
+
+  /// Throws acda::InvalidArgument naming the field when the options are out of range.
+  explicit ParticleFilter(const ParticleFilterOptions& options = {});
+
+  std::string name() const override;
+  /// Draws [x, y, heading] from N(mean, covariance) (covariance positive semi-definite) and the maneuvers
+  /// from the pdfs; equal weights; re-seeds the generator.
+  void initialize(const model::UavState& mean, const Eigen::Matrix3d& covariance) override;
+  void step(const RemoteObservation& observation) override;
+  model::UavState state() const override { return mean_; }
+  Eigen::Matrix3d covariance() const override { return covariance_; }
+  std::string report() const override { return summary().report(); }
+
+  const Particles& particles() const { return particles_; }
+  const Eigen::VectorXd& weights() const { return weights_; }  ///< normalised
+  /// The weighted mean maneuver (speed, curvature) of the particles.
+  model::Maneuver mean_maneuver() const;
+  ParticleFilterSummary summary() const;
+
+ private:
+  void propagate();
+  template <class Model>
+  void reweight(const Model& model, const Vector<Model::kSize>& z);
+  void resample_if_needed(double effective_sample_size);
+  void compute_estimate();
+  void reset_summary();
+
+  ParticleFilterOptions options_;
+  double switch_probability_ = 0.0;
+  Rng rng_;
+  Particles particles_;
+  Eigen::VectorXd weights_;
+  Eigen::VectorXd log_likelihood_;  // scratch, one per particle
+  Particles resampled_;             // scratch
+  model::UavState mean_ = model::UavState::Zero();
+  Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Identity();
+  ParticleFilterSummary summary_;
+};
+
+}  // namespace acda::estimation

@@ -1,0 +1,199 @@
+#include "acda/estimation/particle_filter.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <boost/random/normal_distribution.hpp>
+#include <boost/random/uniform_01.hpp>
+
+#include "acda/model/angles.hpp"
+#include "acda/require.hpp"
+
+namespace acda::estimation {
+
+void ParticleFilterOptions::validate(const std::string& prefix) const {
+  mobility.validate(prefix + "mobility.");
+  if (!(mobility.speed_min_mps < mobility.speed_max_mps))
+    throw InvalidArgument(prefix + "mobility.speed_min_mps", to_text(mobility.speed_min_mps),
+                          "must be < speed_max_mps (" + to_text(mobility.speed_max_mps) + ")");
+  require_positive(prefix + "step_s", step_s);
+  if (switch_probability == SwitchProbabilityForm::kPaper && mobility.switch_probability(step_s) > 1.0)
+    throw InvalidArgument(prefix + "mobility.switch_rate_per_s", to_text(mobility.switch_rate_per_s),
+                          "switch_rate_per_s * step_s must be <= 1 with the paper's form (eq. 21)");
+  if (particle_count < 1)
+    throw InvalidArgument(prefix + "particle_count", std::to_string(particle_count), "must be >= 1");
+  require_in_range(prefix + "resample_threshold", resample_threshold, 0.0, 1.0);
+  require_non_negative(prefix + "roughening_position_std_m", roughening_position_std_m);
+  require_non_negative(prefix + "roughening_heading_std_rad", roughening_heading_std_rad);
+  require_positive(prefix + "gps_noise_std_m", gps_noise_std_m);
+  rssi.validate(prefix + "rssi.");
+}
+
+std::string ParticleFilterSummary::report() const {
+  std::ostringstream out;
+  out << "particles: " << particle_count << "\nswitch probability: " << switch_probability
+      << "\nsteps: " << steps << "\npredict-only steps: " << predict_only_steps
+      << "\nrejected measurements (NaN/Inf): " << rejected_measurements << "\nresamples: " << resamples
+      << "\ndegenerate updates (no finite likelihood, measurement ignored): " << degenerate_updates
+      << "\nnon-finite likelihoods (particles weighted zero): " << nonfinite_likelihoods
+      << "\nminimum effective sample size: " << min_effective_sample_size << "\n";
+  return out.str();
+}
+
+ParticleFilter::ParticleFilter(const ParticleFilterOptions& options)
+    : options_((options.validate(), options)),
+      switch_probability_(options.switch_probability == SwitchProbabilityForm::kPaper
+                              ? options.mobility.switch_probability(options.step_s)
+                              : options.mobility.switch_probability_exact(options.step_s)),
+      rng_(make_stream(options.seed, 0)),
+      particles_(5, options.particle_count),
+      weights_(Eigen::VectorXd::Constant(options.particle_count, 1.0 / options.particle_count)),
+      log_likelihood_(options.particle_count),
+      resampled_(5, options.particle_count) {
+  particles_.setZero();
+  reset_summary();
+}
+
+void ParticleFilter::reset_summary() {
+  summary_ = {};
+  summary_.particle_count = options_.particle_count;
+  summary_.switch_probability = switch_probability_;
+  summary_.min_effective_sample_size = static_cast<double>(options_.particle_count);
+}
+
+std::string ParticleFilter::name() const {
+  return "particle filter (" + std::to_string(options_.particle_count) + " particles)";
+}
+
+void ParticleFilter::initialize(const model::UavState& mean, const Eigen::Matrix3d& covariance) {
+  rng_ = make_stream(options_.seed, 0);
+  // A square root of a positive semi-definite covariance (negative eigenvalues of rounding clipped).
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  const Eigen::Matrix3d root =
+      eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  boost::random::normal_distribution<double> normal;
+  for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
+    const Eigen::Vector3d draw(normal(rng_), normal(rng_), normal(rng_));
+    model::UavState state = mean + root * draw;
+    state[model::kStateHeading] = model::wrap_angle(state[model::kStateHeading]);
+    const model::Maneuver maneuver = model::draw_maneuver(options_.mobility, rng_);
+    particles_.col(i) << state, maneuver.speed_mps, maneuver.curvature_per_m;
+  }
+  weights_.setConstant(1.0 / static_cast<double>(particles_.cols()));
+  reset_summary();
+  compute_estimate();
+}
+
+void ParticleFilter::propagate() {
+  // Step 0's maneuver is in force over the first step; a switch can start a maneuver from step 1 on.
+  const bool may_switch = summary_.steps > 1 && switch_probability_ > 0.0;
+  boost::random::uniform_01<double> uniform;
+  boost::random::normal_distribution<double> position_noise(0.0, options_.roughening_position_std_m);
+  boost::random::normal_distribution<double> heading_noise(0.0, options_.roughening_heading_std_rad);
+  const bool roughen = options_.roughening_position_std_m > 0.0 || options_.roughening_heading_std_rad > 0.0;
+  for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
+    auto particle = particles_.col(i);
+    if (may_switch && uniform(rng_) < switch_probability_) {
+      const model::Maneuver fresh = model::draw_maneuver(options_.mobility, rng_);
+      particle[kSpeedRow] = fresh.speed_mps;
+      particle[kCurvatureRow] = fresh.curvature_per_m;
+    }
+    const model::Maneuver maneuver{particle[kSpeedRow], particle[kCurvatureRow]};
+    model::UavState state =
+        model::step_smooth_turn(particle.head<3>(), maneuver, options_.step_s, options_.integrator);
+    if (roughen) {
+      state[model::kStateX] += position_noise(rng_);
+      state[model::kStateY] += position_noise(rng_);
+      state[model::kStateHeading] = wrapped(state[model::kStateHeading] + heading_noise(rng_));
+    }
+    particle.head<3>() = state;
+  }
+}
+
+template <class Model>
+void ParticleFilter::reweight(const Model& model, const Vector<Model::kSize>& z) {
+  constexpr int kSize = Model::kSize;
+  const Eigen::LLT<Matrix<kSize>> noise(model.noise_covariance());
+  constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
+    const Vector<5> particle = particles_.col(i);
+    const Vector<kSize> whitened = noise.matrixL().solve(z - model.predict(particle));
+    double log_likelihood = -0.5 * whitened.squaredNorm();
+    if (std::isnan(log_likelihood)) {
+      log_likelihood = kMinusInfinity;
+      ++summary_.nonfinite_likelihoods;
+    }
+    log_likelihood_[i] = log_likelihood;
+  }
+  // In logs: Eigen's vectorised exp clamps its argument at about -708, so products of linear-domain weights
+  // and likelihoods would neither underflow cleanly nor keep their ratios.
+  const Eigen::ArrayXd log_weight = weights_.array().log() + log_likelihood_.array();
+  const double log_top = log_weight.maxCoeff();
+  if (!std::isfinite(log_top)) {  // no particle of non-zero weight explains the measurement: keep the weights
+    ++summary_.degenerate_updates;
+    return;
+  }
+  const Eigen::ArrayXd updated = (log_weight - log_top).exp();
+  const double total = updated.sum();
+  weights_ = updated / total;
+  const double effective_sample_size = 1.0 / weights_.squaredNorm();
+  summary_.min_effective_sample_size = std::min(summary_.min_effective_sample_size, effective_sample_size);
+  resample_if_needed(effective_sample_size);
+}
+
+void ParticleFilter::resample_if_needed(double effective_sample_size) {
+  const Eigen::Index count = particles_.cols();
+  if (!(effective_sample_size < options_.resample_threshold * static_cast<double>(count)))
+    return;
+  // Systematic resampling: one uniform offset, count evenly spaced pointers into the cumulative weights.
+  boost::random::uniform_01<double> uniform;
+  const double spacing = 1.0 / static_cast<double>(count);
+  const double offset = uniform(rng_) * spacing;
+  double cumulative = weights_[0];
+  Eigen::Index source = 0;
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const double pointer = offset + static_cast<double>(i) * spacing;
+    while (pointer > cumulative && source < count - 1)
+      cumulative += weights_[++source];
+    resampled_.col(i) = particles_.col(source);
+  }
+  particles_.swap(resampled_);
+  weights_.setConstant(spacing);
+  ++summary_.resamples;
+}
+
+void ParticleFilter::step(const RemoteObservation& observation) {
+  ++summary_.steps;
+  propagate();
+  advance_with<5>(observation, options_.rssi, options_.gps_noise_std_m, summary_.rejected_measurements,
+                  summary_.predict_only_steps, [this](const auto* model, const auto* z) {
+                    if (model != nullptr)
+                      reweight(*model, *z);
+                  });
+  compute_estimate();
+}
+
+void ParticleFilter::compute_estimate() {
+  mean_.head<2>() = particles_.topRows<2>() * weights_;
+  mean_[model::kStateHeading] =
+      model::circular_mean(particles_.row(model::kStateHeading).transpose(), weights_);
+  covariance_.setZero();
+  for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
+    Eigen::Vector3d r = particles_.col(i).head<3>() - mean_;
+    r[model::kStateHeading] = wrapped(r[model::kStateHeading]);
+    covariance_.noalias() += weights_[i] * r * r.transpose();
+  }
+}
+
+model::Maneuver ParticleFilter::mean_maneuver() const {
+  return {particles_.row(kSpeedRow).dot(weights_), particles_.row(kCurvatureRow).dot(weights_)};
+}
+
+ParticleFilterSummary ParticleFilter::summary() const {
+  return summary_;
+}
+
+}  // namespace acda::estimation
