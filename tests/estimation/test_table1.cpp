@@ -163,10 +163,17 @@ TEST(TableOne, OrderingHoldsForTheMomentMatchedPosteriorMpcmUkf) {
   expect_table_one_ordering("mpcm-ukf (mpcm 3 per input, moment-matched, posterior weights)");
 }
 
-// The paper's own form (eq. 24, prior weights) does NOT beat raw GPS on our defaults: 2.41 m against 1.24 m
-// over 100 realisations. Kept, disabled, as the record of that finding (reported to the lead, issue 4).
-TEST(TableOne, DISABLED_OrderingHoldsForThePaperMpcmUkf) {
-  expect_table_one_ordering("mpcm-ukf (mpcm 3 per input, paper, prior weights)");
+// A finding, asserted so that a change which alters it is noticed: the paper's own form (eq. 24 mixes only
+// the branch covariances, prior weights) is worse than raw GPS on our defaults (2.41 m against 1.24 m over
+// 100 realisations), and the moment-matched mixture of PAPER-NOTES repairs it.
+TEST(TableOne, ThePaperEq24FormLosesToRawGpsAndMomentMatchingRepairsIt) {
+  const Table& t = table_one();
+  const double paper = t.errors.at("mpcm-ukf (mpcm 3 per input, paper, prior weights) / gps").mean();
+  const double matched =
+      t.errors.at("mpcm-ukf (mpcm 3 per input, moment-matched, prior weights) / gps").mean();
+  const double raw_gps = t.errors.at("raw gps").mean();
+  EXPECT_GT(paper, raw_gps);
+  EXPECT_LT(matched, paper);
 }
 
 }  // namespace
