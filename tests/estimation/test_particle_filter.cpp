@@ -38,7 +38,8 @@ Flight fly(const model::UavState& start, const model::Maneuver& maneuver, int st
   return flight;
 }
 
-/// The remote UAV's pdfs narrowed onto one known maneuver that never switches.
+/// The remote UAV's pdfs narrowed onto one known maneuver that never switches; roughening as the UKF's
+/// process noise (position and heading), none on the known maneuver.
 ParticleFilterOptions known_maneuver_options(const model::Maneuver& maneuver, int particles) {
   ParticleFilterOptions options;
   options.mobility.speed_min_mps = maneuver.speed_mps;
@@ -47,6 +48,8 @@ ParticleFilterOptions known_maneuver_options(const model::Maneuver& maneuver, in
   options.mobility.curvature_std_per_m = 1e-12;
   options.mobility.switch_rate_per_s = 0.0;
   options.particle_count = particles;
+  const ProcessNoise ukf_noise = LocalFilterOptions{}.process_noise;
+  options.roughening = {ukf_noise.position_std_m, ukf_noise.heading_std_rad, 0.0, 0.0};
   options.rssi = testing::default_rssi_model();
   return options;
 }
@@ -189,7 +192,8 @@ TEST(ParticleFilter, CombinesWeightsInLogsThroughExtremeFixes) {
   EXPECT_TRUE(pf.state().allFinite());
 }
 
-// A steady turn of 0.2 rad/s crosses +-pi every ~31 s: the circular mean follows it without a jump.
+// A steady turn of 0.2 rad/s crosses +-pi every ~31 s: the circular mean follows it without a jump (a
+// linear mean of headings straddling +-pi would be off by about pi).
 TEST(ParticleFilter, TracksAHeadingAcrossPlusMinusPi) {
   const model::Maneuver maneuver{10.0, 0.02};
   const Flight flight = fly(model::UavState(40.0, 0.0, 3.0), maneuver, 100, 11);
@@ -208,7 +212,7 @@ TEST(ParticleFilter, TracksAHeadingAcrossPlusMinusPi) {
   for (std::size_t k = 1; k < flight.truth.size(); ++k) {
     crossings += std::abs(flight.truth[k][2] - flight.truth[k - 1][2]) > model::kPi ? 1 : 0;
     if (k >= 5) {
-      EXPECT_LT(std::abs(model::angle_difference(track[k][2], flight.truth[k][2])), 0.1) << "step " << k;
+      EXPECT_LT(std::abs(model::angle_difference(track[k][2], flight.truth[k][2])), 0.3) << "step " << k;
     }
   }
   EXPECT_GE(crossings, 3);

@@ -26,8 +26,10 @@ void ParticleFilterOptions::validate(const std::string& prefix) const {
   if (particle_count < 1)
     throw InvalidArgument(prefix + "particle_count", std::to_string(particle_count), "must be >= 1");
   require_in_range(prefix + "resample_threshold", resample_threshold, 0.0, 1.0);
-  require_non_negative(prefix + "roughening_position_std_m", roughening_position_std_m);
-  require_non_negative(prefix + "roughening_heading_std_rad", roughening_heading_std_rad);
+  require_non_negative(prefix + "roughening.position_std_m", roughening.position_std_m);
+  require_non_negative(prefix + "roughening.heading_std_rad", roughening.heading_std_rad);
+  require_non_negative(prefix + "roughening.speed_std_mps", roughening.speed_std_mps);
+  require_non_negative(prefix + "roughening.curvature_std_per_m", roughening.curvature_std_per_m);
   require_positive(prefix + "gps_noise_std_m", gps_noise_std_m);
   rssi.validate(prefix + "rssi.");
 }
@@ -91,9 +93,12 @@ void ParticleFilter::propagate() {
   // Step 0's maneuver is in force over the first step; a switch can start a maneuver from step 1 on.
   const bool may_switch = summary_.steps > 1 && switch_probability_ > 0.0;
   boost::random::uniform_01<double> uniform;
-  boost::random::normal_distribution<double> position_noise(0.0, options_.roughening_position_std_m);
-  boost::random::normal_distribution<double> heading_noise(0.0, options_.roughening_heading_std_rad);
-  const bool roughen = options_.roughening_position_std_m > 0.0 || options_.roughening_heading_std_rad > 0.0;
+  boost::random::normal_distribution<double> normal;
+  const Roughening& roughening = options_.roughening;
+  const Vector<5> roughening_std(roughening.position_std_m, roughening.position_std_m,
+                                 roughening.heading_std_rad, roughening.speed_std_mps,
+                                 roughening.curvature_std_per_m);
+  const bool roughen = (roughening_std.array() > 0.0).any();
   for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
     auto particle = particles_.col(i);
     if (may_switch && uniform(rng_) < switch_probability_) {
@@ -102,14 +107,14 @@ void ParticleFilter::propagate() {
       particle[kCurvatureRow] = fresh.curvature_per_m;
     }
     const model::Maneuver maneuver{particle[kSpeedRow], particle[kCurvatureRow]};
-    model::UavState state =
+    particle.head<3>() =
         model::step_smooth_turn(particle.head<3>(), maneuver, options_.step_s, options_.integrator);
     if (roughen) {
-      state[model::kStateX] += position_noise(rng_);
-      state[model::kStateY] += position_noise(rng_);
-      state[model::kStateHeading] = wrapped(state[model::kStateHeading] + heading_noise(rng_));
+      for (int row = 0; row < 5; ++row)
+        if (roughening_std[row] > 0.0)
+          particle[row] += roughening_std[row] * normal(rng_);
+      particle[model::kStateHeading] = wrapped(particle[model::kStateHeading]);
     }
-    particle.head<3>() = state;
   }
 }
 

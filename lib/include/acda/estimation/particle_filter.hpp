@@ -9,10 +9,10 @@
 //   - moves by the smooth turn of eq. (4) (plus the optional roughening below);
 //   - is weighted by the Gaussian likelihood N(z; h(x), R) of the same GPS / RSSI / fused models as the UKF
 //     (measurement_models.hpp).
-// Systematic resampling when the effective sample size 1 / sum w^2 falls below a fraction of the count.
-// The estimate is the weighted mean, the heading by the circular mean; its covariance uses wrapped heading
-// residuals. All draws come from the filter's own generator, re-seeded from the options at initialize, so a
-// run depends on its options (seed included) and its data alone.
+// Roughening (below) is on by default. Systematic resampling when the effective sample size 1 / sum w^2 falls
+// below a fraction of the count. The estimate is the weighted mean, the heading by the circular mean; its
+// covariance uses wrapped heading residuals. All draws come from the filter's own generator, re-seeded from
+// the options at initialize, so a run depends on its options (seed included) and its data alone.
 #include <cstdint>
 #include <string>
 
@@ -32,12 +32,20 @@ struct ParticleFilterOptions {
   model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;
   /// Default: exact, the probability of the simulated flight (the paper's form must have lambda delta <= 1).
   SwitchProbabilityForm switch_probability = SwitchProbabilityForm::kExact;
-  int particle_count = 5000;        ///< >= 1
+  int particle_count = 10000;       ///< >= 1; near the ceiling at the defaults (bench)
   double resample_threshold = 0.5;  ///< resample when ESS < threshold * count; in [0, 1] (0: never)
-  /// Gaussian noise added to each particle's position and heading every step, >= 0 (0: the exact model,
-  /// whose flight is noise-free). A little keeps copies made by resampling apart (sample impoverishment).
-  double roughening_position_std_m = 0.0;
-  double roughening_heading_std_rad = 0.0;
+  /// Roughening (Gordon, Salmond, Smith 1993): Gaussian noise of these stds (>= 0) added to every particle
+  /// each step, a random walk of each component; all 0 is the exact model, whose flight is noise-free. A
+  /// little keeps copies made by resampling apart, and lets the survivors of a rare maneuver (a 3-sigma
+  /// turn) adapt instead of losing the track. Defaults measured on the Table I study (100 realisations,
+  /// GPS): without roughening, 4000-16000 particles still lose a 3-sigma turn now and then (mean error
+  /// 1.22-1.29 m, worst 4-8 m); with these, the error flattens at 1.11 m (8000) / 1.10 m (32000).
+  struct Roughening {
+    double position_std_m = 0.05;
+    double heading_std_rad = 0.005;
+    double speed_std_mps = 0.2;
+    double curvature_std_per_m = 0.002;
+  } roughening;
   double gps_noise_std_m = 1.0;  ///< > 0
   RssiModel rssi;                ///< used when observations carry RSSI
   std::uint64_t seed = 1;
@@ -62,6 +70,7 @@ struct ParticleFilterSummary {
 
 class ParticleFilter final : public RemoteEstimator {
  public:
+  using Roughening = ParticleFilterOptions::Roughening;
   using Particles = Eigen::Matrix<double, 5, Eigen::Dynamic>;  // rows: x, y, heading, speed, curvature
   static constexpr int kSpeedRow = 3;
   static constexpr int kCurvatureRow = 4;

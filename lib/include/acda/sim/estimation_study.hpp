@@ -1,0 +1,105 @@
+#pragma once
+// The estimation study of Section V (Table I, e1 and e2): R realisations with seeds s..s+R-1, each simulated
+// once with both antennas driven by the oracle controller (so the RSSI is that of a well-aligned link, as the
+// paper's Table I assumes), and on that one realisation every estimator of the remote UAV (UAV 2) in every
+// measurement mode (GPS, RSSI, fused), plus the local UAV's own filter (UAV 1, known maneuver, own GPS: e1).
+//
+// The local UAV's estimate of itself gives the RSSI geometry's local position; the antenna headings are the
+// recorded ones (each UAV knows its own; the remote one's is assumed shared over the link). The RSSI model
+// of the estimators is the scenario's (given, true environment parameters). Each remote estimator starts
+// from the remote truth plus a draw of N(0, diag(p, p, h)^2) (p, h: the initial stds below), with that
+// covariance; the local filter starts at its truth. Every realisation builds its own estimators: its result
+// depends on its seed alone and realisations share no mutable state (they may run in any order).
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "acda/estimation/remote_estimator.hpp"
+#include "acda/sim/experiment.hpp"
+#include "acda/sim/scenario.hpp"
+#include "acda/sim/simulator.hpp"
+
+namespace acda::sim {
+
+/// Stream ids of the study's own draws, for make_stream(seed, id), apart from the simulator's RandomStream.
+enum class EstimationStream : std::uint64_t {
+  kInitialEstimate = 100,  ///< the remote estimators' initial error
+  kParticleFilter = 101,   ///< the particle filter's seed
+};
+
+struct EstimationStudyOptions {
+  std::uint64_t first_seed = 1;
+  int realizations = 10;       ///< R, >= 1 (the paper: 10)
+  int traced_realization = 0;  ///< in [0, R): the realisation whose per-step estimates are kept
+  int particle_count = 10000;  ///< of the particle filter, >= 1 (near its ceiling at the defaults)
+  double particle_resample_threshold = 0.5;  ///< ESS fraction, in [0, 1]
+  int monte_carlo_points = 100;              ///< of the MPCM-UKF's Monte Carlo backend, >= 1
+  double initial_position_std_m = 1.0;       ///< > 0
+  double initial_heading_std_rad = 0.1;      ///< > 0
+  /// Throws acda::InvalidArgument naming `prefix` + the field.
+  void validate(const std::string& prefix = "estimation.") const;
+};
+
+/// One row of the table: one estimator in one measurement mode.
+struct EstimationRowKey {
+  std::string estimator;  ///< short label, e.g. "mpcm-ukf paper", "particle filter", "local ukf"
+  estimation::MeasurementMode mode = estimation::MeasurementMode::kGps;
+  /// For the local UAV's filter, kGps is with its GPS (e1) and kRssi without (GPS-denied, predict only).
+  bool operator==(const EstimationRowKey&) const = default;
+};
+/// "gps", "rssi", "fused"; the local filter's "own gps" / "no gps".
+std::string mode_label(const EstimationRowKey& key);
+
+/// One row on one realisation.
+struct RowRealization {
+  std::string description;                 ///< the estimator's own name(), its settings
+  double mean_error_m = 0.0;               ///< mean distance error over steps 1..K-1
+  double relative_error = 0.0;             ///< mean error / mean true separation (>= 1: diverged); Inf if NaN
+  double seconds = 0.0;                    ///< wall time of the run
+  std::vector<model::UavState> estimates;  ///< steps 0..K-1, on the traced realisation only
+};
+
+struct RealizationEstimates {
+  std::uint64_t seed = 0;
+  int steps = 0;                     ///< K
+  std::vector<RowRealization> rows;  ///< in the order of estimation_rows()
+};
+
+struct EstimationRow {
+  EstimationRowKey key;
+  std::string description;  ///< the estimator's own name(), its settings
+  MeanWithError error_m;    ///< of the per-realisation mean distance errors
+  double worst_relative_error = 0.0;
+  int diverged_realizations = 0;  ///< relative error >= 1
+  double seconds_per_step = 0.0;  ///< wall time over all realisations / steps run
+};
+
+struct EstimationStudyResult {
+  std::vector<std::uint64_t> seeds;
+  std::vector<EstimationRow> rows;
+  std::vector<std::vector<double>> errors_m;  ///< [row][realisation], paired across rows
+  Realization traced;                         ///< the traced realisation (truth, measurements)
+  std::vector<std::vector<model::UavState>> traced_estimates;  ///< [row][step]
+  double time_s = 0.0;
+  const EstimationRow& row(const EstimationRowKey& key) const;  ///< throws std::out_of_range
+  std::string report() const;                                   ///< one line per row
+};
+
+/// The rows, in the order of every result: each remote estimator in each mode (raw GPS in gps mode only),
+/// then the local filter with and without GPS.
+const std::vector<EstimationRowKey>& estimation_rows();
+
+/// One realisation: simulate, then run every row. Validates nothing (run_estimation_study does).
+RealizationEstimates run_estimation_realization(const Scenario& scenario,
+                                                const EstimationStudyOptions& options, std::uint64_t seed,
+                                                bool keep_estimates, Realization* realization_out = nullptr);
+
+/// Called after each realisation: (completed, total).
+using EstimationProgress = std::function<void(int completed, int total)>;
+
+/// Every row on seeds first_seed .. first_seed + R - 1. Validates the scenario and the options.
+EstimationStudyResult run_estimation_study(const Scenario& scenario, const EstimationStudyOptions& options,
+                                           const EstimationProgress& progress = {});
+
+}  // namespace acda::sim

@@ -1,0 +1,324 @@
+#include "acda/sim/estimation_study.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include <boost/random/normal_distribution.hpp>
+
+#include "acda/control/antenna_controller.hpp"
+#include "acda/estimation/imm_estimator.hpp"
+#include "acda/estimation/local_filter.hpp"
+#include "acda/estimation/particle_filter.hpp"
+#include "acda/estimation/raw_gps.hpp"
+#include "acda/estimation/switching_estimator.hpp"
+#include "acda/require.hpp"
+#include "acda/uq/monte_carlo.hpp"
+#include "acda/uq/unscented.hpp"
+
+namespace acda::sim {
+
+using estimation::MeasurementMode;
+
+namespace {
+
+constexpr const char* kLocalFilter = "local ukf";
+constexpr int kLocalUav = 0;
+constexpr int kRemoteUav = 1;
+const std::vector<const char*> kRemoteEstimators = {"mpcm-ukf paper",
+                                                    "mpcm-ukf moment-matched",
+                                                    "mpcm-ukf moment-matched monte carlo",
+                                                    "mpcm-ukf moment-matched unscented",
+                                                    "imm",
+                                                    "particle filter",
+                                                    "raw gps"};
+constexpr MeasurementMode kModes[] = {MeasurementMode::kGps, MeasurementMode::kRssi, MeasurementMode::kFused};
+
+std::vector<EstimationRowKey> make_rows() {
+  std::vector<EstimationRowKey> rows;
+  for (const char* estimator : kRemoteEstimators)
+    for (MeasurementMode mode : kModes)
+      if (std::string(estimator) != "raw gps" || mode == MeasurementMode::kGps)
+        rows.push_back({estimator, mode});
+  rows.push_back({kLocalFilter, MeasurementMode::kGps});
+  rows.push_back({kLocalFilter, MeasurementMode::kRssi});
+  return rows;
+}
+
+/// The RSSI model the estimators assume: the scenario's, with the true environment parameters ("given").
+estimation::RssiModel scenario_rssi(const Scenario& scenario) {
+  estimation::RssiModel rssi;
+  rssi.link = scenario.link;
+  rssi.local_antenna = scenario.uavs[kLocalUav].antenna;
+  rssi.remote_antenna = scenario.uavs[kRemoteUav].antenna;
+  rssi.noise_std_db = scenario.rssi_noise_std_db;
+  return rssi;
+}
+
+/// The remote UAV's estimator called `label`, for the realisation of `seed`.
+std::unique_ptr<estimation::RemoteEstimator> make_remote_estimator(const std::string& label,
+                                                                   const Scenario& scenario,
+                                                                   const EstimationStudyOptions& options,
+                                                                   std::uint64_t seed) {
+  const UavConfig& remote = scenario.uavs[kRemoteUav];
+  if (label == "raw gps")
+    return std::make_unique<estimation::RawGpsReference>(remote.gps.noise_std_m);
+  if (label == "imm") {
+    estimation::ImmOptions imm;
+    imm.step_s = scenario.step_s;
+    imm.mobility = remote.mobility;
+    imm.gps_noise_std_m = remote.gps.noise_std_m;
+    imm.rssi = scenario_rssi(scenario);
+    return std::make_unique<estimation::ImmEstimator>(imm);
+  }
+  if (label == "particle filter") {
+    estimation::ParticleFilterOptions pf;
+    pf.mobility = remote.mobility;
+    pf.step_s = scenario.step_s;
+    pf.particle_count = options.particle_count;
+    pf.resample_threshold = options.particle_resample_threshold;
+    pf.gps_noise_std_m = remote.gps.noise_std_m;
+    pf.rssi = scenario_rssi(scenario);
+    pf.seed = make_stream(seed, static_cast<std::uint64_t>(EstimationStream::kParticleFilter))();
+    return std::make_unique<estimation::ParticleFilter>(pf);
+  }
+  // The MPCM-UKF: the paper's form (eq. 24, prior weights), or the working form (moment-matched mixture,
+  // posterior weights) with MPCM 3x3 (default), Monte Carlo or unscented points.
+  estimation::SwitchingEstimatorOptions mpcm;
+  mpcm.mobility = remote.mobility;
+  mpcm.step_s = scenario.step_s;
+  mpcm.gps_noise_std_m = remote.gps.noise_std_m;
+  mpcm.rssi = scenario_rssi(scenario);
+  if (label != "mpcm-ukf paper") {
+    mpcm.covariance_mixing = estimation::CovarianceMixing::kMomentMatched;
+    mpcm.branch_weighting = estimation::BranchWeighting::kPosterior;
+  }
+  if (label == "mpcm-ukf moment-matched monte carlo")
+    mpcm.backend =
+        std::make_shared<uq::MonteCarloBackend>(uq::MonteCarloOptions{options.monte_carlo_points, 1});
+  if (label == "mpcm-ukf moment-matched unscented")
+    mpcm.backend = std::make_shared<uq::UnscentedBackend>();
+  return std::make_unique<estimation::RandomSwitchingEstimator>(mpcm);
+}
+
+std::vector<model::UavState> uav_truth(const Realization& realization, int uav) {
+  std::vector<model::UavState> truth;
+  for (const StepRecord& record : realization.steps)
+    truth.push_back(record.true_state[static_cast<std::size_t>(uav)]);
+  return truth;
+}
+
+/// The local filter over the realisation, with or without its GPS.
+std::vector<model::UavState> local_track(const Scenario& scenario, const Realization& realization,
+                                         bool with_gps) {
+  estimation::LocalFilterOptions options;
+  options.step_s = scenario.step_s;
+  options.gps_noise_std_m = scenario.uavs[kLocalUav].gps.noise_std_m;
+  estimation::LocalUavFilter filter(options);
+  filter.initialize(realization.steps[0].true_state[kLocalUav], Eigen::Vector3d(1.0, 1.0, 0.01).asDiagonal());
+  std::vector<model::UavState> track{filter.state()};
+  for (std::size_t k = 1; k < realization.steps.size(); ++k) {
+    const StepRecord& record = realization.steps[k];
+    filter.step(realization.steps[k - 1].maneuver[kLocalUav],
+                with_gps ? record.gps_m[kLocalUav] : std::nullopt);
+    track.push_back(filter.state());
+  }
+  return track;
+}
+
+/// What the local UAV has of the remote one at steps 1..K-1, the RSSI geometry from `local`.
+std::vector<estimation::RemoteObservation> remote_observations(const Realization& realization,
+                                                               const std::vector<model::UavState>& local) {
+  std::vector<estimation::RemoteObservation> observations;
+  for (std::size_t k = 1; k < realization.steps.size(); ++k) {
+    const StepRecord& record = realization.steps[k];
+    estimation::RemoteObservation observation;
+    observation.gps_m = record.gps_m[kRemoteUav];
+    observation.rssi_dbm = record.rssi_measured_dbm[kLocalUav];
+    observation.geometry = {local[k].head<2>(), record.antenna_heading_rad[kLocalUav],
+                            record.antenna_heading_rad[kRemoteUav]};
+    observations.push_back(observation);
+  }
+  return observations;
+}
+
+double mean_distance_error(const std::vector<model::UavState>& track,
+                           const std::vector<model::UavState>& truth) {
+  double sum = 0.0;
+  for (std::size_t k = 1; k < truth.size(); ++k)
+    sum += (track[k] - truth[k]).head<2>().norm();
+  return sum / static_cast<double>(truth.size() - 1);
+}
+
+double mean_separation(const Realization& realization) {
+  double sum = 0.0;
+  for (std::size_t k = 1; k < realization.steps.size(); ++k) {
+    const StepRecord& record = realization.steps[k];
+    sum += (record.true_state[kRemoteUav] - record.true_state[kLocalUav]).head<2>().norm();
+  }
+  return sum / static_cast<double>(realization.steps.size() - 1);
+}
+
+RowRealization score(const std::string& description, std::vector<model::UavState> track,
+                     const std::vector<model::UavState>& truth, double separation, double seconds,
+                     bool keep_estimates) {
+  RowRealization row;
+  row.description = description;
+  row.mean_error_m = mean_distance_error(track, truth);
+  const double relative = row.mean_error_m / separation;
+  row.relative_error = std::isfinite(relative) ? relative : INFINITY;
+  row.seconds = seconds;
+  if (keep_estimates)
+    row.estimates = std::move(track);
+  return row;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+void EstimationStudyOptions::validate(const std::string& prefix) const {
+  if (realizations < 1)
+    throw InvalidArgument(prefix + "realizations", std::to_string(realizations), "must be >= 1");
+  if (traced_realization < 0 || traced_realization >= realizations)
+    throw InvalidArgument(prefix + "traced_realization", std::to_string(traced_realization),
+                          "must be in [0, realizations - 1 = " + std::to_string(realizations - 1) + "]");
+  if (particle_count < 1)
+    throw InvalidArgument(prefix + "particle_count", std::to_string(particle_count), "must be >= 1");
+  require_in_range(prefix + "particle_resample_threshold", particle_resample_threshold, 0.0, 1.0);
+  if (monte_carlo_points < 1)
+    throw InvalidArgument(prefix + "monte_carlo_points", std::to_string(monte_carlo_points), "must be >= 1");
+  require_positive(prefix + "initial_position_std_m", initial_position_std_m);
+  require_positive(prefix + "initial_heading_std_rad", initial_heading_std_rad);
+}
+
+std::string mode_label(const EstimationRowKey& key) {
+  if (key.estimator == kLocalFilter)
+    return key.mode == MeasurementMode::kRssi ? "no gps" : "own gps";
+  return estimation::to_string(key.mode);
+}
+
+const std::vector<EstimationRowKey>& estimation_rows() {
+  static const std::vector<EstimationRowKey> rows = make_rows();
+  return rows;
+}
+
+RealizationEstimates run_estimation_realization(const Scenario& scenario,
+                                                const EstimationStudyOptions& options, std::uint64_t seed,
+                                                bool keep_estimates, Realization* realization_out) {
+  control::OracleController oracles[kUavCount] = {
+      control::OracleController(scenario.uavs[kLocalUav].antenna.environment_shift_rad),
+      control::OracleController(scenario.uavs[kRemoteUav].antenna.environment_shift_rad)};
+  const Realization realization = simulate(scenario, seed, {&oracles[0], &oracles[1]});
+  const std::vector<model::UavState> local_truth = uav_truth(realization, kLocalUav);
+  const std::vector<model::UavState> remote_truth = uav_truth(realization, kRemoteUav);
+  const double separation = mean_separation(realization);
+
+  Rng rng = make_stream(seed, static_cast<std::uint64_t>(EstimationStream::kInitialEstimate));
+  boost::random::normal_distribution<double> normal;
+  const Eigen::Vector3d initial_std(options.initial_position_std_m, options.initial_position_std_m,
+                                    options.initial_heading_std_rad);
+  model::UavState initial =
+      remote_truth[0] + initial_std.cwiseProduct(Eigen::Vector3d(normal(rng), normal(rng), normal(rng)));
+  initial[model::kStateHeading] = model::wrap_angle(initial[model::kStateHeading]);
+  const Eigen::Matrix3d initial_covariance = initial_std.cwiseAbs2().asDiagonal();
+
+  // The local filter with its GPS (modes gps, fused) and without (rssi: GPS-denied), timed once each.
+  double local_seconds[2];
+  std::vector<model::UavState> local[2];
+  for (int with_gps = 0; with_gps < 2; ++with_gps) {
+    const auto start = std::chrono::steady_clock::now();
+    local[with_gps] = local_track(scenario, realization, with_gps != 0);
+    local_seconds[with_gps] = seconds_since(start);
+  }
+
+  RealizationEstimates result;
+  result.seed = seed;
+  result.steps = static_cast<int>(realization.steps.size());
+  for (const EstimationRowKey& key : estimation_rows()) {
+    const int with_gps = key.mode != MeasurementMode::kRssi ? 1 : 0;
+    if (key.estimator == kLocalFilter) {
+      result.rows.push_back(
+          score(with_gps ? "local ukf (own maneuver, own gps)" : "local ukf (own maneuver, no gps)",
+                local[with_gps], local_truth, separation, local_seconds[with_gps], keep_estimates));
+      continue;
+    }
+    const auto observations = remote_observations(realization, local[with_gps]);
+    const auto estimator = make_remote_estimator(key.estimator, scenario, options, seed);
+    const auto start = std::chrono::steady_clock::now();
+    auto track = estimation::estimate_track(*estimator, initial, initial_covariance, observations, key.mode);
+    result.rows.push_back(score(estimator->name(), std::move(track), remote_truth, separation,
+                                seconds_since(start), keep_estimates));
+  }
+  if (realization_out != nullptr)
+    *realization_out = realization;
+  return result;
+}
+
+const EstimationRow& EstimationStudyResult::row(const EstimationRowKey& key) const {
+  for (const EstimationRow& r : rows)
+    if (r.key == key)
+      return r;
+  throw std::out_of_range("no estimation row " + key.estimator + " / " + mode_label(key));
+}
+
+std::string EstimationStudyResult::report() const {
+  std::ostringstream out;
+  out << "estimation study: " << seeds.size() << " realisations, " << time_s << " s\n";
+  for (const EstimationRow& r : rows) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "%-36s %-8s mean error %7.3f m  se %6.3f  worst/separation %6.3f  %8.2f us/step\n",
+                  r.key.estimator.c_str(), mode_label(r.key).c_str(), r.error_m.mean,
+                  r.error_m.standard_error, r.worst_relative_error, r.seconds_per_step * 1e6);
+    out << line;
+  }
+  return out.str();
+}
+
+EstimationStudyResult run_estimation_study(const Scenario& scenario, const EstimationStudyOptions& options,
+                                           const EstimationProgress& progress) {
+  scenario.validate();
+  options.validate();
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<EstimationRowKey>& keys = estimation_rows();
+  EstimationStudyResult result;
+  result.errors_m.resize(keys.size());
+  std::vector<double> seconds(keys.size(), 0.0);
+  long steps_run = 0;
+  for (int r = 0; r < options.realizations; ++r) {
+    const std::uint64_t seed = options.first_seed + static_cast<std::uint64_t>(r);
+    const bool traced = r == options.traced_realization;
+    RealizationEstimates estimates =
+        run_estimation_realization(scenario, options, seed, traced, traced ? &result.traced : nullptr);
+    result.seeds.push_back(seed);
+    if (r == 0) {
+      for (std::size_t i = 0; i < keys.size(); ++i)
+        result.rows.push_back({keys[i], estimates.rows[i].description, {}, 0.0, 0, 0.0});
+    }
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      RowRealization& row = estimates.rows[i];
+      result.errors_m[i].push_back(row.mean_error_m);
+      result.rows[i].worst_relative_error = std::max(result.rows[i].worst_relative_error, row.relative_error);
+      result.rows[i].diverged_realizations += row.relative_error >= 1.0 ? 1 : 0;
+      seconds[i] += row.seconds;
+      if (traced)
+        result.traced_estimates.push_back(std::move(row.estimates));
+    }
+    steps_run += estimates.steps - 1;
+    if (progress)
+      progress(r + 1, options.realizations);
+  }
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    result.rows[i].error_m = mean_with_error(result.errors_m[i]);
+    result.rows[i].seconds_per_step = seconds[i] / static_cast<double>(steps_run);
+  }
+  result.time_s = seconds_since(start);
+  return result;
+}
+
+}  // namespace acda::sim
