@@ -34,3 +34,27 @@ foreach(dir ${ACDA_TEST_DIRS})
   endif()
   gtest_discover_tests(test_${folder} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endforeach()
+
+# Every public header compiles on its own: one generated translation unit per header, built with the tests.
+file(GLOB_RECURSE ACDA_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
+     ${PROJECT_SOURCE_DIR}/lib/include/acda/*.hpp ${PROJECT_SOURCE_DIR}/solvers/*/include/acda/*.hpp)
+set(ACDA_HEADER_UNITS)
+foreach(header ${ACDA_PUBLIC_HEADERS})
+  string(REGEX REPLACE "^(lib|solvers/[a-z]+)/include/" "" include_path ${header})
+  string(MAKE_C_IDENTIFIER ${include_path} unit)
+  set(unit_file ${CMAKE_CURRENT_BINARY_DIR}/header_units/${unit}.cpp)
+  file(CONFIGURE OUTPUT ${unit_file} CONTENT "#include \"${include_path}\"\n")
+  list(APPEND ACDA_HEADER_UNITS ${unit_file})
+endforeach()
+add_library(acda_header_check OBJECT ${ACDA_HEADER_UNITS})
+target_link_libraries(acda_header_check PRIVATE acda::core acda_warnings)
+foreach(backend newton ceres nlopt)
+  if(TARGET acda_solvers_${backend})
+    target_link_libraries(acda_header_check PRIVATE acda_solvers_${backend})
+  endif()
+endforeach()
+
+# Nothing of Ceres or NLopt in acda::core's interface: no lib header includes them.
+add_test(NAME core_headers_include_no_solver
+         COMMAND ${CMAKE_COMMAND} -DHEADER_DIR=${PROJECT_SOURCE_DIR}/lib/include -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_no_solver_includes.cmake)
