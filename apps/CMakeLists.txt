@@ -9,5 +9,13 @@ add_library(acda_app STATIC ${ACDA_APP_SOURCES})
 target_include_directories(acda_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(acda_app PUBLIC acda::core CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
                                PRIVATE acda_warnings)
+# The solver back-ends that were built: `acda control` and `acda compare-solvers` offer them (ACDA_HAVE_<NAME>).
+foreach(backend newton ceres nlopt)
+  if(TARGET acda_solvers_${backend})
+    string(TOUPPER ${backend} upper)
+    target_link_libraries(acda_app PUBLIC acda_solvers_${backend})
+    target_compile_definitions(acda_app PUBLIC ACDA_HAVE_${upper})
+  endif()
+endforeach()
 add_executable(acda src/main.cpp)
 target_link_libraries(acda PRIVATE acda_app acda_warnings)

@@ -42,7 +42,7 @@ void run_simulate(const SimulateOptions& options) {
   const sim::Realization realization = sim::simulate(config.scenario, options.seed, driving);
 
   const SimulationRun run{config, options.config_file, options.controller, realization};
-  const SimulationMetrics metrics = simulation_metrics(realization);
+  const SimulationMetrics metrics = sim::realization_metrics(realization);
   write_output_files(options.out_dir, "--out",
                      {{"trajectory.csv", trajectory_csv(realization)},
                       {"summary.json", simulation_summary_json(run, metrics).dump(2) + "\n"}});

@@ -10,5 +10,8 @@ namespace acda::app {
 void add_config_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_uq_command(CLI::App& app);
+void add_estimate_command(CLI::App& app);
+void add_control_command(CLI::App& app);
+void add_compare_solvers_command(CLI::App& app);
 
 }  // namespace acda::app

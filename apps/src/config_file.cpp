@@ -81,6 +81,8 @@ Config parse_config(std::string_view text, const std::string& source_name) {
   try {
     read_table(document, "", config);
     config.scenario.validate();
+    config.estimation.validate("estimation.");
+    config.control.validate(config.scenario);
   } catch (const InvalidArgument& error) {
     throw ConfigFileError(source_name, line_of(document, error.field()), error);
   }

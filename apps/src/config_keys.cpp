@@ -52,6 +52,61 @@ void add_uav_keys(std::vector<ConfigKey>& keys, int uav) {
       [](sim::UavConfig& u) { return &u.gps.denied_windows; });
 }
 
+// The [control] table: the learned controllers' solvers and settings (ControlSettings).
+void add_control_keys(std::vector<ConfigKey>& keys) {
+  const auto add = [&](const std::string& name, const std::string& doc,
+                       std::function<ConfigField(ControlSettings&)> field) {
+    keys.push_back({"control." + name, doc, [field](Config& config) { return field(config.control); }});
+  };
+  add("fitter", "environment fitter: newton (the paper's, 3 samples), ceres, ceres-huber, ceres-cauchy",
+      [](ControlSettings& c) { return &c.fitter; });
+  add("optimizer",
+      "policy improvement (eq. 27): an NLopt algorithm (LN_BOBYQA, GN_DIRECT_L, LD_MMA, ...), "
+      "golden_section or dense_grid",
+      [](ControlSettings& c) { return &c.optimizer; });
+  add("backend", "point set of the remote's new maneuver: mpcm, monte-carlo or unscented",
+      [](ControlSettings& c) { return &c.backend; });
+  add("backend_points", "mpcm: points per input (3: the paper's 3x3); monte-carlo: samples",
+      [](ControlSettings& c) { return &c.backend_points; });
+  add("look_ahead_steps", "N, the look-ahead window of eq. (25)",
+      [](ControlSettings& c) { return &c.look_ahead_steps; });
+  add("discount", "alpha in (0, 1], the discount of eq. (25)",
+      [](ControlSettings& c) { return &c.discount; });
+  add("learning_duration_s",
+      "s: the learning phase with GPS (Section III-A); then fused or GPS-denied (III-B)",
+      [](ControlSettings& c) { return &c.learning_duration_s; });
+  add("probe_amplitude_rad", "rad: probing sweep of the learning phase, in [0, pi/2) (0: off)",
+      [](ControlSettings& c) { return &c.probe_amplitude_rad; });
+  add("probe_period_s", "s: period of the probing sweep",
+      [](ControlSettings& c) { return &c.probe_period_s; });
+  add("covariance_mixing", "remote estimator, Step 5: paper (eq. 24) or moment-matched",
+      [](ControlSettings& c) { return &c.covariance_mixing; });
+  add("branch_weighting", "remote estimator: prior (the paper) or posterior branch weights",
+      [](ControlSettings& c) { return &c.branch_weighting; });
+  add("ceres_window", "samples in the Ceres fitter's sliding window, >= 3",
+      [](ControlSettings& c) { return &c.ceres_window; });
+  add("metrics_from_step", "Table II averages the steps from this one to the end, >= 0",
+      [](ControlSettings& c) { return &c.metrics_from_step; });
+}
+
+// The keys of `acda estimate`'s estimators (sim::EstimationStudyOptions; seeds and R are its options).
+void add_estimation_keys(std::vector<ConfigKey>& keys) {
+  const auto add = [&](const std::string& name, const std::string& doc,
+                       std::function<ConfigField(sim::EstimationStudyOptions&)> field) {
+    keys.push_back({"estimation." + name, doc, [field](Config& config) { return field(config.estimation); }});
+  };
+  add("particle_count", "particles of the particle-filter reference (the accuracy ceiling), >= 1",
+      [](sim::EstimationStudyOptions& e) { return &e.particle_count; });
+  add("particle_resample_threshold", "resample when the effective sample size < this fraction, in [0, 1]",
+      [](sim::EstimationStudyOptions& e) { return &e.particle_resample_threshold; });
+  add("monte_carlo_points", "points of the MPCM-UKF's Monte Carlo backend (Step 4), >= 1",
+      [](sim::EstimationStudyOptions& e) { return &e.monte_carlo_points; });
+  add("initial_position_std_m", "m: std of the remote estimators' initial position error (drawn, per axis)",
+      [](sim::EstimationStudyOptions& e) { return &e.initial_position_std_m; });
+  add("initial_heading_std_rad", "rad: std of the remote estimators' initial heading error (drawn)",
+      [](sim::EstimationStudyOptions& e) { return &e.initial_heading_std_rad; });
+}
+
 std::vector<ConfigKey> make_config_keys() {
   std::vector<ConfigKey> keys = {
       {"duration_s", "s: T, the length of one realisation", [](Config& c) { return &c.scenario.duration_s; }},
@@ -67,6 +122,8 @@ std::vector<ConfigKey> make_config_keys() {
   };
   for (int uav = 0; uav < sim::kUavCount; ++uav)
     add_uav_keys(keys, uav);
+  add_estimation_keys(keys);
+  add_control_keys(keys);
   return keys;
 }
 

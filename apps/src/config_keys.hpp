@@ -10,14 +10,18 @@
 #include <string_view>
 #include <vector>
 
+#include "acda/sim/estimation_study.hpp"
 #include "acda/sim/scenario.hpp"
 #include "config_value.hpp"
+#include "control_arms.hpp"
 
 namespace acda::app {
 
 /// Everything a config file can set. Default-constructed: the embedded default (the paper's study).
 struct Config {
   sim::Scenario scenario;
+  sim::EstimationStudyOptions estimation;  ///< [estimation]: the estimators of `acda estimate` (Table I).
+  ControlSettings control;  ///< [control]: the controllers of `acda control` (Table II).
 };
 
 struct ConfigKey {

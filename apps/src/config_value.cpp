@@ -68,6 +68,17 @@ void read_into(const toml::node& node, const std::string& key, std::vector<model
   *field = std::move(windows);
 }
 
+void read_into(const toml::node& node, const std::string& key, std::string* field) {
+  const std::optional<std::string> value = node.value_exact<std::string>();
+  if (!value)
+    throw InvalidArgument(key, toml_text(node), "must be a string");
+  *field = *value;
+}
+
+void write_from(toml::table& table, const std::string& leaf, const std::string* value) {
+  table.insert_or_assign(leaf, *value);
+}
+
 void write_from(toml::table& table, const std::string& leaf, const double* value) {
   table.insert_or_assign(leaf, *value);
 }

@@ -17,7 +17,9 @@ namespace acda::app {
 ///   int*                       a TOML integer
 ///   model::UavState*           [x_m, y_m, heading_rad]
 ///   std::vector<TimeWindow>*   [[begin_s, end_s], ...]
-using ConfigField = std::variant<double*, int*, model::UavState*, std::vector<model::TimeWindow>*>;
+///   std::string*               a TOML string (a name: of a solver, a backend, a form)
+using ConfigField =
+    std::variant<double*, int*, model::UavState*, std::vector<model::TimeWindow>*, std::string*>;
 
 /// Reads `node` into `field`. Throws acda::InvalidArgument(key, the node as TOML text, the expected kind)
 /// when the node has the wrong type or shape; ranges are checked later, by the structs' validate().

@@ -11,6 +11,9 @@ int main(int argc, char** argv) {
   acda::app::add_config_command(app);
   acda::app::add_simulate_command(app);
   acda::app::add_uq_command(app);
+  acda::app::add_estimate_command(app);
+  acda::app::add_control_command(app);
+  acda::app::add_compare_solvers_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

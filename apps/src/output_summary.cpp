@@ -1,9 +1,7 @@
 #include "output_summary.hpp"
 
-#include <cmath>
 #include <sstream>
 
-#include "acda/model/angles.hpp"
 #include "config_file.hpp"
 
 namespace acda::app {
@@ -26,22 +24,6 @@ nlohmann::json per_uav(const std::array<T, sim::kUavCount>& values) {
 }
 
 }  // namespace
-
-SimulationMetrics simulation_metrics(const sim::Realization& realization) {
-  SimulationMetrics metrics;
-  const double steps = static_cast<double>(realization.steps.size());
-  for (const sim::StepRecord& step : realization.steps) {
-    metrics.rssi_true_mean_dbm += step.rssi_true_dbm / steps;
-    for (std::size_t uav = 0; uav < sim::kUavCount; ++uav) {
-      metrics.rssi_measured_mean_dbm[uav] += step.rssi_measured_dbm[uav] / steps;
-      metrics.antenna_error_mean_abs_rad[uav] +=
-          std::abs(model::angle_difference(step.antenna_heading_rad[uav], step.optimal_heading_rad[uav])) /
-          steps;
-      metrics.gps_available_steps[uav] += step.gps_m[uav].has_value() ? 1 : 0;
-    }
-  }
-  return metrics;
-}
 
 nlohmann::json simulation_summary_json(const SimulationRun& run, const SimulationMetrics& metrics) {
   return {

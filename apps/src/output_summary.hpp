@@ -6,21 +6,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "acda/sim/metrics.hpp"
 #include "acda/sim/simulator.hpp"
 #include "config_keys.hpp"
 
 namespace acda::app {
 
-/// Averages over all steps k = 0..K-1 of one realisation, index [i] for UAV i+1.
-struct SimulationMetrics {
-  std::array<double, sim::kUavCount> rssi_measured_mean_dbm{};
-  double rssi_true_mean_dbm = 0.0;
-  /// mean |antenna heading - gamma|, the difference wrapped to (-pi, pi] (Table II's angle error).
-  std::array<double, sim::kUavCount> antenna_error_mean_abs_rad{};
-  std::array<int, sim::kUavCount> gps_available_steps{};
-};
-
-SimulationMetrics simulation_metrics(const sim::Realization& realization);
+/// The metrics of one realisation, over all its steps (lib/sim/metrics.hpp: shared with `acda control`).
+using SimulationMetrics = sim::RealizationMetrics;
 
 /// What one `acda simulate` ran: its inputs and its result.
 struct SimulationRun {

@@ -21,6 +21,9 @@ inline bool same_value(const int& a, const int& b) {
 inline bool same_value(const model::UavState& a, const model::UavState& b) {
   return same_bits(a[0], b[0]) && same_bits(a[1], b[1]) && same_bits(a[2], b[2]);
 }
+inline bool same_value(const std::string& a, const std::string& b) {
+  return a == b;
+}
 inline bool same_value(const std::vector<model::TimeWindow>& a, const std::vector<model::TimeWindow>& b) {
   if (a.size() != b.size())
     return false;

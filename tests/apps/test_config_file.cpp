@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <map>
 #include <sstream>
 
 #include "acda_process.hpp"
@@ -59,6 +60,13 @@ element_count = 6
 
 // A valid value other than the default, written as TOML, for the field of `key`.
 std::string other_value_text(const ConfigKey& key) {
+  // Names (strings) and the values whose "+ 0.25" would leave their range.
+  static const std::map<std::string, std::string> special = {
+      {"control.fitter", "\"newton\""},          {"control.optimizer", "\"golden_section\""},
+      {"control.backend", "\"unscented\""},      {"control.covariance_mixing", "\"paper\""},
+      {"control.branch_weighting", "\"prior\""}, {"control.discount", "0.8"}};
+  if (const auto found = special.find(key.name); found != special.end())
+    return found->second;
   Config config;
   std::ostringstream text;
   text.precision(17);

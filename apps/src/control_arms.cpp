@@ -1,0 +1,215 @@
+#include "control_arms.hpp"
+
+#include <algorithm>
+
+#include "acda/control/dense_grid_optimizer.hpp"
+#include "acda/control/golden_section_optimizer.hpp"
+#include "acda/control/gps_alignment_controller.hpp"
+#include "acda/error.hpp"
+#include "acda/model/angles.hpp"
+#include "acda/require.hpp"
+#include "acda/uq/monte_carlo.hpp"
+#include "acda/uq/mpcm.hpp"
+#include "acda/uq/unscented.hpp"
+#ifdef ACDA_HAVE_NEWTON
+#include "acda/solvers/newton/newton_fitter.hpp"
+#endif
+#ifdef ACDA_HAVE_CERES
+#include "acda/solvers/ceres/ceres_fitter.hpp"
+#endif
+#ifdef ACDA_HAVE_NLOPT
+#include "acda/solvers/nlopt/nlopt_policy_optimizer.hpp"
+#endif
+
+namespace acda::app {
+
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names)
+    text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+[[noreturn]] void unknown(const std::string& field, const std::string& value,
+                          const std::vector<std::string>& allowed) {
+  throw InvalidArgument(field, "\"" + value + "\"", "must be one of " + joined(allowed));
+}
+
+}  // namespace
+
+const std::vector<std::string>& fitter_names() {
+  static const std::vector<std::string> names = {
+#ifdef ACDA_HAVE_NEWTON
+      "newton",
+#endif
+#ifdef ACDA_HAVE_CERES
+      "ceres",
+      "ceres-huber",
+      "ceres-cauchy",
+#endif
+  };
+  return names;
+}
+
+std::vector<std::string> optimizer_names() {
+  std::vector<std::string> names;
+#ifdef ACDA_HAVE_NLOPT
+  names = solvers::nlopt::nlopt_algorithm_names();
+#endif
+  names.push_back("golden_section");
+  names.push_back("dense_grid");
+  return names;
+}
+
+std::unique_ptr<learning::EnvironmentFitter> make_fitter(const std::string& name,
+                                                         const learning::FitSetup& setup, int ceres_window) {
+#ifdef ACDA_HAVE_NEWTON
+  if (name == "newton") {
+    solvers::newton::NewtonFitterOptions options;
+    options.setup = setup;
+    return std::make_unique<solvers::newton::NewtonFitter>(options);
+  }
+#endif
+#ifdef ACDA_HAVE_CERES
+  if (name.rfind("ceres", 0) == 0) {
+    solvers::ceres::CeresFitterOptions options;
+    options.setup = setup;
+    options.window_length = static_cast<std::size_t>(std::max(ceres_window, 3));
+    options.loss = solvers::ceres::robust_loss_from_name(
+        "control.fitter", name == "ceres" ? "none" : name.substr(std::string("ceres-").size()));
+    return std::make_unique<solvers::ceres::CeresFitter>(options);
+  }
+#endif
+  (void)setup;
+  (void)ceres_window;
+  unknown("control.fitter", name, fitter_names());
+}
+
+std::unique_ptr<control::PolicyOptimizer> make_optimizer(const std::string& name) {
+  if (name == "golden_section")
+    return std::make_unique<control::GoldenSectionOptimizer>();
+  if (name == "dense_grid")
+    return std::make_unique<control::DenseGridOptimizer>();
+#ifdef ACDA_HAVE_NLOPT
+  const auto& nlopt = solvers::nlopt::nlopt_algorithm_names();
+  if (std::find(nlopt.begin(), nlopt.end(), name) != nlopt.end()) {
+    solvers::nlopt::NloptPolicyOptions options;
+    options.algorithm = name;
+    return std::make_unique<solvers::nlopt::NloptPolicyOptimizer>(options);
+  }
+#endif
+  unknown("control.optimizer", name, optimizer_names());
+}
+
+std::shared_ptr<const uq::PointSetBackend> make_backend(const std::string& name, int points) {
+  if (points < 1)
+    throw InvalidArgument("control.backend_points", std::to_string(points), "must be >= 1");
+  if (name == "mpcm") {
+    uq::MpcmOptions options;
+    options.default_points = points;
+    return std::make_shared<uq::MpcmBackend>(options);
+  }
+  if (name == "monte-carlo")
+    return std::make_shared<uq::MonteCarloBackend>(uq::MonteCarloOptions{points, 1});
+  if (name == "unscented")
+    return std::make_shared<uq::UnscentedBackend>();
+  unknown("control.backend", name, {"mpcm", "monte-carlo", "unscented"});
+}
+
+void ControlSettings::validate(const sim::Scenario& scenario) const {
+  if (look_ahead_steps < 0 || look_ahead_steps > 10000)
+    throw InvalidArgument("control.look_ahead_steps", std::to_string(look_ahead_steps),
+                          "must be in [0, 10000]");
+  if (!(discount > 0.0 && discount <= 1.0))
+    throw InvalidArgument("control.discount", to_text(discount), "must be in (0, 1]");
+  require_non_negative("control.learning_duration_s", learning_duration_s);
+  if (!(probe_amplitude_rad >= 0.0 && probe_amplitude_rad < 0.5 * model::kPi))
+    throw InvalidArgument("control.probe_amplitude_rad", to_text(probe_amplitude_rad),
+                          "must be in [0, pi/2)");
+  require_positive("control.probe_period_s", probe_period_s);
+  make_fitter(fitter, learning::FitSetup{}, ceres_window);
+  make_optimizer(optimizer);
+  make_backend(backend, backend_points);
+  if (covariance_mixing != "paper" && covariance_mixing != "moment-matched")
+    unknown("control.covariance_mixing", covariance_mixing, {"paper", "moment-matched"});
+  if (branch_weighting != "prior" && branch_weighting != "posterior")
+    unknown("control.branch_weighting", branch_weighting, {"prior", "posterior"});
+  if (ceres_window < 3)
+    throw InvalidArgument("control.ceres_window", std::to_string(ceres_window), "must be >= 3");
+  for (int uav = 0; uav < sim::kUavCount; ++uav)
+    learned_options(*this, scenario, uav, estimation::MeasurementMode::kFused).validate("control.");
+  if (metrics_from_step < 0)
+    throw InvalidArgument("control.metrics_from_step", std::to_string(metrics_from_step), "must be >= 0");
+}
+
+learning::FitSetup fit_setup(const sim::Scenario& scenario, int uav) {
+  const sim::UavConfig& own = scenario.uavs[static_cast<std::size_t>(uav)];
+  const sim::UavConfig& remote = scenario.uavs[static_cast<std::size_t>(1 - uav)];
+  learning::FitSetup setup;
+  setup.model.link = scenario.link;
+  setup.model.own_pattern_shape = own.antenna.pattern;
+  setup.model.remote_model = learning::RemoteAntennaModel::same_type;
+  setup.model.remote_antenna.pattern = remote.antenna.pattern;  // its shape; the gains are learned
+  setup.rssi_noise_sigma_db = scenario.rssi_noise_std_db > 0.0 ? scenario.rssi_noise_std_db : 1.0;
+  return setup;
+}
+
+control::LearnedControllerOptions learned_options(const ControlSettings& settings,
+                                                  const sim::Scenario& scenario, int uav,
+                                                  estimation::MeasurementMode mode) {
+  const sim::UavConfig& own = scenario.uavs[static_cast<std::size_t>(uav)];
+  const sim::UavConfig& remote = scenario.uavs[static_cast<std::size_t>(1 - uav)];
+  control::LearnedControllerOptions options;
+  options.mode_after_learning = mode;
+  options.learning_duration_s = settings.learning_duration_s;
+  options.probe_amplitude_rad = settings.probe_amplitude_rad;
+  options.probe_period_s = settings.probe_period_s;
+  options.rate_limit_radps = own.antenna_max_rate_radps;
+  options.rssi_noise_std_db = scenario.rssi_noise_std_db > 0.0 ? scenario.rssi_noise_std_db : 1.0;
+  options.value.window.steps = settings.look_ahead_steps;
+  options.value.window.discount = settings.discount;
+  options.value.window.step_s = scenario.step_s;
+  options.value.backend = make_backend(settings.backend, settings.backend_points);
+  estimation::SwitchingEstimatorOptions& estimator = options.remote_estimator;
+  estimator.mobility = remote.mobility;
+  estimator.step_s = scenario.step_s;
+  estimator.backend = options.value.backend;
+  estimator.gps_noise_std_m = remote.gps.noise_std_m;
+  estimator.covariance_mixing = settings.covariance_mixing == "paper"
+                                    ? estimation::CovarianceMixing::kPaper
+                                    : estimation::CovarianceMixing::kMomentMatched;
+  estimator.branch_weighting = settings.branch_weighting == "prior" ? estimation::BranchWeighting::kPrior
+                                                                    : estimation::BranchWeighting::kPosterior;
+  options.local_filter.step_s = scenario.step_s;
+  options.local_filter.gps_noise_std_m = own.gps.noise_std_m;
+  return options;
+}
+
+std::vector<sim::ExperimentArm> table2_arms(const ControlSettings& settings) {
+  const auto learned = [settings](estimation::MeasurementMode mode) {
+    return [settings, mode](const sim::Scenario& scenario,
+                            int uav) -> std::unique_ptr<control::AntennaController> {
+      return std::make_unique<control::LearnedController>(
+          learned_options(settings, scenario, uav, mode),
+          make_fitter(settings.fitter, fit_setup(scenario, uav), settings.ceres_window),
+          make_optimizer(settings.optimizer));
+    };
+  };
+  return {
+      {"oracle",
+       [](const sim::Scenario& scenario, int uav) -> std::unique_ptr<control::AntennaController> {
+         return std::make_unique<control::OracleController>(
+             scenario.uavs[static_cast<std::size_t>(uav)].antenna.environment_shift_rad);
+       }},
+      {"learned-rssi", learned(estimation::MeasurementMode::kRssi)},
+      {"learned-fused", learned(estimation::MeasurementMode::kFused)},
+      {"gps-alignment",
+       [](const sim::Scenario&, int) -> std::unique_ptr<control::AntennaController> {
+         return std::make_unique<control::GpsAlignmentController>();
+       }},
+  };
+}
+
+}  // namespace acda::app

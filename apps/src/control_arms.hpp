@@ -1,0 +1,62 @@
+#pragma once
+// The controllers of `acda control` (Table II) and the solvers of `acda compare-solvers`, made by name from
+// the config's [control] settings: the app picks the fitter (Newton, Ceres with a loss), the policy
+// optimiser (an NLopt algorithm, golden section, dense grid) and the uncertainty backend; lib receives
+// them through its interfaces.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "acda/control/learned_controller.hpp"
+#include "acda/control/policy_optimizer.hpp"
+#include "acda/learning/environment_fitter.hpp"
+#include "acda/sim/experiment.hpp"
+#include "acda/uq/point_set.hpp"
+
+namespace acda::app {
+
+/// The [control] table of the config file.
+struct ControlSettings {
+  /// newton, ceres, ceres-huber, ceres-cauchy. Default ceres: over 50 realisations the paper's three-sample
+  /// Newton fit ends the learning phase 0.32 rad off theta_env on average (its fits jump between the bounds
+  /// under 2 dB RSSI noise), Ceres on a 20-sample window 0.13 rad.
+  std::string fitter = "ceres";
+  std::string optimizer = "LN_BOBYQA";  ///< an NLopt algorithm name, golden_section, dense_grid
+  std::string backend = "mpcm";         ///< mpcm, monte-carlo, unscented: the remote's new maneuver
+  int backend_points = 3;               ///< mpcm: points per input; monte-carlo: samples
+  int look_ahead_steps = 5;             ///< N of eq. (25)
+  double discount = 0.9;                ///< alpha of eq. (25)
+  double learning_duration_s = 15.0;    ///< the learning phase (GPS available, Section III-A)
+  double probe_amplitude_rad = 0.0;     ///< probing sweep of the learning phase (0: off)
+  double probe_period_s = 7.0;
+  std::string covariance_mixing = "moment-matched";  ///< paper (eq. 24) or moment-matched
+  std::string branch_weighting = "posterior";        ///< prior (the paper) or posterior
+  int ceres_window = 20;                             ///< samples of the Ceres sliding window
+  int metrics_from_step = 0;                         ///< Table II averages steps [from, K)
+  /// Throws InvalidArgument naming "control.<field>" (names checked by making each once, the controller's
+  /// options by validating them for `scenario`).
+  void validate(const sim::Scenario& scenario) const;
+};
+
+/// The names each setting accepts.
+const std::vector<std::string>& fitter_names();
+std::vector<std::string> optimizer_names();
+
+std::unique_ptr<learning::EnvironmentFitter> make_fitter(const std::string& name,
+                                                         const learning::FitSetup& setup, int ceres_window);
+std::unique_ptr<control::PolicyOptimizer> make_optimizer(const std::string& name);
+std::shared_ptr<const uq::PointSetBackend> make_backend(const std::string& name, int points);
+
+/// The fitter's setup for UAV `uav` of `scenario`: its radio, its antenna's shape, the remote antenna of
+/// the same type, the paper's bounds, the datasheet pattern as the first guess.
+learning::FitSetup fit_setup(const sim::Scenario& scenario, int uav);
+
+/// The learned controller's options for UAV `uav` of `scenario` in `mode` (kRssi or kFused after learning).
+control::LearnedControllerOptions learned_options(const ControlSettings& settings,
+                                                  const sim::Scenario& scenario, int uav,
+                                                  estimation::MeasurementMode mode);
+
+/// Table II's arms, in this order: oracle, learned-rssi, learned-fused, gps-alignment.
+std::vector<sim::ExperimentArm> table2_arms(const ControlSettings& settings);
+
+}  // namespace acda::app

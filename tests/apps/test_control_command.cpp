@@ -1,0 +1,55 @@
+// `acda control` and `acda compare-solvers` end to end: the built binary writes its files.
+#include <gtest/gtest.h>
+
+#include "acda_process.hpp"
+
+namespace acda::test {
+namespace {
+
+TEST(ControlCommand, TwoRealisationsWriteTableTwoAndTheTraces) {
+  AcdaSandbox sandbox;
+  const AcdaResult result = sandbox.run("control --realizations 2 --seed 3 --out out");
+  ASSERT_EQ(result.exit_status, 0) << result.err;
+  EXPECT_TRUE(result.err.empty()) << result.err;  // no progress line: stderr is not a terminal
+  const std::string table = read_text(sandbox.work() / "out/table2.csv");
+  for (const char* arm : {"oracle,2,", "learned-rssi,2,", "learned-fused,2,", "gps-alignment,2,"})
+    EXPECT_NE(table.find(arm), std::string::npos) << arm;
+  EXPECT_NE(read_text(sandbox.work() / "out/table2.md").find("| learned-fused |"), std::string::npos);
+  EXPECT_NE(read_text(sandbox.work() / "out/realizations.csv").find("gps-alignment,4,"), std::string::npos);
+  const std::string steps = read_text(sandbox.work() / "out/steps.csv");
+  EXPECT_NE(steps.find("learned_environment_shift_rad"), std::string::npos);
+  EXPECT_NE(steps.find("learned-rssi,uav2,44,"), std::string::npos);
+}
+
+TEST(ControlCommand, BadRealisationCountExitsTwoWithoutOutput) {
+  AcdaSandbox sandbox;
+  const AcdaResult result = sandbox.run("control --realizations 0 --out out");
+  EXPECT_EQ(result.exit_status, 2);
+  EXPECT_NE(result.err.find("--realizations"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
+}
+
+TEST(ControlCommand, UnknownFitterInTheConfigIsNamed) {
+  AcdaSandbox sandbox;
+  write_text(sandbox.work() / "bad.toml", "[control]\nfitter = \"simplex\"\n");
+  const AcdaResult result = sandbox.run("control --config bad.toml --realizations 1 --out out");
+  EXPECT_EQ(result.exit_status, 2);
+  EXPECT_NE(result.err.find("control.fitter"), std::string::npos) << result.err;
+}
+
+TEST(CompareSolversCommand, WritesFittersOptimizersAndMarkdown) {
+  AcdaSandbox sandbox;
+  const AcdaResult result = sandbox.run("compare-solvers --repetitions 2 --samples 8 --out out");
+  ASSERT_EQ(result.exit_status, 0) << result.err;
+  const std::string fitters = read_text(sandbox.work() / "out/fitters.csv");
+  EXPECT_NE(fitters.find("newton,noise 0 dB,"), std::string::npos);
+  EXPECT_NE(fitters.find("ceres-huber,noise 2 dB + 10% outliers,"), std::string::npos);
+  const std::string optimizers = read_text(sandbox.work() / "out/optimizers.csv");
+  for (const char* name : {"LN_BOBYQA,", "GN_DIRECT_L,", "LD_MMA,", "golden_section,", "dense_grid,"})
+    EXPECT_NE(optimizers.find(name), std::string::npos) << name;
+  EXPECT_NE(read_text(sandbox.work() / "out/compare_solvers.md").find("## Policy optimisers"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace acda::test
