@@ -57,52 +57,6 @@ estimation::RssiModel scenario_rssi(const Scenario& scenario) {
   return rssi;
 }
 
-/// The remote UAV's estimator called `label`, for the realisation of `seed`.
-std::unique_ptr<estimation::RemoteEstimator> make_remote_estimator(const std::string& label,
-                                                                   const Scenario& scenario,
-                                                                   const EstimationStudyOptions& options,
-                                                                   std::uint64_t seed) {
-  const UavConfig& remote = scenario.uavs[kRemoteUav];
-  if (label == "raw gps")
-    return std::make_unique<estimation::RawGpsReference>(remote.gps.noise_std_m);
-  if (label == "imm") {
-    estimation::ImmOptions imm;
-    imm.step_s = scenario.step_s;
-    imm.mobility = remote.mobility;
-    imm.gps_noise_std_m = remote.gps.noise_std_m;
-    imm.rssi = scenario_rssi(scenario);
-    return std::make_unique<estimation::ImmEstimator>(imm);
-  }
-  if (label == "particle filter") {
-    estimation::ParticleFilterOptions pf;
-    pf.mobility = remote.mobility;
-    pf.step_s = scenario.step_s;
-    pf.particle_count = options.particle_count;
-    pf.resample_threshold = options.particle_resample_threshold;
-    pf.gps_noise_std_m = remote.gps.noise_std_m;
-    pf.rssi = scenario_rssi(scenario);
-    pf.seed = make_stream(seed, static_cast<std::uint64_t>(EstimationStream::kParticleFilter))();
-    return std::make_unique<estimation::ParticleFilter>(pf);
-  }
-  // The MPCM-UKF: the paper's form (eq. 24, prior weights), or the working form (moment-matched mixture,
-  // posterior weights) with MPCM 3x3 (default), Monte Carlo or unscented points.
-  estimation::SwitchingEstimatorOptions mpcm;
-  mpcm.mobility = remote.mobility;
-  mpcm.step_s = scenario.step_s;
-  mpcm.gps_noise_std_m = remote.gps.noise_std_m;
-  mpcm.rssi = scenario_rssi(scenario);
-  if (label != "mpcm-ukf paper") {
-    mpcm.covariance_mixing = estimation::CovarianceMixing::kMomentMatched;
-    mpcm.branch_weighting = estimation::BranchWeighting::kPosterior;
-  }
-  if (label == "mpcm-ukf moment-matched monte carlo")
-    mpcm.backend =
-        std::make_shared<uq::MonteCarloBackend>(uq::MonteCarloOptions{options.monte_carlo_points, 1});
-  if (label == "mpcm-ukf moment-matched unscented")
-    mpcm.backend = std::make_shared<uq::UnscentedBackend>();
-  return std::make_unique<estimation::RandomSwitchingEstimator>(mpcm);
-}
-
 std::vector<model::UavState> uav_truth(const Realization& realization, int uav) {
   std::vector<model::UavState> truth;
   for (const StepRecord& record : realization.steps)
@@ -207,55 +161,104 @@ const std::vector<EstimationRowKey>& estimation_rows() {
   return rows;
 }
 
-RealizationEstimates run_estimation_realization(const Scenario& scenario,
-                                                const EstimationStudyOptions& options, std::uint64_t seed,
-                                                bool keep_estimates, Realization* realization_out) {
+std::unique_ptr<estimation::RemoteEstimator> make_study_estimator(const std::string& label,
+                                                                  const Scenario& scenario,
+                                                                  const EstimationStudyOptions& options,
+                                                                  std::uint64_t seed) {
+  const UavConfig& remote = scenario.uavs[kRemoteUav];
+  if (label == "raw gps")
+    return std::make_unique<estimation::RawGpsReference>(remote.gps.noise_std_m);
+  if (label == "imm") {
+    estimation::ImmOptions imm;
+    imm.step_s = scenario.step_s;
+    imm.mobility = remote.mobility;
+    imm.gps_noise_std_m = remote.gps.noise_std_m;
+    imm.rssi = scenario_rssi(scenario);
+    return std::make_unique<estimation::ImmEstimator>(imm);
+  }
+  if (label == "particle filter") {
+    estimation::ParticleFilterOptions pf;
+    pf.mobility = remote.mobility;
+    pf.step_s = scenario.step_s;
+    pf.particle_count = options.particle_count;
+    pf.resample_threshold = options.particle_resample_threshold;
+    pf.gps_noise_std_m = remote.gps.noise_std_m;
+    pf.rssi = scenario_rssi(scenario);
+    pf.seed = make_stream(seed, static_cast<std::uint64_t>(EstimationStream::kParticleFilter))();
+    return std::make_unique<estimation::ParticleFilter>(pf);
+  }
+  // The MPCM-UKF: the paper's form (eq. 24, prior weights), or the working form (moment-matched mixture,
+  // posterior weights) with MPCM 3x3 (default), Monte Carlo or unscented points.
+  estimation::SwitchingEstimatorOptions mpcm;
+  mpcm.mobility = remote.mobility;
+  mpcm.step_s = scenario.step_s;
+  mpcm.gps_noise_std_m = remote.gps.noise_std_m;
+  mpcm.rssi = scenario_rssi(scenario);
+  if (label != "mpcm-ukf paper") {
+    mpcm.covariance_mixing = estimation::CovarianceMixing::kMomentMatched;
+    mpcm.branch_weighting = estimation::BranchWeighting::kPosterior;
+  }
+  if (label == "mpcm-ukf moment-matched monte carlo")
+    mpcm.backend =
+        std::make_shared<uq::MonteCarloBackend>(uq::MonteCarloOptions{options.monte_carlo_points, 1});
+  if (label == "mpcm-ukf moment-matched unscented")
+    mpcm.backend = std::make_shared<uq::UnscentedBackend>();
+  return std::make_unique<estimation::RandomSwitchingEstimator>(mpcm);
+}
+
+EstimationInputs make_estimation_inputs(const Scenario& scenario, const EstimationStudyOptions& options,
+                                        std::uint64_t seed) {
   control::OracleController oracles[kUavCount] = {
       control::OracleController(scenario.uavs[kLocalUav].antenna.environment_shift_rad),
       control::OracleController(scenario.uavs[kRemoteUav].antenna.environment_shift_rad)};
-  const Realization realization = simulate(scenario, seed, {&oracles[0], &oracles[1]});
-  const std::vector<model::UavState> local_truth = uav_truth(realization, kLocalUav);
-  const std::vector<model::UavState> remote_truth = uav_truth(realization, kRemoteUav);
-  const double separation = mean_separation(realization);
-
+  EstimationInputs inputs;
+  inputs.realization = simulate(scenario, seed, {&oracles[0], &oracles[1]});
+  inputs.local_truth = uav_truth(inputs.realization, kLocalUav);
+  inputs.remote_truth = uav_truth(inputs.realization, kRemoteUav);
+  inputs.mean_separation_m = mean_separation(inputs.realization);
+  // The local filter without its GPS (mode rssi: GPS-denied) and with it (gps, fused), timed.
+  for (std::size_t with_gps = 0; with_gps < 2; ++with_gps) {
+    const auto start = std::chrono::steady_clock::now();
+    inputs.local_track[with_gps] = local_track(scenario, inputs.realization, with_gps != 0);
+    inputs.local_seconds[with_gps] = seconds_since(start);
+    inputs.observations[with_gps] = remote_observations(inputs.realization, inputs.local_track[with_gps]);
+  }
   Rng rng = make_stream(seed, static_cast<std::uint64_t>(EstimationStream::kInitialEstimate));
   boost::random::normal_distribution<double> normal;
   const Eigen::Vector3d initial_std(options.initial_position_std_m, options.initial_position_std_m,
                                     options.initial_heading_std_rad);
-  model::UavState initial =
-      remote_truth[0] + initial_std.cwiseProduct(Eigen::Vector3d(normal(rng), normal(rng), normal(rng)));
-  initial[model::kStateHeading] = model::wrap_angle(initial[model::kStateHeading]);
-  const Eigen::Matrix3d initial_covariance = initial_std.cwiseAbs2().asDiagonal();
+  inputs.initial_mean = inputs.remote_truth[0] +
+                        initial_std.cwiseProduct(Eigen::Vector3d(normal(rng), normal(rng), normal(rng)));
+  inputs.initial_mean[model::kStateHeading] = model::wrap_angle(inputs.initial_mean[model::kStateHeading]);
+  inputs.initial_covariance = initial_std.cwiseAbs2().asDiagonal();
+  return inputs;
+}
 
-  // The local filter with its GPS (modes gps, fused) and without (rssi: GPS-denied), timed once each.
-  double local_seconds[2];
-  std::vector<model::UavState> local[2];
-  for (int with_gps = 0; with_gps < 2; ++with_gps) {
-    const auto start = std::chrono::steady_clock::now();
-    local[with_gps] = local_track(scenario, realization, with_gps != 0);
-    local_seconds[with_gps] = seconds_since(start);
-  }
-
+RealizationEstimates run_estimation_realization(const Scenario& scenario,
+                                                const EstimationStudyOptions& options, std::uint64_t seed,
+                                                bool keep_estimates, Realization* realization_out) {
+  const EstimationInputs inputs = make_estimation_inputs(scenario, options, seed);
   RealizationEstimates result;
   result.seed = seed;
-  result.steps = static_cast<int>(realization.steps.size());
+  result.steps = static_cast<int>(inputs.realization.steps.size());
   for (const EstimationRowKey& key : estimation_rows()) {
-    const int with_gps = key.mode != MeasurementMode::kRssi ? 1 : 0;
+    const std::size_t with_gps = key.mode != MeasurementMode::kRssi ? 1 : 0;
     if (key.estimator == kLocalFilter) {
       result.rows.push_back(
           score(with_gps ? "local ukf (own maneuver, own gps)" : "local ukf (own maneuver, no gps)",
-                local[with_gps], local_truth, separation, local_seconds[with_gps], keep_estimates));
+                inputs.local_track[with_gps], inputs.local_truth, inputs.mean_separation_m,
+                inputs.local_seconds[with_gps], keep_estimates));
       continue;
     }
-    const auto observations = remote_observations(realization, local[with_gps]);
-    const auto estimator = make_remote_estimator(key.estimator, scenario, options, seed);
+    const auto estimator = make_study_estimator(key.estimator, scenario, options, seed);
     const auto start = std::chrono::steady_clock::now();
-    auto track = estimation::estimate_track(*estimator, initial, initial_covariance, observations, key.mode);
-    result.rows.push_back(score(estimator->name(), std::move(track), remote_truth, separation,
-                                seconds_since(start), keep_estimates));
+    auto track = estimation::estimate_track(*estimator, inputs.initial_mean, inputs.initial_covariance,
+                                            inputs.observations[with_gps], key.mode);
+    result.rows.push_back(score(estimator->name(), std::move(track), inputs.remote_truth,
+                                inputs.mean_separation_m, seconds_since(start), keep_estimates));
   }
   if (realization_out != nullptr)
-    *realization_out = realization;
+    *realization_out = inputs.realization;
   return result;
 }
 

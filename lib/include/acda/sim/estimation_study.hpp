@@ -10,8 +10,10 @@
 // from the remote truth plus a draw of N(0, diag(p, p, h)^2) (p, h: the initial stds below), with that
 // covariance; the local filter starts at its truth. Every realisation builds its own estimators: its result
 // depends on its seed alone and realisations share no mutable state (they may run in any order).
+#include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -90,7 +92,32 @@ struct EstimationStudyResult {
 /// then the local filter with and without GPS.
 const std::vector<EstimationRowKey>& estimation_rows();
 
-/// One realisation: simulate, then run every row. Validates nothing (run_estimation_study does).
+/// The data every row of one realisation runs on.
+struct EstimationInputs {
+  Realization realization;
+  std::vector<model::UavState> local_truth, remote_truth;  ///< steps 0..K-1
+  double mean_separation_m = 0.0;                          ///< over steps 1..K-1
+  /// The local filter's track, [0] without its GPS (mode rssi: GPS-denied), [1] with it (gps, fused), and
+  /// its wall time.
+  std::array<std::vector<model::UavState>, 2> local_track;
+  std::array<double, 2> local_seconds{};
+  /// The remote UAV's observations at steps 1..K-1, the RSSI geometry from local_track[i].
+  std::array<std::vector<estimation::RemoteObservation>, 2> observations;
+  model::UavState initial_mean = model::UavState::Zero();  ///< of every remote estimator
+  Eigen::Matrix3d initial_covariance = Eigen::Matrix3d::Identity();
+};
+EstimationInputs make_estimation_inputs(const Scenario& scenario, const EstimationStudyOptions& options,
+                                        std::uint64_t seed);
+
+/// The remote estimator of the row label `estimator` (estimation_rows()), as the study builds it for the
+/// realisation of `seed` (its models from the scenario's remote UAV, the particle filter seeded from `seed`).
+std::unique_ptr<estimation::RemoteEstimator> make_study_estimator(const std::string& estimator,
+                                                                  const Scenario& scenario,
+                                                                  const EstimationStudyOptions& options,
+                                                                  std::uint64_t seed);
+
+/// One realisation: make_estimation_inputs, then run every row. Validates nothing (run_estimation_study
+/// does).
 RealizationEstimates run_estimation_realization(const Scenario& scenario,
                                                 const EstimationStudyOptions& options, std::uint64_t seed,
                                                 bool keep_estimates, Realization* realization_out = nullptr);

@@ -1,0 +1,79 @@
+// The particle-filter ceiling against the MPCM-UKF on the same Table I realisations (issue 4's figure):
+// each benchmark runs one estimator over seeds 1..50 of the default study (one 44-step track per
+// iteration) and reports its time per step and its mean distance error over those realisations.
+//   us_per_step: wall time of one step;  error_m: mean over the 50 realisations of the mean distance error.
+// The particle filter's count is the argument (error vs count: where it flattens is its ceiling).
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "acda/sim/estimation_study.hpp"
+
+namespace {
+
+using acda::estimation::MeasurementMode;
+constexpr int kRealisations = 50;
+
+const std::vector<acda::sim::EstimationInputs>& study_inputs() {
+  static const std::vector<acda::sim::EstimationInputs> inputs = [] {
+    std::vector<acda::sim::EstimationInputs> all;
+    for (int seed = 1; seed <= kRealisations; ++seed)
+      all.push_back(acda::sim::make_estimation_inputs({}, {}, static_cast<std::uint64_t>(seed)));
+    return all;
+  }();
+  return inputs;
+}
+
+void BM_Estimator(benchmark::State& state, const char* estimator, MeasurementMode mode) {
+  acda::sim::EstimationStudyOptions options;
+  if (state.range(0) > 0)
+    options.particle_count = static_cast<int>(state.range(0));
+  const std::size_t with_gps = mode != MeasurementMode::kRssi ? 1 : 0;
+  double error_sum = 0.0;
+  long steps = 0;
+  int index = 0;
+  for (auto _ : state) {
+    const acda::sim::EstimationInputs& inputs =
+        study_inputs()[static_cast<std::size_t>(index % kRealisations)];
+    const auto filter = acda::sim::make_study_estimator(estimator, {}, options, inputs.realization.seed);
+    const auto track = acda::estimation::estimate_track(
+        *filter, inputs.initial_mean, inputs.initial_covariance, inputs.observations[with_gps], mode);
+    double error = 0.0;
+    for (std::size_t k = 1; k < track.size(); ++k)
+      error += (track[k] - inputs.remote_truth[k]).head<2>().norm() / static_cast<double>(track.size() - 1);
+    error_sum += error;
+    steps += static_cast<long>(track.size()) - 1;
+    ++index;
+  }
+  state.counters["error_m"] = error_sum / index;
+  state.counters["us_per_step"] = benchmark::Counter(
+      static_cast<double>(steps) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void particle_counts(benchmark::internal::Benchmark* b) {
+  for (int count : {1000, 4000, 10000, 32000})
+    b->Arg(count);
+  b->Iterations(kRealisations)->Unit(benchmark::kMillisecond);
+}
+void fixed(benchmark::internal::Benchmark* b) {
+  b->Arg(0)->Iterations(kRealisations)->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_Estimator, mpcm_ukf_mpcm_gps, "mpcm-ukf moment-matched", MeasurementMode::kGps)
+    ->Apply(fixed);
+BENCHMARK_CAPTURE(BM_Estimator, mpcm_ukf_monte_carlo_gps, "mpcm-ukf moment-matched monte carlo",
+                  MeasurementMode::kGps)
+    ->Apply(fixed);
+BENCHMARK_CAPTURE(BM_Estimator, mpcm_ukf_unscented_gps, "mpcm-ukf moment-matched unscented",
+                  MeasurementMode::kGps)
+    ->Apply(fixed);
+BENCHMARK_CAPTURE(BM_Estimator, mpcm_ukf_paper_gps, "mpcm-ukf paper", MeasurementMode::kGps)->Apply(fixed);
+BENCHMARK_CAPTURE(BM_Estimator, particle_filter_gps, "particle filter", MeasurementMode::kGps)
+    ->Apply(particle_counts);
+BENCHMARK_CAPTURE(BM_Estimator, mpcm_ukf_mpcm_fused, "mpcm-ukf moment-matched", MeasurementMode::kFused)
+    ->Apply(fixed);
+BENCHMARK_CAPTURE(BM_Estimator, particle_filter_fused, "particle filter", MeasurementMode::kFused)
+    ->Apply(particle_counts);
