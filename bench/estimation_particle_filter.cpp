@@ -1,7 +1,8 @@
 // The particle-filter ceiling against the MPCM-UKF on the same Table I realisations (issue 4's figure):
 // each benchmark runs one estimator over seeds 1..50 of the default study (one 44-step track per
 // iteration) and reports its time per step and its mean distance error over those realisations.
-//   us_per_step: wall time of one step;  error_m: mean over the 50 realisations of the mean distance error.
+//   us_per_step: CPU time of one step in microseconds (printed with an "s" suffix by Google Benchmark's
+//   inverted rate); error_m: mean over the 50 realisations of the mean distance error.
 // The particle filter's count is the argument (error vs count: where it flattens is its ceiling).
 #include <benchmark/benchmark.h>
 
