@@ -52,14 +52,17 @@ TEST(TableTwo, LearnedFusionBeatsGpsAlignment) {
   expect_beats_gps_alignment("learned-fused");
 }
 
-// Does NOT hold on our defaults (50 realisations, Ceres): learned-rssi -50.0 dBm / 0.34 rad against GPS
-// alignment's -46.5 dBm / 0.26 rad. With the true environment parameters in place of the learned ones the
-// RSSI-only controller is no better (-50.6 dBm): the cause is the GPS-denied remote estimate, not the
-// learning. Our UAVs fly apart (40 m at t = 0, about 250 m when GPS is cut at 15 s); there one RSSI value
-// with 2 dB noise fixes the range to +-60 m and says next to nothing of the bearing, so the RSSI-only
-// MPCM-UKF drifts by tens of metres a step. Kept, disabled, as the record (reported in the issue).
-TEST(TableTwo, DISABLED_LearnedRssiOnlyBeatsGpsAlignment) {
-  expect_beats_gps_alignment("learned-rssi");
+// A finding, asserted so that a change which alters it is noticed (issue 5 stays open on it): on our
+// defaults the RSSI-only controller does NOT beat GPS alignment (50 realisations, Ceres: -50.0 dBm / 0.34 rad
+// against -46.5 dBm / 0.26 rad). With the true environment parameters in place of the learned ones it is no
+// better (-50.6 dBm): the cause is the GPS-denied remote estimate, not the learning. Our UAVs fly apart (40 m
+// at t = 0, about 250 m when GPS is cut at 15 s); there one RSSI value with 2 dB noise fixes the range to
+// +-60 m and says next to nothing of the bearing, so the RSSI-only MPCM-UKF drifts by tens of metres a step.
+// When a change makes RSSI-only win, replace this by expect_beats_gps_alignment("learned-rssi").
+TEST(TableTwo, LearnedRssiOnlyLosesToGpsAlignmentOnOurDefaults) {
+  const sim::ArmSummary& rssi_only = table_two().summaries[arm("learned-rssi")];
+  const sim::ArmSummary& gps = table_two().summaries[arm("gps-alignment")];
+  EXPECT_LT(rssi_only.rssi_true_dbm.mean, gps.rssi_true_dbm.mean);
 }
 
 }  // namespace

@@ -77,6 +77,19 @@ TEST(ManeuverSchedule, SwitchesOnAStepWithProbabilityOneMinusExpOfMinusRateDelta
   EXPECT_DOUBLE_EQ(model.switch_probability(1.0), 0.5);  // eq. (21)'s first-order form
 }
 
+TEST(DrawManeuver, AFixedSpeedOrCurvatureIsDrawnAsItIs) {
+  MobilityModel model;
+  model.speed_min_mps = model.speed_max_mps = 12.0;
+  model.curvature_std_per_m = 0.0;
+  model.curvature_mean_per_m = 0.003;
+  Rng rng = make_stream(3, 1);
+  for (int i = 0; i < 10; ++i) {
+    const Maneuver m = draw_maneuver(model, rng);
+    EXPECT_EQ(m.speed_mps, 12.0);
+    EXPECT_EQ(m.curvature_per_m, 0.003);
+  }
+}
+
 TEST(ManeuverSchedule, ZeroRateNeverSwitches) {
   MobilityModel model;
   model.switch_rate_per_s = 0.0;

@@ -3,47 +3,17 @@
 #include <cmath>
 #include <utility>
 
+#include "acda/estimation/maneuver_uncertainty.hpp"
 #include "acda/model/link.hpp"
 #include "acda/require.hpp"
-#include "acda/uq/distributions.hpp"
-#include "acda/uq/mpcm.hpp"
 
 namespace acda::control {
-
-const char* to_string(SwitchProbability form) {
-  return form == SwitchProbability::paper ? "paper" : "exact";
-}
-
-uq::JointDistribution new_maneuver_distribution(const model::MobilityModel& mobility) {
-  return uq::JointDistribution(
-      {std::make_shared<uq::Uniform>(mobility.speed_min_mps, mobility.speed_max_mps),
-       std::make_shared<uq::Normal>(mobility.curvature_mean_per_m, mobility.curvature_std_per_m)},
-      {"speed_mps", "curvature_per_m"});
-}
-
-namespace {
-
-double switch_probability_of(SwitchProbability form, const model::MobilityModel& mobility, double step_s) {
-  return form == SwitchProbability::paper ? mobility.switch_probability(step_s)
-                                          : mobility.switch_probability_exact(step_s);
-}
-
-std::shared_ptr<const uq::PointSetBackend> backend_or_default(
-    const std::shared_ptr<const uq::PointSetBackend>& backend) {
-  if (backend)
-    return backend;
-  uq::MpcmOptions mpcm;
-  mpcm.default_points = 3;
-  return std::make_shared<uq::MpcmBackend>(mpcm);
-}
-
-}  // namespace
 
 void ValueFunctionOptions::validate(const std::string& prefix,
                                     const model::MobilityModel& remote_mobility) const {
   window.validate(prefix + "window.");
   remote_mobility.validate(prefix + "remote_mobility.");
-  const double p = switch_probability_of(switch_probability, remote_mobility, window.step_s);
+  const double p = remote_mobility.switch_probability(window.step_s, switch_probability);
   if (!(p >= 0.0 && p <= 1.0))
     throw InvalidArgument(prefix + "remote_mobility.switch_rate_per_s",
                           to_text(remote_mobility.switch_rate_per_s),
@@ -55,11 +25,11 @@ LookAheadValueFunction::LookAheadValueFunction(ValueFunctionOptions options, lea
     : options_(std::move(options)), model_(std::move(model)), remote_mobility_(remote_mobility) {
   options_.validate("value_function.", remote_mobility_);
   model_.validate("value_function.model.");
-  const auto backend = backend_or_default(options_.backend);
-  new_maneuvers_ = backend->generate(new_maneuver_distribution(remote_mobility_));
+  const auto backend = estimation::maneuver_backend_or_default(options_.backend);
+  new_maneuvers_ = backend->generate(estimation::new_maneuver_distribution(remote_mobility_));
   point_set_name_ = backend->name();
   switch_probability_ =
-      switch_probability_of(options_.switch_probability, remote_mobility_, options_.window.step_s);
+      remote_mobility_.switch_probability(options_.window.step_s, options_.switch_probability);
 }
 
 PreparedValue LookAheadValueFunction::prepare(const ValueInputs& in) const {

@@ -9,20 +9,14 @@
 #include <boost/random/normal_distribution.hpp>
 #include <boost/random/uniform_01.hpp>
 
+#include "acda/estimation/maneuver_uncertainty.hpp"
 #include "acda/model/angles.hpp"
 #include "acda/require.hpp"
 
 namespace acda::estimation {
 
 void ParticleFilterOptions::validate(const std::string& prefix) const {
-  mobility.validate(prefix + "mobility.");
-  if (!(mobility.speed_min_mps < mobility.speed_max_mps))
-    throw InvalidArgument(prefix + "mobility.speed_min_mps", to_text(mobility.speed_min_mps),
-                          "must be < speed_max_mps (" + to_text(mobility.speed_max_mps) + ")");
-  require_positive(prefix + "step_s", step_s);
-  if (switch_probability == SwitchProbabilityForm::kPaper && mobility.switch_probability(step_s) > 1.0)
-    throw InvalidArgument(prefix + "mobility.switch_rate_per_s", to_text(mobility.switch_rate_per_s),
-                          "switch_rate_per_s * step_s must be <= 1 with the paper's form (eq. 21)");
+  validate_switching_model(prefix, mobility, step_s, switch_probability);
   if (particle_count < 1)
     throw InvalidArgument(prefix + "particle_count", std::to_string(particle_count), "must be >= 1");
   require_in_range(prefix + "resample_threshold", resample_threshold, 0.0, 1.0);
@@ -47,9 +41,7 @@ std::string ParticleFilterSummary::report() const {
 
 ParticleFilter::ParticleFilter(const ParticleFilterOptions& options)
     : options_((options.validate(), options)),
-      switch_probability_(options.switch_probability == SwitchProbabilityForm::kPaper
-                              ? options.mobility.switch_probability(options.step_s)
-                              : options.mobility.switch_probability_exact(options.step_s)),
+      switch_probability_(options.mobility.switch_probability(options.step_s, options.switch_probability)),
       rng_(make_stream(options.seed, 0)),
       particles_(5, options.particle_count),
       weights_(Eigen::VectorXd::Constant(options.particle_count, 1.0 / options.particle_count)),

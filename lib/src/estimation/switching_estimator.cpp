@@ -1,5 +1,7 @@
 #include "acda/estimation/switching_estimator.hpp"
 
+#include "acda/estimation/maneuver_uncertainty.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -11,22 +13,6 @@
 namespace acda::estimation {
 
 namespace {
-
-uq::JointDistribution new_maneuver_distribution(const model::MobilityModel& mobility) {
-  return uq::JointDistribution(
-      {std::make_shared<uq::Uniform>(mobility.speed_min_mps, mobility.speed_max_mps),
-       std::make_shared<uq::Normal>(mobility.curvature_mean_per_m, mobility.curvature_std_per_m)},
-      {"speed_mps", "curvature_per_m"});
-}
-
-std::shared_ptr<const uq::PointSetBackend> backend_or_default(
-    const std::shared_ptr<const uq::PointSetBackend>& backend) {
-  if (backend)
-    return backend;
-  uq::MpcmOptions mpcm;
-  mpcm.default_points = 3;
-  return std::make_shared<uq::MpcmBackend>(mpcm);
-}
 
 /// log sum_j exp(a_j) without overflow.
 double log_sum_exp(const Eigen::VectorXd& a) {
@@ -41,15 +27,7 @@ std::string to_string(BranchWeighting weighting) {
 }
 
 void SwitchingEstimatorOptions::validate(const std::string& prefix) const {
-  mobility.validate(prefix + "mobility.");
-  if (!(mobility.speed_min_mps < mobility.speed_max_mps))
-    throw InvalidArgument(prefix + "mobility.speed_min_mps", to_text(mobility.speed_min_mps),
-                          "must be < speed_max_mps for the new-maneuver pdf");
-  require_positive(prefix + "mobility.curvature_std_per_m", mobility.curvature_std_per_m);
-  require_positive(prefix + "step_s", step_s);
-  if (switch_probability == SwitchProbabilityForm::kPaper && mobility.switch_probability(step_s) > 1.0)
-    throw InvalidArgument(prefix + "mobility.switch_rate_per_s", to_text(mobility.switch_rate_per_s),
-                          "switch_rate_per_s * step_s must be <= 1 (eq. 21)");
+  validate_switching_model(prefix, mobility, step_s, switch_probability);
   process_noise.validate(prefix + "process_noise.");
   require_positive(prefix + "gps_noise_std_m", gps_noise_std_m);
   rssi.validate(prefix + "rssi.");
@@ -70,14 +48,12 @@ RandomSwitchingEstimator::RandomSwitchingEstimator(const SwitchingEstimatorOptio
     : options_((options.validate(), options)),
       ukf_(options.ukf, uav_state_angles()),
       process_noise_(options.process_noise.covariance()) {
-  const auto backend = backend_or_default(options_.backend);
+  const auto backend = maneuver_backend_or_default(options_.backend);
   new_maneuvers_ = backend->generate(new_maneuver_distribution(options_.mobility));  // Step 2, once
   point_set_name_ = backend->name();
   switched_branches_.resize(static_cast<std::size_t>(new_maneuvers_.size()));
   switched_log_likelihood_ = Eigen::VectorXd::Zero(new_maneuvers_.size());
-  switch_probability_ = options_.switch_probability == SwitchProbabilityForm::kPaper
-                            ? options_.mobility.switch_probability(options_.step_s)
-                            : options_.mobility.switch_probability_exact(options_.step_s);
+  switch_probability_ = options_.mobility.switch_probability(options_.step_s, options_.switch_probability);
   estimate_.covariance = Matrix<3>::Identity();
 }
 

@@ -50,6 +50,10 @@ UavState step_smooth_turn(const UavState& state, const Maneuver& maneuver, doubl
   return next;
 }
 
+const char* to_string(SwitchProbabilityForm form) {
+  return form == SwitchProbabilityForm::kPaper ? "paper" : "exact";
+}
+
 void MobilityModel::validate(const std::string& prefix) const {
   require_positive(prefix + "speed_min_mps", speed_min_mps);
   require_positive(prefix + "speed_max_mps", speed_max_mps);
@@ -65,7 +69,8 @@ Maneuver draw_maneuver(const MobilityModel& model, Rng& rng) {
   boost::random::uniform_real_distribution<double> speed(model.speed_min_mps, model.speed_max_mps);
   boost::random::normal_distribution<double> curvature(model.curvature_mean_per_m, model.curvature_std_per_m);
   Maneuver maneuver;
-  maneuver.speed_mps = speed(rng);
+  // Boost's draw on [a, b) never returns when a == b: a fixed speed is taken as it is.
+  maneuver.speed_mps = model.speed_min_mps < model.speed_max_mps ? speed(rng) : model.speed_min_mps;
   maneuver.curvature_per_m = model.curvature_std_per_m > 0.0 ? curvature(rng) : model.curvature_mean_per_m;
   return maneuver;
 }

@@ -32,17 +32,11 @@
 
 namespace acda::control {
 
-enum class SwitchProbability {
-  paper,  ///< P = lambda delta (eq. 21)
-  exact,  ///< P = 1 - exp(-lambda delta)
-};
-const char* to_string(SwitchProbability form);
-
 struct ValueFunctionOptions {
   model::LookAheadWindow window;  ///< N = 5, alpha = 0.9, delta = 1 s.
   /// The point set of the remote's new maneuver (speed, curvature); null: MPCM with 3 points per input.
   std::shared_ptr<const uq::PointSetBackend> backend;
-  SwitchProbability switch_probability = SwitchProbability::paper;
+  model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kPaper;
   /// Throws InvalidArgument naming the field; `remote_mobility` must give P in [0, 1].
   void validate(const std::string& prefix, const model::MobilityModel& remote_mobility) const;
 };
@@ -111,8 +105,5 @@ class LookAheadValueFunction {
   std::string point_set_name_;
   double switch_probability_ = 0.0;
 };
-
-/// The remote UAV's new-maneuver pdfs as a joint distribution: speed U[min, max], curvature N(mean, std^2).
-uq::JointDistribution new_maneuver_distribution(const model::MobilityModel& mobility);
 
 }  // namespace acda::control

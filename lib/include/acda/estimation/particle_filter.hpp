@@ -31,7 +31,7 @@ struct ParticleFilterOptions {
   double step_s = 1.0;  ///< delta, > 0
   model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;
   /// Default: exact, the probability of the simulated flight (the paper's form must have lambda delta <= 1).
-  SwitchProbabilityForm switch_probability = SwitchProbabilityForm::kExact;
+  model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kExact;
   int particle_count = 10000;       ///< >= 1; near the ceiling at the defaults (bench)
   double resample_threshold = 0.5;  ///< resample when ESS < threshold * count; in [0, 1] (0: never)
   /// Roughening (Gordon, Salmond, Smith 1993): Gaussian noise of these stds (>= 0) added to every particle

@@ -31,11 +31,6 @@ enum class BranchWeighting {
 };
 std::string to_string(BranchWeighting weighting);
 
-enum class SwitchProbabilityForm {
-  kPaper,  ///< P = lambda delta (eq. 21)
-  kExact   ///< 1 - exp(-lambda delta): the probability of at least one switch in a step
-};
-
 struct SwitchingEstimatorOptions {
   /// The remote UAV's maneuver pdfs (speed U[min, max], curvature N(mean, std^2), std > 0) and switch rate.
   model::MobilityModel mobility;
@@ -44,7 +39,7 @@ struct SwitchingEstimatorOptions {
   /// The point set of the new maneuver; null: MPCM with 3 points per input (the paper's 3x3).
   std::shared_ptr<const uq::PointSetBackend> backend;
   CovarianceMixing covariance_mixing = CovarianceMixing::kPaper;
-  SwitchProbabilityForm switch_probability = SwitchProbabilityForm::kPaper;
+  model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kPaper;
   BranchWeighting branch_weighting = BranchWeighting::kPrior;
   /// Remark 1's estimated maneuver is clamped to the pdfs' support: speed to [speed_min, speed_max],
   /// curvature to mean +- 4 std (our addition: without it an RSSI-only track feeds its own jumps back as

@@ -35,6 +35,14 @@ enum class MotionIntegrator {
 UavState step_smooth_turn(const UavState& state, const Maneuver& maneuver, double step_s,
                           MotionIntegrator integrator = MotionIntegrator::kPaperEuler);
 
+/// Which per-step switching probability a filter or controller assumes.
+enum class SwitchProbabilityForm {
+  kPaper,  ///< P = lambda delta (eq. 21)
+  kExact,  ///< P = 1 - exp(-lambda delta): at least one switch in a step of Exp(lambda) durations
+};
+/// "paper", "exact".
+const char* to_string(SwitchProbabilityForm form);
+
 /// The pdfs of one UAV's maneuvers (eqs. 1-3). Defaults: Table III's real values (PAPER-NOTES).
 struct MobilityModel {
   double speed_min_mps = 10.0;
@@ -51,6 +59,10 @@ struct MobilityModel {
   /// continuous-time Exp(lambda) durations that sample_maneuver_schedule draws (0.39 against eq. 21's 0.5 at
   /// the defaults).
   double switch_probability_exact(double step_s) const { return -std::expm1(-switch_rate_per_s * step_s); }
+  double switch_probability(double step_s, SwitchProbabilityForm form) const {
+    return form == SwitchProbabilityForm::kPaper ? switch_probability(step_s)
+                                                 : switch_probability_exact(step_s);
+  }
   /// Throws acda::InvalidArgument naming `prefix` + the field when a value is out of range.
   void validate(const std::string& prefix) const;
 };
