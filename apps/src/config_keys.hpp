@@ -21,7 +21,7 @@ namespace acda::app {
 struct Config {
   sim::Scenario scenario;
   sim::EstimationStudyOptions estimation;  ///< [estimation]: the estimators of `acda estimate` (Table I).
-  ControlSettings control;  ///< [control]: the controllers of `acda control` (Table II).
+  ControlSettings control;                 ///< [control]: the controllers of `acda control` (Table II).
 };
 
 struct ConfigKey {

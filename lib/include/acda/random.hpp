@@ -24,6 +24,8 @@ inline std::uint64_t mix_bits(std::uint64_t z) {
 
 /// The generator for one purpose (`stream`) of one realisation (`seed`): PCG's own stream selector keeps
 /// the streams of one seed distinct sequences; the seed is mixed so nearby seeds start far apart.
-inline Rng make_stream(std::uint64_t seed, std::uint64_t stream) { return Rng(mix_bits(seed), stream); }
+inline Rng make_stream(std::uint64_t seed, std::uint64_t stream) {
+  return Rng(mix_bits(seed), stream);
+}
 
 }  // namespace acda
