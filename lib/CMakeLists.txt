@@ -9,12 +9,14 @@ set(ACDA_DEPS_uq)
 set(ACDA_DEPS_estimation acda_model acda_uq)
 set(ACDA_DEPS_learning acda_model acda_uq)
 set(ACDA_DEPS_control acda_estimation acda_learning acda_model acda_uq)
-set(ACDA_DEPS_sim acda_control acda_estimation acda_learning acda_model acda_uq)
+# sim runs realisations on threads (acda/sim/parallel.hpp).
+set(ACDA_DEPS_sim acda_control acda_estimation acda_learning acda_model acda_uq Threads::Threads)
 
 # PCG (libpcg-cpp-dev, header-only): the engine of acda::Rng, part of the public interface (acda/random.hpp).
 find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
 # Boost.Random (header-only): distributions and the Sobol sequence, used inside lib/src only.
 find_package(Boost 1.71 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(acda_core INTERFACE)
 add_library(acda::core ALIAS acda_core)

@@ -166,11 +166,34 @@ TEST(IntentionEstimator, RejectsNonFiniteInputAndRefusesAModelFromTooLittleData)
   estimator.add_state(model::UavState(1.0, INFINITY, 0.0));
   const IntentionEstimate e = estimator.estimate();
   EXPECT_EQ(e.rejected_samples, 2);
+  EXPECT_EQ(e.speed_samples, 0);  // each rejected step is a gap: no displacement spans it
   EXPECT_THROW(e.to_mobility_model(), InvalidArgument);
   IntentionOptions bad;
   bad.smoothing_window = 0;
   EXPECT_THROW(IntentionEstimator(1.0, bad), InvalidArgument);
   EXPECT_THROW(IntentionEstimator(0.0), InvalidArgument);
+}
+
+TEST(IntentionEstimator, AGapSpansNoDisplacementAndEndsNoManeuver) {
+  // Straight flight at 12 m/s with GPS lost for steps 100..159: a displacement across the gap would read
+  // as a 732 m/s speed.
+  IntentionOptions options;
+  options.smoothing_window = 3;
+  IntentionEstimator estimator(1.0, options);
+  for (int k = 0; k < 300; ++k) {
+    if (k >= 100 && k < 160)
+      estimator.add_missing();
+    else
+      estimator.add_position({12.0 * k, 5.0});
+  }
+  const IntentionEstimate e = estimator.estimate();
+  EXPECT_EQ(e.missing_steps, 60);
+  EXPECT_NEAR(e.speed_mean_mps, 12.0, 1e-9);
+  EXPECT_NEAR(e.speed_variance, 0.0, 1e-9);
+  EXPECT_EQ(e.completed_maneuvers, 0);  // one maneuver, interrupted, then resumed: no switch observed
+  EXPECT_TRUE(estimator.detected_switch_steps().empty());
+  ASSERT_TRUE(estimator.smoothed_position().has_value());
+  EXPECT_NEAR(estimator.smoothed_position()->x(), 12.0 * 298, 1e-9);  // mean of steps 297..299
 }
 
 }  // namespace

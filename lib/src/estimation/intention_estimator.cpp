@@ -35,10 +35,14 @@ IntentionEstimator::IntentionEstimator(double step_s, IntentionOptions options)
   options_.validate();
 }
 
-Eigen::Vector2d IntentionEstimator::push_position(const Eigen::Vector2d& position_m) {
+std::optional<Eigen::Vector2d> IntentionEstimator::push_position(const Eigen::Vector2d& position_m) {
   position_window_.push_back(position_m);
   if (static_cast<int>(position_window_.size()) > options_.smoothing_window)
     position_window_.pop_front();
+  // A window not yet full would mix a shorter average with the full ones that follow: its displacement
+  // would read as a slower speed.
+  if (static_cast<int>(position_window_.size()) < options_.smoothing_window)
+    return std::nullopt;
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   for (const Eigen::Vector2d& p : position_window_)
     sum += p;
@@ -48,24 +52,52 @@ Eigen::Vector2d IntentionEstimator::push_position(const Eigen::Vector2d& positio
 void IntentionEstimator::add_state(const model::UavState& state) {
   if (!state.allFinite()) {
     ++rejected_;
+    drop_step();
     return;
   }
-  const Eigen::Vector2d position = push_position(state.head<2>());
+  const std::optional<Eigen::Vector2d> position = push_position(state.head<2>());
   heading_window_.push_back(state[model::kStateHeading]);
   if (static_cast<int>(heading_window_.size()) > options_.smoothing_window)
     heading_window_.pop_front();
+  if (!position) {
+    ++steps_seen_;
+    return;
+  }
   std::vector<double> headings(heading_window_.begin(), heading_window_.end());
   const auto count = static_cast<Eigen::Index>(headings.size());
-  add_smoothed(position, model::circular_mean(Eigen::Map<const Eigen::VectorXd>(headings.data(), count),
-                                              Eigen::VectorXd::Ones(count)));
+  add_smoothed(*position, model::circular_mean(Eigen::Map<const Eigen::VectorXd>(headings.data(), count),
+                                               Eigen::VectorXd::Ones(count)));
 }
 
 void IntentionEstimator::add_position(const Eigen::Vector2d& position_m) {
   if (!position_m.allFinite()) {
     ++rejected_;
+    drop_step();
     return;
   }
-  add_smoothed(push_position(position_m), std::nullopt);
+  const std::optional<Eigen::Vector2d> position = push_position(position_m);
+  if (!position) {
+    ++steps_seen_;
+    return;
+  }
+  add_smoothed(*position, std::nullopt);
+}
+
+void IntentionEstimator::add_missing() {
+  ++missing_;
+  drop_step();
+}
+
+void IntentionEstimator::drop_step() {
+  ++steps_seen_;
+  position_window_.clear();
+  heading_window_.clear();
+  previous_position_.reset();
+  previous_heading_rad_.reset();
+  previous_speed_mps_.reset();
+  current_turn_rate_ = RunningMoments{};
+  current_start_step_.reset();
+  current_started_by_switch_ = false;
 }
 
 void IntentionEstimator::add_smoothed(const Eigen::Vector2d& position_m, std::optional<double> heading_rad) {
@@ -135,6 +167,7 @@ IntentionEstimate IntentionEstimator::estimate() const {
   e.curvature_samples = curvature_.count();
   e.completed_maneuvers = completed_maneuvers_;
   e.rejected_samples = rejected_;
+  e.missing_steps = missing_;
   if (completed_maneuvers_ > 0 && completed_duration_s_ > 0.0) {
     e.switch_rate_per_s = static_cast<double>(completed_maneuvers_) / completed_duration_s_;  // eq. (34)
     e.mean_duration_s = 1.0 / e.switch_rate_per_s;

@@ -46,7 +46,8 @@ struct IntentionEstimate {
   std::int64_t speed_samples = 0;
   std::int64_t curvature_samples = 0;
   std::int64_t completed_maneuvers = 0;
-  std::int64_t rejected_samples = 0;  ///< non-finite inputs ignored
+  std::int64_t rejected_samples = 0;  ///< non-finite inputs, each dropped as a gap of one step
+  std::int64_t missing_steps = 0;     ///< steps with nothing to add (add_missing)
 
   /// The pdfs as a MobilityModel (speed bounds, curvature mean and std, switch rate). Throws
   /// acda::InvalidArgument when too little has been seen (fewer than two speed or curvature samples, or no
@@ -64,13 +65,23 @@ class IntentionEstimator {
   /// previous (smoothed) position (Table III's GPS-only case).
   void add_position(const Eigen::Vector2d& position_m);
 
+  /// A step with no measurement (GPS denied, a gap): no displacement spans it, and the maneuver in force
+  /// is dropped unfinished (its end is not observed), as is the next one's start.
+  void add_missing();
+
+  /// The last smoothed (moving-average) position, once the window has filled since the start or the last
+  /// gap.
+  const std::optional<Eigen::Vector2d>& smoothed_position() const { return previous_position_; }
+
   IntentionEstimate estimate() const;
   /// Steps k at which a switch was detected (the turn rate of step k -> k+1 differs).
   const std::vector<int>& detected_switch_steps() const { return switch_steps_; }
 
  private:
-  /// Adds a position to the moving-average window and returns the window's mean.
-  Eigen::Vector2d push_position(const Eigen::Vector2d& position_m);
+  /// Adds a position to the moving-average window and returns the window's mean once it is full.
+  std::optional<Eigen::Vector2d> push_position(const Eigen::Vector2d& position_m);
+  /// A step that adds nothing: the smoothing window, the last position and the current maneuver are reset.
+  void drop_step();
   void add_smoothed(const Eigen::Vector2d& position_m, std::optional<double> heading_rad);
   void add_motion(double speed_mps, double turn_rate_radps, int step);
 
@@ -78,6 +89,7 @@ class IntentionEstimator {
   IntentionOptions options_;
   int steps_seen_ = 0;
   std::int64_t rejected_ = 0;
+  std::int64_t missing_ = 0;
   std::deque<Eigen::Vector2d> position_window_;
   std::deque<double> heading_window_;
   std::optional<Eigen::Vector2d> previous_position_;

@@ -1,0 +1,71 @@
+#pragma once
+// The intention-estimation study of Section V (Table III, Fig. 10): R flights of T = 10 min, each UAV's GPS
+// positions smoothed by a moving average and fed to an IntentionEstimator (Section IV, eqs. 28-34). The table
+// is the remote UAV's (UAV 2): its estimated pdf parameters, averaged over the realisations, beside the true
+// ones of the scenario. Realisations are independent (seed alone) and run in parallel.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "acda/estimation/intention_estimator.hpp"
+#include "acda/sim/experiment.hpp"
+#include "acda/sim/parallel.hpp"
+#include "acda/sim/scenario.hpp"
+#include "acda/sim/simulator.hpp"
+
+namespace acda::sim {
+
+struct IntentionStudyOptions {
+  std::uint64_t first_seed = 1;
+  int realizations = 10;       ///< R, >= 1
+  double duration_s = 600;     ///< T of Table III (10 min); the scenario's own duration is not used
+  int traced_realization = 0;  ///< in [0, R): the realisation whose trajectories are kept (Fig. 10)
+  /// The paper smooths GPS by a moving average of unstated length and leaves the threshold unstated. Ours:
+  /// 2 samples (longer windows average across the 2 s maneuvers and shrink the speed variance) and 0.1 rad/s,
+  /// about 1.2 times the turn-rate noise that 1 m GPS noise gives at 12.5 m/s through a 2-sample average
+  /// (0.08 rad/s). Eq. (34)'s rate depends on the threshold: the report shows the sweep.
+  estimation::IntentionOptions intention = {
+      .smoothing_window = 2, .turn_rate_threshold_radps = 0.1, .min_speed_mps = 0.5};
+  int jobs = 1;  ///< threads (0: every core); the result does not depend on it
+  /// Throws acda::InvalidArgument naming `prefix` + the field.
+  void validate(const std::string& prefix = "intention.") const;
+};
+
+/// One row of Table III: a pdf parameter of the remote UAV.
+struct IntentionRow {
+  std::string quantity;  ///< e.g. "speed mean"
+  std::string symbol;    ///< the paper's, e.g. "mu_v"
+  std::string unit;
+  double true_value = 0.0;  ///< of the scenario's pdfs
+  MeanWithError estimated;  ///< over realisations
+};
+
+/// One realisation's trajectories, step by step (Fig. 10): [uav][step].
+struct IntentionTrace {
+  std::uint64_t seed = 0;
+  double step_s = 1.0;
+  std::vector<std::vector<model::UavState>> truth;
+  std::vector<std::vector<Eigen::Vector2d>> gps;       ///< NaN where GPS was denied
+  std::vector<std::vector<Eigen::Vector2d>> smoothed;  ///< the moving average; NaN before the first fix
+};
+
+struct IntentionStudyResult {
+  std::vector<std::uint64_t> seeds;
+  std::vector<estimation::IntentionEstimate> estimates;  ///< the remote UAV's, [realisation]
+  std::vector<IntentionRow> rows;  ///< speed mean and variance, curvature mean and variance, switch rate,
+                                   ///< grid-corrected switch rate, mean duration
+  IntentionTrace traced;
+  double time_s = 0.0;
+};
+
+/// The rows' true values from the scenario's remote mobility model (uniform speed: mean (a+b)/2, variance
+/// (b-a)^2/12; normal curvature; switch rate lambda, mean duration 1/lambda).
+std::vector<IntentionRow> intention_rows(const model::MobilityModel& truth);
+
+/// Validates the scenario and the options; runs the realisations on options.jobs threads.
+IntentionStudyResult run_intention_study(const Scenario& scenario, const IntentionStudyOptions& options,
+                                         const IndexProgress& progress = {});
+
+}  // namespace acda::sim

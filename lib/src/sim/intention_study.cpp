@@ -1,0 +1,152 @@
+#include "acda/sim/intention_study.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "acda/require.hpp"
+
+namespace acda::sim {
+
+namespace {
+
+constexpr int kRemoteUav = 1;
+
+Eigen::Vector2d not_a_position() {
+  return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+}
+
+struct IntentionRealization {
+  estimation::IntentionEstimate remote;
+  IntentionTrace trace;  // filled on the traced realisation only
+};
+
+IntentionRealization run_one(const Scenario& flight, const IntentionStudyOptions& options, std::uint64_t seed,
+                             bool keep_trace) {
+  control::HoldHeadingController hold1, hold2;  // the antennas play no part in Table III
+  const Realization realization = simulate(flight, seed, {&hold1, &hold2});
+  IntentionRealization result;
+  IntentionTrace& trace = result.trace;
+  if (keep_trace) {
+    trace.seed = seed;
+    trace.step_s = flight.step_s;
+    trace.truth.resize(kUavCount);
+    trace.gps.resize(kUavCount);
+    trace.smoothed.resize(kUavCount);
+  }
+  for (int uav = 0; uav < kUavCount; ++uav) {
+    if (uav != kRemoteUav && !keep_trace)
+      continue;
+    const auto u = static_cast<std::size_t>(uav);
+    estimation::IntentionEstimator estimator(flight.step_s, options.intention);
+    for (const StepRecord& record : realization.steps) {
+      if (record.gps_m[u])
+        estimator.add_position(*record.gps_m[u]);
+      else
+        estimator.add_missing();
+      if (keep_trace) {
+        trace.truth[u].push_back(record.true_state[u]);
+        trace.gps[u].push_back(record.gps_m[u].value_or(not_a_position()));
+        trace.smoothed[u].push_back(estimator.smoothed_position().value_or(not_a_position()));
+      }
+    }
+    if (uav == kRemoteUav)
+      result.remote = estimator.estimate();
+  }
+  return result;
+}
+
+using estimation::IntentionEstimate;
+using model::MobilityModel;
+
+double squared(double x) {
+  return x * x;
+}
+
+/// A row of Table III: its names, its true value in the scenario's pdfs, its value in an estimate (NaN
+/// when undefined).
+struct RowSpec {
+  const char* quantity;
+  const char* symbol;
+  const char* unit;
+  double (*truth)(const MobilityModel&);
+  double (*estimate)(const IntentionEstimate&);
+};
+
+const RowSpec kRows[] = {
+    {"speed mean", "mu_v", "m/s",  // U[a, b]: mean (a + b) / 2
+     [](const MobilityModel& m) { return 0.5 * (m.speed_min_mps + m.speed_max_mps); },
+     [](const IntentionEstimate& e) { return e.speed_mean_mps; }},
+    {"speed variance", "sigma_v^2", "m^2/s^2",  // U[a, b]: variance (b - a)^2 / 12
+     [](const MobilityModel& m) { return squared(m.speed_max_mps - m.speed_min_mps) / 12.0; },
+     [](const IntentionEstimate& e) { return e.speed_variance; }},
+    {"curvature mean", "mu_2", "1/m", [](const MobilityModel& m) { return m.curvature_mean_per_m; },
+     [](const IntentionEstimate& e) { return e.curvature_mean_per_m; }},
+    {"curvature variance", "sigma_2^2", "1/m^2",
+     [](const MobilityModel& m) { return squared(m.curvature_std_per_m); },
+     [](const IntentionEstimate& e) { return e.curvature_variance; }},
+    {"switch rate, eq. 34", "lambda_2", "1/s", [](const MobilityModel& m) { return m.switch_rate_per_s; },
+     [](const IntentionEstimate& e) { return e.switch_rate_per_s; }},
+    {"switch rate, grid-corrected", "lambda_2", "1/s",
+     [](const MobilityModel& m) { return m.switch_rate_per_s; },
+     [](const IntentionEstimate& e) {
+       return e.grid_corrected_switch_rate_per_s.value_or(std::numeric_limits<double>::quiet_NaN());
+     }},
+    {"mean maneuver duration", "1/lambda_2", "s", [](const MobilityModel& m) { return m.mean_duration_s(); },
+     [](const IntentionEstimate& e) { return e.mean_duration_s; }},
+};
+
+}  // namespace
+
+void IntentionStudyOptions::validate(const std::string& prefix) const {
+  if (realizations < 1)
+    throw InvalidArgument(prefix + "realizations", std::to_string(realizations), "must be >= 1");
+  if (traced_realization < 0 || traced_realization >= realizations)
+    throw InvalidArgument(prefix + "traced_realization", std::to_string(traced_realization),
+                          "must be in [0, realizations)");
+  require_positive(prefix + "duration_s", duration_s);
+  resolve_jobs(jobs, "jobs");
+  intention.validate();
+}
+
+std::vector<IntentionRow> intention_rows(const model::MobilityModel& truth) {
+  std::vector<IntentionRow> rows;
+  for (const RowSpec& spec : kRows)
+    rows.push_back({spec.quantity, spec.symbol, spec.unit, spec.truth(truth), {}});
+  return rows;
+}
+
+IntentionStudyResult run_intention_study(const Scenario& scenario, const IntentionStudyOptions& options,
+                                         const IndexProgress& progress) {
+  options.validate();
+  Scenario flight = scenario;
+  flight.duration_s = options.duration_s;
+  flight.validate();
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<IntentionRealization> runs(static_cast<std::size_t>(options.realizations));
+  for_each_index(
+      options.realizations, options.jobs,
+      [&](int r) {
+        runs[static_cast<std::size_t>(r)] =
+            run_one(flight, options, options.first_seed + static_cast<std::uint64_t>(r),
+                    r == options.traced_realization);
+      },
+      progress);
+  IntentionStudyResult result;
+  result.rows = intention_rows(flight.uavs[kRemoteUav].mobility);
+  for (int r = 0; r < options.realizations; ++r) {
+    result.seeds.push_back(options.first_seed + static_cast<std::uint64_t>(r));
+    result.estimates.push_back(runs[static_cast<std::size_t>(r)].remote);
+  }
+  for (std::size_t i = 0; i < result.rows.size(); ++i) {
+    std::vector<double> values;
+    for (const estimation::IntentionEstimate& e : result.estimates)
+      values.push_back(kRows[i].estimate(e));
+    result.rows[i].estimated = mean_with_error(values);
+  }
+  result.traced = std::move(runs[static_cast<std::size_t>(options.traced_realization)].trace);
+  result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace acda::sim
