@@ -2,8 +2,6 @@
 // alignment on the same R seeds -- beside the paper's numbers, as table2.csv and table2.md; the metrics of
 // every realisation (realizations.csv); and the per-step traces of the first seed for Figs. 5, 6 and 8
 // (steps.csv: learned against true G_max, G_min, theta_env; derived against optimal headings).
-#include <unistd.h>
-
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
@@ -22,29 +20,25 @@
 #include "control_arms.hpp"
 #include "output_files.hpp"
 #include "output_number.hpp"
+#include "progress_line.hpp"
+#include "published_values.hpp"
+#include "study_runs.hpp"
 
 namespace acda::app {
 namespace {
-
-struct ControlOptions {
-  std::string config_file;
-  std::uint64_t seed = 1;
-  int realizations = 10;  // the paper's
-  std::string out_dir = "out/control";
-};
 
 /// Table II of the paper, by arm name (RL-RSSI, RL-fusion, GPS alignment; none for the oracle).
 struct PaperRow {
   std::optional<double> rssi_dbm, angle_error_rad;
 };
 PaperRow paper_row(const std::string& arm) {
-  if (arm == "learned-rssi")
-    return {-31.0, 0.09};
-  if (arm == "learned-fused")
-    return {-29.0, 0.07};
-  if (arm == "gps-alignment")
-    return {-47.0, 0.3};
-  return {};
+  const char* row = arm == "learned-rssi"    ? "rl_rssi"
+                    : arm == "learned-fused" ? "rl_fusion"
+                    : arm == "gps-alignment" ? "gps_alignment"
+                                             : nullptr;
+  if (row == nullptr)
+    return {};
+  return {published("II", row, "mean_rssi"), published("II", row, "angle_error")};
 }
 
 std::string cell(const std::optional<double>& value) {
@@ -74,7 +68,7 @@ std::string format(const char* pattern, double a, double b) {
   return text;
 }
 
-std::string table2_markdown(const sim::ExperimentResult& result, const ControlOptions& options,
+std::string table2_markdown(const sim::ExperimentResult& result, const StudyRunOptions& options,
                             const ControlSettings& settings) {
   std::ostringstream md;
   md << "# Table II: control performance\n\n"
@@ -134,7 +128,9 @@ std::string steps_csv(const sim::Scenario& scenario, const std::vector<sim::Expe
          "true_dbm,"
          "rssi_measured_dbm,learning,gps_used,derived_optimal_heading_rad,learned_gain_max_dbi,"
          "learned_gain_min_dbi,learned_environment_shift_rad,true_gain_max_dbi,true_gain_min_dbi,"
-         "true_environment_shift_rad,remote_estimate_error_m,policy_iterations,value_evaluations\n";
+         "true_environment_shift_rad,remote_estimate_error_m,policy_iterations,value_evaluations,remote_true_"
+         "x_m,"
+         "remote_true_y_m,remote_estimated_x_m,remote_estimated_y_m\n";
   for (const sim::ExperimentArm& arm : arms) {
     const sim::RealizationRun run = sim::run_realization(scenario, arm, seed);
     for (std::size_t uav = 0; uav < sim::kUavCount; ++uav) {
@@ -142,6 +138,7 @@ std::string steps_csv(const sim::Scenario& scenario, const std::vector<sim::Expe
       const model::AntennaInEnvironment& truth = scenario.uavs[uav].antenna;
       for (std::size_t k = 0; k < run.realization.steps.size(); ++k) {
         const sim::StepRecord& s = run.realization.steps[k];
+        const model::UavState& remote_truth = s.true_state[1 - uav];
         csv << arm.name << ',' << sim::uav_key(static_cast<int>(uav)) << ',' << k << ','
             << number_text(s.time_s) << ',' << number_text(s.optimal_heading_rad[uav]) << ','
             << number_text(s.antenna_heading_rad[uav]) << ','
@@ -149,7 +146,7 @@ std::string steps_csv(const sim::Scenario& scenario, const std::vector<sim::Expe
             << ',' << number_text(s.rssi_true_dbm) << ',' << number_text(s.rssi_measured_dbm[uav]) << ',';
         if (learned != nullptr && k < learned->trace().size()) {
           const control::LearnedControlStep& t = learned->trace()[k];
-          const double remote_error = (t.remote_estimate.head<2>() - s.true_state[1 - uav].head<2>()).norm();
+          const double remote_error = (t.remote_estimate.head<2>() - remote_truth.head<2>()).norm();
           csv << t.learning << ',' << t.gps_used << ','
               << (t.initialized ? number_text(t.derived_optimal_heading_rad) : "") << ','
               << number_text(t.parameters.gain_max_dbi) << ',' << number_text(t.parameters.gain_min_dbi)
@@ -157,11 +154,16 @@ std::string steps_csv(const sim::Scenario& scenario, const std::vector<sim::Expe
           csv << number_text(truth.pattern.gain_max_dbi) << ',' << number_text(truth.pattern.gain_min_dbi)
               << ',' << number_text(truth.environment_shift_rad) << ','
               << (t.initialized ? number_text(remote_error) : "") << ',' << t.policy_iterations << ','
-              << t.value_evaluations << '\n';
+              << t.value_evaluations << ',' << number_text(remote_truth.x()) << ','
+              << number_text(remote_truth.y()) << ','
+              << (t.initialized
+                      ? number_text(t.remote_estimate.x()) + ',' + number_text(t.remote_estimate.y())
+                      : ",")
+              << '\n';
         } else {
           csv << ",,,,,," << number_text(truth.pattern.gain_max_dbi) << ','
               << number_text(truth.pattern.gain_min_dbi) << ',' << number_text(truth.environment_shift_rad)
-              << ",,,\n";
+              << ",,,," << number_text(remote_truth.x()) << ',' << number_text(remote_truth.y()) << ",,\n";
         }
       }
     }
@@ -169,27 +171,30 @@ std::string steps_csv(const sim::Scenario& scenario, const std::vector<sim::Expe
   return csv.str();
 }
 
-void run_control(const ControlOptions& options) {
-  if (options.realizations < 1)
-    throw InvalidArgument("--realizations", std::to_string(options.realizations), "must be >= 1");
-  const Config config = load_config_or_defaults(options.config_file);
+}  // namespace
+
+sim::ExperimentResult run_table2(const Config& config, const StudyRunOptions& options) {
   const std::vector<sim::ExperimentArm> arms = table2_arms(config.control);
   sim::ExperimentOptions experiment;
   experiment.first_seed = options.seed;
   experiment.realizations = options.realizations;
   experiment.metrics_from_step = config.control.metrics_from_step;
-  const bool terminal = isatty(STDERR_FILENO) != 0;
-  const sim::ExperimentProgress progress = [terminal](int completed, int total) {
-    if (terminal)
-      std::cerr << "\racda control: " << completed << "/" << total << " realisations"
-                << (completed == total ? "\n" : "") << std::flush;
-  };
+  experiment.jobs = options.jobs;
+  const ProgressLine progress("acda control", options.quiet);
   const sim::ExperimentResult result = sim::run_experiment(config.scenario, arms, experiment, progress);
   write_output_files(options.out_dir, "--out",
                      {{"table2.csv", table2_csv(result)},
                       {"table2.md", table2_markdown(result, options, config.control)},
                       {"realizations.csv", realizations_csv(result)},
                       {"steps.csv", steps_csv(config.scenario, arms, options.seed)}});
+  return result;
+}
+
+namespace {
+
+void run_control(const StudyRunOptions& options) {
+  options.validate();
+  const sim::ExperimentResult result = run_table2(load_config_or_defaults(options.config_file), options);
   std::cout << result.report() << "-> " << options.out_dir
             << "/{table2.csv,table2.md,realizations.csv,steps.csv}\n";
 }
@@ -197,20 +202,13 @@ void run_control(const ControlOptions& options) {
 }  // namespace
 
 void add_control_command(CLI::App& app) {
-  auto options = std::make_shared<ControlOptions>();
+  auto options = std::make_shared<StudyRunOptions>();
   CLI::App* command =
       app.add_subcommand("control",
                          "Table II: the oracle, the learned controllers (RSSI only and fused) and GPS "
                          "alignment on the same seeds; "
                          "write table2.csv, table2.md, realizations.csv and steps.csv (Figs. 5, 6, 8)");
-  add_config_option(*command, options->config_file);
-  command->add_option("--seed", options->seed, "First seed; realisation r has seed + r")
-      ->capture_default_str();
-  command->add_option("--realizations", options->realizations, "Realisations per controller, >= 1")
-      ->capture_default_str();
-  command->add_option("--out", options->out_dir, "Output directory (created if missing)")
-      ->type_name("DIR")
-      ->capture_default_str();
+  add_study_options(*command, *options, "out/control");
   command->callback([options] { run_control(*options); });
 }
 

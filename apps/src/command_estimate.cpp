@@ -1,8 +1,6 @@
 // `acda estimate`: the estimation study of Table I (acda/sim/estimation_study.hpp) on R realisations, written
 // as estimates.csv (per-step estimates of the first realisation), table1.csv and table1.md (mean distance
 // error per estimator and mode with its standard error, beside the paper's Table I, and time per step).
-#include <unistd.h>
-
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
@@ -17,28 +15,27 @@
 #include "config_file.hpp"
 #include "output_files.hpp"
 #include "output_number.hpp"
+#include "progress_line.hpp"
+#include "published_values.hpp"
+#include "study_runs.hpp"
 
 namespace acda::app {
 namespace {
 
 using estimation::MeasurementMode;
 
-struct EstimateOptions {
-  std::string config_file;
-  std::uint64_t seed = 1;
-  int realizations = 10;
-  std::string out_dir = "out/estimate";
-};
-
 /// The paper's Table I (UKF-based GPS, RSSI, fusion; raw GPS) and e1 (the local UAV), Section V; e2 is the
 /// remote UAV's GPS-only error, the GPS column.
 std::optional<double> paper_error_m(const sim::EstimationRowKey& key) {
   if (key.estimator == "mpcm-ukf paper")
-    return key.mode == MeasurementMode::kGps ? 0.89 : key.mode == MeasurementMode::kRssi ? 5.13 : 0.56;
+    return published("I", "ukf",
+                     key.mode == MeasurementMode::kGps    ? "gps"
+                     : key.mode == MeasurementMode::kRssi ? "rssi"
+                                                          : "fusion");
   if (key.estimator == "raw gps")
-    return 1.25;
+    return published("I", "raw", "gps");
   if (key.estimator == "local ukf" && key.mode == MeasurementMode::kGps)
-    return 0.84;
+    return published("I", "e1", "local");
   return std::nullopt;
 }
 
@@ -107,25 +104,28 @@ std::string table_markdown(const sim::EstimationStudyResult& result) {
   return out.str();
 }
 
-void run_estimate(const EstimateOptions& options) {
-  if (options.realizations < 1)
-    throw InvalidArgument("--realizations", std::to_string(options.realizations), "must be >= 1");
-  const Config config = load_config_or_defaults(options.config_file);
+}  // namespace
+
+sim::EstimationStudyResult run_table1(const Config& config, const StudyRunOptions& options) {
   sim::EstimationStudyOptions study = config.estimation;
   study.first_seed = options.seed;
   study.realizations = options.realizations;
   study.traced_realization = 0;
-  const bool terminal = ::isatty(STDERR_FILENO) != 0;
-  const auto progress = [terminal](int completed, int total) {
-    if (terminal)
-      std::cerr << "\racda estimate: realisation " << completed << "/" << total
-                << (completed == total ? "\n" : "") << std::flush;
-  };
+  study.jobs = options.jobs;
+  const ProgressLine progress("acda estimate", options.quiet);
   const sim::EstimationStudyResult result = sim::run_estimation_study(config.scenario, study, progress);
   write_output_files(options.out_dir, "--out",
                      {{"estimates.csv", estimates_csv(result)},
                       {"table1.csv", table_csv(result)},
                       {"table1.md", table_markdown(result)}});
+  return result;
+}
+
+namespace {
+
+void run_estimate(const StudyRunOptions& options) {
+  options.validate();
+  const sim::EstimationStudyResult result = run_table1(load_config_or_defaults(options.config_file), options);
   const auto error = [&](const char* estimator, MeasurementMode mode) {
     return result.row({estimator, mode}).error_m.mean;
   };
@@ -145,19 +145,12 @@ void run_estimate(const EstimateOptions& options) {
 }  // namespace
 
 void add_estimate_command(CLI::App& app) {
-  auto options = std::make_shared<EstimateOptions>();
+  auto options = std::make_shared<StudyRunOptions>();
   CLI::App* command = app.add_subcommand("estimate",
                                          "Run every estimator of the remote UAV in every measurement mode on "
                                          "R simulated realisations (Table I); "
                                          "write estimates.csv, table1.csv and table1.md");
-  add_config_option(*command, options->config_file);
-  command->add_option("--seed", options->seed, "Seed of the first realisation (seeds s..s+R-1)")
-      ->capture_default_str();
-  command->add_option("--realizations", options->realizations, "R, the number of realisations (>= 1)")
-      ->capture_default_str();
-  command->add_option("--out", options->out_dir, "Output directory (created if missing)")
-      ->type_name("DIR")
-      ->capture_default_str();
+  add_study_options(*command, *options, "out/estimate");
   command->callback([options] { run_estimate(*options); });
 }
 

@@ -71,6 +71,23 @@ TEST(IntentionStudy, UnsmoothedGpsBiasesTheSpeedVarianceUpByTwiceTheGpsVariance)
   EXPECT_NEAR(variance.estimated.mean, 25.0 / 12.0 + 2.0, 4.0 * variance.estimated.standard_error + 0.02);
 }
 
+// Eqs. (30)-(31) as corrected: U[a, b] has mean (a + b) / 2 and variance (b - a)^2 / 12, so the true
+// moments give back the true bounds.
+TEST(IntentionStudy, EstimatedMobilityOfTheTrueMomentsIsTheTrueModel) {
+  const model::MobilityModel truth;
+  IntentionStudyResult result;
+  result.rows = intention_rows(truth);
+  for (IntentionRow& row : result.rows)
+    row.estimated.mean = row.true_value;
+  const model::MobilityModel m = estimated_mobility(result);
+  EXPECT_NEAR(m.speed_min_mps, 10.0, 1e-12);
+  EXPECT_NEAR(m.speed_max_mps, 15.0, 1e-12);
+  EXPECT_NEAR(m.curvature_std_per_m, 0.01, 1e-15);
+  EXPECT_DOUBLE_EQ(m.switch_rate_per_s, 0.5);
+  result.rows[1].estimated.mean = std::nan("");  // an undefined speed variance
+  EXPECT_THROW(estimated_mobility(result), InvalidArgument);
+}
+
 TEST(IntentionStudy, BadOptionsAreRejected) {
   IntentionStudyOptions options;
   options.realizations = 0;

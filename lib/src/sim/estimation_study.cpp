@@ -148,6 +148,9 @@ void EstimationStudyOptions::validate(const std::string& prefix) const {
     throw InvalidArgument(prefix + "monte_carlo_points", std::to_string(monte_carlo_points), "must be >= 1");
   require_positive(prefix + "initial_position_std_m", initial_position_std_m);
   require_positive(prefix + "initial_heading_std_rad", initial_heading_std_rad);
+  resolve_jobs(jobs, prefix + "jobs");
+  if (remote_mobility_belief)
+    remote_mobility_belief->validate(prefix + "remote_mobility_belief.");
 }
 
 std::string mode_label(const EstimationRowKey& key) {
@@ -166,19 +169,20 @@ std::unique_ptr<estimation::RemoteEstimator> make_study_estimator(const std::str
                                                                   const EstimationStudyOptions& options,
                                                                   std::uint64_t seed) {
   const UavConfig& remote = scenario.uavs[kRemoteUav];
+  const model::MobilityModel& believed = options.remote_mobility_belief.value_or(remote.mobility);
   if (label == "raw gps")
     return std::make_unique<estimation::RawGpsReference>(remote.gps.noise_std_m);
   if (label == "imm") {
     estimation::ImmOptions imm;
     imm.step_s = scenario.step_s;
-    imm.mobility = remote.mobility;
+    imm.mobility = believed;
     imm.gps_noise_std_m = remote.gps.noise_std_m;
     imm.rssi = scenario_rssi(scenario);
     return std::make_unique<estimation::ImmEstimator>(imm);
   }
   if (label == "particle filter") {
     estimation::ParticleFilterOptions pf;
-    pf.mobility = remote.mobility;
+    pf.mobility = believed;
     pf.step_s = scenario.step_s;
     pf.particle_count = options.particle_count;
     pf.resample_threshold = options.particle_resample_threshold;
@@ -190,7 +194,7 @@ std::unique_ptr<estimation::RemoteEstimator> make_study_estimator(const std::str
   // The MPCM-UKF: the paper's form (eq. 24, prior weights), or the working form (moment-matched mixture,
   // posterior weights) with MPCM 3x3 (default), Monte Carlo or unscented points.
   estimation::SwitchingEstimatorOptions mpcm;
-  mpcm.mobility = remote.mobility;
+  mpcm.mobility = believed;
   mpcm.step_s = scenario.step_s;
   mpcm.gps_noise_std_m = remote.gps.noise_std_m;
   mpcm.rssi = scenario_rssi(scenario);
@@ -293,12 +297,20 @@ EstimationStudyResult run_estimation_study(const Scenario& scenario, const Estim
   result.errors_m.resize(keys.size());
   std::vector<double> seconds(keys.size(), 0.0);
   long steps_run = 0;
+  std::vector<RealizationEstimates> runs(static_cast<std::size_t>(options.realizations));
+  for_each_index(
+      options.realizations, options.jobs,
+      [&](int r) {
+        const bool traced = r == options.traced_realization;
+        runs[static_cast<std::size_t>(r)] =
+            run_estimation_realization(scenario, options, options.first_seed + static_cast<std::uint64_t>(r),
+                                       traced, traced ? &result.traced : nullptr);
+      },
+      progress);
   for (int r = 0; r < options.realizations; ++r) {
-    const std::uint64_t seed = options.first_seed + static_cast<std::uint64_t>(r);
+    RealizationEstimates& estimates = runs[static_cast<std::size_t>(r)];
     const bool traced = r == options.traced_realization;
-    RealizationEstimates estimates =
-        run_estimation_realization(scenario, options, seed, traced, traced ? &result.traced : nullptr);
-    result.seeds.push_back(seed);
+    result.seeds.push_back(estimates.seed);
     if (r == 0) {
       for (std::size_t i = 0; i < keys.size(); ++i)
         result.rows.push_back({keys[i], estimates.rows[i].description, {}, 0.0, 0, 0.0});
@@ -313,8 +325,6 @@ EstimationStudyResult run_estimation_study(const Scenario& scenario, const Estim
         result.traced_estimates.push_back(std::move(row.estimates));
     }
     steps_run += estimates.steps - 1;
-    if (progress)
-      progress(r + 1, options.realizations);
   }
   for (std::size_t i = 0; i < keys.size(); ++i) {
     result.rows[i].error_m = mean_with_error(result.errors_m[i]);

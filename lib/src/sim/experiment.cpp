@@ -1,11 +1,14 @@
 #include "acda/sim/experiment.hpp"
 
+#include "acda/sim/parallel.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "acda/error.hpp"
+#include "acda/sim/parallel.hpp"
 
 namespace acda::sim {
 
@@ -14,6 +17,7 @@ void ExperimentOptions::validate(const std::string& prefix) const {
     throw InvalidArgument(prefix + "realizations", std::to_string(realizations), "must be >= 1");
   if (metrics_from_step < 0)
     throw InvalidArgument(prefix + "metrics_from_step", std::to_string(metrics_from_step), "must be >= 0");
+  resolve_jobs(jobs, prefix + "jobs");
 }
 
 RealizationRun run_realization(const Scenario& scenario, const ExperimentArm& arm, std::uint64_t seed) {
@@ -110,18 +114,23 @@ ExperimentResult run_experiment(const Scenario& scenario, const std::vector<Expe
   for (int r = 0; r < options.realizations; ++r)
     result.seeds.push_back(options.first_seed + static_cast<std::uint64_t>(r));
   result.metrics.resize(arms.size());
-  const int total = static_cast<int>(arms.size()) * options.realizations;
-  int completed = 0;
+  const int realizations = options.realizations;
   for (std::size_t a = 0; a < arms.size(); ++a) {
     result.arms.push_back(arms[a].name);
-    for (std::uint64_t seed : result.seeds) {
-      const RealizationRun run = run_realization(scenario, arms[a], seed);
-      result.metrics[a].push_back(realization_metrics(run.realization, options.metrics_from_step));
-      if (progress)
-        progress(++completed, total);
-    }
-    result.summaries.push_back(summarise_arm(arms[a].name, result.metrics[a]));
+    result.metrics[a].resize(static_cast<std::size_t>(realizations));
   }
+  // Task i is arm i / R on seed i % R, each writing its own slot.
+  for_each_index(
+      static_cast<int>(arms.size()) * realizations, options.jobs,
+      [&](int i) {
+        const auto a = static_cast<std::size_t>(i / realizations);
+        const auto r = static_cast<std::size_t>(i % realizations);
+        const RealizationRun run = run_realization(scenario, arms[a], result.seeds[r]);
+        result.metrics[a][r] = realization_metrics(run.realization, options.metrics_from_step);
+      },
+      progress);
+  for (std::size_t a = 0; a < arms.size(); ++a)
+    result.summaries.push_back(summarise_arm(arms[a].name, result.metrics[a]));
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -105,7 +105,7 @@ void IntentionStudyOptions::validate(const std::string& prefix) const {
     throw InvalidArgument(prefix + "traced_realization", std::to_string(traced_realization),
                           "must be in [0, realizations)");
   require_positive(prefix + "duration_s", duration_s);
-  resolve_jobs(jobs, "jobs");
+  resolve_jobs(jobs, prefix + "jobs");
   intention.validate();
 }
 
@@ -114,6 +114,19 @@ std::vector<IntentionRow> intention_rows(const model::MobilityModel& truth) {
   for (const RowSpec& spec : kRows)
     rows.push_back({spec.quantity, spec.symbol, spec.unit, spec.truth(truth), {}});
   return rows;
+}
+
+model::MobilityModel estimated_mobility(const IntentionStudyResult& result) {
+  const auto mean = [&](std::size_t row) { return result.rows.at(row).estimated.mean; };
+  model::MobilityModel mobility;
+  const double spread = std::sqrt(3.0 * mean(1));  // eqs. (30)-(31) as corrected in PAPER-NOTES
+  mobility.speed_min_mps = mean(0) - spread;
+  mobility.speed_max_mps = mean(0) + spread;
+  mobility.curvature_mean_per_m = mean(2);
+  mobility.curvature_std_per_m = std::sqrt(mean(3));
+  mobility.switch_rate_per_s = mean(4);
+  mobility.validate("estimated mobility.");
+  return mobility;
 }
 
 IntentionStudyResult run_intention_study(const Scenario& scenario, const IntentionStudyOptions& options,

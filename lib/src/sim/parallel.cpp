@@ -12,7 +12,7 @@
 
 namespace acda::sim {
 
-int resolve_jobs(int requested, const char* key) {
+int resolve_jobs(int requested, const std::string& key) {
   if (requested < 0)
     throw InvalidArgument(key, std::to_string(requested), "must be >= 0 (0: every core)");
   if (requested > 0)

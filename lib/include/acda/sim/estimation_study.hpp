@@ -14,11 +14,13 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "acda/estimation/remote_estimator.hpp"
 #include "acda/sim/experiment.hpp"
+#include "acda/sim/parallel.hpp"
 #include "acda/sim/scenario.hpp"
 #include "acda/sim/simulator.hpp"
 
@@ -39,6 +41,10 @@ struct EstimationStudyOptions {
   int monte_carlo_points = 100;              ///< of the MPCM-UKF's Monte Carlo backend, >= 1
   double initial_position_std_m = 1.0;       ///< > 0
   double initial_heading_std_rad = 0.1;      ///< > 0
+  int jobs = 1;  ///< threads (0: every core); the result does not depend on it (times per step aside)
+  /// The remote UAV's maneuver pdfs the estimators assume; empty: the scenario's true ones. The paper's
+  /// Fig. 3 loop takes them from the intention estimator (estimated_mobility of intention_study.hpp).
+  std::optional<model::MobilityModel> remote_mobility_belief;
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix = "estimation.") const;
 };
@@ -122,10 +128,11 @@ RealizationEstimates run_estimation_realization(const Scenario& scenario,
                                                 const EstimationStudyOptions& options, std::uint64_t seed,
                                                 bool keep_estimates, Realization* realization_out = nullptr);
 
-/// Called after each realisation: (completed, total).
-using EstimationProgress = std::function<void(int completed, int total)>;
+/// Called after each realisation, one call at a time: (completed, total).
+using EstimationProgress = IndexProgress;
 
-/// Every row on seeds first_seed .. first_seed + R - 1. Validates the scenario and the options.
+/// Every row on seeds first_seed .. first_seed + R - 1, on options.jobs threads. Validates the scenario and
+/// the options.
 EstimationStudyResult run_estimation_study(const Scenario& scenario, const EstimationStudyOptions& options,
                                            const EstimationProgress& progress = {});
 

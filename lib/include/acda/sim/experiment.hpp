@@ -32,6 +32,7 @@ struct ExperimentOptions {
   std::uint64_t first_seed = 1;
   int realizations = 10;      ///< R, >= 1 (the paper: 10).
   int metrics_from_step = 0;  ///< the metrics average steps [from, K), >= 0.
+  int jobs = 1;               ///< threads (0: every core); the result does not depend on it.
   void validate(const std::string& prefix = "experiment.") const;
 };
 
@@ -69,10 +70,11 @@ struct ExperimentResult {
 };
 std::ostream& operator<<(std::ostream& out, const ExperimentResult& result);
 
-/// Called after each realisation of each arm: (completed, total).
+/// Called after each realisation of each arm, one call at a time: (completed, total).
 using ExperimentProgress = std::function<void(int completed, int total)>;
 
-/// Runs every arm on seeds first_seed .. first_seed + R - 1. Validates the scenario and the options.
+/// Runs every arm on seeds first_seed .. first_seed + R - 1, on options.jobs threads (the factories and
+/// controllers must then share no mutable state). Validates the scenario and the options.
 ExperimentResult run_experiment(const Scenario& scenario, const std::vector<ExperimentArm>& arms,
                                 const ExperimentOptions& options, const ExperimentProgress& progress = {});
 

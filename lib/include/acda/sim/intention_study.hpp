@@ -64,6 +64,11 @@ struct IntentionStudyResult {
 /// (b-a)^2/12; normal curvature; switch rate lambda, mean duration 1/lambda).
 std::vector<IntentionRow> intention_rows(const model::MobilityModel& truth);
 
+/// The pdfs of Table III's estimated means (over the realisations): speed U[mu_v -+ sqrt(3) sigma_v],
+/// curvature N(mu_2, sigma_2^2), switch rate of eq. (34): what the MPCM-UKF and the controller assume when
+/// the loop of the paper's Fig. 3 is closed. Throws acda::InvalidArgument when an estimate is undefined.
+model::MobilityModel estimated_mobility(const IntentionStudyResult& result);
+
 /// Validates the scenario and the options; runs the realisations on options.jobs threads.
 IntentionStudyResult run_intention_study(const Scenario& scenario, const IntentionStudyOptions& options,
                                          const IndexProgress& progress = {});

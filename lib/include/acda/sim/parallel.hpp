@@ -3,12 +3,13 @@
 // and writes its result into slot r, so a study's tables are the same, bit for bit, whatever the number of
 // jobs and whatever order the threads finish in.
 #include <functional>
+#include <string>
 
 namespace acda::sim {
 
 /// The number of jobs `requested` means: itself when >= 1; all hardware threads when 0 (at least 1).
 /// Throws acda::InvalidArgument naming `key` when negative.
-int resolve_jobs(int requested, const char* key = "jobs");
+int resolve_jobs(int requested, const std::string& key = "jobs");
 
 /// Called after each completed task, from one thread at a time: (completed, total).
 using IndexProgress = std::function<void(int completed, int total)>;

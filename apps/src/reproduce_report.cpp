@@ -1,0 +1,317 @@
+// report.md of `acda reproduce`, and its two small CSVs (loop.csv, backends.csv).
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <sstream>
+
+#include "output_number.hpp"
+#include "published_values.hpp"
+#include "reproduce_results.hpp"
+
+namespace acda::app {
+
+namespace {
+
+using estimation::MeasurementMode;
+
+std::string format(const char* pattern, ...) {
+  char text[512];
+  va_list arguments;
+  va_start(arguments, pattern);
+  std::vsnprintf(text, sizeof text, pattern, arguments);
+  va_end(arguments);
+  return text;
+}
+
+std::string with_error(const sim::MeanWithError& value, const char* digits = "%.3f") {
+  return format((std::string(digits) + " +- " + digits).c_str(), value.mean, value.standard_error);
+}
+
+std::string paper_cell(const std::optional<double>& value) {
+  return value ? number_text(*value) : "-";
+}
+
+const char* holds(bool condition) {
+  return condition ? "**holds**" : "**does not hold**";
+}
+
+const sim::ArmSummary& arm(const sim::ExperimentResult& result, const std::string& name) {
+  for (const sim::ArmSummary& summary : result.summaries)
+    if (summary.name == name)
+      return summary;
+  throw std::out_of_range("no arm " + name);
+}
+
+double error_m(const sim::EstimationStudyResult& result, const char* estimator, MeasurementMode mode) {
+  return result.row({estimator, mode}).error_m.mean;
+}
+
+void parameters_section(std::ostringstream& md, const ReproduceResults& r) {
+  const StudyRunOptions& o = r.options;
+  md << "## How this was run\n\n"
+     << "`acda reproduce" << (o.config_file.empty() ? "" : " --config " + o.config_file) << " --seed "
+     << o.seed << " --realizations " << o.realizations << "`: " << o.realizations << " realisations, seeds "
+     << o.seed << ".." << o.seed + static_cast<std::uint64_t>(o.realizations) - 1
+     << " (every study and every estimator or controller on the same seeds; a realisation depends on its "
+        "seed "
+        "alone, not on `--jobs`). Every parameter is in `parameters.toml` (the embedded defaults are "
+        "PAPER-NOTES' values, each a config key: `acda config` explains them).\n\n"
+     << "| part | time (s) |\n|---|---:|\n";
+  double total = 0.0;
+  for (const TimedPart& part : r.parts) {
+    md << "| " << part.name << " | " << format("%.1f", part.seconds) << " |\n";
+    total += part.seconds;
+  }
+  md << "| all | " << format("%.1f", total) << " |\n\n";
+}
+
+void table1_section(std::ostringstream& md, const ReproduceResults& r) {
+  const sim::EstimationStudyResult& t = r.table1;
+  md << "## Table I: state estimation (mean distance error, m)\n\n"
+     << "Both antennas on the oracle controller, as the paper's Table I assumes a well-aligned link. Ours: "
+        "mean "
+        "over realisations +- its standard error. Every row in `table1.md` / `table1.csv`, per-step "
+        "estimates "
+        "of the first seed in `estimates.csv` (Fig. 4).\n\n"
+     << "| estimator | GPS only | RSSI only | fused | paper GPS | paper RSSI | paper fused |\n"
+     << "|---|---:|---:|---:|---:|---:|---:|\n";
+  const auto line = [&](const char* label, const char* estimator, bool paper) {
+    md << "| " << label;
+    for (MeasurementMode mode : {MeasurementMode::kGps, MeasurementMode::kRssi, MeasurementMode::kFused})
+      md << " | " << with_error(t.row({estimator, mode}).error_m);
+    for (const char* column : {"gps", "rssi", "fusion"})
+      md << " | " << (paper ? paper_cell(published("I", "ukf", column)) : "-");
+    md << " |\n";
+  };
+  line("MPCM-UKF, the paper's form (eq. 24, prior weights)", "mpcm-ukf paper", true);
+  line("MPCM-UKF, moment-matched mixture, posterior weights", "mpcm-ukf moment-matched", false);
+  line("the same with Monte Carlo new-maneuver points", "mpcm-ukf moment-matched monte carlo", false);
+  line("the same with unscented new-maneuver points", "mpcm-ukf moment-matched unscented", false);
+  line("IMM (constant velocity + coordinated turn)", "imm", false);
+  line("particle filter (the accuracy ceiling)", "particle filter", false);
+  md << "| raw GPS | " << with_error(t.row({"raw gps", MeasurementMode::kGps}).error_m) << " | | | "
+     << paper_cell(published("I", "raw", "gps")) << " | | |\n"
+     << "| local UAV's own filter, e1 | " << with_error(t.row({"local ukf", MeasurementMode::kGps}).error_m)
+     << " | | | " << paper_cell(published("I", "e1", "local")) << " | | |\n\n";
+  const char* best = "mpcm-ukf moment-matched";
+  const double fused = error_m(t, best, MeasurementMode::kFused),
+               gps = error_m(t, best, MeasurementMode::kGps), rssi = error_m(t, best, MeasurementMode::kRssi),
+               raw = error_m(t, "raw gps", MeasurementMode::kGps);
+  const double paper_gps = error_m(t, "mpcm-ukf paper", MeasurementMode::kGps);
+  const double pf = error_m(t, "particle filter", MeasurementMode::kGps);
+  md << "- The paper's ordering fusion < GPS only < raw GPS < RSSI only, for the moment-matched MPCM-UKF: "
+     << holds(fused < gps && gps < raw && raw < rssi)
+     << format(" (%.3f, %.3f, %.3f, %.2f m).\n", fused, gps, raw, rssi)
+     << "- The paper's own form of eq. (24) mixes only the branch covariances and leaves out the spread of "
+        "the "
+        "branch means (PAPER-NOTES): "
+     << (paper_gps > raw
+             ? format("it ends over-confident and loses to raw GPS (%.3f m against %.3f m)", paper_gps, raw)
+             : format("here it beats raw GPS (%.3f m against %.3f m)", paper_gps, raw))
+     << ". The moment-matched mixture is the form we recommend.\n"
+     << format(
+            "- Against the particle filter's %.3f m (GPS only), the moment-matched MPCM-UKF is %+.1f %% "
+            "off.\n",
+            pf, 100.0 * (gps - pf) / pf)
+     << "- Our numbers cannot match the paper's digit for digit: its GPS noise, RSSI noise and geometry are "
+        "not "
+        "given (our GPS noise of 1 m per axis is the one its raw-GPS 1.25 m implies). Fusion gains little "
+        "over "
+        "GPS alone here because one 2 dB RSSI value per step carries little position information at the "
+        "ranges "
+        "our UAVs reach.\n\n";
+}
+
+void table2_section(std::ostringstream& md, const ReproduceResults& r) {
+  const sim::ExperimentResult& t = r.table2;
+  md << "## Table II: antenna control (mean noise-free RSSI, dBm; mean |antenna - optimal heading|, rad)\n\n"
+     << "Every controller on the same seeds; learning phase with GPS, then (RSSI only) GPS denied. Per-step "
+        "traces of the first seed in `steps.csv` (Figs. 5, 6, 8), every realisation in "
+        "`realizations.csv`.\n\n"
+     << "| controller | mean RSSI | angle error | paper RSSI | paper angle error "
+        "|\n|---|---:|---:|---:|---:|\n";
+  for (const sim::ArmSummary& s : t.summaries) {
+    const char* row = s.name == "learned-rssi"    ? "rl_rssi"
+                      : s.name == "learned-fused" ? "rl_fusion"
+                      : s.name == "gps-alignment" ? "gps_alignment"
+                                                  : nullptr;
+    md << "| " << s.name << " | " << with_error(s.rssi_true_dbm, "%.2f") << " | "
+       << with_error(s.antenna_error_both_rad) << " | "
+       << (row ? paper_cell(published("II", row, "mean_rssi")) : "-") << " | "
+       << (row ? paper_cell(published("II", row, "angle_error")) : "-") << " |\n";
+  }
+  const sim::ArmSummary &oracle = arm(t, "oracle"), &fused = arm(t, "learned-fused"),
+                        &rssi = arm(t, "learned-rssi"), &gps = arm(t, "gps-alignment");
+  const auto beats = [&](const sim::ArmSummary& a) {
+    return a.rssi_true_dbm.mean > gps.rssi_true_dbm.mean &&
+           a.antenna_error_both_rad.mean < gps.antenna_error_both_rad.mean;
+  };
+  md << "\n- Learned with fusion beats GPS alignment in RSSI and in angle error: " << holds(beats(fused))
+     << format("; it is %.2f dB below the oracle.\n", oracle.rssi_true_dbm.mean - fused.rssi_true_dbm.mean)
+     << "- Learned with RSSI only (GPS denied) beats GPS alignment: " << holds(beats(rssi))
+     << format("; %.2f dB below the oracle.\n", oracle.rssi_true_dbm.mean - rssi.rssi_true_dbm.mean)
+     << "- The paper's RSSI levels (-29 to -47 dBm) imply UAVs a few metres to tens of metres apart; ours "
+        "start "
+        "40 m apart and drift apart with their random maneuvers, so our absolute RSSI is lower. What carries "
+        "over is the ordering and the size of the gaps.\n\n";
+}
+
+void table3_section(std::ostringstream& md, const ReproduceResults& r) {
+  md << "## Table III: online intention estimation of the remote UAV (" << r.options.realizations
+     << " flights of 10 min)\n\n"
+     << "GPS positions (1 m noise) through a moving average into the estimator of Section IV. `table3.csv`; "
+        "the first flight in `intention_trajectory.csv` (Fig. 10).\n\n"
+     << table3_markdown(r.table3) << "\n";
+  const auto& rows = r.table3.rows;
+  const auto within = [](const sim::IntentionRow& row, double scale) {
+    return std::abs(row.estimated.mean - row.true_value) <= 0.05 * scale;
+  };
+  md << "- Means within 5 %: speed " << holds(within(rows[0], rows[0].true_value))
+     << "; curvature (within 5 % of its standard deviation, the mean being 0) "
+     << holds(within(rows[2], std::sqrt(rows[3].true_value))) << "; mean maneuver duration by eq. (34) "
+     << holds(within(rows[6], rows[6].true_value)) << ".\n"
+     << "- The paper reads its lambda_2 of 2 as a rate and as a mean duration at once; it is a mean duration "
+        "of "
+        "2 s (PAPER-NOTES). Eq. (34) counts detected switches on the 1 s grid, where several switches of the "
+        "continuous-time model can fall into one step: the grid-corrected rate -ln(1 - 1/g)/delta (g: the "
+        "mean "
+        "gap in steps) is the estimator of the continuous rate, eq. (34) the per-step switch frequency.\n"
+     << "- Both depend on the turn-rate threshold, which the paper does not give. The sweep (same "
+        "flights):\n\n"
+     << threshold_sweep_markdown(r.threshold_sweep) << "\n"
+     << "- The paper's variances are biased up by GPS noise (6.3 against 2.1 for the speed): unsmoothed "
+        "speeds "
+        "carry twice the GPS variance (tests/sim check this in closed form). Our moving average over 2 fixes "
+        "halves that noise but also averages across the 2 s maneuvers, which pulls the variance down: the "
+        "two "
+        "effects nearly cancel at our defaults.\n\n";
+}
+
+void uq_section(std::ostringstream& md, const ReproduceResults& r) {
+  md << "## Uncertainty backends: MPCM against Monte Carlo, the unscented transform and others\n\n"
+     << "Every backend on the paper's mappings of the remote UAV's new maneuver, against a 60x60 Gauss "
+        "reference checked to 12 digits: `uq_compare.csv`, `uq_compare.md`, "
+        "`figures/uq_error_vs_evaluations.png`. "
+        "Evaluations for the same error (Monte Carlo's from its standard error, M = (s/e)^2):\n\n"
+     << "| mapping | MPCM (1e-3) | Monte Carlo (1e-3) | ratio | MPCM (1e-6) | Monte Carlo (1e-6) | ratio |\n"
+     << "|---|---:|---:|---:|---:|---:|---:|\n";
+  for (const MappingResult& m : r.uq) {
+    md << "| " << m.mapping;
+    for (int t = 0; t < 2; ++t) {
+      const double monte_carlo = std::ceil(std::pow(m.largest_std / kTargets[t], 2));
+      const int n = m.mpcm_points_for[t];
+      if (n == 0)
+        md << " | > 1600 | " << format("%.3g", monte_carlo) << " | -";
+      else
+        md << " | " << n * n << " | " << format("%.3g", monte_carlo) << " | "
+           << format("%.2g", monte_carlo / (n * n));
+    }
+    md << " |\n";
+  }
+  md << "\nThe backend's effect on Table II (learned controllers; `backends.csv`), new-maneuver points "
+        "from MPCM 3x3 against as many Monte Carlo samples and the unscented transform:\n\n"
+     << "| controller | mean RSSI | angle error |\n|---|---:|---:|\n";
+  for (const sim::ArmSummary& s : r.table2.summaries)
+    if (s.name.rfind("learned", 0) == 0)
+      md << "| " << s.name << " (mpcm) | " << with_error(s.rssi_true_dbm, "%.2f") << " | "
+         << with_error(s.antenna_error_both_rad) << " |\n";
+  for (const sim::ArmSummary& s : r.table2_backends.summaries)
+    md << "| " << s.name << " | " << with_error(s.rssi_true_dbm, "%.2f") << " | "
+       << with_error(s.antenna_error_both_rad) << " |\n";
+  md << "\nTheir effect on Table I is in its rows above (moment-matched MPCM-UKF with Monte Carlo and "
+        "unscented "
+        "points).\n\n";
+}
+
+void loop_section(std::ostringstream& md, const ReproduceResults& r) {
+  const model::MobilityModel& m = r.estimated_mobility;
+  md << "## The loop of Fig. 3 closed: estimated remote pdfs\n\n"
+     << format(
+            "The estimators and controllers assume Table III's estimate instead of the true pdfs: speed "
+            "U[%.2f, %.2f] m/s, curvature N(%.2g, %.3g^2) 1/m, switch rate %.3f /s (true: U[10, 15], "
+            "N(0, 0.01^2), 0.5). `loop.csv`.\n\n",
+            m.speed_min_mps, m.speed_max_mps, m.curvature_mean_per_m, m.curvature_std_per_m,
+            m.switch_rate_per_s)
+     << "| row | true pdfs | estimated pdfs |\n|---|---:|---:|\n";
+  for (MeasurementMode mode : {MeasurementMode::kGps, MeasurementMode::kRssi, MeasurementMode::kFused})
+    md << "| Table I, moment-matched MPCM-UKF, " << estimation::to_string(mode) << " (m) | "
+       << with_error(r.table1.row({"mpcm-ukf moment-matched", mode}).error_m) << " | "
+       << with_error(r.table1_estimated_pdfs.row({"mpcm-ukf moment-matched", mode}).error_m) << " |\n";
+  for (const sim::ArmSummary& s : r.table2_estimated_pdfs.summaries) {
+    const std::string name = s.name.substr(0, s.name.find(' '));
+    md << "| Table II, " << name << ", mean RSSI (dBm) | "
+       << with_error(arm(r.table2, name).rssi_true_dbm, "%.2f") << " | "
+       << with_error(s.rssi_true_dbm, "%.2f") << " |\n";
+  }
+  md << "\n";
+}
+
+void figures_section(std::ostringstream& md, const ReproduceResults& r) {
+  md << "## Figures\n\n" << r.plots.message << ".\n\n";
+  for (const std::string& figure : r.plots.figures)
+    md << "![" << figure << "](figures/" << figure << ")\n\n";
+}
+
+}  // namespace
+
+std::string reproduce_report(const ReproduceResults& results) {
+  std::ostringstream md;
+  md << "# Liu et al. 2020, Section V, reproduced by acda\n\n"
+     << "Liu, Wan, Li, Lewis, Fu, *Learning and Uncertainty-Exploited Directional Antenna Control for Robust "
+        "Long-Distance and Broad-Band Aerial Communication*, IEEE TVT 69(1), 2020. The paper's numbers are "
+        "those of `papers/liu2020/published.toml` (each with its line in the text); the damaged equations "
+        "are "
+        "implemented as PAPER-NOTES corrects them, and the values the paper leaves out are our defaults, "
+        "each "
+        "a parameter.\n\n";
+  parameters_section(md, results);
+  table1_section(md, results);
+  table2_section(md, results);
+  table3_section(md, results);
+  uq_section(md, results);
+  loop_section(md, results);
+  figures_section(md, results);
+  return md.str();
+}
+
+std::string loop_csv(const ReproduceResults& results) {
+  std::ostringstream csv;
+  csv << "table,row,metric,true_pdfs,true_pdfs_se,estimated_pdfs,estimated_pdfs_se\n";
+  for (MeasurementMode mode : {MeasurementMode::kGps, MeasurementMode::kRssi, MeasurementMode::kFused}) {
+    const sim::MeanWithError a = results.table1.row({"mpcm-ukf moment-matched", mode}).error_m;
+    const sim::MeanWithError b = results.table1_estimated_pdfs.row({"mpcm-ukf moment-matched", mode}).error_m;
+    csv << "I,mpcm-ukf moment-matched " << estimation::to_string(mode) << ",mean_error_m,"
+        << number_text(a.mean) << ',' << number_text(a.standard_error) << ',' << number_text(b.mean) << ','
+        << number_text(b.standard_error) << '\n';
+  }
+  for (const sim::ArmSummary& s : results.table2_estimated_pdfs.summaries) {
+    const std::string name = s.name.substr(0, s.name.find(' '));
+    const sim::ArmSummary& truth = arm(results.table2, name);
+    csv << "II," << name << ",rssi_mean_dbm," << number_text(truth.rssi_true_dbm.mean) << ','
+        << number_text(truth.rssi_true_dbm.standard_error) << ',' << number_text(s.rssi_true_dbm.mean) << ','
+        << number_text(s.rssi_true_dbm.standard_error) << '\n'
+        << "II," << name << ",angle_error_rad," << number_text(truth.antenna_error_both_rad.mean) << ','
+        << number_text(truth.antenna_error_both_rad.standard_error) << ','
+        << number_text(s.antenna_error_both_rad.mean) << ','
+        << number_text(s.antenna_error_both_rad.standard_error) << '\n';
+  }
+  return csv.str();
+}
+
+std::string backends_csv(const ReproduceResults& results) {
+  std::ostringstream csv;
+  csv << "controller,rssi_mean_dbm,rssi_se_db,angle_error_rad,angle_error_se_rad\n";
+  const auto row = [&](const std::string& name, const sim::ArmSummary& s) {
+    csv << name << ',' << number_text(s.rssi_true_dbm.mean) << ','
+        << number_text(s.rssi_true_dbm.standard_error) << ',' << number_text(s.antenna_error_both_rad.mean)
+        << ',' << number_text(s.antenna_error_both_rad.standard_error) << '\n';
+  };
+  for (const sim::ArmSummary& s : results.table2.summaries)
+    if (s.name.rfind("learned", 0) == 0)
+      row(s.name + " (mpcm)", s);
+  for (const sim::ArmSummary& s : results.table2_backends.summaries)
+    row(s.name, s);
+  return csv.str();
+}
+
+}  // namespace acda::app
