@@ -59,3 +59,17 @@ endforeach()
 add_test(NAME core_headers_include_no_solver
          COMMAND ${CMAKE_COMMAND} -DHEADER_DIR=${PROJECT_SOURCE_DIR}/lib/include -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/check_no_solver_includes.cmake)
+
+# The installed package, used from outside: `cmake --install` of this tree into a fresh prefix, then
+# examples/consumer configured (find_package(acda)), built with the same compiler, generator, build type and
+# sanitizer flags, and run (tests/consumer/run_consumer.cmake).
+if(TARGET acda_solvers_ceres)
+  string(REPLACE ";" " " consumer_flags "${ACDA_SANITIZE_FLAGS}")
+  add_test(NAME consumer_example_installed
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer "-DGENERATOR=${CMAKE_GENERATOR}"
+                   -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DCXX_FLAGS=${consumer_flags}" -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  set_tests_properties(consumer_example_installed PROPERTIES LABELS consumer TIMEOUT 900 COST 500)
+endif()

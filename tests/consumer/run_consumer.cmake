@@ -1,0 +1,59 @@
+# The library as an outside project sees it: installs this build tree into a fresh prefix, configures and builds
+# examples/consumer against it (find_package(acda), same compiler, generator and build type; the sanitizer
+# flags too when the tree was built with them) and runs it, checking what it prints.
+#
+# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DGENERATOR=... -DMAKE_PROGRAM=... -DCXX_COMPILER=...
+#       -DBUILD_TYPE=... -DCXX_FLAGS=... -P run_consumer.cmake
+foreach(variable BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR CXX_COMPILER)
+  if(NOT DEFINED ${variable} OR "${${variable}}" STREQUAL "")
+    message(FATAL_ERROR "run_consumer.cmake: -D${variable}=... is required")
+  endif()
+endforeach()
+
+function(run_step what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "consumer: ${what} failed (${status}):\n${output}")
+  endif()
+  set(step_output "${output}" PARENT_SCOPE)
+endfunction()
+
+set(prefix ${WORK_DIR}/prefix)
+set(consumer_build ${WORK_DIR}/build)
+file(REMOVE_RECURSE ${WORK_DIR})
+
+run_step("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+if(NOT EXISTS ${prefix}/lib/cmake/acda/acdaConfig.cmake AND NOT EXISTS ${prefix}/lib64/cmake/acda/acdaConfig.cmake)
+  message(FATAL_ERROR "consumer: no acdaConfig.cmake under ${prefix}")
+endif()
+
+set(configure ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/consumer -B ${consumer_build} -G ${GENERATOR}
+              -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_PREFIX_PATH=${prefix})
+if(MAKE_PROGRAM)
+  list(APPEND configure -DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM})
+endif()
+if(BUILD_TYPE)
+  list(APPEND configure -DCMAKE_BUILD_TYPE=${BUILD_TYPE})
+endif()
+if(CXX_FLAGS)
+  list(APPEND configure "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CXX_FLAGS}")
+endif()
+run_step("configuring examples/consumer" ${configure})
+run_step("building examples/consumer" ${CMAKE_COMMAND} --build ${consumer_build})
+
+find_program(consumer acda_consumer PATHS ${consumer_build} NO_DEFAULT_PATH REQUIRED)
+run_step("running acda_consumer" ${consumer})
+message(STATUS "acda_consumer printed:\n${step_output}")
+
+# What the example must print: the flight's length, the exact MPCM mean (the one-step mapping is linear in the
+# speed: x = 40 + 12.5 cos 0.5, y = 12.5 sin 0.5), a filter that followed the flight, a converged fit.
+set(expected
+    "flight: 45 steps, final RSSI -[0-9.]+ dBm"
+    "mpcm: mean x 50\\.969[0-9]* m, y 5\\.992[0-9]* m from 25 evaluations"
+    "filter: final position error [0-2]\\.[0-9]+ m after 44 steps"
+    "fit: converged")
+foreach(pattern ${expected})
+  if(NOT step_output MATCHES "${pattern}")
+    message(FATAL_ERROR "consumer: the output has no line matching `${pattern}`")
+  endif()
+endforeach()
