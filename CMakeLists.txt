@@ -14,10 +14,20 @@ option(ACDA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ACDA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ACDA_WITH_CERES "Build the Ceres solver back-end" ON)
 option(ACDA_WITH_NLOPT "Build the NLopt solver back-end" ON)
+option(ACDA_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (any report aborts)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 include(GNUInstallDirs)
+
+# ASan + UBSan for every target of this build (scripts/build test turns it on, so the whole suite runs under
+# both). -fno-sanitize-recover=all: a UBSan report aborts the test like an ASan one instead of printing and going
+# on. The flags are not exported: a consumer of an installed sanitized tree passes them itself.
+if(ACDA_SANITIZE)
+  set(ACDA_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${ACDA_SANITIZE_FLAGS})
+  add_link_options(${ACDA_SANITIZE_FLAGS})
+endif()
 
 # Warnings for every target of ours, linked PRIVATE. It is in the export set only because static libraries
 # name their private links there ($<LINK_ONLY:...>); it carries no flags to a consumer.

@@ -9,6 +9,9 @@ foreach(dir ${ACDA_TEST_DIRS})
     continue()
   endif()
   get_filename_component(folder ${dir} NAME)
+  if(folder STREQUAL "fuzz")
+    continue()  # tests/fuzz/CMakeLists.txt, below
+  endif()
   file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
   if(NOT sources)
     continue()
@@ -59,6 +62,9 @@ endforeach()
 add_test(NAME core_headers_include_no_solver
          COMMAND ${CMAKE_COMMAND} -DHEADER_DIR=${PROJECT_SOURCE_DIR}/lib/include -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/check_no_solver_includes.cmake)
+
+# Fuzzing of the text acda reads from users (config files, distribution specs): tests/fuzz/CMakeLists.txt.
+add_subdirectory(fuzz)
 
 # The installed package, used from outside: `cmake --install` of this tree into a fresh prefix, then
 # examples/consumer configured (find_package(acda)), built with the same compiler, generator, build type and
