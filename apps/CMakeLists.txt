@@ -30,5 +30,13 @@ foreach(backend newton ceres nlopt)
     target_compile_definitions(acda_app PUBLIC ACDA_HAVE_${upper})
   endif()
 endforeach()
+# ACDA_WITH_MPI: the realisations of reproduce, estimate and control spread over the ranks of mpirun
+# (Debian: libopenmpi-dev openmpi-bin); src/processes.hpp.
+option(ACDA_WITH_MPI "Spread the realisations of acda reproduce, estimate and control over MPI ranks" OFF)
+if(ACDA_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_link_libraries(acda_app PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(acda_app PUBLIC ACDA_HAVE_MPI)
+endif()
 add_executable(acda src/main.cpp)
 target_link_libraries(acda PRIVATE acda_app acda_warnings)

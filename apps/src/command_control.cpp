@@ -20,7 +20,7 @@
 #include "control_arms.hpp"
 #include "output_files.hpp"
 #include "output_number.hpp"
-#include "progress_line.hpp"
+#include "processes.hpp"
 #include "published_values.hpp"
 #include "study_runs.hpp"
 
@@ -179,14 +179,14 @@ sim::ExperimentResult run_table2(const Config& config, const StudyRunOptions& op
   experiment.first_seed = options.seed;
   experiment.realizations = options.realizations;
   experiment.metrics_from_step = config.control.metrics_from_step;
-  experiment.jobs = options.jobs;
-  const ProgressLine progress("acda control", options.quiet);
-  const sim::ExperimentResult result = sim::run_experiment(config.scenario, arms, experiment, progress);
-  write_output_files(options.out_dir, "--out",
-                     {{"table2.csv", table2_csv(result)},
-                      {"table2.md", table2_markdown(result, options, config.control)},
-                      {"realizations.csv", realizations_csv(result)},
-                      {"steps.csv", steps_csv(config.scenario, arms, options.seed)}});
+  const sim::ExperimentResult result =
+      spread_experiment(config.scenario, arms, experiment, options, "acda control");
+  if (is_root_process())
+    write_output_files(options.out_dir, "--out",
+                       {{"table2.csv", table2_csv(result)},
+                        {"table2.md", table2_markdown(result, options, config.control)},
+                        {"realizations.csv", realizations_csv(result)},
+                        {"steps.csv", steps_csv(config.scenario, arms, options.seed)}});
   return result;
 }
 
@@ -195,6 +195,8 @@ namespace {
 void run_control(const StudyRunOptions& options) {
   options.validate();
   const sim::ExperimentResult result = run_table2(load_config_or_defaults(options.config_file), options);
+  if (!is_root_process())
+    return;
   std::cout << result.report() << "-> " << options.out_dir
             << "/{table2.csv,table2.md,realizations.csv,steps.csv}\n";
 }

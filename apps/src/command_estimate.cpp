@@ -15,7 +15,7 @@
 #include "config_file.hpp"
 #include "output_files.hpp"
 #include "output_number.hpp"
-#include "progress_line.hpp"
+#include "processes.hpp"
 #include "published_values.hpp"
 #include "study_runs.hpp"
 
@@ -111,13 +111,13 @@ sim::EstimationStudyResult run_table1(const Config& config, const StudyRunOption
   study.first_seed = options.seed;
   study.realizations = options.realizations;
   study.traced_realization = 0;
-  study.jobs = options.jobs;
-  const ProgressLine progress("acda estimate", options.quiet);
-  const sim::EstimationStudyResult result = sim::run_estimation_study(config.scenario, study, progress);
-  write_output_files(options.out_dir, "--out",
-                     {{"estimates.csv", estimates_csv(result)},
-                      {"table1.csv", table_csv(result)},
-                      {"table1.md", table_markdown(result)}});
+  const sim::EstimationStudyResult result =
+      spread_estimation_study(config.scenario, study, options, "acda estimate");
+  if (is_root_process())
+    write_output_files(options.out_dir, "--out",
+                       {{"estimates.csv", estimates_csv(result)},
+                        {"table1.csv", table_csv(result)},
+                        {"table1.md", table_markdown(result)}});
   return result;
 }
 
@@ -126,6 +126,8 @@ namespace {
 void run_estimate(const StudyRunOptions& options) {
   options.validate();
   const sim::EstimationStudyResult result = run_table1(load_config_or_defaults(options.config_file), options);
+  if (!is_root_process())
+    return;
   const auto error = [&](const char* estimator, MeasurementMode mode) {
     return result.row({estimator, mode}).error_m.mean;
   };

@@ -16,7 +16,7 @@
 #include "config_file.hpp"
 #include "control_arms.hpp"
 #include "output_files.hpp"
-#include "progress_line.hpp"
+#include "processes.hpp"
 #include "reproduce_results.hpp"
 
 namespace acda::app {
@@ -30,7 +30,10 @@ struct ReproduceOptions {
 class PartTimer {
  public:
   PartTimer(std::vector<TimedPart>& parts, std::string name, bool quiet)
-      : parts_(parts), name_(std::move(name)), quiet_(quiet), start_(std::chrono::steady_clock::now()) {}
+      : parts_(parts),
+        name_(std::move(name)),
+        quiet_(quiet || !is_root_process()),
+        start_(std::chrono::steady_clock::now()) {}
   ~PartTimer() {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     parts_.push_back({name_, seconds});
@@ -74,8 +77,7 @@ sim::ExperimentResult run_arms(const Config& config, const StudyRunOptions& opti
   experiment.first_seed = options.seed;
   experiment.realizations = options.realizations;
   experiment.metrics_from_step = config.control.metrics_from_step;
-  experiment.jobs = options.jobs;
-  return sim::run_experiment(config.scenario, arms, experiment, ProgressLine(label, options.quiet));
+  return spread_experiment(config.scenario, arms, experiment, options, label);
 }
 
 sim::IntentionStudyResult run_intention(const Config& config, const StudyRunOptions& options,
@@ -83,11 +85,11 @@ sim::IntentionStudyResult run_intention(const Config& config, const StudyRunOpti
   sim::IntentionStudyOptions study;
   study.first_seed = options.seed;
   study.realizations = options.realizations;
-  study.jobs = options.jobs;
   if (threshold_radps > 0.0)
     study.intention.turn_rate_threshold_radps = threshold_radps;
-  return sim::run_intention_study(config.scenario, study,
-                                  ProgressLine("acda reproduce: Table III", options.quiet || !progress));
+  StudyRunOptions run = options;
+  run.quiet = options.quiet || !progress;
+  return spread_intention_study(config.scenario, study, run, "acda reproduce: Table III");
 }
 
 void run_reproduce(const ReproduceOptions& reproduce) {
@@ -95,6 +97,7 @@ void run_reproduce(const ReproduceOptions& reproduce) {
   options.validate();
   const Config config = load_config_or_defaults(options.config_file);
   const std::filesystem::path out = options.out_dir;
+  const bool root = is_root_process();  // every rank runs its blocks of the studies; rank 0 writes
   ReproduceResults results;
   results.options = options;
   results.config_text = format_config(config);
@@ -113,11 +116,12 @@ void run_reproduce(const ReproduceOptions& reproduce) {
       const sim::IntentionStudyResult sweep = run_intention(config, options, threshold, false);
       results.threshold_sweep.push_back({threshold, sweep.rows[4], sweep.rows[6]});
     }
-    write_output_files(out, "--out",
-                       {{"table3.csv", table3_csv(results.table3)},
-                        {"intention_trajectory.csv", intention_trajectory_csv(results.table3.traced)}});
+    if (root)
+      write_output_files(out, "--out",
+                         {{"table3.csv", table3_csv(results.table3)},
+                          {"intention_trajectory.csv", intention_trajectory_csv(results.table3.traced)}});
   }
-  {
+  if (root) {  // no realisations to spread: rank 0 alone
     PartTimer timer(results.parts, "uncertainty backends (error against evaluations)", options.quiet);
     results.uq = compare_backends(results.uq_settings);
     write_output_files(out, "--out",
@@ -131,10 +135,9 @@ void run_reproduce(const ReproduceOptions& reproduce) {
     sim::EstimationStudyOptions study = config.estimation;
     study.first_seed = options.seed;
     study.realizations = options.realizations;
-    study.jobs = options.jobs;
     study.remote_mobility_belief = results.estimated_mobility;
-    results.table1_estimated_pdfs = sim::run_estimation_study(
-        config.scenario, study, ProgressLine("acda reproduce: Table I, estimated pdfs", options.quiet));
+    results.table1_estimated_pdfs =
+        spread_estimation_study(config.scenario, study, options, "acda reproduce: Table I, estimated pdfs");
     sim::Scenario believed = config.scenario;
     for (sim::UavConfig& uav : believed.uavs)  // each UAV's belief of the other: Table III's estimate
       uav.mobility = results.estimated_mobility;
@@ -158,6 +161,8 @@ void run_reproduce(const ReproduceOptions& reproduce) {
       arms.push_back(std::move(arm));
     results.table2_backends = run_arms(config, options, arms, "acda reproduce: Table II, backends");
   }
+  if (!root)
+    return;
   write_output_files(out, "--out",
                      {{"loop.csv", loop_csv(results)},
                       {"backends.csv", backends_csv(results)},

@@ -4,8 +4,10 @@
 
 #include "acda/error.hpp"
 #include "commands.hpp"
+#include "processes.hpp"
 
 int main(int argc, char** argv) {
+  const acda::app::ProcessSession processes(argc, argv);  // MPI_Init when built with MPI
   CLI::App app{"acda: directional antenna control for UAV-to-UAV links (Liu et al., IEEE TVT 2020)"};
   app.require_subcommand(1);
   acda::app::add_config_command(app);

@@ -3,6 +3,9 @@
 #include "acda/error.hpp"
 #include "acda/sim/parallel.hpp"
 #include "config_file.hpp"
+#include "processes.hpp"
+#include "progress_line.hpp"
+#include "study_serialization.hpp"
 
 namespace acda::app {
 
@@ -27,6 +30,59 @@ void add_study_options(CLI::App& command, StudyRunOptions& options, const std::s
   command.add_option("--out", options.out_dir, "Output directory (created if missing)")
       ->type_name("DIR")
       ->capture_default_str();
+}
+
+sim::EstimationStudyResult spread_estimation_study(const sim::Scenario& scenario,
+                                                   sim::EstimationStudyOptions study,
+                                                   const StudyRunOptions& options, const std::string& label) {
+  study.jobs = options.jobs;
+  const ProgressLine progress(label, options.quiet || !is_root_process());
+  return spread_over_processes<sim::EstimationStudyResult>(
+      study.first_seed, study.realizations,
+      [&](std::uint64_t first_seed, int count) {
+        sim::EstimationStudyOptions block = study;
+        block.first_seed = first_seed;
+        block.realizations = count;
+        return sim::run_estimation_study(scenario, block, progress);
+      },
+      [](const sim::EstimationStudyResult& r) { return to_text(r); }, estimation_from_text,
+      sim::merge_estimation_results);
+}
+
+sim::ExperimentResult spread_experiment(const sim::Scenario& scenario,
+                                        const std::vector<sim::ExperimentArm>& arms,
+                                        sim::ExperimentOptions experiment, const StudyRunOptions& options,
+                                        const std::string& label) {
+  experiment.jobs = options.jobs;
+  const ProgressLine progress(label, options.quiet || !is_root_process());
+  return spread_over_processes<sim::ExperimentResult>(
+      experiment.first_seed, experiment.realizations,
+      [&](std::uint64_t first_seed, int count) {
+        sim::ExperimentOptions block = experiment;
+        block.first_seed = first_seed;
+        block.realizations = count;
+        return sim::run_experiment(scenario, arms, block, progress);
+      },
+      [](const sim::ExperimentResult& r) { return to_text(r); }, experiment_from_text,
+      sim::merge_experiment_results);
+}
+
+sim::IntentionStudyResult spread_intention_study(const sim::Scenario& scenario,
+                                                 sim::IntentionStudyOptions study,
+                                                 const StudyRunOptions& options, const std::string& label) {
+  study.jobs = options.jobs;
+  const ProgressLine progress(label, options.quiet || !is_root_process());
+  return spread_over_processes<sim::IntentionStudyResult>(
+      study.first_seed, study.realizations,
+      [&](std::uint64_t first_seed, int count) {
+        sim::IntentionStudyOptions block = study;
+        block.first_seed = first_seed;
+        block.realizations = count;
+        block.traced_realization = 0;
+        return sim::run_intention_study(scenario, block, progress);
+      },
+      [](const sim::IntentionStudyResult& r) { return to_text(r); }, intention_from_text,
+      sim::merge_intention_results);
 }
 
 }  // namespace acda::app

@@ -9,6 +9,7 @@
 
 #include "acda/sim/estimation_study.hpp"
 #include "acda/sim/experiment.hpp"
+#include "acda/sim/intention_study.hpp"
 #include "config_keys.hpp"
 
 namespace acda::app {
@@ -28,10 +29,24 @@ struct StudyRunOptions {
 /// Adds --config, --seed, --realizations, --jobs, --quiet and --out (default `default_out`).
 void add_study_options(CLI::App& command, StudyRunOptions& options, const std::string& default_out);
 
-/// Table I: writes estimates.csv, table1.csv, table1.md into options.out_dir.
+/// The studies spread over the processes of an MPI run (processes.hpp), each process's block on
+/// options.jobs threads; the same result on every process, and the same as one process's run. The progress
+/// line is rank 0's, labelled `label`.
+sim::EstimationStudyResult spread_estimation_study(const sim::Scenario& scenario,
+                                                   sim::EstimationStudyOptions study,
+                                                   const StudyRunOptions& options, const std::string& label);
+sim::ExperimentResult spread_experiment(const sim::Scenario& scenario,
+                                        const std::vector<sim::ExperimentArm>& arms,
+                                        sim::ExperimentOptions experiment, const StudyRunOptions& options,
+                                        const std::string& label);
+sim::IntentionStudyResult spread_intention_study(const sim::Scenario& scenario,
+                                                 sim::IntentionStudyOptions study,
+                                                 const StudyRunOptions& options, const std::string& label);
+
+/// Table I: writes estimates.csv, table1.csv, table1.md into options.out_dir (on rank 0).
 sim::EstimationStudyResult run_table1(const Config& config, const StudyRunOptions& options);
 
-/// Table II: writes table2.csv, table2.md, realizations.csv, steps.csv into options.out_dir.
+/// Table II: writes table2.csv, table2.md, realizations.csv, steps.csv into options.out_dir (on rank 0).
 sim::ExperimentResult run_table2(const Config& config, const StudyRunOptions& options);
 
 }  // namespace acda::app

@@ -48,8 +48,12 @@ class AcdaSandbox {
   std::filesystem::path work() const { return root_ / "work"; }
 
   /// Runs `acda <arguments>` (shell words; paths relative to work()).
-  AcdaResult run(const std::string& arguments) const {
-    const std::string command = "cd '" + work().string() + "' && '" + ACDA_EXECUTABLE + "' " + arguments +
+  AcdaResult run(const std::string& arguments) const { return run_under("", arguments); }
+
+  /// Runs `<launcher> acda <arguments>`, e.g. launcher "mpirun -np 2".
+  AcdaResult run_under(const std::string& launcher, const std::string& arguments) const {
+    const std::string command = "cd '" + work().string() + "' && " + launcher + " '" + ACDA_EXECUTABLE + "' " +
+                                arguments +
                                 " > '" + (root_ / "stdout").string() + "' 2> '" +
                                 (root_ / "stderr").string() + "'";
     const int status = std::system(command.c_str());

@@ -166,5 +166,30 @@ TEST(StudyCommands, TablesAreTheSameBitForBitWhateverTheJobs) {
   EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "bad"));
 }
 
+#ifdef ACDA_HAVE_MPI
+// Two MPI ranks, each its block of seeds, gathered: the same tables as one process. OpenMPI's own
+// allocations are still held at exit, which LeakSanitizer would report in a sanitized build: leak
+// detection is off for these runs only (ASan's other checks stay on).
+TEST(MpiRun, TablesOnTwoRanksEqualTheOneProcessRun) {
+  AcdaSandbox sandbox;
+  write_text(sandbox.work() / "small.toml", "[estimation]\nparticle_count = 300\n");
+  const std::string mpirun =
+      "ASAN_OPTIONS=detect_leaks=0 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun "
+      "--oversubscribe -np 2";
+  const std::string common = " --config small.toml --realizations 3 --seed 2 --jobs 1";
+  for (const char* command : {"estimate", "control", "reproduce --no-plots"}) {
+    const AcdaResult serial = sandbox.run(std::string(command) + common + " --out serial");
+    ASSERT_EQ(serial.exit_status, 0) << serial.err;
+    const AcdaResult ranks = sandbox.run_under(mpirun, std::string(command) + common + " --out ranks");
+    ASSERT_EQ(ranks.exit_status, 0) << ranks.err;
+  }
+  for (const char* file : {"table2.csv", "realizations.csv", "steps.csv", "estimates.csv", "table3.csv",
+                           "intention_trajectory.csv", "loop.csv", "backends.csv"})
+    EXPECT_EQ(read_text(sandbox.work() / "serial" / file), read_text(sandbox.work() / "ranks" / file)) << file;
+  EXPECT_EQ(without_time_columns(read_text(sandbox.work() / "serial/table1.csv")),
+            without_time_columns(read_text(sandbox.work() / "ranks/table1.csv")));
+}
+#endif
+
 }  // namespace
 }  // namespace acda::test

@@ -54,10 +54,20 @@ TEST(TableTwo, LearnedFusionBeatsGpsAlignment) {
 
 // A finding, asserted so that a change which alters it is noticed (issue 5 stays open on it): on our
 // defaults the RSSI-only controller does NOT beat GPS alignment (50 realisations, Ceres: -50.0 dBm / 0.34 rad
-// against -46.5 dBm / 0.26 rad). With the true environment parameters in place of the learned ones it is no
-// better (-50.6 dBm): the cause is the GPS-denied remote estimate, not the learning. Our UAVs fly apart (40 m
-// at t = 0, about 250 m when GPS is cut at 15 s); there one RSSI value with 2 dB noise fixes the range to
-// +-60 m and says next to nothing of the bearing, so the RSSI-only MPCM-UKF drifts by tens of metres a step.
+// against -46.5 dBm / 0.26 rad; paired -3.5 +- 0.9 dB). Measured causes (issue 5):
+// - Not the learning: with the true environment parameters it is no better (-50.6 dBm).
+// - Not the separation: starting 20 m or 100 m apart instead of 40 m loses as much (-3.8 dB both); nor the
+//   RSSI noise (0.5 dB: -3.0 dB). Bearing errors in rad of an ideal predictor shrink with distance, and the
+//   antenna pattern's bearing information does not depend on it.
+// - The GPS-denied window: 30 s (15 s of learning, then no GPS) of a remote flying unknown 2-s maneuvers at
+//   10-15 m/s. In closed loop the antenna points at the estimate, where the pattern is flat (dAF/da = 0), so
+//   the RSSI says almost nothing of the bearing: the MPCM-UKF with RSSI does as well as with no measurement
+//   at all (-50.0 dBm both), its bearing error 0.2 rad 5 s after the cut. (Table I's RSSI-only row, with the
+//   oracle's antennas, has 0.12 rad: there the pointing carries the truth.) A particle filter (1000
+//   particles) in place of the MPCM-UKF after the cut gains 2 dB and still loses (-1.6 +- 0.7 dB); with a
+//   +-0.3 rad conical scan of the antenna, -0.8 +- 0.5 dB.
+//   RSSI-only wins only when the window is shorter (15 s: +0.4 +- 0.3 dB) or the remote nearly hovers
+//   (speeds U[1, 1.5] m/s: +0.3 +- 0.2 dB; U[2, 3] m/s still loses), neither of which the paper states.
 // When a change makes RSSI-only win, replace this by expect_beats_gps_alignment("learned-rssi").
 TEST(TableTwo, LearnedRssiOnlyLosesToGpsAlignmentOnOurDefaults) {
   const sim::ArmSummary& rssi_only = table_two().summaries[arm("learned-rssi")];

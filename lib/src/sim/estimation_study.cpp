@@ -334,4 +334,34 @@ EstimationStudyResult run_estimation_study(const Scenario& scenario, const Estim
   return result;
 }
 
+EstimationStudyResult merge_estimation_results(std::vector<EstimationStudyResult> parts) {
+  if (parts.empty())
+    throw std::invalid_argument("merge_estimation_results: no parts");
+  EstimationStudyResult merged = std::move(parts.front());
+  double weighted_seconds = static_cast<double>(merged.seeds.size());
+  std::vector<double> seconds;
+  for (const EstimationRow& row : merged.rows)
+    seconds.push_back(row.seconds_per_step * weighted_seconds);
+  for (std::size_t p = 1; p < parts.size(); ++p) {
+    const EstimationStudyResult& part = parts[p];
+    if (part.rows.size() != merged.rows.size())
+      throw std::invalid_argument("merge_estimation_results: parts with different rows");
+    merged.seeds.insert(merged.seeds.end(), part.seeds.begin(), part.seeds.end());
+    for (std::size_t i = 0; i < merged.rows.size(); ++i) {
+      EstimationRow& row = merged.rows[i];
+      merged.errors_m[i].insert(merged.errors_m[i].end(), part.errors_m[i].begin(), part.errors_m[i].end());
+      row.worst_relative_error = std::max(row.worst_relative_error, part.rows[i].worst_relative_error);
+      row.diverged_realizations += part.rows[i].diverged_realizations;
+      seconds[i] += part.rows[i].seconds_per_step * static_cast<double>(part.seeds.size());
+    }
+    merged.time_s = std::max(merged.time_s, part.time_s);
+    weighted_seconds += static_cast<double>(part.seeds.size());
+  }
+  for (std::size_t i = 0; i < merged.rows.size(); ++i) {
+    merged.rows[i].error_m = mean_with_error(merged.errors_m[i]);
+    merged.rows[i].seconds_per_step = seconds[i] / weighted_seconds;
+  }
+  return merged;
+}
+
 }  // namespace acda::sim

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "acda/error.hpp"
 #include "acda/sim/parallel.hpp"
@@ -133,6 +134,25 @@ ExperimentResult run_experiment(const Scenario& scenario, const std::vector<Expe
     result.summaries.push_back(summarise_arm(arms[a].name, result.metrics[a]));
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+ExperimentResult merge_experiment_results(std::vector<ExperimentResult> parts) {
+  if (parts.empty())
+    throw std::invalid_argument("merge_experiment_results: no parts");
+  ExperimentResult merged = std::move(parts.front());
+  for (std::size_t p = 1; p < parts.size(); ++p) {
+    const ExperimentResult& part = parts[p];
+    if (part.arms != merged.arms)
+      throw std::invalid_argument("merge_experiment_results: parts with different arms");
+    merged.seeds.insert(merged.seeds.end(), part.seeds.begin(), part.seeds.end());
+    for (std::size_t a = 0; a < merged.arms.size(); ++a)
+      merged.metrics[a].insert(merged.metrics[a].end(), part.metrics[a].begin(), part.metrics[a].end());
+    merged.time_s = std::max(merged.time_s, part.time_s);
+  }
+  merged.summaries.clear();
+  for (std::size_t a = 0; a < merged.arms.size(); ++a)
+    merged.summaries.push_back(summarise_arm(merged.arms[a], merged.metrics[a]));
+  return merged;
 }
 
 }  // namespace acda::sim

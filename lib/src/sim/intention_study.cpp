@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "acda/require.hpp"
 
@@ -96,6 +97,16 @@ const RowSpec kRows[] = {
      [](const IntentionEstimate& e) { return e.mean_duration_s; }},
 };
 
+/// Each row's mean and standard error over the estimates.
+void summarise_rows(IntentionStudyResult& result) {
+  for (std::size_t i = 0; i < result.rows.size(); ++i) {
+    std::vector<double> values;
+    for (const estimation::IntentionEstimate& e : result.estimates)
+      values.push_back(kRows[i].estimate(e));
+    result.rows[i].estimated = mean_with_error(values);
+  }
+}
+
 }  // namespace
 
 void IntentionStudyOptions::validate(const std::string& prefix) const {
@@ -151,15 +162,23 @@ IntentionStudyResult run_intention_study(const Scenario& scenario, const Intenti
     result.seeds.push_back(options.first_seed + static_cast<std::uint64_t>(r));
     result.estimates.push_back(runs[static_cast<std::size_t>(r)].remote);
   }
-  for (std::size_t i = 0; i < result.rows.size(); ++i) {
-    std::vector<double> values;
-    for (const estimation::IntentionEstimate& e : result.estimates)
-      values.push_back(kRows[i].estimate(e));
-    result.rows[i].estimated = mean_with_error(values);
-  }
+  summarise_rows(result);
   result.traced = std::move(runs[static_cast<std::size_t>(options.traced_realization)].trace);
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+IntentionStudyResult merge_intention_results(std::vector<IntentionStudyResult> parts) {
+  if (parts.empty())
+    throw std::invalid_argument("merge_intention_results: no parts");
+  IntentionStudyResult merged = std::move(parts.front());
+  for (std::size_t p = 1; p < parts.size(); ++p) {
+    merged.seeds.insert(merged.seeds.end(), parts[p].seeds.begin(), parts[p].seeds.end());
+    merged.estimates.insert(merged.estimates.end(), parts[p].estimates.begin(), parts[p].estimates.end());
+    merged.time_s = std::max(merged.time_s, parts[p].time_s);
+  }
+  summarise_rows(merged);
+  return merged;
 }
 
 }  // namespace acda::sim

@@ -136,4 +136,9 @@ using EstimationProgress = IndexProgress;
 EstimationStudyResult run_estimation_study(const Scenario& scenario, const EstimationStudyOptions& options,
                                            const EstimationProgress& progress = {});
 
+/// The study of consecutive blocks of seeds run apart (e.g. on MPI ranks), as one: `parts` in seed order,
+/// the first holding the traced realisation. The same tables as one run on all the seeds (times aside).
+/// Throws std::invalid_argument for no parts or parts of different rows.
+EstimationStudyResult merge_estimation_results(std::vector<EstimationStudyResult> parts);
+
 }  // namespace acda::sim

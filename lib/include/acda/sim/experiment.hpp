@@ -78,4 +78,8 @@ using ExperimentProgress = std::function<void(int completed, int total)>;
 ExperimentResult run_experiment(const Scenario& scenario, const std::vector<ExperimentArm>& arms,
                                 const ExperimentOptions& options, const ExperimentProgress& progress = {});
 
+/// The experiment of consecutive blocks of seeds run apart (e.g. on MPI ranks), as one: `parts` in seed
+/// order, with the same arms. Throws std::invalid_argument for no parts or different arms.
+ExperimentResult merge_experiment_results(std::vector<ExperimentResult> parts);
+
 }  // namespace acda::sim

@@ -73,4 +73,9 @@ model::MobilityModel estimated_mobility(const IntentionStudyResult& result);
 IntentionStudyResult run_intention_study(const Scenario& scenario, const IntentionStudyOptions& options,
                                          const IndexProgress& progress = {});
 
+/// The study of consecutive blocks of seeds run apart (e.g. on MPI ranks), as one: `parts` in seed order,
+/// the first holding the traced flight, all with the rows of one scenario. Throws std::invalid_argument for
+/// no parts.
+IntentionStudyResult merge_intention_results(std::vector<IntentionStudyResult> parts);
+
 }  // namespace acda::sim
