@@ -17,7 +17,12 @@ namespace {
 Eigen::Vector3d draw(const Eigen::Matrix3d& covariance, Rng& rng) {
   boost::random::normal_distribution<double> normal;
   const Eigen::Matrix3d lower = covariance.llt().matrixL();
-  return lower * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+  // drawn in a fixed order: the last component first, as GCC evaluated these constructor arguments
+  // (their order is unspecified, and clang evaluates the first first)
+  const double z = normal(rng);
+  const double y = normal(rng);
+  const double x = normal(rng);
+  return lower * Eigen::Vector3d(x, y, z);
 }
 
 TEST(LocalFilter, NeesWithinChiSquareBoundsAtEveryStep) {
@@ -40,7 +45,11 @@ TEST(LocalFilter, NeesWithinChiSquareBoundsAtEveryStep) {
       const model::Maneuver& maneuver = schedule.maneuvers[static_cast<std::size_t>(k)];
       truth = model::step_smooth_turn(truth, maneuver, 1.0) + draw(q, rng);
       truth[2] = model::wrap_angle(truth[2]);
-      const Eigen::Vector2d gps = truth.head<2>() + Eigen::Vector2d(normal(rng), normal(rng));
+      // drawn in a fixed order: the last component first, as GCC evaluated these constructor arguments
+      // (their order is unspecified, and clang evaluates the first first)
+      const double noise_y = normal(rng);
+      const double noise_x = normal(rng);
+      const Eigen::Vector2d gps = truth.head<2>() + Eigen::Vector2d(noise_x, noise_y);
       filter.step(maneuver, gps);
       Eigen::Vector3d error = filter.state() - truth;
       error[2] = model::wrap_angle(error[2]);
@@ -72,7 +81,11 @@ TEST(LocalFilter, HeadingCrossingPiManyTimesIsTrackedWithoutAJump) {
     const model::UavState next = model::step_smooth_turn(truth, circling, 1.0);
     crossings += (next[2] < truth[2]) ? 1 : 0;
     truth = next;
-    filter.step(circling, Eigen::Vector2d(truth.head<2>() + Eigen::Vector2d(normal(rng), normal(rng))));
+    // drawn in a fixed order: the last component first, as GCC evaluated these constructor arguments
+    // (their order is unspecified, and clang evaluates the first first)
+    const double noise_y = normal(rng);
+    const double noise_x = normal(rng);
+    filter.step(circling, Eigen::Vector2d(truth.head<2>() + Eigen::Vector2d(noise_x, noise_y)));
     const double heading = filter.state()[2];
     EXPECT_LT(std::abs(model::angle_difference(heading, truth[2])), 0.1) << "step " << k;
     EXPECT_LT(std::abs(model::angle_difference(heading, previous_estimate) - 0.6), 0.1) << "step " << k;

@@ -57,7 +57,12 @@ ParticleFilterOptions known_maneuver_options(const model::Maneuver& maneuver, in
 model::UavState noisy_start(const model::UavState& truth, std::uint64_t seed) {
   Rng rng = make_stream(seed, 2);
   boost::random::normal_distribution<double> normal;
-  return truth + Eigen::Vector3d(normal(rng), normal(rng), 0.1 * normal(rng));
+  // drawn in a fixed order: the last component first, as GCC evaluated these constructor arguments
+  // (their order is unspecified, and clang evaluates the first first)
+  const double heading = 0.1 * normal(rng);
+  const double y = normal(rng);
+  const double x = normal(rng);
+  return truth + Eigen::Vector3d(x, y, heading);
 }
 
 double mean_error(const std::vector<model::UavState>& track, const std::vector<model::UavState>& truth) {

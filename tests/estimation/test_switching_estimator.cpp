@@ -144,8 +144,11 @@ void expect_tracks_circling(RemoteEstimator& estimator, RandomSwitchingEstimator
     truth = next;
     if (given_maneuver != nullptr)
       given_maneuver->set_previous_maneuver(circling);
-    estimator.step(
-        {Eigen::Vector2d(truth.head<2>() + Eigen::Vector2d(normal(rng), normal(rng))), std::nullopt, {}});
+    // drawn in a fixed order: the last component first, as GCC evaluated these constructor arguments
+    // (their order is unspecified, and clang evaluates the first first)
+    const double noise_y = normal(rng);
+    const double noise_x = normal(rng);
+    estimator.step({Eigen::Vector2d(truth.head<2>() + Eigen::Vector2d(noise_x, noise_y)), std::nullopt, {}});
     const double heading = estimator.state()[2];
     const double error = std::abs(model::angle_difference(heading, truth[2]));
     EXPECT_LE(heading, model::kPi);

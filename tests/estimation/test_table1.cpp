@@ -101,7 +101,12 @@ const Table& table_one() {
       Rng rng = make_stream(static_cast<std::uint64_t>(seed), 100);
       boost::random::normal_distribution<double> normal;
       model::UavState initial = data.remote_truth[0];
-      initial += Eigen::Vector3d(normal(rng), normal(rng), 0.1 * normal(rng));
+      // drawn in a fixed order: the last component first, as GCC evaluated these constructor arguments
+      // (their order is unspecified, and clang evaluates the first first)
+      const double heading = 0.1 * normal(rng);
+      const double y = normal(rng);
+      const double x = normal(rng);
+      initial += Eigen::Vector3d(x, y, heading);
       for (MeasurementMode mode : {MeasurementMode::kGps, MeasurementMode::kRssi, MeasurementMode::kFused}) {
         const std::vector<model::UavState> local = local_track(data, mode != MeasurementMode::kRssi);
         double local_error = 0.0;
