@@ -1,6 +1,7 @@
 // Expectations over a cached rule (issue 3): the 5x5 MPCM mean of g = v cos(0.3 + v w), v ~ U(10, 15),
-// w ~ N(0, 0.01^2) (goal < 0.2 us), the same as a bare loop (backend overhead goal <= 20%), the 3-vector
-// one-step mapping of eq. (18) (goal < 0.5 us), and building the 5x5 experiment.
+// w ~ N(0, 0.01^2) (goal < 0.2 us), per point (glibc cos) and as a batch mapping (vectorised cos of
+// batch_math.hpp), each beside the same evaluations in a bare loop (backend overhead goal <= 20%); the
+// 3-vector one-step mapping of eq. (18) (goal < 0.5 us); building the 5x5 experiment.
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -8,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include "acda/model/paper_mappings.hpp"
+#include "acda/uq/batch_math.hpp"
 #include "acda/uq/distributions.hpp"
 #include "acda/uq/expectation.hpp"
 #include "acda/uq/mpcm.hpp"
@@ -55,6 +57,43 @@ void BM_Mpcm5x5Expectation(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Mpcm5x5Expectation);
+
+/// g as a batch mapping: the arguments of all points, one vectorised cos over them, the products.
+struct TestBatchMapping {
+  using Value = double;
+  void operator()(const Eigen::Ref<const Eigen::MatrixXd>& x, uq::BatchValues<double> y) const {
+    y.array() = 0.3 + x.row(0).array() * x.row(1).array();
+    uq::batch_cos(y.data(), y.data(), y.size());
+    y.array() *= x.row(0).array();
+  }
+};
+
+void BM_Mpcm5x5BatchBareLoop(benchmark::State& state) {
+  const uq::WeightedPoints set = uq::MpcmBackend({{5, 5}}).generate(paper_maneuver());
+  Eigen::ArrayXd speed = set.points.row(0).transpose(), curvature = set.points.row(1).transpose();
+  const Eigen::VectorXd weight = set.weights;
+  Eigen::ArrayXd value(25);
+  for (auto _ : state) {
+    value = 0.3 + speed * curvature;
+    uq::batch_cos(value.data(), value.data(), value.size());
+    value *= speed;
+    benchmark::DoNotOptimize(value.matrix().dot(weight));
+    benchmark::ClobberMemory();
+  }
+  state.SetLabel(uq::to_string(uq::batch_math_kernel()));
+}
+BENCHMARK(BM_Mpcm5x5BatchBareLoop);
+
+void BM_Mpcm5x5BatchExpectation(benchmark::State& state) {
+  const uq::WeightedPoints set = uq::MpcmBackend({{5, 5}}).generate(paper_maneuver());
+  for (auto _ : state) {
+    const auto estimate = uq::expectation(TestBatchMapping{}, set);
+    benchmark::DoNotOptimize(estimate.mean);
+    benchmark::ClobberMemory();
+  }
+  state.SetLabel(uq::to_string(uq::batch_math_kernel()));
+}
+BENCHMARK(BM_Mpcm5x5BatchExpectation);
 
 void BM_Mpcm5x5OneStepMapping(benchmark::State& state) {
   const uq::WeightedPoints set = uq::MpcmBackend({{5, 5}}).generate(paper_maneuver());

@@ -1,13 +1,17 @@
 // Monte Carlo, 10^3 samples of (v, w), v ~ U(10, 15), w ~ N(0, 0.01^2): generate + evaluate + sum of
-// g = v cos(0.3 + v w) (goal < 10 us; OpenTURNS C++ 30 us, numpy 25 us), beside the same draws and sum
-// in a bare loop, which is the backend's overhead baseline.
+// g = v cos(0.3 + v w) (goal < 10 us; OpenTURNS C++ 30 us, numpy 25 us), per point (glibc cos) and as a
+// batch mapping (vectorised cos, batch_math.hpp), each beside the same draws and sum in a bare loop, which
+// is the backend's overhead baseline; and the draws alone.
 #include <cmath>
 #include <memory>
 #include <random>
 
+#include <boost/random/normal_distribution.hpp>
+
 #include <benchmark/benchmark.h>
 
 #include "acda/random.hpp"
+#include "acda/uq/batch_math.hpp"
 #include "acda/uq/distributions.hpp"
 #include "acda/uq/expectation.hpp"
 #include "acda/uq/monte_carlo.hpp"
@@ -16,9 +20,23 @@ namespace {
 
 using namespace acda;
 
-void BM_MonteCarlo1000(benchmark::State& state) {
-  const uq::JointDistribution joint(
+uq::JointDistribution paper_maneuver() {
+  return uq::JointDistribution(
       {std::make_shared<uq::Uniform>(10.0, 15.0), std::make_shared<uq::Normal>(0.0, 0.01)});
+}
+
+/// g as a batch mapping: the arguments of all points, one vectorised cos over them, the products.
+struct TestBatchMapping {
+  using Value = double;
+  void operator()(const Eigen::Ref<const Eigen::MatrixXd>& x, uq::BatchValues<double> y) const {
+    y.array() = 0.3 + x.row(0).array() * x.row(1).array();
+    uq::batch_cos(y.data(), y.data(), y.size());
+    y.array() *= x.row(0).array();
+  }
+};
+
+void BM_MonteCarlo1000(benchmark::State& state) {
+  const uq::JointDistribution joint = paper_maneuver();
   const uq::MonteCarloBackend backend({1000, 1});
   Rng rng = make_stream(1, 0);
   for (auto _ : state) {
@@ -42,5 +60,44 @@ void BM_MonteCarlo1000BareLoop(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MonteCarlo1000BareLoop);
+
+void BM_MonteCarlo1000Batch(benchmark::State& state) {
+  const uq::JointDistribution joint = paper_maneuver();
+  const uq::MonteCarloBackend backend({1000, 1});
+  Rng rng = make_stream(1, 0);
+  for (auto _ : state) {
+    const auto estimate = uq::expectation(TestBatchMapping{}, backend.draw(joint, rng));
+    benchmark::DoNotOptimize(estimate.mean);
+  }
+  state.SetLabel(uq::to_string(uq::batch_math_kernel()));
+}
+BENCHMARK(BM_MonteCarlo1000Batch);
+
+/// The same draws (Boost's ziggurat normal, as the backend) and evaluations in bare arrays.
+void BM_MonteCarlo1000BatchBareLoop(benchmark::State& state) {
+  Rng rng = make_stream(1, 0);
+  boost::random::normal_distribution<double> curvature(0.0, 0.01);
+  Eigen::ArrayXd v(1000), w(1000), y(1000);
+  for (auto _ : state) {
+    for (int j = 0; j < 1000; ++j)
+      v[j] = 10.0 + 5.0 * uq::open_unit_uniform(rng);
+    for (int j = 0; j < 1000; ++j)
+      w[j] = curvature(rng);
+    y = 0.3 + v * w;
+    uq::batch_cos(y.data(), y.data(), y.size());
+    benchmark::DoNotOptimize((v * y).sum() / 1000.0);
+  }
+  state.SetLabel(uq::to_string(uq::batch_math_kernel()));
+}
+BENCHMARK(BM_MonteCarlo1000BatchBareLoop);
+
+void BM_MonteCarlo1000DrawsOnly(benchmark::State& state) {
+  const uq::JointDistribution joint = paper_maneuver();
+  const uq::MonteCarloBackend backend({1000, 1});
+  Rng rng = make_stream(1, 0);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(backend.draw(joint, rng).points.data());
+}
+BENCHMARK(BM_MonteCarlo1000DrawsOnly);
 
 }  // namespace

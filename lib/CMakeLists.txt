@@ -16,6 +16,18 @@ set(ACDA_DEPS_sim acda_control acda_estimation acda_learning acda_model acda_uq 
 find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
 # Boost.Random (header-only): distributions and the Sobol sequence, used inside lib/src only.
 find_package(Boost 1.71 REQUIRED)
+# SLEEF (libsleef-dev): the vectorised cos / sin of acda/uq/batch_math.hpp, inside lib/src/uq only. Its AVX2 and
+# AVX-512F kernels are compiled for those instruction sets in files of their own and chosen at run time from
+# what the CPU has. Off (or off x86-64): the batch functions are scalar loops of std::cos / std::sin.
+option(ACDA_WITH_SLEEF "Vectorised cos/sin (SLEEF) for batch mappings of acda::uq" ON)
+if(ACDA_WITH_SLEEF)
+  find_path(SLEEF_INCLUDE_DIR sleef.h)
+  find_library(SLEEF_LIBRARY sleef)
+  if(NOT SLEEF_INCLUDE_DIR OR NOT SLEEF_LIBRARY)
+    message(FATAL_ERROR "ACDA_WITH_SLEEF: SLEEF not found (Debian: libsleef-dev, which scripts/setup installs); "
+                        "configure with -DACDA_WITH_SLEEF=OFF for scalar cos/sin instead")
+  endif()
+endif()
 find_package(Threads REQUIRED)
 
 add_library(acda_core INTERFACE)
@@ -45,6 +57,15 @@ foreach(module ${ACDA_MODULES})
     target_include_directories(acda_${module} SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
   endif()
   add_library(acda::${module} ALIAS acda_${module})
+  if(module STREQUAL "uq" AND ACDA_WITH_SLEEF)
+    target_compile_definitions(acda_uq PRIVATE ACDA_HAVE_SLEEF)
+    target_include_directories(acda_uq SYSTEM PRIVATE ${SLEEF_INCLUDE_DIR})
+    target_link_libraries(acda_uq PRIVATE $<BUILD_INTERFACE:${SLEEF_LIBRARY}> $<INSTALL_INTERFACE:sleef>)
+    if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+      set_source_files_properties(src/uq/batch_math_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+      set_source_files_properties(src/uq/batch_math_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+    endif()
+  endif()
   target_link_libraries(acda_core INTERFACE acda_${module})
 endforeach()
 

@@ -30,24 +30,12 @@ double versinc(double x) {
 UavState step_smooth_turn(const UavState& state, const Maneuver& maneuver, double step_s,
                           MotionIntegrator integrator) {
   const double heading = state[kStateHeading];
-  const double distance = maneuver.speed_mps * step_s;
-  const double turn = maneuver.turn_rate_radps() * step_s;
-  const double c = std::cos(heading);
-  const double s = std::sin(heading);
-  UavState next;
-  if (integrator == MotionIntegrator::kPaperEuler) {
-    // eq. (4): the position advances along the heading at the start of the step.
-    next[kStateX] = state[kStateX] + distance * c;
-    next[kStateY] = state[kStateY] + distance * s;
-  } else {
-    // Exact arc: integral of v (cos, sin)(phi + omega t) dt over the step, written so kappa = 0 is exact.
-    const double along = distance * sinc(turn);
-    const double across = distance * versinc(turn);
-    next[kStateX] = state[kStateX] + along * c - across * s;
-    next[kStateY] = state[kStateY] + along * s + across * c;
-  }
-  next[kStateHeading] = wrap_angle(heading + turn);
-  return next;
+  return step_smooth_turn(state, std::cos(heading), std::sin(heading), maneuver, step_s, integrator);
+}
+
+void detail::exact_arc_offsets(double distance_m, double turn_rad, double& along_m, double& across_m) {
+  along_m = distance_m * sinc(turn_rad);
+  across_m = distance_m * versinc(turn_rad);
 }
 
 const char* to_string(SwitchProbabilityForm form) {

@@ -1,5 +1,6 @@
 #include "acda/model/paper_mappings.hpp"
 
+#include <cmath>
 #include <utility>
 
 #include "acda/error.hpp"
@@ -11,6 +12,15 @@ namespace acda::model {
 UavState predict_after_switch(const UavState& state, double speed_mps, double curvature_per_m, double step_s,
                               MotionIntegrator integrator) {
   return step_smooth_turn(state, Maneuver{speed_mps, curvature_per_m}, step_s, integrator);
+}
+
+void OneStepPrediction::operator()(const Eigen::Ref<const Eigen::MatrixXd>& maneuvers,
+                                   Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> states) const {
+  const double c = std::cos(state[kStateHeading]);
+  const double s = std::sin(state[kStateHeading]);
+  for (Eigen::Index j = 0; j < maneuvers.cols(); ++j)
+    states.col(j) =
+        step_smooth_turn(state, c, s, Maneuver{maneuvers(0, j), maneuvers(1, j)}, step_s, integrator);
 }
 
 UavState predict_steps(const UavState& state, double speed_mps, double curvature_per_m, double step_s,

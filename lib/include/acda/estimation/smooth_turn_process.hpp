@@ -16,14 +16,32 @@ inline AngleComponents<3> uav_state_angles() {
   return AngleComponents<3>::only(model::kStateHeading);
 }
 
-/// f(x) = step_smooth_turn(x, maneuver, step_s, integrator).
+/// f(x) = step_smooth_turn(x, maneuver, step_s, integrator). It is also a batch mapping of uq (Value, and the
+/// call on many states at once), which the UKF uses: the sines and cosines of all headings then come from
+/// one vectorised call (uq::batch_sincos).
 struct SmoothTurnProcess {
+  using Value = Vector<3>;
   model::Maneuver maneuver;
   double step_s = 1.0;
   model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;
   Vector<3> operator()(const Vector<3>& state) const {
     return model::step_smooth_turn(state, maneuver, step_s, integrator);
   }
+  /// `states`: 3 x n; `next` (3 x n) receives f of each column.
+  void operator()(const Eigen::Ref<const Eigen::MatrixXd>& states,
+                  Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> next) const;
+  /// The same, and in row 2 of `sines` and `cosines` (3 x n) those of the new headings, from the old ones'
+  /// and the turn's by the angle-addition formulas (no trig of their own; AngleTrig). Returns the rows
+  /// filled.
+  AngleComponents<3> operator()(const Eigen::Ref<const Eigen::MatrixXd>& states,
+                                Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> next,
+                                Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> sines,
+                                Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> cosines) const;
+
+ private:
+  void step_all(const Eigen::Ref<const Eigen::MatrixXd>& states,
+                Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> next, double* new_heading_sines,
+                double* new_heading_cosines, Eigen::Index trig_stride) const;
 };
 
 /// Q = diag(position_std^2, position_std^2, heading_std^2), per step.

@@ -13,6 +13,8 @@
 //   Matrix<M> noise_covariance() const;                           // R (additive)
 //   AngleComponents<M> angles() const;                            // which entries of z are angles
 #include <cmath>
+#include <concepts>
+#include <type_traits>
 
 #include <Eigen/Cholesky>
 
@@ -20,6 +22,7 @@
 #include "acda/estimation/sigma_points.hpp"
 #include "acda/estimation/state_space.hpp"
 #include "acda/estimation/ukf_options.hpp"
+#include "acda/uq/expectation.hpp"
 
 namespace acda::estimation {
 
@@ -55,7 +58,10 @@ class UnscentedKalmanFilter {
   const UkfSummary& summary() const { return summary_; }
   const UkfOptions& options() const { return options_; }
 
-  /// Predicts the own estimate through `process` (callable Vector<N> -> Vector<N>) with process noise Q.
+  /// Predicts the own estimate through `process` with process noise Q. `process` is a callable Vector<N> ->
+  /// Vector<N>, or a batch mapping of uq (expectation.hpp, Value = Vector<N>) that maps all sigma points in
+  /// one call; a batch process may also give the sines and cosines of its output angles, (points, next,
+  /// sines, cosines) -> AngleComponents<N> of the rows it filled (AngleTrig), which the circular mean uses.
   template <class Process>
   void predict(const Process& process, const Matrix<N>& process_noise) {
     estimate_ = propagate(estimate_, sigma_points_of(estimate_), process, process_noise);
@@ -82,8 +88,19 @@ class UnscentedKalmanFilter {
                         const Matrix<N>& process_noise) {
     ++summary_.predictions;
     Points points;
-    for (int j = 0; j < SigmaPoints::kCount; ++j)
-      points.col(j) = process(Vector<N>(prior_points.col(j)));
+    AngleTrig<N, SigmaPoints::kCount> trig;
+    if constexpr (requires {
+                    { process(prior_points, points, trig.sin, trig.cos) } -> std::same_as<AngleComponents<N>>;
+                  }) {
+      trig.known = process(prior_points, points, trig.sin, trig.cos);  // and the trig of its angles
+    } else if constexpr (uq::BatchMapping<Process>) {
+      static_assert(std::is_same_v<typename Process::Value, Vector<N>>,
+                    "a batch process maps N-states to N-states");
+      process(prior_points, points);  // all sigma points in one call (e.g. vectorised trig)
+    } else {
+      for (int j = 0; j < SigmaPoints::kCount; ++j)
+        points.col(j) = process(Vector<N>(prior_points.col(j)));
+    }
     Gaussian<N> predicted;
     if (!points.allFinite()) {
       ++summary_.nonfinite_predictions;
@@ -91,8 +108,8 @@ class UnscentedKalmanFilter {
       predicted.covariance = prior.covariance + process_noise;
       return predicted;
     }
-    predicted.mean =
-        weighted_mean<N, SigmaPoints::kCount>(points, rule_.mean_weights(), angles_, options_.angle_mean);
+    predicted.mean = weighted_mean<N, SigmaPoints::kCount>(points, rule_.mean_weights(), angles_,
+                                                           options_.angle_mean, &trig);
     predicted.covariance = weighted_covariance<N, SigmaPoints::kCount>(points, predicted.mean, angles_,
                                                                        rule_.covariance_weights()) +
                            process_noise;
@@ -122,12 +139,13 @@ class UnscentedKalmanFilter {
     const Matrix<M> pzz =
         weighted_covariance<M, kCount>(dz, rule_.covariance_weights()) + model.noise_covariance();
     const Eigen::Matrix<double, N, M> pxz = dx * rule_.covariance_weights().asDiagonal() * dz.transpose();
-    const Eigen::LLT<Matrix<M>> llt(pzz);
-    if (!predicted.allFinite() || llt.info() != Eigen::Success) {
+    SmallCholesky<M> pzz_factor;
+    if (!predicted.allFinite() || !pzz_factor.compute(pzz)) {
       ++summary_.rejected_updates;
       return outcome;
     }
-    const Eigen::Matrix<double, N, M> gain = llt.solve(pxz.transpose()).transpose();  // K = P_xz P_zz^-1
+    // K = P_xz P_zz^-1 = (P_zz^-1 P_xz^T)^T (P_zz symmetric)
+    const Eigen::Matrix<double, N, M> gain = pzz_factor.template solve<N>(pxz.transpose()).transpose();
     outcome.innovation = residual<M>(z, z_mean, z_angles);
     const Vector<N> mean = add<N>(estimate.mean, gain * outcome.innovation, angles_);
     Matrix<N> covariance = estimate.covariance - gain * pzz * gain.transpose();
@@ -138,12 +156,11 @@ class UnscentedKalmanFilter {
     }
     estimate.mean = mean;
     estimate.covariance = covariance;
-    const Vector<M> whitened = llt.matrixL().solve(outcome.innovation);
-    const double log_det = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
     outcome.accepted = true;
     outcome.innovation_covariance = pzz;
     constexpr double kLogTwoPi = 1.8378770664093453;
-    outcome.log_likelihood = -0.5 * (whitened.squaredNorm() + log_det + M * kLogTwoPi);
+    outcome.log_likelihood = -0.5 * (pzz_factor.inverse_quadratic_form(outcome.innovation) +
+                                     pzz_factor.log_determinant() + M * kLogTwoPi);
     ++summary_.updates;
     return outcome;
   }

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "acda/model/angles.hpp"
 #include "acda/random.hpp"
 
 namespace acda::model {
@@ -34,6 +35,36 @@ enum class MotionIntegrator {
 /// One step of the dynamics f of eq. (4); the heading of the result is wrapped to (-pi, pi].
 UavState step_smooth_turn(const UavState& state, const Maneuver& maneuver, double step_s,
                           MotionIntegrator integrator = MotionIntegrator::kPaperEuler);
+namespace detail {
+/// The exact arc's displacement along and across the initial heading: distance sinc(turn), distance
+/// versinc(turn).
+void exact_arc_offsets(double distance_m, double turn_rad, double& along_m, double& across_m);
+}  // namespace detail
+
+/// The same step given the cosine and sine of the state's heading, for a caller that computes them once for
+/// many maneuvers from one state, or for many states at once (vectorised). Inline: a filter calls it per
+/// sigma point.
+inline UavState step_smooth_turn(const UavState& state, double cos_heading, double sin_heading,
+                                 const Maneuver& maneuver, double step_s,
+                                 MotionIntegrator integrator = MotionIntegrator::kPaperEuler) {
+  const double distance = maneuver.speed_mps * step_s;
+  const double turn = maneuver.turn_rate_radps() * step_s;
+  UavState next;
+  if (integrator == MotionIntegrator::kPaperEuler) {
+    // eq. (4): the position advances along the heading at the start of the step.
+    next[kStateX] = state[kStateX] + distance * cos_heading;
+    next[kStateY] = state[kStateY] + distance * sin_heading;
+  } else {
+    // Exact arc: integral of v (cos, sin)(phi + omega t) dt over the step, written so kappa = 0 is exact.
+    double along = 0.0, across = 0.0;
+    detail::exact_arc_offsets(distance, turn, along, across);
+    next[kStateX] = state[kStateX] + along * cos_heading - across * sin_heading;
+    next[kStateY] = state[kStateY] + along * sin_heading + across * cos_heading;
+  }
+  const double heading = state[kStateHeading] + turn;
+  next[kStateHeading] = (heading > -kPi && heading <= kPi) ? heading : wrap_angle(heading);
+  return next;
+}
 
 /// Which per-step switching probability a filter or controller assumes.
 enum class SwitchProbabilityForm {

@@ -49,8 +49,10 @@ struct LinkLookAhead {
 double discounted_rssi_sum(const LinkLookAhead& setting, double remote_speed_mps,
                            double remote_curvature_per_m);
 
-/// eq. (18) as a callable of the maneuver: returns the 3-vector state.
+/// eq. (18) as a callable of the maneuver: returns the 3-vector state. It is also a batch mapping of acda::uq
+/// (Value, and the call on many maneuvers at once): the heading's cos and sin are then computed once.
 struct OneStepPrediction {
+  using Value = UavState;
   UavState state = UavState::Zero();
   double step_s = 1.0;
   MotionIntegrator integrator = MotionIntegrator::kPaperEuler;
@@ -58,6 +60,9 @@ struct OneStepPrediction {
   UavState operator()(const ManeuverInput& m) const {
     return predict_after_switch(state, m[0], m[1], step_s, integrator);
   }
+  /// `maneuvers`: 2 x n (speed, curvature) columns; `states` (3 x n) receives the state after each.
+  void operator()(const Eigen::Ref<const Eigen::MatrixXd>& maneuvers,
+                  Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> states) const;
 };
 
 /// The N-step prediction as a callable of the maneuver.

@@ -2,6 +2,7 @@
 // One uncertain input: a probability distribution on the real line. Concrete families are in
 // distributions.hpp; any other pdf is a PdfOnInterval. Every distribution can give the recurrence of
 // its orthogonal polynomials (for Gauss rules), its quantile (for quasi-Monte Carlo) and samples.
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -38,9 +39,10 @@ class Distribution {
   virtual RecurrenceCoefficients recurrence(int count) const = 0;
 };
 
-/// A uniform draw in the open interval (0, 1) from 53 random bits of `rng`.
+/// A uniform draw in the open interval (0, 1) from 53 random bits of `rng`. (The bits fit a signed integer,
+/// whose conversion is one instruction; an unsigned 64-bit one is a branch and several on x86-64.)
 inline double open_unit_uniform(Rng& rng) {
-  return (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53;
+  return (static_cast<double>(static_cast<std::int64_t>(rng() >> 11)) + 0.5) * 0x1.0p-53;
 }
 
 }  // namespace acda::uq

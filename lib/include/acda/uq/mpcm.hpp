@@ -81,25 +81,32 @@ class ReducedMapping {
   Eigen::MatrixXd coefficients_;
 };
 
-/// Evaluates g (double or Eigen vector valued, as in expectation.hpp) on the grid and fits G'.
+/// Evaluates g (double or Eigen vector valued, per point or a batch mapping, as in expectation.hpp) on the
+/// grid and fits G'.
 template <class Function>
 ReducedMapping fit_reduced_mapping(const Function& g, const TensorGaussGrid& grid) {
   using Value = detail::ValueOf<Function>;
   const WeightedPoints& set = grid.points();
-  Eigen::MatrixXd values;
-  for (Eigen::Index j = 0; j < set.size(); ++j) {
-    const Value y = g(set.points.col(j));
-    if constexpr (std::is_arithmetic_v<Value>) {
-      if (j == 0)
-        values.resize(1, set.size());
-      values(0, j) = y;
-    } else {
-      if (j == 0)
-        values.resize(y.size(), set.size());
-      values.col(j) = y;
+  if constexpr (BatchMapping<Function>) {
+    detail::BatchValuesMatrix<Value> values;
+    detail::evaluate_batch(g, set.points, values);
+    return ReducedMapping(grid, Eigen::MatrixXd(values));
+  } else {
+    Eigen::MatrixXd values;
+    for (Eigen::Index j = 0; j < set.size(); ++j) {
+      const Value y = g(set.points.col(j));
+      if constexpr (std::is_arithmetic_v<Value>) {
+        if (j == 0)
+          values.resize(1, set.size());
+        values(0, j) = y;
+      } else {
+        if (j == 0)
+          values.resize(y.size(), set.size());
+        values.col(j) = y;
+      }
     }
+    return ReducedMapping(grid, std::move(values));
   }
-  return ReducedMapping(grid, std::move(values));
 }
 
 }  // namespace acda::uq
