@@ -63,6 +63,18 @@ std::string estimates_csv(const sim::EstimationStudyResult& result) {
           << number_text((estimate - truth).head<2>().norm()) << "\n";
     }
   }
+  // The local UAV's own GPS fixes (Fig. 4a); the remote's are the "raw gps" rows. No heading in a fix.
+  for (std::size_t k = 0; k < result.traced.steps.size(); ++k) {
+    const sim::StepRecord& record = result.traced.steps[k];
+    if (!record.gps_m[0])
+      continue;
+    const Eigen::Vector2d& fix = *record.gps_m[0];
+    const model::UavState& truth = record.true_state[0];
+    out << result.traced.seed << "," << k << "," << number_text(record.time_s) << ",raw gps,own gps,"
+        << number_text(fix.x()) << "," << number_text(fix.y()) << ",," << number_text(truth.x()) << ","
+        << number_text(truth.y()) << "," << number_text(truth.z()) << ","
+        << number_text((fix - truth.head<2>()).norm()) << "\n";
+  }
   return out.str();
 }
 

@@ -41,8 +41,11 @@ TEST(EstimateCommand, WritesEstimatesAndTableOneWithEveryRow) {
   const CsvTable estimates = read_csv(read_text(sandbox.work() / "out/estimates.csv"));
   EXPECT_EQ(estimates.header.size(), 12u);
   EXPECT_EQ(estimates.header[5], "x_m");
-  ASSERT_EQ(estimates.rows.size(), rows * 45);  // every row, every step of the first realisation
+  // every row, every step of the first realisation, then the local UAV's 45 GPS fixes
+  ASSERT_EQ(estimates.rows.size(), (rows + 1) * 45);
   EXPECT_EQ(estimates.cell(0, "seed"), "4");
+  EXPECT_EQ(estimates.cell(rows * 45, "mode"), "own gps");
+  EXPECT_LT(estimates.number(rows * 45, "error_m"), 6.0);  // a 1 m-per-axis fix, not something else
 }
 
 TEST(EstimateCommand, BadInputExitsTwoWithoutOutput) {

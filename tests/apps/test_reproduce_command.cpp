@@ -86,6 +86,7 @@ TEST(ReproduceCommand, WritesEveryTableWithEveryRowBesideThePublishedValues) {
                                                             {"1/lambda_2", "lambda_2"}};
   int table3_paper_cells = 0;
   for (std::size_t r = 0; r < table3.rows.size(); ++r) {
+    EXPECT_EQ(table3.rows[r].size(), table3.header.size()) << "row " << r << " of table3.csv";
     const auto column = symbol_column.find(table3.cell(r, "symbol"));
     if (column == symbol_column.end())
       continue;

@@ -86,9 +86,9 @@ const RowSpec kRows[] = {
     {"curvature variance", "sigma_2^2", "1/m^2",
      [](const MobilityModel& m) { return squared(m.curvature_std_per_m); },
      [](const IntentionEstimate& e) { return e.curvature_variance; }},
-    {"switch rate, eq. 34", "lambda_2", "1/s", [](const MobilityModel& m) { return m.switch_rate_per_s; },
+    {"switch rate (eq. 34)", "lambda_2", "1/s", [](const MobilityModel& m) { return m.switch_rate_per_s; },
      [](const IntentionEstimate& e) { return e.switch_rate_per_s; }},
-    {"switch rate, grid-corrected", "lambda_2", "1/s",
+    {"switch rate (grid-corrected)", "lambda_2", "1/s",
      [](const MobilityModel& m) { return m.switch_rate_per_s; },
      [](const IntentionEstimate& e) {
        return e.grid_corrected_switch_rate_per_s.value_or(std::numeric_limits<double>::quiet_NaN());
