@@ -1,5 +1,6 @@
 #include "processes.hpp"
 
+#include <cstdlib>
 #include <stdexcept>
 
 #ifdef ACDA_HAVE_MPI
@@ -10,23 +11,45 @@ namespace acda::app {
 
 #ifdef ACDA_HAVE_MPI
 
+namespace {
+
+/// Started by mpirun (OpenMPI's or a PMI launcher's environment)? A plain `acda ...` then never starts MPI:
+/// no MPI cost for one process, and no MPI runtime under the sanitizers of the test build.
+bool launched_by_mpirun() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr ||
+         std::getenv("PMIX_RANK") != nullptr;
+}
+
+bool mpi_running() {
+  int initialized = 0, finalized = 0;
+  MPI_Initialized(&initialized);
+  MPI_Finalized(&finalized);
+  return initialized != 0 && finalized == 0;
+}
+
+}  // namespace
+
 ProcessSession::ProcessSession(int& argc, char**& argv) {
-  MPI_Init(&argc, &argv);
+  if (launched_by_mpirun())
+    MPI_Init(&argc, &argv);
 }
 
 ProcessSession::~ProcessSession() {
-  MPI_Finalize();
+  if (mpi_running())
+    MPI_Finalize();
 }
 
 int process_rank() {
   int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (mpi_running())
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   return rank;
 }
 
 int process_count() {
   int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (mpi_running())
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
   return size;
 }
 
