@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -42,11 +43,17 @@ CompareSettings load_compare_settings(const std::string& file) {
       return value.has_value();
     };
   };
+  // An integer that does not fit the field is refused here, before a cast could wrap it into range.
   auto integer = [](auto& field) {
     return [&field](const toml::node& node) {
-      if (node.is_integer())
-        field = static_cast<std::decay_t<decltype(field)>>(*node.value<std::int64_t>());
-      return node.is_integer();
+      using Field = std::decay_t<decltype(field)>;
+      if (!node.is_integer())
+        return false;
+      const std::int64_t value = *node.value<std::int64_t>();
+      if (value < std::numeric_limits<Field>::min() || value > std::numeric_limits<Field>::max())
+        return false;
+      field = static_cast<Field>(value);
+      return true;
     };
   };
   const std::vector<std::pair<std::string, std::function<bool(const toml::node&)>>> keys = {
@@ -66,8 +73,8 @@ CompareSettings load_compare_settings(const std::string& file) {
         continue;
       known = true;
       if (!read(node))
-        throw InvalidArgument(std::string(key.str()), "wrong type",
-                              "must be a string (distributions) or an integer");
+        throw InvalidArgument(std::string(key.str()), "wrong type or out of range",
+                              "must be a string (distributions) or an integer in the key's range");
     }
     if (!known)
       throw InvalidArgument(std::string(key.str()), "unknown key",

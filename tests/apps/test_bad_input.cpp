@@ -87,5 +87,15 @@ TEST(BadInput, UnwritableOutputDirectoryIsNamed) {
   EXPECT_THAT(result.err, HasSubstr("acda: error: --out = blocker/run: must be a writable directory"));
 }
 
+// 2^32 + 5 must not wrap to steps = 5 in an int: it is out of range, refused before anything runs.
+TEST(BadInput, UqCompareSettingOutsideTheIntegerRangeIsRefused) {
+  AcdaSandbox sandbox;
+  write_text(sandbox.work() / "big.toml", "steps = 4294967301\n");
+  const AcdaResult result = sandbox.run("uq compare --config big.toml --out out");
+  EXPECT_EQ(result.exit_status, 2);
+  EXPECT_THAT(result.err, HasSubstr("steps"));
+  EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
+}
+
 }  // namespace
 }  // namespace acda::test

@@ -231,8 +231,13 @@ EstimationInputs make_estimation_inputs(const Scenario& scenario, const Estimati
   boost::random::normal_distribution<double> normal;
   const Eigen::Vector3d initial_std(options.initial_position_std_m, options.initial_position_std_m,
                                     options.initial_heading_std_rad);
-  inputs.initial_mean = inputs.remote_truth[0] +
-                        initial_std.cwiseProduct(Eigen::Vector3d(normal(rng), normal(rng), normal(rng)));
+  // Named draws: the order of a constructor's arguments is unspecified (GCC drew the last first, clang the
+  // first), and a realisation must not depend on the compiler. This is GCC's order, the published numbers'.
+  const double heading_draw = normal(rng);
+  const double y_draw = normal(rng);
+  const double x_draw = normal(rng);
+  inputs.initial_mean =
+      inputs.remote_truth[0] + initial_std.cwiseProduct(Eigen::Vector3d(x_draw, y_draw, heading_draw));
   inputs.initial_mean[model::kStateHeading] = model::wrap_angle(inputs.initial_mean[model::kStateHeading]);
   inputs.initial_covariance = initial_std.cwiseAbs2().asDiagonal();
   return inputs;
