@@ -32,10 +32,7 @@ struct PaperRow {
   std::optional<double> rssi_dbm, angle_error_rad;
 };
 PaperRow paper_row(const std::string& arm) {
-  const char* row = arm == "learned-rssi"    ? "rl_rssi"
-                    : arm == "learned-fused" ? "rl_fusion"
-                    : arm == "gps-alignment" ? "gps_alignment"
-                                             : nullptr;
+  const char* row = table2_published_row(arm);
   if (row == nullptr)
     return {};
   return {published("II", row, "mean_rssi"), published("II", row, "angle_error")};

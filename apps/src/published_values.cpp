@@ -40,4 +40,11 @@ std::optional<double> published(const std::string& table, const std::string& row
   return std::nullopt;
 }
 
+const char* table2_published_row(const std::string& arm) {
+  return arm == "learned-rssi"    ? "rl_rssi"
+         : arm == "learned-fused" ? "rl_fusion"
+         : arm == "gps-alignment" ? "gps_alignment"
+                                  : nullptr;
+}
+
 }  // namespace acda::app

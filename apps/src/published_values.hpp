@@ -19,4 +19,8 @@ const std::vector<PublishedValue>& published_values();
 /// The value, or nothing when the paper publishes none there.
 std::optional<double> published(const std::string& table, const std::string& row, const std::string& column);
 
+/// The row of Table II (published.toml) of a Table II controller ("learned-rssi" -> "rl_rssi",
+/// "learned-fused" -> "rl_fusion", "gps-alignment" -> "gps_alignment"); nullptr for the others (the oracle).
+const char* table2_published_row(const std::string& arm);
+
 }  // namespace acda::app

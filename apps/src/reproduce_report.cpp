@@ -131,10 +131,7 @@ void table2_section(std::ostringstream& md, const ReproduceResults& r) {
      << "| controller | mean RSSI | angle error | paper RSSI | paper angle error "
         "|\n|---|---:|---:|---:|---:|\n";
   for (const sim::ArmSummary& s : t.summaries) {
-    const char* row = s.name == "learned-rssi"    ? "rl_rssi"
-                      : s.name == "learned-fused" ? "rl_fusion"
-                      : s.name == "gps-alignment" ? "gps_alignment"
-                                                  : nullptr;
+    const char* row = table2_published_row(s.name);
     md << "| " << s.name << " | " << with_error(s.rssi_true_dbm, "%.2f") << " | "
        << with_error(s.antenna_error_both_rad) << " | "
        << (row ? paper_cell(published("II", row, "mean_rssi")) : "-") << " | "

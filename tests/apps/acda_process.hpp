@@ -52,9 +52,8 @@ class AcdaSandbox {
 
   /// Runs `<launcher> acda <arguments>`, e.g. launcher "mpirun -np 2".
   AcdaResult run_under(const std::string& launcher, const std::string& arguments) const {
-    const std::string command = "cd '" + work().string() + "' && " + launcher + " '" + ACDA_EXECUTABLE + "' " +
-                                arguments +
-                                " > '" + (root_ / "stdout").string() + "' 2> '" +
+    const std::string command = "cd '" + work().string() + "' && " + launcher + " '" + ACDA_EXECUTABLE +
+                                "' " + arguments + " > '" + (root_ / "stdout").string() + "' 2> '" +
                                 (root_ / "stderr").string() + "'";
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(root_ / "stdout"),

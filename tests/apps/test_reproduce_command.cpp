@@ -186,7 +186,8 @@ TEST(MpiRun, TablesOnTwoRanksEqualTheOneProcessRun) {
   }
   for (const char* file : {"table2.csv", "realizations.csv", "steps.csv", "estimates.csv", "table3.csv",
                            "intention_trajectory.csv", "loop.csv", "backends.csv"})
-    EXPECT_EQ(read_text(sandbox.work() / "serial" / file), read_text(sandbox.work() / "ranks" / file)) << file;
+    EXPECT_EQ(read_text(sandbox.work() / "serial" / file), read_text(sandbox.work() / "ranks" / file))
+        << file;
   EXPECT_EQ(without_time_columns(read_text(sandbox.work() / "serial/table1.csv")),
             without_time_columns(read_text(sandbox.work() / "ranks/table1.csv")));
 }
