@@ -3,6 +3,12 @@
 # module's place in the layering.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Suites whose tests all read one study computed once per process (a function-local static): ctest runs
+# each of them as one test, one process, instead of one process per test computing the study again.
+set(ACDA_SHARED_STUDY_SUITES EstimationStudy TableOne TableTwo)
+list(TRANSFORM ACDA_SHARED_STUDY_SUITES APPEND ".*" OUTPUT_VARIABLE shared_study_patterns)
+list(JOIN shared_study_patterns ":" shared_study_filter)
 file(GLOB ACDA_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${ACDA_TEST_DIRS})
   if(NOT IS_DIRECTORY ${dir})
@@ -36,7 +42,18 @@ foreach(dir ${ACDA_TEST_DIRS})
                                ACDA_PUBLISHED_TOML="${PROJECT_SOURCE_DIR}/papers/liu2020/published.toml")
     add_dependencies(test_${folder} acda)
   endif()
-  gtest_discover_tests(test_${folder} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+  gtest_discover_tests(test_${folder} TEST_FILTER "-${shared_study_filter}" DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${folder})
+  foreach(suite ${ACDA_SHARED_STUDY_SUITES})
+    foreach(source ${sources})
+      file(STRINGS ${source} suite_tests REGEX "^TEST(_F)?\\(${suite},")
+      if(suite_tests)
+        add_test(NAME ${suite}.all COMMAND test_${folder} --gtest_filter=${suite}.*)
+        set_tests_properties(${suite}.all PROPERTIES LABELS ${folder})
+        break()
+      endif()
+    endforeach()
+  endforeach()
 endforeach()
 
 # Every public header compiles on its own: one generated translation unit per header, built with the tests.
