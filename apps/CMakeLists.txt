@@ -30,9 +30,9 @@ foreach(backend newton ceres nlopt)
     target_compile_definitions(acda_app PUBLIC ACDA_HAVE_${upper})
   endif()
 endforeach()
-# ACDA_WITH_MPI: the realisations of reproduce, estimate and control spread over the ranks of mpirun
+# ACDA_WITH_MPI: the realisations of reproduce, estimate, control and compare-solvers spread over the ranks of mpirun
 # (Debian: libopenmpi-dev openmpi-bin); src/processes.hpp.
-option(ACDA_WITH_MPI "Spread the realisations of acda reproduce, estimate and control over MPI ranks" OFF)
+option(ACDA_WITH_MPI "Spread the realisations of acda reproduce, estimate, control and compare-solvers over MPI ranks" OFF)
 if(ACDA_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
   target_link_libraries(acda_app PUBLIC MPI::MPI_CXX)

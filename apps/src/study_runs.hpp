@@ -26,6 +26,9 @@ struct StudyRunOptions {
   void validate() const;
 };
 
+/// Adds --jobs (threads; 0: every core), as every command that runs many independent repetitions has it.
+void add_jobs_option(CLI::App& command, int& jobs);
+
 /// Adds --config, --seed, --realizations, --jobs, --quiet and --out (default `default_out`).
 void add_study_options(CLI::App& command, StudyRunOptions& options, const std::string& default_out);
 

@@ -77,6 +77,54 @@ void visit_counts(Estimate& e, Visit&& visit) {
   visit(e.missing_steps);
 }
 
+json fitter_run_json(const FitterRun& r) {
+  return {bits(r.gain_max_error_dbi),
+          bits(r.gain_min_error_dbi),
+          bits(r.shift_error_rad),
+          bits(r.seconds),
+          r.iterations,
+          r.updates,
+          r.failures,
+          r.ill_conditioned_steps};
+}
+
+FitterRun fitter_run_from(const json& j) {
+  return {from_bits(j[0]),  from_bits(j[1]),  from_bits(j[2]),  from_bits(j[3]),
+          j[4].get<long>(), j[5].get<long>(), j[6].get<long>(), j[7].get<long>()};
+}
+
+json optimizer_call_json(const OptimizerCall& c) {
+  return {bits(c.rate_error_radps), bits(c.value_shortfall), bits(c.seconds), c.evaluations, c.failed};
+}
+
+OptimizerCall optimizer_call_from(const json& j) {
+  return {from_bits(j[0]), from_bits(j[1]), from_bits(j[2]), j[3].get<long>(), j[4].get<bool>()};
+}
+
+/// A table [row][repetition] of runs, each run through `run_json` / `run_from`.
+template <class Run, class RunJson>
+json runs_json(const std::vector<std::vector<Run>>& table, RunJson run_json) {
+  json rows = json::array();
+  for (const std::vector<Run>& row : table) {
+    json runs = json::array();
+    for (const Run& run : row)
+      runs.push_back(run_json(run));
+    rows.push_back(runs);
+  }
+  return rows;
+}
+
+template <class Run, class RunFrom>
+std::vector<std::vector<Run>> runs_from(const json& rows, RunFrom run_from) {
+  std::vector<std::vector<Run>> table;
+  for (const json& runs : rows) {
+    table.emplace_back();
+    for (const json& run : runs)
+      table.back().push_back(run_from(run));
+  }
+  return table;
+}
+
 }  // namespace
 
 std::string to_text(const sim::EstimationStudyResult& result) {
@@ -176,6 +224,18 @@ sim::IntentionStudyResult intention_from_text(const std::string& text) {
                            {}});
   result.time_s = from_bits(j["time"]);
   return result;
+}
+
+std::string to_text(const SolverComparisonRuns& runs) {
+  return json{{"fitters", runs_json(runs.fitters, fitter_run_json)},
+              {"optimizers", runs_json(runs.optimizers, optimizer_call_json)}}
+      .dump();
+}
+
+SolverComparisonRuns solver_comparison_from_text(const std::string& text) {
+  const json j = json::parse(text);
+  return {runs_from<FitterRun>(j["fitters"], fitter_run_from),
+          runs_from<OptimizerCall>(j["optimizers"], optimizer_call_from)};
 }
 
 }  // namespace acda::app

@@ -1,13 +1,14 @@
 #pragma once
-// The per-realisation data of the studies as text, for gathering the blocks of an MPI run: exact (doubles
-// by their bits, so NaN and Inf survive and the merged tables equal a one-process run's bit for bit), and
-// without the traces (each rank merges its own block from the object itself, so rank 0, which writes the
-// files, keeps the first block's trace).
+// The per-realisation data of the studies (and the per-repetition runs of compare-solvers) as text, for
+// gathering the blocks of an MPI run: exact (doubles by their bits, so NaN and Inf survive and the merged
+// tables equal a one-process run's bit for bit), and without the traces (each rank merges its own block from
+// the object itself, so rank 0, which writes the files, keeps the first block's trace).
 #include <string>
 
 #include "acda/sim/estimation_study.hpp"
 #include "acda/sim/experiment.hpp"
 #include "acda/sim/intention_study.hpp"
+#include "solver_comparison.hpp"
 
 namespace acda::app {
 
@@ -19,5 +20,8 @@ sim::ExperimentResult experiment_from_text(const std::string& text);
 
 std::string to_text(const sim::IntentionStudyResult& result);
 sim::IntentionStudyResult intention_from_text(const std::string& text);
+
+std::string to_text(const SolverComparisonRuns& runs);
+SolverComparisonRuns solver_comparison_from_text(const std::string& text);
 
 }  // namespace acda::app

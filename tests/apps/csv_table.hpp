@@ -46,4 +46,18 @@ inline CsvTable read_csv(const std::string& text) {
   return table;
 }
 
+/// A CSV without the columns that are wall times (they differ from run to run).
+inline std::string without_time_columns(const std::string& text) {
+  CsvTable table = read_csv(text);
+  std::string kept;
+  for (std::size_t r = 0; r <= table.rows.size(); ++r) {
+    const auto& cells = r == 0 ? table.header : table.rows[r - 1];
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      if (table.header[c].find("time") == std::string::npos || table.header[c] == "time_s")
+        kept += cells[c] + ",";
+    kept += "\n";
+  }
+  return kept;
+}
+
 }  // namespace acda::test

@@ -1,7 +1,9 @@
-// `acda control` and `acda compare-solvers` end to end: the built binary writes its files.
+// `acda control` and `acda compare-solvers` end to end: the built binary writes its files, the same
+// whatever --jobs.
 #include <gtest/gtest.h>
 
 #include "acda_process.hpp"
+#include "csv_table.hpp"
 
 namespace acda::test {
 namespace {
@@ -49,6 +51,23 @@ TEST(CompareSolversCommand, WritesFittersOptimizersAndMarkdown) {
     EXPECT_NE(optimizers.find(name), std::string::npos) << name;
   EXPECT_NE(read_text(sandbox.work() / "out/compare_solvers.md").find("## Policy optimisers"),
             std::string::npos);
+}
+
+TEST(CompareSolversCommand, TablesAreTheSameWhateverTheJobs) {
+  AcdaSandbox sandbox;
+  for (const char* jobs : {"1", "2"}) {
+    const AcdaResult result = sandbox.run(std::string("compare-solvers --repetitions 3 --samples 8 --jobs ") +
+                                          jobs + " --out j" + jobs);
+    ASSERT_EQ(result.exit_status, 0) << result.err;
+  }
+  for (const char* file : {"fitters.csv", "optimizers.csv"})
+    EXPECT_EQ(without_time_columns(read_text(sandbox.work() / "j1" / file)),
+              without_time_columns(read_text(sandbox.work() / "j2" / file)))
+        << file;
+  const AcdaResult bad = sandbox.run("compare-solvers --jobs -1 --out bad");
+  EXPECT_EQ(bad.exit_status, 2);
+  EXPECT_NE(bad.err.find("--jobs"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "bad"));
 }
 
 }  // namespace

@@ -131,20 +131,6 @@ TEST(ReproduceCommand, WithoutPlotsSaysHowToGetThem) {
   EXPECT_THAT(read_text(sandbox.work() / "out/report.md"), HasSubstr("figures not made (--no-plots)"));
 }
 
-/// A CSV without the columns that are wall times (they differ from run to run).
-std::string without_time_columns(const std::string& text) {
-  CsvTable table = read_csv(text);
-  std::string kept;
-  for (std::size_t r = 0; r <= table.rows.size(); ++r) {
-    const auto& cells = r == 0 ? table.header : table.rows[r - 1];
-    for (std::size_t c = 0; c < cells.size(); ++c)
-      if (table.header[c].find("time") == std::string::npos || table.header[c] == "time_s")
-        kept += cells[c] + ",";
-    kept += "\n";
-  }
-  return kept;
-}
-
 TEST(StudyCommands, TablesAreTheSameBitForBitWhateverTheJobs) {
   AcdaSandbox sandbox;
   write_text(sandbox.work() / "small.toml", "[estimation]\nparticle_count = 300\n");
@@ -190,6 +176,29 @@ TEST(MpiRun, TablesOnTwoRanksEqualTheOneProcessRun) {
         << file;
   EXPECT_EQ(without_time_columns(read_text(sandbox.work() / "serial/table1.csv")),
             without_time_columns(read_text(sandbox.work() / "ranks/table1.csv")));
+}
+
+// compare-solvers' repetitions over two ranks (3 repetitions: one rank runs one, the other two).
+TEST(MpiRun, SolverTablesOnTwoRanksEqualTheOneProcessRun) {
+  AcdaSandbox sandbox;
+  const std::string mpirun =
+      "ASAN_OPTIONS=detect_leaks=0 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun "
+      "--oversubscribe -np 2";
+  const std::string command = "compare-solvers --repetitions 3 --samples 8 --jobs 1";
+  const AcdaResult serial = sandbox.run(command + " --out serial");
+  ASSERT_EQ(serial.exit_status, 0) << serial.err;
+  const AcdaResult ranks = sandbox.run_under(mpirun, command + " --out ranks");
+  ASSERT_EQ(ranks.exit_status, 0) << ranks.err;
+  EXPECT_EQ(ranks.out.find("## Policy optimisers"), ranks.out.rfind("## Policy optimisers"))
+      << "only rank 0 prints";
+  const CsvTable optimizers = read_csv(read_text(sandbox.work() / "ranks/optimizers.csv"));
+  ASSERT_FALSE(optimizers.rows.empty());
+  for (std::size_t row = 0; row < optimizers.rows.size(); ++row)
+    EXPECT_EQ(optimizers.cell(row, "calls"), "3") << "every repetition's call counted once";
+  for (const char* file : {"fitters.csv", "optimizers.csv"})
+    EXPECT_EQ(without_time_columns(read_text(sandbox.work() / "serial" / file)),
+              without_time_columns(read_text(sandbox.work() / "ranks" / file)))
+        << file;
 }
 #endif
 

@@ -1,0 +1,85 @@
+#pragma once
+// The runs of `acda compare-solvers`, repetition by repetition, so that the repetitions can run on threads
+// and on MPI ranks: repetition r (seed r + 1) of every environment fitter on every data setting, and value
+// function r of every policy optimiser. The tables' rows come from the runs of all repetitions merged in
+// repetition order: the same, bit for bit, whatever the threads and ranks (wall times aside).
+// - Fitters (Newton; Ceres with each loss): a stream of synthetic samples of UAV 1's link (its antenna in
+//   the config is the truth; the own antenna sweeps +-0.5 rad across its beam,
+//   learning/synthetic_samples.hpp) at RSSI noise 0..4 dB and at 2 dB with 10 % outliers of +-15 dB; per
+//   setting the same seeds for all fitters. Error against truth of the final estimate, iterations per update,
+//   time per update, failures.
+// - Policy optimisers (every NLopt algorithm; golden section, dense grid): the value function of eq. (25)
+//   (MPCM 3x3) on random geometries, against a reference maximiser (a 20001-point grid refined by golden
+//   section); rate error, value shortfall, evaluations and time per call, failures.
+#include <string>
+#include <vector>
+
+#include "acda/sim/scenario.hpp"
+
+namespace acda::app {
+
+struct SolverComparisonSettings {
+  int samples = 60;      ///< per fitter run, >= 3
+  int repetitions = 20;  ///< seeds per data setting (fitters) and value functions (optimisers), >= 1
+  int ceres_window = 20;
+  int jobs = 0;  ///< threads (0: every core); the tables do not depend on it
+  /// Throws acda::InvalidArgument naming the option (--samples, --repetitions, --jobs).
+  void validate() const;
+};
+
+struct DataSetting {
+  std::string name;
+  double noise_db;
+  double outlier_probability;
+};
+/// RSSI noise 0..4 dB, then 2 dB with 10 % outliers.
+std::vector<DataSetting> data_settings();
+
+/// One fitter on one repetition of one data setting.
+struct FitterRun {
+  double gain_max_error_dbi = 0.0, gain_min_error_dbi = 0.0, shift_error_rad = 0.0;  ///< |final - truth|
+  double seconds = 0.0;  ///< in update() over the run
+  long iterations = 0, updates = 0, failures = 0, ill_conditioned_steps = 0;
+};
+
+/// One policy optimiser on one value function, against the reference maximiser.
+struct OptimizerCall {
+  double rate_error_radps = 0.0, value_shortfall = 0.0, seconds = 0.0;
+  long evaluations = 0;
+  bool failed = false;
+};
+
+struct SolverComparisonRuns {
+  std::vector<std::vector<FitterRun>> fitters;         ///< [data setting x fitter name][repetition]
+  std::vector<std::vector<OptimizerCall>> optimizers;  ///< [optimizer name][repetition]
+};
+
+/// Repetitions [first_repetition, first_repetition + count) of every fitter and optimiser, on
+/// settings.jobs threads.
+SolverComparisonRuns run_solver_comparison(const sim::Scenario& scenario,
+                                           const SolverComparisonSettings& settings, int first_repetition,
+                                           int count);
+
+/// Consecutive blocks of repetitions run apart (e.g. on MPI ranks), as one: `parts` in repetition order.
+/// Throws std::invalid_argument for no parts or parts of different solvers.
+SolverComparisonRuns merge_solver_comparison_runs(std::vector<SolverComparisonRuns> parts);
+
+struct FitterRow {
+  std::string fitter, data;
+  double gain_max_error_dbi = 0.0, gain_min_error_dbi = 0.0, shift_error_rad = 0.0;  ///< mean over runs
+  double iterations_per_update = 0.0, time_per_update_us = 0.0;
+  long updates = 0, failures = 0, ill_conditioned_steps = 0;
+};
+
+struct OptimizerRow {
+  std::string optimizer;
+  double mean_rate_error_radps = 0.0, max_rate_error_radps = 0.0, mean_value_shortfall = 0.0;
+  double evaluations_per_call = 0.0, time_per_call_us = 0.0;
+  int failures = 0, calls = 0;
+};
+
+/// The tables' rows from every repetition's runs, summed in repetition order.
+std::vector<FitterRow> fitter_rows(const SolverComparisonRuns& runs, int samples);
+std::vector<OptimizerRow> optimizer_rows(const SolverComparisonRuns& runs);
+
+}  // namespace acda::app
