@@ -14,5 +14,6 @@ void add_estimate_command(CLI::App& app);
 void add_control_command(CLI::App& app);
 void add_compare_solvers_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
+void add_long_flight_command(CLI::App& app);
 
 }  // namespace acda::app

@@ -1,0 +1,189 @@
+// `acda long-flight`: one long flight (default 24 hours: 86,400 steps at the paper's 1 s) checked for
+// numerical health (acda/sim/long_flight.hpp): the chosen Table II controllers fly it in closed loop, the
+// chosen Table I estimators run on its observations; summary.json says the steps done, the non-finite
+// steps, the covariances that were not positive definite, the smallest and largest covariance eigenvalue
+// and the UKF's repairs and resets. --steps-csv streams every estimator's per-step estimate and covariance
+// to estimator_steps.csv as it is computed (never held in memory). Exit status 1 when the flight is not
+// healthy (the files are written).
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "acda/error.hpp"
+#include "acda/sim/long_flight.hpp"
+#include "commands.hpp"
+#include "config_file.hpp"
+#include "control_arms.hpp"
+#include "output_files.hpp"
+#include "output_number.hpp"
+
+namespace acda::app {
+namespace {
+
+std::vector<std::string> table2_arm_names() {
+  std::vector<std::string> names;
+  for (const sim::ExperimentArm& arm : table2_arms(ControlSettings{}))
+    names.push_back(arm.name);
+  return names;
+}
+
+struct LongFlightCommandOptions {
+  std::string config_file;
+  std::uint64_t seed = 1;
+  double hours = 24.0;
+  std::vector<std::string> controllers = table2_arm_names();
+  std::vector<std::string> estimators = sim::LongFlightOptions::default_long_flight_estimators();
+  bool steps_csv = false;
+  std::string out_dir = "out/long-flight";
+};
+
+/// Every estimator's estimate and covariance, one row per estimator, mode and step, written as it comes.
+class EstimatorStepsFile {
+ public:
+  explicit EstimatorStepsFile(const std::filesystem::path& path) : out_(path) {
+    if (!out_)
+      throw InvalidArgument("--out", path.parent_path().string(), "must be a writable directory");
+    out_ << "estimator,mode,step,x_m,y_m,heading_rad,cov_xx,cov_xy,cov_xh,cov_yy,cov_yh,cov_hh\n";
+  }
+  void operator()(const sim::EstimatorHealth& row, int step, const model::UavState& estimate,
+                  const Eigen::Matrix3d& covariance) {
+    out_ << row.key.estimator << ',' << sim::mode_label(row.key) << ',' << step;
+    for (int i = 0; i < 3; ++i)
+      out_ << ',' << number_text(estimate[i]);
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j)
+        out_ << ',' << number_text(covariance(i, j));
+    out_ << '\n';
+  }
+
+ private:
+  std::ofstream out_;
+};
+
+nlohmann::json summary_json(const sim::LongFlightHealth& health, const LongFlightCommandOptions& options) {
+  nlohmann::json arms = nlohmann::json::array();
+  for (const sim::ArmHealth& a : health.arms)
+    arms.push_back({{"controller", a.arm},
+                    {"steps", a.steps},
+                    {"non_finite_steps", a.non_finite_steps},
+                    {"rssi_true_mean_dbm", a.metrics.rssi_true_mean_dbm}});
+  nlohmann::json estimators = nlohmann::json::array();
+  for (const sim::EstimatorHealth& e : health.estimators)
+    estimators.push_back({{"estimator", e.key.estimator},
+                          {"mode", sim::mode_label(e.key)},
+                          {"description", e.description},
+                          {"steps", e.steps},
+                          {"non_finite_steps", e.non_finite_steps},
+                          {"not_positive_definite_steps", e.not_positive_definite_steps},
+                          {"min_covariance_eigenvalue", e.min_eigenvalue},
+                          {"max_covariance_eigenvalue", e.max_eigenvalue},
+                          {"covariance_repairs", e.covariance_repairs},
+                          {"covariance_resets", e.covariance_resets},
+                          {"mean_error_m", e.mean_error_m}});
+  return {{"seed", health.seed},
+          {"hours", options.hours},
+          {"steps", health.steps},
+          {"time_s", health.time_s},
+          {"healthy", health.healthy()},
+          {"non_finite_steps", health.non_finite_steps()},
+          {"not_positive_definite_steps", health.not_positive_definite_steps()},
+          {"local_filter_non_finite_steps", health.local_filter_non_finite_steps},
+          {"controllers", arms},
+          {"estimators", estimators}};
+}
+
+void run_long_flight(const LongFlightCommandOptions& options) {
+  Config config = load_config_or_defaults(options.config_file);
+  config.scenario.duration_s = 3600.0 * options.hours;
+  config.scenario.validate();
+  std::vector<sim::ExperimentArm> arms;
+  for (const sim::ExperimentArm& arm : table2_arms(config.control))
+    if (std::find(options.controllers.begin(), options.controllers.end(), arm.name) !=
+        options.controllers.end())
+      arms.push_back(arm);
+  sim::LongFlightOptions flight;
+  flight.estimators = options.estimators;
+  flight.estimation = config.estimation;
+
+  std::unique_ptr<EstimatorStepsFile> steps;
+  if (options.steps_csv) {
+    std::error_code error;
+    std::filesystem::create_directories(options.out_dir, error);
+    if (error)
+      throw InvalidArgument("--out", options.out_dir, "cannot be created: " + error.message());
+    steps =
+        std::make_unique<EstimatorStepsFile>(std::filesystem::path(options.out_dir) / "estimator_steps.csv");
+  }
+  const sim::LongFlightHealth health = sim::check_long_flight(
+      config.scenario, options.seed, arms, flight,
+      steps ? sim::EstimatorStepObserver(std::ref(*steps)) : sim::EstimatorStepObserver());
+  steps.reset();  // flushed and closed before the summary says it is there
+  write_output_files(options.out_dir, "--out",
+                     {{"summary.json", summary_json(health, options).dump(2) + "\n"}});
+  std::cout << health.report() << "-> " << options.out_dir << "/summary.json"
+            << (options.steps_csv ? ", estimator_steps.csv" : "") << "\n";
+  if (!health.healthy())
+    throw std::runtime_error("the flight was not healthy: " + std::to_string(health.non_finite_steps()) +
+                             " non-finite steps, " + std::to_string(health.not_positive_definite_steps()) +
+                             " covariances not positive definite");
+}
+
+std::vector<std::string> remote_estimator_labels() {
+  std::vector<std::string> labels;
+  for (const sim::EstimationRowKey& key : sim::estimation_rows())
+    if (key.estimator != "local ukf" &&
+        std::find(labels.begin(), labels.end(), key.estimator) == labels.end())
+      labels.push_back(key.estimator);
+  return labels;
+}
+
+}  // namespace
+
+void add_long_flight_command(CLI::App& app) {
+  auto options = std::make_shared<LongFlightCommandOptions>();
+  CLI::App* command = app.add_subcommand(
+      "long-flight",
+      "One long flight (default 24 h) checked for numerical health: Table II's controllers fly it in closed "
+      "loop, Table I's estimators run on its observations; summary.json counts the non-finite steps and the "
+      "covariances that are not positive definite (exit status 1 if any)");
+  add_config_option(*command, options->config_file);
+  command->add_option("--seed", options->seed, "Seed of the flight")->capture_default_str();
+  command
+      ->add_option("--hours", options->hours,
+                   "Length of the flight in hours (replaces the config's duration_s; 24 h at step_s = 1 s is "
+                   "86,400 steps)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command
+      ->add_option("--controllers", options->controllers,
+                   "Table II controllers that fly it in closed loop, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::IsMember(table2_arm_names()))
+      ->capture_default_str();
+  command
+      ->add_option(
+          "--estimators", options->estimators,
+          "Table I estimators run in every mode on the oracle flight's observations, comma-separated "
+          "(the particle filter takes about 9 ms a step at 10,000 particles)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(remote_estimator_labels()))
+      ->capture_default_str();
+  command->add_flag(
+      "--steps-csv", options->steps_csv,
+      "Also stream every estimator's estimate and covariance at every step to estimator_steps.csv");
+  command->add_option("--out", options->out_dir, "Output directory (created if missing)")
+      ->type_name("DIR")
+      ->capture_default_str();
+  command->callback([options] { run_long_flight(*options); });
+}
+
+}  // namespace acda::app
