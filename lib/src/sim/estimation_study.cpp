@@ -171,7 +171,8 @@ std::unique_ptr<estimation::RemoteEstimator> make_study_estimator(const std::str
   const UavConfig& remote = scenario.uavs[kRemoteUav];
   const model::MobilityModel& believed = options.remote_mobility_belief.value_or(remote.mobility);
   if (label == "raw gps")
-    return std::make_unique<estimation::RawGpsReference>(remote.gps.noise_std_m);
+    return std::make_unique<estimation::RawGpsReference>(remote.gps.noise_std_m, believed.speed_max_mps,
+                                                         scenario.step_s);
   if (label == "imm") {
     estimation::ImmOptions imm;
     imm.step_s = scenario.step_s;
@@ -299,41 +300,52 @@ EstimationStudyResult run_estimation_study(const Scenario& scenario, const Estim
   const auto start = std::chrono::steady_clock::now();
   const std::vector<EstimationRowKey>& keys = estimation_rows();
   EstimationStudyResult result;
-  result.errors_m.resize(keys.size());
-  std::vector<double> seconds(keys.size(), 0.0);
-  long steps_run = 0;
-  std::vector<RealizationEstimates> runs(static_cast<std::size_t>(options.realizations));
+  // Each realisation keeps only what the tables need -- per row its error, relative error and wall time --
+  // written into its own slot (the estimators' descriptions from realisation 0, the estimates from the
+  // traced one): memory grows by a few hundred bytes per realisation, not by its estimates.
+  const auto realizations = static_cast<std::size_t>(options.realizations);
+  const std::vector<double> slots(realizations, 0.0);
+  result.errors_m.assign(keys.size(), slots);
+  std::vector<std::vector<double>> relative_errors(keys.size(), slots), seconds(keys.size(), slots);
+  std::vector<std::string> descriptions(keys.size());
+  std::vector<long> steps_run(realizations, 0);
+  result.traced_estimates.resize(keys.size());
   for_each_index(
       options.realizations, options.jobs,
       [&](int r) {
         const bool traced = r == options.traced_realization;
-        runs[static_cast<std::size_t>(r)] =
+        RealizationEstimates estimates =
             run_estimation_realization(scenario, options, options.first_seed + static_cast<std::uint64_t>(r),
                                        traced, traced ? &result.traced : nullptr);
+        const auto slot = static_cast<std::size_t>(r);
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+          RowRealization& row = estimates.rows[i];
+          result.errors_m[i][slot] = row.mean_error_m;
+          relative_errors[i][slot] = row.relative_error;
+          seconds[i][slot] = row.seconds;
+          if (r == 0)
+            descriptions[i] = row.description;
+          if (traced)
+            result.traced_estimates[i] = std::move(row.estimates);
+        }
+        steps_run[slot] = estimates.steps - 1;
       },
       progress);
-  for (int r = 0; r < options.realizations; ++r) {
-    RealizationEstimates& estimates = runs[static_cast<std::size_t>(r)];
-    const bool traced = r == options.traced_realization;
-    result.seeds.push_back(estimates.seed);
-    if (r == 0) {
-      for (std::size_t i = 0; i < keys.size(); ++i)
-        result.rows.push_back({keys[i], estimates.rows[i].description, {}, 0.0, 0, 0.0});
-    }
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      RowRealization& row = estimates.rows[i];
-      result.errors_m[i].push_back(row.mean_error_m);
-      result.rows[i].worst_relative_error = std::max(result.rows[i].worst_relative_error, row.relative_error);
-      result.rows[i].diverged_realizations += row.relative_error >= 1.0 ? 1 : 0;
-      seconds[i] += row.seconds;
-      if (traced)
-        result.traced_estimates.push_back(std::move(row.estimates));
-    }
-    steps_run += estimates.steps - 1;
-  }
+  for (int r = 0; r < options.realizations; ++r)
+    result.seeds.push_back(options.first_seed + static_cast<std::uint64_t>(r));
+  long steps = 0;
+  for (long s : steps_run)
+    steps += s;
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    result.rows[i].error_m = mean_with_error(result.errors_m[i]);
-    result.rows[i].seconds_per_step = seconds[i] / static_cast<double>(steps_run);
+    EstimationRow row{keys[i], descriptions[i], mean_with_error(result.errors_m[i]), 0.0, 0, 0.0};
+    double row_seconds = 0.0;
+    for (std::size_t r = 0; r < realizations; ++r) {
+      row.worst_relative_error = std::max(row.worst_relative_error, relative_errors[i][r]);
+      row.diverged_realizations += relative_errors[i][r] >= 1.0 ? 1 : 0;
+      row_seconds += seconds[i][r];
+    }
+    row.seconds_per_step = row_seconds / static_cast<double>(steps);
+    result.rows.push_back(row);
   }
   result.time_s = seconds_since(start);
   return result;
