@@ -171,8 +171,7 @@ std::unique_ptr<estimation::RemoteEstimator> make_study_estimator(const std::str
   const UavConfig& remote = scenario.uavs[kRemoteUav];
   const model::MobilityModel& believed = options.remote_mobility_belief.value_or(remote.mobility);
   if (label == "raw gps")
-    return std::make_unique<estimation::RawGpsReference>(remote.gps.noise_std_m, believed.speed_max_mps,
-                                                         scenario.step_s);
+    return std::make_unique<estimation::RawGpsReference>(remote.gps.noise_std_m);
   if (label == "imm") {
     estimation::ImmOptions imm;
     imm.step_s = scenario.step_s;
