@@ -104,6 +104,10 @@ nlohmann::json summary_json(const sim::LongFlightHealth& health, const LongFligh
 void run_long_flight(const LongFlightCommandOptions& options) {
   Config config = load_config_or_defaults(options.config_file);
   config.scenario.duration_s = 3600.0 * options.hours;
+  if (config.scenario.duration_s < 2.0 * config.scenario.step_s)
+    throw InvalidArgument(
+        "--hours", number_text(options.hours),
+        "must hold at least two steps of step_s = " + number_text(config.scenario.step_s) + " s");
   config.scenario.validate();
   std::vector<sim::ExperimentArm> arms;
   for (const sim::ExperimentArm& arm : table2_arms(config.control))

@@ -60,11 +60,14 @@ TEST(LongFlightCommand, OneHourFlightHasNoNanAndPositiveDefiniteCovariances) {
   EXPECT_EQ(not_positive_definite, 0);
 }
 
-TEST(LongFlightCommand, UnknownEstimatorExitsTwoWithoutOutput) {
+TEST(LongFlightCommand, BadOptionsExitTwoWithoutOutputNamingTheOption) {
   AcdaSandbox sandbox;
-  const AcdaResult result = sandbox.run("long-flight --hours 0.01 --estimators kalman --out out");
-  EXPECT_EQ(result.exit_status, 2);
-  EXPECT_THAT(result.err, HasSubstr("--estimators"));
+  const AcdaResult unknown = sandbox.run("long-flight --hours 0.01 --estimators kalman --out out");
+  EXPECT_EQ(unknown.exit_status, 2);
+  EXPECT_THAT(unknown.err, HasSubstr("--estimators"));
+  const AcdaResult too_short = sandbox.run("long-flight --hours 0.0001 --out out");  // 0.36 s: no step
+  EXPECT_EQ(too_short.exit_status, 2);
+  EXPECT_THAT(too_short.err, HasSubstr("--hours"));
   EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
 }
 
