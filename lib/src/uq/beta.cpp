@@ -6,6 +6,7 @@
 #include "acda/error.hpp"
 #include "acda/require.hpp"
 #include "acda/uq/distributions.hpp"
+#include "fill_with_draws.hpp"
 
 namespace acda::uq {
 
@@ -48,10 +49,10 @@ double Beta::quantile(double probability) const {
 
 void Beta::sample(Rng& rng, InputRow out) const {
   std::gamma_distribution<double> first(a_, 1.0), second(b_, 1.0);
-  for (Eigen::Index j = 0; j < out.size(); ++j) {
-    const double g = first(rng);
-    out[j] = lower_ + (upper_ - lower_) * g / (g + second(rng));
-  }
+  detail::fill_with_draws(rng, out, [&](Rng& engine) {
+    const double g = first(engine);
+    return lower_ + (upper_ - lower_) * g / (g + second(engine));
+  });
 }
 
 RecurrenceCoefficients Beta::recurrence(int count) const {

@@ -1,10 +1,10 @@
 #include "acda/uq/distribution.hpp"
+#include "fill_with_draws.hpp"
 
 namespace acda::uq {
 
 void Distribution::sample(Rng& rng, InputRow out) const {
-  for (Eigen::Index j = 0; j < out.size(); ++j)
-    out[j] = quantile(open_unit_uniform(rng));
+  detail::fill_with_draws(rng, out, [&](Rng& engine) { return quantile(open_unit_uniform(engine)); });
 }
 
 }  // namespace acda::uq

@@ -2,6 +2,7 @@
 
 #include "acda/require.hpp"
 #include "acda/uq/distributions.hpp"
+#include "fill_with_draws.hpp"
 
 namespace acda::uq {
 
@@ -26,8 +27,8 @@ double Exponential::quantile(double probability) const {
 }
 
 void Exponential::sample(Rng& rng, InputRow out) const {
-  for (Eigen::Index j = 0; j < out.size(); ++j)
-    out[j] = -std::log(open_unit_uniform(rng)) / rate_;
+  detail::fill_with_draws(rng, out,
+                          [&](Rng& engine) { return -std::log(open_unit_uniform(engine)) / rate_; });
 }
 
 RecurrenceCoefficients Exponential::recurrence(int count) const {

@@ -2,6 +2,7 @@
 
 #include "acda/require.hpp"
 #include "acda/uq/distributions.hpp"
+#include "fill_with_draws.hpp"
 #include "standard_normal.hpp"
 
 namespace acda::uq {
@@ -25,8 +26,7 @@ double Normal::quantile(double probability) const {
 
 void Normal::sample(Rng& rng, InputRow out) const {
   boost::random::normal_distribution<double> draw(mean_, std_);  // ziggurat: ~4 ns a draw
-  for (Eigen::Index j = 0; j < out.size(); ++j)
-    out[j] = draw(rng);
+  detail::fill_with_draws(rng, out, draw);
 }
 
 RecurrenceCoefficients Normal::recurrence(int count) const {

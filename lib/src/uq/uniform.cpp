@@ -1,6 +1,7 @@
 #include "acda/error.hpp"
 #include "acda/require.hpp"
 #include "acda/uq/distributions.hpp"
+#include "fill_with_draws.hpp"
 
 namespace acda::uq {
 
@@ -29,8 +30,7 @@ double Uniform::quantile(double probability) const {
 
 void Uniform::sample(Rng& rng, InputRow out) const {
   const double width = upper_ - lower_;
-  for (Eigen::Index j = 0; j < out.size(); ++j)
-    out[j] = lower_ + width * open_unit_uniform(rng);
+  detail::fill_with_draws(rng, out, [&](Rng& engine) { return lower_ + width * open_unit_uniform(engine); });
 }
 
 RecurrenceCoefficients Uniform::recurrence(int count) const {
