@@ -98,15 +98,14 @@ std::vector<control::ValueInputs> value_inputs(int count) {
   return inputs;
 }
 
-/// Value functions [first, first + count) with their reference maxima, on `jobs` threads.
+/// Value functions [first, first + count) with their reference maxima, on `jobs` threads. A prepared value
+/// refers to the RSSI model of `value`, which must outlive it.
 struct ReferencedValues {
   std::vector<control::PreparedValue> values;
   std::vector<control::PolicyOptimizationSummary> references;
 };
-ReferencedValues referenced_values(const sim::Scenario& scenario, int first, int count, int jobs) {
-  const double limit = scenario.uavs[0].antenna_max_rate_radps;
-  const control::LookAheadValueFunction value(control::ValueFunctionOptions{}, fit_setup(scenario, 0).model,
-                                              scenario.uavs[1].mobility);
+ReferencedValues referenced_values(const control::LookAheadValueFunction& value, double limit, int first,
+                                   int count, int jobs) {
   const std::vector<control::ValueInputs> inputs = value_inputs(first + count);
   ReferencedValues referenced;
   for (int i = first; i < first + count; ++i)
@@ -141,7 +140,9 @@ SolverComparisonRuns run_solver_comparison(const sim::Scenario& scenario,
   });
 
   const double limit = scenario.uavs[0].antenna_max_rate_radps;
-  const ReferencedValues referenced = referenced_values(scenario, first_repetition, count, settings.jobs);
+  const control::LookAheadValueFunction value(control::ValueFunctionOptions{}, fit_setup(scenario, 0).model,
+                                              scenario.uavs[1].mobility);
+  const ReferencedValues referenced = referenced_values(value, limit, first_repetition, count, settings.jobs);
   const std::vector<std::string> optimizers = optimizer_names();
   runs.optimizers.assign(optimizers.size(), std::vector<OptimizerCall>(static_cast<std::size_t>(count)));
   sim::for_each_index(static_cast<int>(optimizers.size()) * count, settings.jobs, [&](int i) {
