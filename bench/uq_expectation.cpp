@@ -8,6 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "paper_test_function.hpp"
+
 #include "acda/model/paper_mappings.hpp"
 #include "acda/uq/batch_math.hpp"
 #include "acda/uq/distributions.hpp"
@@ -17,11 +19,8 @@
 namespace {
 
 using namespace acda;
-
-uq::JointDistribution paper_maneuver() {
-  return uq::JointDistribution(
-      {std::make_shared<uq::Uniform>(10.0, 15.0), std::make_shared<uq::Normal>(0.0, 0.01)});
-}
+using bench::paper_maneuver;
+using bench::TestBatchMapping;
 
 struct TestMapping {
   template <class Point>
@@ -57,16 +56,6 @@ void BM_Mpcm5x5Expectation(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Mpcm5x5Expectation);
-
-/// g as a batch mapping: the arguments of all points, one vectorised cos over them, the products.
-struct TestBatchMapping {
-  using Value = double;
-  void operator()(const Eigen::Ref<const Eigen::MatrixXd>& x, uq::BatchValues<double> y) const {
-    y.array() = 0.3 + x.row(0).array() * x.row(1).array();
-    uq::batch_cos(y.data(), y.data(), y.size());
-    y.array() *= x.row(0).array();
-  }
-};
 
 void BM_Mpcm5x5BatchBareLoop(benchmark::State& state) {
   const uq::WeightedPoints set = uq::MpcmBackend({{5, 5}}).generate(paper_maneuver());

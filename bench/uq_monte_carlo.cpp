@@ -10,6 +10,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "paper_test_function.hpp"
+
 #include "acda/random.hpp"
 #include "acda/uq/batch_math.hpp"
 #include "acda/uq/distributions.hpp"
@@ -19,21 +21,8 @@
 namespace {
 
 using namespace acda;
-
-uq::JointDistribution paper_maneuver() {
-  return uq::JointDistribution(
-      {std::make_shared<uq::Uniform>(10.0, 15.0), std::make_shared<uq::Normal>(0.0, 0.01)});
-}
-
-/// g as a batch mapping: the arguments of all points, one vectorised cos over them, the products.
-struct TestBatchMapping {
-  using Value = double;
-  void operator()(const Eigen::Ref<const Eigen::MatrixXd>& x, uq::BatchValues<double> y) const {
-    y.array() = 0.3 + x.row(0).array() * x.row(1).array();
-    uq::batch_cos(y.data(), y.data(), y.size());
-    y.array() *= x.row(0).array();
-  }
-};
+using bench::paper_maneuver;
+using bench::TestBatchMapping;
 
 void BM_MonteCarlo1000(benchmark::State& state) {
   const uq::JointDistribution joint = paper_maneuver();
