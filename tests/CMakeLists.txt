@@ -27,6 +27,8 @@ foreach(dir ${ACDA_TEST_DIRS})
       continue()
     endif()
     set(under_test acda_app)
+  elseif(folder STREQUAL "hardening")
+    set(under_test acda_sim)  # bad measurement streams through every estimator and controller
   elseif(TARGET acda_${folder})
     set(under_test acda_${folder})
   elseif(TARGET acda_solvers_${folder})
@@ -37,6 +39,9 @@ foreach(dir ${ACDA_TEST_DIRS})
   endif()
   add_executable(test_${folder} ${sources})
   target_link_libraries(test_${folder} PRIVATE ${under_test} GTest::gtest GTest::gmock GTest::gtest_main acda_warnings)
+  if(folder STREQUAL "hardening" AND TARGET acda_solvers_newton)
+    target_link_libraries(test_${folder} PRIVATE acda_solvers_newton)  # a real fitter behind the controller
+  endif()
   if(folder STREQUAL "apps")
     target_compile_definitions(test_${folder} PRIVATE ACDA_EXECUTABLE="$<TARGET_FILE:acda>"
                                ACDA_PUBLISHED_TOML="${PROJECT_SOURCE_DIR}/papers/liu2020/published.toml")

@@ -182,6 +182,7 @@ TEST(ParticleFilter, CombinesWeightsInLogsThroughExtremeFixes) {
   options.particle_count = 200;
   options.resample_threshold = 0.0;
   options.rssi = testing::default_rssi_model();
+  options.gate.probability = 0.0;  // the fixes 10 km off must reach the weights, not stop at the gate
   ParticleFilter pf(options);
   pf.initialize(model::UavState(40.0, 0.0, 0.0), Eigen::Vector3d(25.0, 25.0, 0.01).asDiagonal());
   RemoteObservation observation;

@@ -1,5 +1,7 @@
 #include "acda/control/antenna_controller.hpp"
 
+#include <cmath>
+
 #include "acda/model/angles.hpp"
 
 namespace acda::control {
@@ -16,8 +18,12 @@ double OracleController::command(const ControllerInput& input) {
       model::step_smooth_turn(input.remote_true_state, input.remote_true_maneuver, input.step_s);
   const double gamma_next =
       model::optimal_antenna_heading(own_next.head<2>(), remote_next.head<2>(), environment_shift_rad_);
-  return rate_towards(gamma_next, input.antenna_heading_rad, input.own_maneuver.turn_rate_radps(),
-                      input.step_s);
+  const double turn_rate = input.own_maneuver.turn_rate_radps();
+  const double rate = rate_towards(gamma_next, input.antenna_heading_rad, turn_rate, input.step_s);
+  if (std::isfinite(rate))
+    return rate;
+  ++non_finite_inputs_;
+  return std::isfinite(turn_rate) ? -turn_rate : 0.0;  // keep the world heading
 }
 
 }  // namespace acda::control

@@ -79,6 +79,7 @@ void LearnedController::reset() {
   first_fix_.reset();
   initialized_ = control_phase_ = false;
   previous_rate_radps_ = 0.0;
+  last_time_s_.reset();
   trace_.clear();
   totals_ = {};
 }
@@ -157,6 +158,13 @@ double LearnedController::command(const ControllerInput& input) {
   LearnedControlStep record;
   record.step = input.step;
   record.time_s = input.time_s;
+  // The filters advance one step per input: a time that does not move forward would advance them twice.
+  if (!std::isfinite(input.time_s) || (last_time_s_ && input.time_s <= *last_time_s_)) {
+    ++totals_.stale_inputs;
+    record.learning = !control_phase_;
+    return hold(input, record);
+  }
+  last_time_s_ = input.time_s;
   record.learning = input.time_s < options_.learning_duration_s;
   if (!record.learning && !control_phase_ && initialized_)
     start_control_phase();

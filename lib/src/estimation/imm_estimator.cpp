@@ -1,6 +1,7 @@
 #include "acda/estimation/imm_estimator.hpp"
 
 #include <cmath>
+#include <span>
 #include <sstream>
 #include <vector>
 
@@ -10,6 +11,16 @@
 namespace acda::estimation {
 
 namespace {
+
+/// Scales row and column i of `covariance` so that its variance is at most cap[i] (D P D, D diagonal and
+/// positive: the matrix stays positive definite and the correlations are kept).
+void cap_variances(Matrix<5>& covariance, const Vector<5>& cap) {
+  Vector<5> scale = Vector<5>::Ones();
+  for (int i = 0; i < 5; ++i)
+    if (covariance(i, i) > cap[i])
+      scale[i] = std::sqrt(cap[i] / covariance(i, i));
+  covariance = scale.asDiagonal() * covariance * scale.asDiagonal();
+}
 
 constexpr int kSpeed = 3;
 constexpr int kTurnRate = 4;
@@ -105,6 +116,9 @@ void ImmEstimator::initialize(const model::UavState& mean, const Eigen::Matrix3d
   start.covariance.topLeftCorner<3, 3>() = covariance;
   start.covariance(kSpeed, kSpeed) = speed_variance;
   start.covariance(kTurnRate, kTurnRate) = turn_rate_variance;
+  constexpr double kUniformAngleVariance = 3.289868133696453;  // pi^2 / 3
+  variance_cap_ << std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+      kUniformAngleVariance, speed_variance, turn_rate_variance;
   models_ = {start, start};
   models_[kConstantVelocity].mean[kTurnRate] = 0.0;
   probability_ = options_.initial_model_probability;
@@ -137,10 +151,12 @@ void ImmEstimator::advance(const Model* model, const Vector<Model::kSize>* z) {
     estimate = ukf_.propagate(start, points,
                               TurnProcess{to == kConstantVelocity, options_.step_s, options_.integrator},
                               process_noise_[static_cast<std::size_t>(to)]);
-    if (model != nullptr) {
-      const auto outcome = ukf_.correct(estimate, *model, *z);
-      log_likelihood[static_cast<std::size_t>(to)] = outcome.accepted ? outcome.log_likelihood : 0.0;
-    }
+    cap_variances(estimate.covariance, variance_cap_);
+  }
+  if (model != nullptr) {  // both models' updates, gated together
+    const std::array<Gaussian<5>*, 2> hypotheses{&models_[0], &models_[1]};
+    ukf_.correct_together(std::span<Gaussian<5>* const>(hypotheses), *model, *z,
+                          std::span<double>(log_likelihood));
   }
   const double top = std::max(log_likelihood[0], log_likelihood[1]);
   double total = 0.0;

@@ -12,6 +12,7 @@ void IntentionOptions::validate() const {
     throw InvalidArgument("intention.smoothing_window", std::to_string(smoothing_window), "must be >= 1");
   require_positive("intention.turn_rate_threshold_radps", turn_rate_threshold_radps);
   require_non_negative("intention.min_speed_mps", min_speed_mps);
+  require_positive("intention.max_speed_mps", max_speed_mps);
 }
 
 model::MobilityModel IntentionEstimate::to_mobility_model() const {
@@ -49,12 +50,27 @@ std::optional<Eigen::Vector2d> IntentionEstimator::push_position(const Eigen::Ve
   return sum / static_cast<double>(position_window_.size());
 }
 
-void IntentionEstimator::add_state(const model::UavState& state) {
-  if (!state.allFinite()) {
+bool IntentionEstimator::refused(const Eigen::Vector2d& position_m, bool finite) {
+  ++steps_since_accepted_;
+  if (!finite) {
     ++rejected_;
-    drop_step();
-    return;
+  } else if (last_accepted_m_ && refused_in_a_row_ < kImplausibleRecoveryAfter &&
+             (position_m - *last_accepted_m_).norm() >
+                 options_.max_speed_mps * step_s_ * steps_since_accepted_) {
+    ++implausible_;
+    ++refused_in_a_row_;
+  } else {
+    last_accepted_m_ = position_m;
+    steps_since_accepted_ = refused_in_a_row_ = 0;
+    return false;
   }
+  drop_step();
+  return true;
+}
+
+void IntentionEstimator::add_state(const model::UavState& state) {
+  if (refused(state.head<2>(), state.allFinite()))
+    return;
   const std::optional<Eigen::Vector2d> position = push_position(state.head<2>());
   heading_window_.push_back(state[model::kStateHeading]);
   if (static_cast<int>(heading_window_.size()) > options_.smoothing_window)
@@ -70,11 +86,8 @@ void IntentionEstimator::add_state(const model::UavState& state) {
 }
 
 void IntentionEstimator::add_position(const Eigen::Vector2d& position_m) {
-  if (!position_m.allFinite()) {
-    ++rejected_;
-    drop_step();
+  if (refused(position_m, position_m.allFinite()))
     return;
-  }
   const std::optional<Eigen::Vector2d> position = push_position(position_m);
   if (!position) {
     ++steps_seen_;
@@ -85,6 +98,7 @@ void IntentionEstimator::add_position(const Eigen::Vector2d& position_m) {
 
 void IntentionEstimator::add_missing() {
   ++missing_;
+  ++steps_since_accepted_;
   drop_step();
 }
 
@@ -168,6 +182,7 @@ IntentionEstimate IntentionEstimator::estimate() const {
   e.completed_maneuvers = completed_maneuvers_;
   e.rejected_samples = rejected_;
   e.missing_steps = missing_;
+  e.implausible_samples = implausible_;
   if (completed_maneuvers_ > 0 && completed_duration_s_ > 0.0) {
     e.switch_rate_per_s = static_cast<double>(completed_maneuvers_) / completed_duration_s_;  // eq. (34)
     e.mean_duration_s = 1.0 / e.switch_rate_per_s;

@@ -26,6 +26,7 @@ void ParticleFilterOptions::validate(const std::string& prefix) const {
   require_non_negative(prefix + "roughening.curvature_std_per_m", roughening.curvature_std_per_m);
   require_positive(prefix + "gps_noise_std_m", gps_noise_std_m);
   rssi.validate(prefix + "rssi.");
+  gate.validate(prefix + "gate.");
 }
 
 std::string ParticleFilterSummary::report() const {
@@ -35,6 +36,8 @@ std::string ParticleFilterSummary::report() const {
       << "\nrejected measurements (NaN/Inf): " << rejected_measurements << "\nresamples: " << resamples
       << "\ndegenerate updates (no finite likelihood, measurement ignored): " << degenerate_updates
       << "\nnon-finite likelihoods (particles weighted zero): " << nonfinite_likelihoods
+      << "\ngated measurements (innovation gate): " << gated_measurements
+      << "\ngate recoveries: " << gate_recoveries
       << "\nminimum effective sample size: " << min_effective_sample_size << "\n";
   return out.str();
 }
@@ -46,6 +49,7 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options)
       particles_(5, options.particle_count),
       weights_(Eigen::VectorXd::Constant(options.particle_count, 1.0 / options.particle_count)),
       log_likelihood_(options.particle_count),
+      residuals_(3, options.particle_count),
       resampled_(5, options.particle_count) {
   particles_.setZero();
   reset_summary();
@@ -77,6 +81,7 @@ void ParticleFilter::initialize(const model::UavState& mean, const Eigen::Matrix
     particles_.col(i) << state, maneuver.speed_mps, maneuver.curvature_per_m;
   }
   weights_.setConstant(1.0 / static_cast<double>(particles_.cols()));
+  gate_ = InnovationGate(options_.gate);
   reset_summary();
   compute_estimate();
 }
@@ -113,12 +118,48 @@ void ParticleFilter::propagate() {
 template <class Model>
 void ParticleFilter::reweight(const Model& model, const Vector<Model::kSize>& z) {
   constexpr int kSize = Model::kSize;
-  const Eigen::LLT<Matrix<kSize>> noise(model.noise_covariance());
+  const Eigen::Index count = particles_.cols();
+  // The residuals z - h(x_i), and the gate (innovation_gate.hpp) on the cloud's predicted measurement: the
+  // innovation is their weighted mean, its covariance their weighted covariance + R, as the UKF's P_zz.
+  Vector<kSize> innovation = Vector<kSize>::Zero();
+  double finite_weight = 0.0;
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const Vector<kSize> residual = z - model.predict(Vector<5>(particles_.col(i)));
+    residuals_.col(i).head<kSize>() = residual;
+    if (residual.allFinite()) {
+      innovation += weights_[i] * residual;
+      finite_weight += weights_[i];
+    }
+  }
+  const GateParts<kSize> parts = gate_parts_of(model);
+  GateDecision<kSize> decision;
+  if (finite_weight > 0.0) {
+    innovation /= finite_weight;
+    Matrix<kSize> innovation_covariance = model.noise_covariance();
+    for (Eigen::Index i = 0; i < count; ++i) {
+      const Vector<kSize> spread = residuals_.col(i).head<kSize>() - innovation;
+      if (spread.allFinite())
+        innovation_covariance.noalias() += (weights_[i] / finite_weight) * spread * spread.transpose();
+    }
+    const Matrix<kSize> tested =
+        gate_.tested_covariance<kSize>(innovation_covariance, model.noise_covariance(), parts);
+    decision = gate_.decide<kSize>(part_innovation_squares<kSize>(innovation, tested, parts), parts,
+                                   summary_.gated_measurements, summary_.gate_recoveries);
+  }
+  if (!decision.admitted.any())
+    return;  // gated: the weights are kept
+  // The likelihood of the admitted rows: N(selected residual; 0, selected R).
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, kSize, 0, kSize, kSize>;
+  using Sub = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kSize, kSize>;
+  Rows select = Rows::Zero(decision.admitted.count(), kSize);
+  for (int i = 0, row = 0; i < kSize; ++i)
+    if (decision.admitted[i])
+      select(row++, i) = 1.0;
+  const Eigen::LLT<Sub> noise(Sub(select * model.noise_covariance() * select.transpose()));
   constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
-    const Vector<5> particle = particles_.col(i);
-    const Vector<kSize> whitened = noise.matrixL().solve(z - model.predict(particle));
-    double log_likelihood = -0.5 * whitened.squaredNorm();
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const Vector<kSize> residual = residuals_.col(i).head<kSize>();
+    double log_likelihood = -0.5 * noise.matrixL().solve(select * residual).squaredNorm();
     if (std::isnan(log_likelihood)) {
       log_likelihood = kMinusInfinity;
       ++summary_.nonfinite_likelihoods;
@@ -177,7 +218,16 @@ void ParticleFilter::compute_estimate() {
   mean_.head<2>() = particles_.topRows<2>() * weights_;
   mean_[model::kStateHeading] =
       model::circular_mean(particles_.row(model::kStateHeading).transpose(), weights_);
-  covariance_.setZero();
+  // The covariance of the cloud as the mixture it stands for: each particle a kernel of the roughening's
+  // spread, so sum_i w_i r_i r_i^T + K. Positive definite when roughening is on, even when the weights have
+  // all gone to one particle (its sample covariance alone is then 0).
+  const Roughening& roughening = options_.roughening;
+  covariance_ =
+      Eigen::Vector3d(roughening.position_std_m, roughening.position_std_m, roughening.heading_std_rad)
+          .array()
+          .square()
+          .matrix()
+          .asDiagonal();
   for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
     Eigen::Vector3d r = particles_.col(i).head<3>() - mean_;
     r[model::kStateHeading] = wrapped(r[model::kStateHeading]);

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <sstream>
+#include <vector>
 
 #include "acda/require.hpp"
 #include "acda/uq/distributions.hpp"
@@ -108,23 +110,29 @@ void RandomSwitchingEstimator::advance(const Model* model, const Vector<Model::k
   previous_maneuver_ = given_maneuver_ ? *given_maneuver_ : remark1_maneuver();
   Gaussian<3> prior = estimate_;
   const auto points = ukf_.sigma_points_of(prior);
-  const auto branch = [&](const model::Maneuver& maneuver, double& log_likelihood) {
+  const auto predict = [&](const model::Maneuver& maneuver) {
     ++branch_steps_;
-    Gaussian<3> estimate = ukf_.propagate(
-        prior, points, SmoothTurnProcess{maneuver, options_.step_s, options_.integrator}, process_noise_);
-    log_likelihood = 0.0;
-    if (model != nullptr) {
-      const auto outcome = ukf_.correct(estimate, *model, *z);
-      log_likelihood = outcome.accepted ? outcome.log_likelihood : 0.0;
-    }
-    return estimate;
+    return ukf_.propagate(prior, points, SmoothTurnProcess{maneuver, options_.step_s, options_.integrator},
+                          process_noise_);
   };
-  double unchanged_log_likelihood = 0.0;
-  const Gaussian<3> unchanged = branch(previous_maneuver_, unchanged_log_likelihood);  // Step 3
-  if (switch_probability_ > 0.0) {
+  Gaussian<3> unchanged = predict(previous_maneuver_);  // Step 3
+  const bool switching = switch_probability_ > 0.0;
+  if (switching)
     for (Eigen::Index j = 0; j < new_maneuvers_.size(); ++j)  // Step 4 (a)
       switched_branches_[static_cast<std::size_t>(j)] =
-          branch({new_maneuvers_.points(0, j), new_maneuvers_.points(1, j)}, switched_log_likelihood_[j]);
+          predict({new_maneuvers_.points(0, j), new_maneuvers_.points(1, j)});
+  // The measurement update of every branch, gated together: log_likelihood[0] is the unchanged branch's.
+  std::vector<Gaussian<3>*> branches{&unchanged};
+  if (switching)
+    for (Gaussian<3>& branch : switched_branches_)
+      branches.push_back(&branch);
+  Eigen::VectorXd log_likelihood = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(branches.size()));
+  if (model != nullptr)
+    ukf_.correct_together(std::span<Gaussian<3>* const>(branches), *model, *z,
+                          std::span<double>(log_likelihood.data(), branches.size()));
+  const double unchanged_log_likelihood = log_likelihood[0];
+  if (switching) {
+    switched_log_likelihood_ = log_likelihood.tail(new_maneuvers_.size());
     const AngleComponents<3> angles = uav_state_angles();
     const Eigen::VectorXd point_weights = branch_weights(new_maneuvers_.weights, switched_log_likelihood_);
     const Gaussian<3> switched = mix_gaussians<3>(switched_branches_, point_weights, angles,

@@ -13,6 +13,7 @@ void UkfOptions::validate(int state_size, const std::string& prefix) const {
   if (repair_attempts < 0 || repair_attempts > 20)
     throw InvalidArgument(prefix + "repair_attempts", std::to_string(repair_attempts), "must be in [0, 20]");
   require_positive(prefix + "covariance_floor", covariance_floor);
+  gate.validate(prefix + "gate.");
 }
 
 UkfSummary& UkfSummary::operator+=(const UkfSummary& other) {
@@ -23,6 +24,8 @@ UkfSummary& UkfSummary::operator+=(const UkfSummary& other) {
   nonfinite_predictions += other.nonfinite_predictions;
   covariance_repairs += other.covariance_repairs;
   covariance_resets += other.covariance_resets;
+  gated_measurements += other.gated_measurements;
+  gate_recoveries += other.gate_recoveries;
   return *this;
 }
 
@@ -32,7 +35,9 @@ std::string UkfSummary::report() const {
       << "\nrejected measurements (NaN/Inf): " << rejected_measurements
       << "\nrejected updates: " << rejected_updates << "\nnon-finite predictions: " << nonfinite_predictions
       << "\ncovariance repairs (jitter): " << covariance_repairs
-      << "\ncovariance resets (eigenvalue floor): " << covariance_resets << "\n";
+      << "\ncovariance resets (eigenvalue floor): " << covariance_resets
+      << "\ngated measurements (innovation gate): " << gated_measurements
+      << "\ngate recoveries: " << gate_recoveries << "\n";
   return out.str();
 }
 

@@ -170,8 +170,9 @@ std::unique_ptr<estimation::RemoteEstimator> make_study_estimator(const std::str
                                                                   std::uint64_t seed) {
   const UavConfig& remote = scenario.uavs[kRemoteUav];
   const model::MobilityModel& believed = options.remote_mobility_belief.value_or(remote.mobility);
-  if (label == "raw gps")
-    return std::make_unique<estimation::RawGpsReference>(remote.gps.noise_std_m);
+  if (label == "raw gps")  // refuses fixes beyond the airframe's speed, not a belief's
+    return std::make_unique<estimation::RawGpsReference>(remote.gps.noise_std_m,
+                                                         remote.mobility.speed_max_mps, scenario.step_s);
   if (label == "imm") {
     estimation::ImmOptions imm;
     imm.step_s = scenario.step_s;

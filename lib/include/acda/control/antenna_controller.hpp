@@ -53,15 +53,18 @@ class HoldHeadingController final : public AntennaController {
 
 /// The upper limit: from the true states and true current maneuvers it computes both UAVs' positions at k+1
 /// (eq. 4) and commands the rate that brings the antenna onto the true optimal heading gamma[k+1]
-/// (eqs. 12-13, with the true environment shift of its own antenna).
+/// (eqs. 12-13, with the true environment shift of its own antenna). A non-finite input (a NaN truth or
+/// heading) holds the world heading instead, counted.
 class OracleController final : public AntennaController {
  public:
   explicit OracleController(double environment_shift_rad) : environment_shift_rad_(environment_shift_rad) {}
   std::string name() const override { return "oracle"; }
   double command(const ControllerInput& input) override;
+  long non_finite_inputs() const { return non_finite_inputs_; }
 
  private:
   double environment_shift_rad_;
+  long non_finite_inputs_ = 0;
 };
 
 }  // namespace acda::control

@@ -74,10 +74,11 @@ struct LearnedControlStep {
 
 struct LearnedControllerTotals {
   long steps = 0;
-  long held_steps = 0;            ///< not yet initialised, or a non-finite input: the world heading held.
+  long held_steps = 0;  ///< not yet initialised, a non-finite or stale input: the world heading held.
   long non_finite_commands = 0;   ///< replaced by the hold command.
   long policy_not_converged = 0;  ///< steps whose policy iteration hit its cap.
   long optimizer_failures = 0;
+  long stale_inputs = 0;  ///< time_s not after the previous input's (duplicated, out of order) or NaN: held.
 };
 
 class LearnedController final : public AntennaController {
@@ -94,6 +95,9 @@ class LearnedController final : public AntennaController {
   const std::vector<LearnedControlStep>& trace() const { return trace_; }
   const LearnedControllerTotals& totals() const { return totals_; }
   const learning::EnvironmentFitter& fitter() const { return *fitter_; }
+  const estimation::LocalUavFilter& local_filter() const { return local_; }
+  /// The remote estimator of the current phase (a new one from the control phase on).
+  const estimation::RandomSwitchingEstimator& remote_estimator() const { return *remote_; }
   const LookAheadValueFunction& value_function() const { return value_; }
 
  private:
@@ -118,6 +122,7 @@ class LearnedController final : public AntennaController {
   bool initialized_ = false, control_phase_ = false;
   model::Maneuver previous_own_maneuver_;
   double previous_rate_radps_ = 0.0;
+  std::optional<double> last_time_s_;  // of the last input accepted
   std::vector<LearnedControlStep> trace_;
   LearnedControllerTotals totals_;
 };

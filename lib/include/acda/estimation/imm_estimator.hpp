@@ -3,10 +3,15 @@
 // with two UKFs on the common state [x, y, heading, speed, turn_rate]:
 //   constant velocity (CV): heading and speed held, turn rate forced to 0;
 //   coordinated turn (CT):  heading advances by turn_rate * delta (eq. 4 with omega in the state);
-// speed and turn rate follow random walks (the process noise below, our choice). Mixing and output are
+// speed and turn rate follow random walks (the process noise below, our choice), their variances capped at
+// the spread the mobility model allows (the speed's and turn rate's prior of initialize, the heading's at a
+// uniform angle's): without measurements (a gap of minutes) a random walk's variance grows without bound,
+// and sigma points at speeds of +-30 m/s keep the filter off the track long after the fixes return. Mixing
+// and output are
 // moment-matched, with the heading mixed on the circle (circular mean, wrapped spreads), unlike FilterPy's
 // IMM.
 #include <array>
+#include <limits>
 #include <string>
 
 #include <Eigen/Core>
@@ -72,6 +77,8 @@ class ImmEstimator final : public RemoteEstimator {
   ImmOptions options_;
   UnscentedKalmanFilter<5> ukf_;
   std::array<Matrix<5>, 2> process_noise_;
+  /// The largest variance of each state component (+inf for the positions), set at initialize.
+  Vector<5> variance_cap_ = Vector<5>::Constant(std::numeric_limits<double>::infinity());
   std::array<Gaussian<5>, 2> models_;
   std::array<double, 2> probability_{0.5, 0.5};
   Gaussian<5> combined_;

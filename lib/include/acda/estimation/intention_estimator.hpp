@@ -24,6 +24,12 @@ struct IntentionOptions {
   double turn_rate_threshold_radps = 0.05;
   /// Steps slower than this give no curvature sample (kappa = omega / v is meaningless near v = 0).
   double min_speed_mps = 0.5;
+  /// A position farther from the last accepted one than this speed allows over the steps since (> 0; it
+  /// includes the margin for noise) is a GPS jump, not a flight: it is dropped as a gap of one step and
+  /// counted, so that it neither enters the speed statistics nor splits maneuvers. After
+  /// `kImplausibleRecoveryAfter` in a row the next position is accepted whatever its distance. 100 m/s: far
+  /// above the study's UAVs (10-15 m/s) and 1 m GPS, far below a jump of kilometres.
+  double max_speed_mps = 100.0;
   /// Throws acda::InvalidArgument naming the field.
   void validate() const;
 };
@@ -46,8 +52,9 @@ struct IntentionEstimate {
   std::int64_t speed_samples = 0;
   std::int64_t curvature_samples = 0;
   std::int64_t completed_maneuvers = 0;
-  std::int64_t rejected_samples = 0;  ///< non-finite inputs, each dropped as a gap of one step
-  std::int64_t missing_steps = 0;     ///< steps with nothing to add (add_missing)
+  std::int64_t rejected_samples = 0;     ///< non-finite inputs, each dropped as a gap of one step
+  std::int64_t missing_steps = 0;        ///< steps with nothing to add (add_missing)
+  std::int64_t implausible_samples = 0;  ///< positions beyond max_speed_mps, each dropped as a gap
 
   /// The pdfs as a MobilityModel (speed bounds, curvature mean and std, switch rate). Throws
   /// acda::InvalidArgument when too little has been seen (fewer than two speed or curvature samples, or no
@@ -57,6 +64,7 @@ struct IntentionEstimate {
 
 class IntentionEstimator {
  public:
+  static constexpr int kImplausibleRecoveryAfter = 5;
   IntentionEstimator(double step_s, IntentionOptions options = {});
 
   /// Adds the estimated state at the next step (heading as estimated).
@@ -80,6 +88,9 @@ class IntentionEstimator {
  private:
   /// Adds a position to the moving-average window and returns the window's mean once it is full.
   std::optional<Eigen::Vector2d> push_position(const Eigen::Vector2d& position_m);
+  /// Whether the input at this step is refused (non-finite, or a jump beyond max_speed_mps), counted; a
+  /// refused step is dropped.
+  bool refused(const Eigen::Vector2d& position_m, bool finite);
   /// A step that adds nothing: the smoothing window, the last position and the current maneuver are reset.
   void drop_step();
   void add_smoothed(const Eigen::Vector2d& position_m, std::optional<double> heading_rad);
@@ -90,6 +101,11 @@ class IntentionEstimator {
   int steps_seen_ = 0;
   std::int64_t rejected_ = 0;
   std::int64_t missing_ = 0;
+  std::int64_t implausible_ = 0;
+  // The jump check on the raw inputs: the last accepted position, the steps since, the refusals in a row.
+  std::optional<Eigen::Vector2d> last_accepted_m_;
+  int steps_since_accepted_ = 0;
+  int refused_in_a_row_ = 0;
   std::deque<Eigen::Vector2d> position_window_;
   std::deque<double> heading_window_;
   std::optional<Eigen::Vector2d> previous_position_;

@@ -6,12 +6,15 @@
 //   given
 //                     the local position and both antennas' headings, with given or learned environment
 //                     parameters (G_max, G_min, theta_env of each antenna); R = rssi std^2;
-//   FusedMeasurement: z = [x, y, RSSI], both in one joint update (R block diagonal: independent noises).
+//   FusedMeasurement: z = [x, y, RSSI], both in one joint update (R block diagonal: independent noises),
+//                     gated part by part.
 // The same classes serve any filter that needs h and R (a particle filter's likelihood included).
+#include <array>
 #include <string>
 
 #include <Eigen/Core>
 
+#include "acda/estimation/innovation_gate.hpp"
 #include "acda/estimation/state_space.hpp"
 #include "acda/model/link.hpp"
 
@@ -77,6 +80,8 @@ struct FusedMeasurement {
     return r;
   }
   AngleComponents<3> angles() const { return {}; }
+  /// Gated part by part (innovation_gate.hpp): the fix, then the RSSI beside it.
+  GateParts<3> gate_parts() const { return {GatePart::kWhole, GatePart::kWhole, GatePart::kRssiBesideFix}; }
 };
 
 }  // namespace acda::estimation

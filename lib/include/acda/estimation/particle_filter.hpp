@@ -8,16 +8,18 @@
 //     initialize and kept over the first step, as in the simulator;
 //   - moves by the smooth turn of eq. (4) (plus the optional roughening below);
 //   - is weighted by the Gaussian likelihood N(z; h(x), R) of the same GPS / RSSI / fused models as the UKF
-//     (measurement_models.hpp).
+//     (measurement_models.hpp), behind the same innovation gate (innovation_gate.hpp).
 // Roughening (below) is on by default. Systematic resampling when the effective sample size 1 / sum w^2 falls
 // below a fraction of the count. The estimate is the weighted mean, the heading by the circular mean; its
-// covariance uses wrapped heading residuals. All draws come from the filter's own generator, re-seeded from
-// the options at initialize, so a run depends on its options (seed included) and its data alone.
+// covariance uses wrapped heading residuals, plus the roughening's kernel (compute_estimate). All draws come
+// from the filter's own generator, re-seeded from the options at initialize, so a run depends on its options
+// (seed included) and its data alone.
 #include <cstdint>
 #include <string>
 
 #include <Eigen/Core>
 
+#include "acda/estimation/innovation_gate.hpp"
 #include "acda/estimation/measurement_models.hpp"
 #include "acda/estimation/remote_estimator.hpp"
 #include "acda/estimation/switching_estimator.hpp"
@@ -49,6 +51,10 @@ struct ParticleFilterOptions {
   double gps_noise_std_m = 1.0;  ///< > 0
   RssiModel rssi;                ///< used when observations carry RSSI
   std::uint64_t seed = 1;
+  /// The innovation gate, as the UKF's (innovation_gate.hpp), on the cloud's predicted measurement; a
+  /// recovery uses the measurement whole (the cloud is not spread: it follows a lasting offset at the pace
+  /// of its roughening).
+  GateOptions gate;
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix = "particle_filter.") const;
 };
@@ -64,6 +70,8 @@ struct ParticleFilterSummary {
   /// the measurement was ignored and the weights kept. Weights are combined in logs, so no update underflows.
   long degenerate_updates = 0;
   long nonfinite_likelihoods = 0;          ///< particles whose likelihood was NaN (weighted zero)
+  long gated_measurements = 0;             ///< GPS fixes / RSSI values beyond the gate: weights kept
+  long gate_recoveries = 0;                ///< updates used whole after gate.recovery_after gated in a row
   double min_effective_sample_size = 0.0;  ///< over the updates, before resampling
   std::string report() const;
 };
@@ -106,11 +114,13 @@ class ParticleFilter final : public RemoteEstimator {
   Rng rng_;
   Particles particles_;
   Eigen::VectorXd weights_;
-  Eigen::VectorXd log_likelihood_;  // scratch, one per particle
-  Particles resampled_;             // scratch
+  Eigen::VectorXd log_likelihood_;                      // scratch, one per particle
+  Eigen::Matrix<double, 3, Eigen::Dynamic> residuals_;  // scratch: z - h(particle), the top rows used
+  Particles resampled_;                                 // scratch
   model::UavState mean_ = model::UavState::Zero();
   Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Identity();
   ParticleFilterSummary summary_;
+  InnovationGate gate_{options_.gate};
 };
 
 }  // namespace acda::estimation

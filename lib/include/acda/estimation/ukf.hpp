@@ -5,20 +5,27 @@
 //   update:  sigma points of the prediction through the measurement model h, P_zz = cov(Z) + R, P_xz,
 //            K = P_xz P_zz^-1 by a Cholesky solve, x = x + K (z - z_hat), P = P - K P_zz K^T (PAPER-NOTES).
 // Innovations and residuals are wrapped for angle components. A covariance that fails its factorisation is
-// repaired (covariance_repair.hpp); NaN/Inf measurements are rejected; all of it counted in summary().
+// repaired (covariance_repair.hpp); NaN/Inf measurements are rejected; a measurement beyond the innovation
+// gate is not used, or used part by part (innovation_gate.hpp); all of it counted in summary().
 //
 // A measurement model is a class with
 //   static constexpr int kSize;                                   // M
 //   Vector<M> predict(const Vector<N>& state) const;              // h, noise-free
 //   Matrix<M> noise_covariance() const;                           // R (additive)
 //   AngleComponents<M> angles() const;                            // which entries of z are angles
+//   GateParts<M> gate_parts() const;                              // optional: its parts for the gate
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <concepts>
+#include <span>
 #include <type_traits>
+#include <vector>
 
 #include <Eigen/Cholesky>
 
 #include "acda/estimation/covariance_repair.hpp"
+#include "acda/estimation/innovation_gate.hpp"
 #include "acda/estimation/sigma_points.hpp"
 #include "acda/estimation/state_space.hpp"
 #include "acda/estimation/ukf_options.hpp"
@@ -116,16 +123,38 @@ class UnscentedKalmanFilter {
     return predicted;
   }
 
-  /// The measurement update of `estimate` in place (Step 3(c)-(d)).
+  /// The measurement update of `estimate` in place (Step 3(c)-(d)), through the innovation gate.
   template <class Model>
   UpdateOutcome<Model::kSize> correct(Gaussian<N>& estimate, const Model& model,
                                       const Vector<Model::kSize>& z) {
+    const MeasurementPrediction<Model::kSize> prediction = predict_measurement(estimate, model, z);
+    const GateDecision<Model::kSize> decision = gate<Model::kSize>({&prediction, 1}, gate_parts_of(model));
+    return decision.recovery ? recover(estimate, model, z, decision)
+                             : apply<Model::kSize>(estimate, prediction, decision.admitted);
+  }
+
+  // The update in three parts, for several hypotheses that gate one measurement together
+  // (innovation_gate.hpp): predict_measurement for each, gate once on all, then apply (or recover) each.
+
+  /// Step 3(c) on `estimate` (whose covariance is repaired in place when not positive definite).
+  template <int M>
+  struct MeasurementPrediction {
+    bool valid = false;                        ///< finite measurement and predictions, P_zz positive definite
+    Vector<M> innovation = Vector<M>::Zero();  ///< z - z_hat (angles wrapped)
+    Matrix<M> innovation_covariance = Matrix<M>::Identity();                             ///< P_zz
+    Matrix<M> noise_covariance = Matrix<M>::Identity();                                  ///< R
+    Eigen::Matrix<double, N, M> cross_covariance = Eigen::Matrix<double, N, M>::Zero();  ///< P_xz
+    SmallCholesky<M> factor;                                                             ///< of P_zz
+  };
+  template <class Model>
+  MeasurementPrediction<Model::kSize> predict_measurement(Gaussian<N>& estimate, const Model& model,
+                                                          const Vector<Model::kSize>& z) {
     constexpr int M = Model::kSize;
     constexpr int kCount = SigmaPoints::kCount;
-    UpdateOutcome<M> outcome;
+    MeasurementPrediction<M> prediction;
     if (!z.allFinite()) {
       ++summary_.rejected_measurements;
-      return outcome;
+      return prediction;
     }
     const Points points = sigma_points_of(estimate);
     Eigen::Matrix<double, M, kCount> predicted;
@@ -136,41 +165,153 @@ class UnscentedKalmanFilter {
         weighted_mean<M, kCount>(predicted, rule_.mean_weights(), z_angles, options_.angle_mean);
     const Eigen::Matrix<double, M, kCount> dz = residuals<M, kCount>(predicted, z_mean, z_angles);
     const Eigen::Matrix<double, N, kCount> dx = residuals<N, kCount>(points, estimate.mean, angles_);
-    const Matrix<M> pzz =
-        weighted_covariance<M, kCount>(dz, rule_.covariance_weights()) + model.noise_covariance();
-    const Eigen::Matrix<double, N, M> pxz = dx * rule_.covariance_weights().asDiagonal() * dz.transpose();
-    SmallCholesky<M> pzz_factor;
-    if (!predicted.allFinite() || !pzz_factor.compute(pzz)) {
+    prediction.noise_covariance = model.noise_covariance();
+    prediction.innovation_covariance =
+        weighted_covariance<M, kCount>(dz, rule_.covariance_weights()) + prediction.noise_covariance;
+    prediction.cross_covariance = dx * rule_.covariance_weights().asDiagonal() * dz.transpose();
+    if (!predicted.allFinite() || !prediction.factor.compute(prediction.innovation_covariance)) {
+      ++summary_.rejected_updates;
+      return prediction;
+    }
+    prediction.innovation = residual<M>(z, z_mean, z_angles);
+    prediction.valid = true;
+    return prediction;
+  }
+
+  /// The update of several hypotheses of one prior (branches, models) by one measurement, gated together;
+  /// `log_likelihoods[i]` is that of hypothesis i, 0 where it was not updated.
+  template <class Model>
+  void correct_together(std::span<Gaussian<N>* const> hypotheses, const Model& model,
+                        const Vector<Model::kSize>& z, std::span<double> log_likelihoods) {
+    constexpr int M = Model::kSize;
+    std::vector<MeasurementPrediction<M>> predictions;
+    predictions.reserve(hypotheses.size());
+    for (Gaussian<N>* hypothesis : hypotheses)
+      predictions.push_back(predict_measurement(*hypothesis, model, z));
+    const GateDecision<M> decision = gate<M>(predictions, gate_parts_of(model));
+    for (std::size_t i = 0; i < hypotheses.size(); ++i) {
+      const UpdateOutcome<M> outcome = decision.recovery
+                                           ? recover(*hypotheses[i], model, z, decision)
+                                           : apply<M>(*hypotheses[i], predictions[i], decision.admitted);
+      log_likelihoods[i] = outcome.accepted ? outcome.log_likelihood : 0.0;
+    }
+  }
+
+  /// The gate's decision on one measurement from its predictions under each hypothesis (the valid ones
+  /// count); counted in the summary.
+  template <int M>
+  GateDecision<M> gate(std::span<const MeasurementPrediction<M>> predictions, const GateParts<M>& parts) {
+    PartSquares smallest{};
+    bool any_valid = false;
+    for (const MeasurementPrediction<M>& prediction : predictions) {
+      if (!prediction.valid)
+        continue;
+      const PartSquares squares = part_innovation_squares<M>(
+          prediction.innovation,
+          gate_.tested_covariance<M>(prediction.innovation_covariance, prediction.noise_covariance, parts),
+          parts);
+      for (std::size_t p = 0; p < smallest.size(); ++p)
+        smallest[p] = any_valid ? std::min(smallest[p], squares[p]) : squares[p];
+      any_valid = true;
+    }
+    if (!any_valid)
+      return {};
+    return gate_.decide<M>(smallest, parts, summary_.gated_measurements, summary_.gate_recoveries);
+  }
+
+  /// Step 3(d): the update of `estimate` by the `admitted` components of `prediction`'s measurement (the
+  /// selected rows of z, z_hat, P_zz and P_xz: the exact update by that part alone). Nothing admitted, or an
+  /// invalid prediction: the estimate is unchanged.
+  template <int M>
+  UpdateOutcome<M> apply(Gaussian<N>& estimate, const MeasurementPrediction<M>& prediction,
+                         const ComponentMask<M>& admitted) {
+    UpdateOutcome<M> outcome;
+    if (!prediction.valid || !admitted.any())
+      return outcome;
+    outcome.innovation = prediction.innovation;
+    outcome.innovation_covariance = prediction.innovation_covariance;
+    if (admitted.all()) {
+      // K = P_xz P_zz^-1 = (P_zz^-1 P_xz^T)^T (P_zz symmetric)
+      const Eigen::Matrix<double, N, M> gain =
+          prediction.factor.template solve<N>(prediction.cross_covariance.transpose()).transpose();
+      const double log_density = prediction.factor.inverse_quadratic_form(prediction.innovation) +
+                                 prediction.factor.log_determinant();
+      finish_update(estimate, gain * prediction.innovation,
+                    gain * prediction.innovation_covariance * gain.transpose(), log_density, M, outcome);
+      return outcome;
+    }
+    using Rows = Eigen::Matrix<double, Eigen::Dynamic, M, 0, M, M>;
+    const Eigen::Index used = admitted.count();
+    Rows select = Rows::Zero(used, M);
+    for (int i = 0, row = 0; i < M; ++i)
+      if (admitted[i])
+        select(row++, i) = 1.0;
+    using Sub = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, M, M>;
+    const Sub pzz = select * prediction.innovation_covariance * select.transpose();
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, M, 1> innovation = select * prediction.innovation;
+    const Eigen::LLT<Sub> factor(pzz);
+    if (factor.info() != Eigen::Success) {
       ++summary_.rejected_updates;
       return outcome;
     }
-    // K = P_xz P_zz^-1 = (P_zz^-1 P_xz^T)^T (P_zz symmetric)
-    const Eigen::Matrix<double, N, M> gain = pzz_factor.template solve<N>(pxz.transpose()).transpose();
-    outcome.innovation = residual<M>(z, z_mean, z_angles);
-    const Vector<N> mean = add<N>(estimate.mean, gain * outcome.innovation, angles_);
-    Matrix<N> covariance = estimate.covariance - gain * pzz * gain.transpose();
-    covariance = 0.5 * (covariance + covariance.transpose()).eval();
-    if (!mean.allFinite() || !covariance.allFinite()) {
-      ++summary_.rejected_updates;
-      return outcome;
+    const Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, M> gain =
+        factor.solve(select * prediction.cross_covariance.transpose()).transpose();
+    const double log_density =
+        innovation.dot(factor.solve(innovation)) + 2.0 * factor.matrixLLT().diagonal().array().log().sum();
+    finish_update(estimate, gain * innovation, gain * pzz * gain.transpose(), log_density,
+                  static_cast<int>(used), outcome);
+    return outcome;
+  }
+
+  /// A recovery (innovation_gate.hpp): the position block of `estimate` (components 0, 1, which the
+  /// measurement models observe) scaled by the gate's excess, so that the measurement lies near the gate (the
+  /// smallest prior that explains it, to first order), then the whole update. The other components keep
+  /// their spread (D P D, D = diag(s, s, 1, ...): still positive definite): inflating a speed or a heading by
+  /// the excess of a 5-km jump would throw them off the physical range.
+  template <class Model>
+  UpdateOutcome<Model::kSize> recover(Gaussian<N>& estimate, const Model& model,
+                                      const Vector<Model::kSize>& z,
+                                      const GateDecision<Model::kSize>& decision) {
+    if (std::isfinite(decision.excess) && decision.excess > 1.0) {
+      Vector<N> scale = Vector<N>::Ones();
+      scale.template head<2>().setConstant(std::sqrt(decision.excess));
+      estimate.covariance = scale.asDiagonal() * estimate.covariance * scale.asDiagonal();
     }
-    estimate.mean = mean;
-    estimate.covariance = covariance;
-    outcome.accepted = true;
-    outcome.innovation_covariance = pzz;
-    constexpr double kLogTwoPi = 1.8378770664093453;
-    outcome.log_likelihood = -0.5 * (pzz_factor.inverse_quadratic_form(outcome.innovation) +
-                                     pzz_factor.log_determinant() + M * kLogTwoPi);
-    ++summary_.updates;
+    constexpr int M = Model::kSize;
+    const UpdateOutcome<M> outcome =
+        apply<M>(estimate, predict_measurement(estimate, model, z), ComponentMask<M>::Constant(true));
+    // The update of a prior inflated by orders of magnitude can lose definiteness to rounding: repaired here.
+    cholesky_with_repair<N>(estimate.covariance, options_, summary_);
     return outcome;
   }
 
  private:
+  /// x = x + K nu, P = P - K P_zz K^T (symmetrised) unless non-finite; `log_density` = d^2 + log det P_zz of
+  /// the `used` components.
+  template <int M>
+  void finish_update(Gaussian<N>& estimate, const Vector<N>& correction, const Matrix<N>& reduction,
+                     double log_density, int used, UpdateOutcome<M>& outcome) {
+    const Vector<N> mean = add<N>(estimate.mean, correction, angles_);
+    Matrix<N> covariance = estimate.covariance - reduction;
+    covariance = 0.5 * (covariance + covariance.transpose()).eval();
+    if (!mean.allFinite() || !covariance.allFinite()) {
+      ++summary_.rejected_updates;
+      return;
+    }
+    estimate.mean = mean;
+    estimate.covariance = covariance;
+    outcome.accepted = true;
+    constexpr double kLogTwoPi = 1.8378770664093453;
+    outcome.log_likelihood = -0.5 * (log_density + used * kLogTwoPi);
+    ++summary_.updates;
+  }
+
   UkfOptions options_;
   SigmaPoints rule_;
   AngleComponents<N> angles_;
   Gaussian<N> estimate_;
   UkfSummary summary_;
+  InnovationGate gate_{options_.gate};
 };
 
 }  // namespace acda::estimation

@@ -3,6 +3,7 @@
 // Solver::Summary: documented defaults, validated in one place, a summary that prints itself.
 #include <string>
 
+#include "acda/estimation/innovation_gate.hpp"
 #include "acda/estimation/state_space.hpp"
 #include "acda/uq/unscented.hpp"
 
@@ -19,6 +20,8 @@ struct UkfOptions {
   double repair_jitter = 1e-9;     ///< (0, 1)
   int repair_attempts = 3;         ///< [0, 20]
   double covariance_floor = 1e-9;  ///< > 0
+  /// The innovation gate of the measurement update (innovation_gate.hpp).
+  GateOptions gate;
   /// Throws acda::InvalidArgument naming `prefix` + the field; `state_size` is n.
   void validate(int state_size, const std::string& prefix = "ukf.") const;
 };
@@ -32,6 +35,8 @@ struct UkfSummary {
   long nonfinite_predictions = 0;  ///< the process function returned NaN/Inf: prior kept, noise added
   long covariance_repairs = 0;     ///< Cholesky failed, repaired by symmetrising and adding jitter
   long covariance_resets = 0;      ///< jitter was not enough: eigenvalues raised to the floor
+  long gated_measurements = 0;     ///< GPS fixes / RSSI values beyond the innovation gate: not used
+  long gate_recoveries = 0;        ///< updates used whole after gate.recovery_after gated ones in a row
 
   UkfSummary& operator+=(const UkfSummary& other);
   /// One line per count, e.g. "predictions: 45".

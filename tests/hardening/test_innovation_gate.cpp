@@ -1,0 +1,71 @@
+// The innovation gate's options and thresholds (innovation_gate.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "acda/error.hpp"
+#include "acda/estimation/innovation_gate.hpp"
+
+namespace acda::estimation {
+namespace {
+
+std::string field_rejected(const GateOptions& options) {
+  try {
+    options.validate("ukf.gate.");
+  } catch (const InvalidArgument& e) {
+    return e.field();
+  }
+  return "";
+}
+
+TEST(InnovationGate, OptionsOutOfRangeNameTheirField) {
+  EXPECT_EQ(field_rejected(GateOptions{}), "");
+  EXPECT_EQ(field_rejected(GateOptions{.probability = 0.5}), "ukf.gate.probability");
+  EXPECT_EQ(field_rejected(GateOptions{.probability = -1e-3}), "ukf.gate.probability");
+  EXPECT_EQ(field_rejected(GateOptions{.recovery_after = 0}), "ukf.gate.recovery_after");
+  EXPECT_EQ(field_rejected(GateOptions{.noise_margin = -1.0}), "ukf.gate.noise_margin");
+  EXPECT_EQ(field_rejected(GateOptions{.rssi_noise_margin = 101.0}), "ukf.gate.rssi_noise_margin");
+}
+
+TEST(InnovationGate, ThresholdsAreChiSquareQuantiles) {
+  const InnovationGate gate(GateOptions{.probability = 1e-12});
+  // Two degrees of freedom: P(X > x) = exp(-x / 2), so x = -2 ln p; one: P(|N(0,1)| > 7.1305) = 1e-12.
+  EXPECT_NEAR(gate.threshold(2), -2.0 * std::log(1e-12), 1e-9);
+  EXPECT_NEAR(std::sqrt(gate.threshold(1)), 7.1305068, 1e-6);
+  EXPECT_FALSE(InnovationGate(GateOptions{.probability = 0.0}).enabled());
+}
+
+TEST(InnovationGate, EachPartIsTestedWithItsOwnMargin) {
+  const InnovationGate gate(GateOptions{.noise_margin = 5.0, .rssi_noise_margin = 2.0});
+  const GateParts<3> fused{GatePart::kWhole, GatePart::kWhole, GatePart::kRssiBesideFix};
+  const Matrix<3> noise = Eigen::Vector3d(1.0, 1.0, 4.0).asDiagonal();  // GPS 1 m, RSSI 2 dB
+  const Matrix<3> tested = gate.tested_covariance<3>(Matrix<3>::Identity(), noise, fused);
+  // S + D R D: 1 + 25 * 1 for the fix, 1 + 4 * 4 for the RSSI, no cross terms.
+  EXPECT_DOUBLE_EQ(tested(0, 0), 26.0);
+  EXPECT_DOUBLE_EQ(tested(1, 1), 26.0);
+  EXPECT_DOUBLE_EQ(tested(2, 2), 17.0);
+  EXPECT_DOUBLE_EQ(tested(0, 2), 0.0);
+}
+
+TEST(InnovationGate, AGatedPartLeavesTheOtherAdmittedAndRecoversAfterTheCount) {
+  InnovationGate gate(GateOptions{.recovery_after = 2});
+  const GateParts<3> fused{GatePart::kWhole, GatePart::kWhole, GatePart::kRssiBesideFix};
+  const PartSquares rssi_outlier{1.0, 1e4};  // the fix inside its quantile, the RSSI far outside
+  long gated = 0, recoveries = 0;
+  for (int update = 0; update < 2; ++update) {
+    const GateDecision<3> decision = gate.decide<3>(rssi_outlier, fused, gated, recoveries);
+    EXPECT_TRUE(decision.admitted[0] && decision.admitted[1]);
+    EXPECT_FALSE(decision.admitted[2]);
+    EXPECT_FALSE(decision.recovery);
+  }
+  const GateDecision<3> third = gate.decide<3>(rssi_outlier, fused, gated, recoveries);
+  EXPECT_TRUE(third.recovery);
+  EXPECT_TRUE(third.admitted.all());
+  EXPECT_NEAR(third.excess, 1e4 / gate.threshold(1), 1e-9);
+  EXPECT_EQ(gated, 2);
+  EXPECT_EQ(recoveries, 1);
+}
+
+}  // namespace
+}  // namespace acda::estimation
