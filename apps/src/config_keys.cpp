@@ -79,6 +79,14 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       [](ControlSettings& c) { return &c.probe_amplitude_rad; });
   add("probe_period_s", "s: period of the probing sweep",
       [](ControlSettings& c) { return &c.probe_period_s; });
+  add("control_phase_fit",
+      "after the learning phase: frozen (the paper) or with-gps (refit on every step with GPS: "
+      "learned-fused)",
+      [](ControlSettings& c) { return &c.control_phase_fit; });
+  add("gain_min_prior_sd_db",
+      "dB, >= 0: ceres fitters, sd of a prior on G_min at -10 dBi (the datasheet's 45 deg -3 dB "
+      "beamwidth; 0: none)",
+      [](ControlSettings& c) { return &c.gain_min_prior_sd_db; });
   add("covariance_mixing", "remote estimator, Step 5: paper (eq. 24) or moment-matched",
       [](ControlSettings& c) { return &c.covariance_mixing; });
   add("branch_weighting", "remote estimator: prior (the paper) or posterior branch weights",

@@ -64,9 +64,13 @@ std::vector<std::string> optimizer_names() {
 }
 
 std::unique_ptr<learning::EnvironmentFitter> make_fitter(const std::string& name,
-                                                         const learning::FitSetup& setup, int ceres_window) {
+                                                         const learning::FitSetup& setup, int ceres_window,
+                                                         double gain_min_prior_sd_db) {
 #ifdef ACDA_HAVE_NEWTON
   if (name == "newton") {
+    if (gain_min_prior_sd_db != 0.0)
+      throw InvalidArgument("control.gain_min_prior_sd_db", to_text(gain_min_prior_sd_db),
+                            "must be 0 with fitter newton (three equations, three unknowns: no prior)");
     solvers::newton::NewtonFitterOptions options;
     options.setup = setup;
     return std::make_unique<solvers::newton::NewtonFitter>(options);
@@ -77,6 +81,7 @@ std::unique_ptr<learning::EnvironmentFitter> make_fitter(const std::string& name
     solvers::ceres::CeresFitterOptions options;
     options.setup = setup;
     options.window_length = static_cast<std::size_t>(std::max(ceres_window, 3));
+    options.gain_min_prior_sd_db = gain_min_prior_sd_db;
     options.loss = solvers::ceres::robust_loss_from_name(
         "control.fitter", name == "ceres" ? "none" : name.substr(std::string("ceres-").size()));
     return std::make_unique<solvers::ceres::CeresFitter>(options);
@@ -84,6 +89,7 @@ std::unique_ptr<learning::EnvironmentFitter> make_fitter(const std::string& name
 #endif
   (void)setup;
   (void)ceres_window;
+  (void)gain_min_prior_sd_db;
   unknown("control.fitter", name, fitter_names());
 }
 
@@ -129,7 +135,10 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
     throw InvalidArgument("control.probe_amplitude_rad", to_text(probe_amplitude_rad),
                           "must be in [0, pi/2)");
   require_positive("control.probe_period_s", probe_period_s);
-  make_fitter(fitter, learning::FitSetup{}, ceres_window);
+  if (control_phase_fit != "frozen" && control_phase_fit != "with-gps")
+    unknown("control.control_phase_fit", control_phase_fit, {"frozen", "with-gps"});
+  require_non_negative("control.gain_min_prior_sd_db", gain_min_prior_sd_db);
+  make_fitter(fitter, learning::FitSetup{}, ceres_window, gain_min_prior_sd_db);
   make_optimizer(optimizer);
   make_backend(backend, backend_points);
   if (covariance_mixing != "paper" && covariance_mixing != "moment-matched")
@@ -166,6 +175,7 @@ control::LearnedControllerOptions learned_options(const ControlSettings& setting
   options.learning_duration_s = settings.learning_duration_s;
   options.probe_amplitude_rad = settings.probe_amplitude_rad;
   options.probe_period_s = settings.probe_period_s;
+  options.keep_learning_with_gps = settings.control_phase_fit == "with-gps";
   options.rate_limit_radps = own.antenna_max_rate_radps;
   options.rssi_noise_std_db = scenario.rssi_noise_std_db > 0.0 ? scenario.rssi_noise_std_db : 1.0;
   options.value.window.steps = settings.look_ahead_steps;
@@ -193,7 +203,8 @@ std::vector<sim::ExperimentArm> table2_arms(const ControlSettings& settings) {
                             int uav) -> std::unique_ptr<control::AntennaController> {
       return std::make_unique<control::LearnedController>(
           learned_options(settings, scenario, uav, mode),
-          make_fitter(settings.fitter, fit_setup(scenario, uav), settings.ceres_window),
+          make_fitter(settings.fitter, fit_setup(scenario, uav), settings.ceres_window,
+                      settings.gain_min_prior_sd_db),
           make_optimizer(settings.optimizer));
     };
   };

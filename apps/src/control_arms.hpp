@@ -29,6 +29,10 @@ struct ControlSettings {
   double learning_duration_s = 15.0;    ///< the learning phase (GPS available, Section III-A)
   double probe_amplitude_rad = 0.0;     ///< probing sweep of the learning phase (0: off)
   double probe_period_s = 7.0;
+  /// frozen (the paper: the model is fixed after the learning phase) or with-gps (refit on the sliding
+  /// window on every control-phase step with GPS: learned-fused).
+  std::string control_phase_fit = "frozen";
+  double gain_min_prior_sd_db = 0.0;  ///< ceres: sd of a prior on G_min at the datasheet's -10 dBi (0: none)
   std::string covariance_mixing = "moment-matched";  ///< paper (eq. 24) or moment-matched
   std::string branch_weighting = "posterior";        ///< prior (the paper) or posterior
   int ceres_window = 20;                             ///< samples of the Ceres sliding window
@@ -42,8 +46,10 @@ struct ControlSettings {
 const std::vector<std::string>& fitter_names();
 std::vector<std::string> optimizer_names();
 
+/// `gain_min_prior_sd_db` > 0 only for the Ceres fitters (validated by ControlSettings).
 std::unique_ptr<learning::EnvironmentFitter> make_fitter(const std::string& name,
-                                                         const learning::FitSetup& setup, int ceres_window);
+                                                         const learning::FitSetup& setup, int ceres_window,
+                                                         double gain_min_prior_sd_db);
 std::unique_ptr<control::PolicyOptimizer> make_optimizer(const std::string& name);
 std::shared_ptr<const uq::PointSetBackend> make_backend(const std::string& name, int points);
 

@@ -57,7 +57,7 @@ FitterRun run_fitter(const std::string& name, const DataSetting& data, const sim
   setup.rssi_noise_sigma_db = std::max(data.noise_db, 0.5);
   Rng rng = make_stream(static_cast<std::uint64_t>(repetition + 1), 77);
   const std::vector<learning::RssiSample> samples = learning::synthetic_samples(link, settings.samples, rng);
-  auto fitter = make_fitter(name, setup, settings.ceres_window);
+  auto fitter = make_fitter(name, setup, settings.ceres_window, 0.0);  // the fitters' own least squares
   FitterRun run;
   for (const learning::RssiSample& sample : samples) {
     const auto start = std::chrono::steady_clock::now();

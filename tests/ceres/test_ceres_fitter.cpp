@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <Eigen/Cholesky>
+#include <Eigen/QR>
 
 #include "acda/error.hpp"
 #include "acda/learning/synthetic_samples.hpp"
@@ -153,6 +154,84 @@ TEST(CeresFitter, NonFiniteSamplesAreRejected) {
   EXPECT_LT(max_error(summary.parameters, kTruth), 1e-6);
 }
 
+/// The MAP estimate under the Gaussian prior on G_min, found without Ceres: for a fixed shift the model is
+/// linear in (G_max, G_min) (eq. 11), so the prior is one more row of a linear least-squares problem; the
+/// shift is scanned on a 1e-4 rad grid. Returns the minimiser.
+EnvironmentParameters map_by_profile(const learning::RssiModel& model, const std::vector<RssiSample>& samples,
+                                     double prior_mean_dbi, double prior_weight) {
+  const auto n = static_cast<Eigen::Index>(samples.size());
+  EnvironmentParameters best;
+  double best_cost = INFINITY;
+  for (double shift = -0.34; shift <= 0.34; shift += 1e-4) {
+    Eigen::MatrixXd design(n + 1, 2);
+    Eigen::VectorXd target(n + 1);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      Eigen::RowVector3d row;
+      target[k] = samples[k].rssi_dbm - model.predict_rssi_dbm({0.0, 0.0, shift}, samples[k], row);
+      design.row(k) = row.head<2>();
+    }
+    design.row(n) << 0.0, prior_weight;
+    target[n] = prior_weight * prior_mean_dbi;
+    const Eigen::Vector2d gains = design.colPivHouseholderQr().solve(target);
+    const double cost = (design * gains - target).squaredNorm();
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = {gains[0], gains[1], shift};
+    }
+  }
+  return best;
+}
+
+TEST(CeresFitter, GainMinPriorGivesTheMapEstimate) {
+  // A sweep of +-0.4 rad about the optimum under 2 dB noise identifies G_min poorly (sd ~ 10 dB,
+  // test_identifiability.cpp), the shift well: the prior decides much of G_min. The fit must be the
+  // posterior mode, whatever the truth (kTruth's G_min, -8 dBi, is not the prior's mean).
+  constexpr double kNoiseDb = 2.0, kPriorSdDb = 3.0;
+  auto link = swept_link(kTruth, kNoiseDb);
+  link.sweep_amplitude_rad = 0.4;
+  CeresFitterOptions options = options_for(link, RobustLoss::none);
+  options.setup.rssi_noise_sigma_db = kNoiseDb;
+  options.gain_min_prior_sd_db = kPriorSdDb;
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    Rng rng = make_stream(6000 + seed, 0);
+    const auto samples = learning::synthetic_samples(link, 20, rng);
+    CeresFitter fitter(options);
+    FitSummary summary;
+    for (const RssiSample& sample : samples)
+      summary = fitter.update(sample);
+    ASSERT_FALSE(summary.at_bound) << summary;
+    const EnvironmentParameters reference = map_by_profile(
+        options.setup.model, samples, options.setup.initial_guess.gain_min_dbi, kNoiseDb / kPriorSdDb);
+    EXPECT_NEAR(summary.parameters.environment_shift_rad, reference.environment_shift_rad, 2e-4) << seed;
+    EXPECT_NEAR(summary.parameters.gain_min_dbi, reference.gain_min_dbi, 0.05) << seed;
+    EXPECT_NEAR(summary.parameters.gain_max_dbi, reference.gain_max_dbi, 0.05) << seed;
+  }
+}
+
+TEST(CeresFitter, GainMinPriorTightensAPoorlyIdentifiedGainMin) {
+  // Truth G_min -10 dBi, the datasheet's (the prior's mean): over 100 noisy narrow-sweep windows the prior
+  // brings the rms G_min error below its own sd, and well below the plain fit's.
+  constexpr double kNoiseDb = 2.0;
+  const EnvironmentParameters truth{11.0, -10.0, 0.25};
+  auto link = swept_link(truth, kNoiseDb);
+  link.sweep_amplitude_rad = 0.2;
+  std::map<double, double> squared_error;
+  for (const double prior_sd : {0.0, 3.0}) {
+    CeresFitterOptions options = options_for(link, RobustLoss::none);
+    options.setup.rssi_noise_sigma_db = kNoiseDb;
+    options.gain_min_prior_sd_db = prior_sd;
+    for (int seed = 0; seed < 100; ++seed) {
+      CeresFitter fitter(options);
+      const double error = feed(fitter, link, 20, 7000 + seed).parameters.gain_min_dbi - truth.gain_min_dbi;
+      squared_error[prior_sd] += error * error / 100.0;
+    }
+  }
+  std::printf("rms G_min error, narrow sweep, 2 dB: no prior %.2f dB, prior sd 3 dB %.2f dB\n",
+              std::sqrt(squared_error[0.0]), std::sqrt(squared_error[3.0]));
+  EXPECT_LT(std::sqrt(squared_error[3.0]), 3.0);
+  EXPECT_LT(squared_error[3.0], 0.5 * squared_error[0.0]);
+}
+
 TEST(CeresFitter, OptionsAreValidatedNamingTheField) {
   CeresFitterOptions options;
   options.window_length = 2;
@@ -164,6 +243,9 @@ TEST(CeresFitter, OptionsAreValidatedNamingTheField) {
   }
   options = {};
   options.loss_scale_db = 0.0;
+  EXPECT_THROW(CeresFitter{options}, InvalidArgument);
+  options = {};
+  options.gain_min_prior_sd_db = -1.0;
   EXPECT_THROW(CeresFitter{options}, InvalidArgument);
   EXPECT_EQ(robust_loss_from_name("ceres.loss", "cauchy"), RobustLoss::cauchy);
   try {

@@ -41,9 +41,11 @@ ControllerInput input_at(int k) {
   return in;
 }
 
-std::unique_ptr<LearnedController> learned(estimation::MeasurementMode mode) {
+std::unique_ptr<LearnedController> learned(estimation::MeasurementMode mode,
+                                           bool keep_learning_with_gps = false) {
   LearnedControllerOptions options;
   options.mode_after_learning = mode;
+  options.keep_learning_with_gps = keep_learning_with_gps;
   options.learning_duration_s = 5.0;
   options.probe_amplitude_rad = 0.2;
   return std::make_unique<LearnedController>(options, std::make_unique<KeepGuessFitter>(),
@@ -93,6 +95,26 @@ TEST(Controllers, LearnedHoldsUntilItHasTwoConsecutiveFixes) {
   EXPECT_FALSE(controller->trace().back().initialized);
   EXPECT_TRUE(std::isfinite(controller->command(input_at(1))));
   EXPECT_TRUE(controller->trace().back().initialized);
+}
+
+TEST(Controllers, KeepLearningWithGpsFeedsTheFitterOnControlStepsWithBothFixes) {
+  // Learning phase 5 s: steps 1-4 give samples (step 0 is the first fix). Control steps 5-19: step 10 lacks
+  // the remote's GPS, step 12 the own one.
+  const auto samples_fed = [](estimation::MeasurementMode mode, bool keep) {
+    auto controller = learned(mode, keep);
+    for (int k = 0; k < 20; ++k) {
+      ControllerInput in = input_at(k);
+      if (k == 10)
+        in.remote_gps_m.reset();
+      if (k == 12)
+        in.own_gps_m.reset();
+      controller->command(in);
+    }
+    return controller->fitter().totals().samples;
+  };
+  EXPECT_EQ(samples_fed(estimation::MeasurementMode::kFused, false), 4);
+  EXPECT_EQ(samples_fed(estimation::MeasurementMode::kFused, true), 4 + 13);
+  EXPECT_EQ(samples_fed(estimation::MeasurementMode::kRssi, true), 4);  // GPS-denied: nothing to learn from
 }
 
 TEST(Controllers, GpsAlignmentPointsAtTheRemoteGps) {

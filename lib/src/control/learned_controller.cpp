@@ -185,7 +185,8 @@ double LearnedController::command(const ControllerInput& input) {
   record.local_estimate = local_.state();
   record.remote_estimate = remote_->state();
 
-  if (record.learning && std::isfinite(input.rssi_measured_dbm)) {
+  const bool fit_now = record.learning || (options_.keep_learning_with_gps && own_gps && remote_gps);
+  if (fit_now && std::isfinite(input.rssi_measured_dbm)) {
     learning::RssiSample sample;
     sample.own_position_m = local_.state().head<2>();
     sample.remote_position_m = remote_->state().head<2>();

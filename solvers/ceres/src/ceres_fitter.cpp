@@ -33,6 +33,25 @@ class RssiResidual final : public ::ceres::SizedCostFunction<1, 3> {
   const learning::PreparedSample& sample_;
 };
 
+/// The prior on G_min as one more residual, weight * (G_min - mean): weight = sigma_rssi / sd_prior puts it
+/// in the units of the RSSI residuals, so the cost is sigma^2 times the negative log posterior.
+class GainMinPrior final : public ::ceres::SizedCostFunction<1, 3> {
+ public:
+  GainMinPrior(double mean_dbi, double weight) : mean_dbi_(mean_dbi), weight_(weight) {}
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    residuals[0] = weight_ * (parameters[0][1] - mean_dbi_);
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      jacobians[0][0] = jacobians[0][2] = 0.0;
+      jacobians[0][1] = weight_;
+    }
+    return true;
+  }
+
+ private:
+  double mean_dbi_, weight_;
+};
+
 std::unique_ptr<::ceres::LossFunction> make_loss(RobustLoss loss, double scale) {
   switch (loss) {
     case RobustLoss::huber:
@@ -85,6 +104,7 @@ void CeresFitterOptions::validate() const {
     throw InvalidArgument("window_length", std::to_string(window_length),
                           "must be >= min_samples (" + std::to_string(min_samples) + ")");
   require_positive("loss_scale_db", loss_scale_db);
+  require_non_negative("gain_min_prior_sd_db", gain_min_prior_sd_db);
   if (max_iterations < 1)
     throw InvalidArgument("max_iterations", std::to_string(max_iterations), "must be >= 1");
   require_positive("function_tolerance", function_tolerance);
@@ -109,6 +129,10 @@ void CeresFitter::fit(std::span<const learning::PreparedSample> window, Eigen::V
   double* parameters = estimate.data();
   for (const learning::PreparedSample& sample : window)
     problem.AddResidualBlock(new RssiResidual(setup().model, sample), loss.get(), parameters);
+  if (options_.gain_min_prior_sd_db > 0.0)
+    problem.AddResidualBlock(new GainMinPrior(setup().initial_guess.gain_min_dbi,
+                                              setup().rssi_noise_sigma_db / options_.gain_min_prior_sd_db),
+                             nullptr, parameters);
   const Eigen::Vector3d lower = setup().bounds.lower(), upper = setup().bounds.upper();
   for (int i = 0; i < 3; ++i) {
     problem.SetParameterLowerBound(parameters, i, lower[i]);

@@ -9,6 +9,9 @@
 //   control phase (Section III-B): the learned model is frozen and also drives the remote estimator's RSSI
 //     measurement: `fused` uses GPS and RSSI, `rssi` is GPS-denied (own GPS and the remote's ignored: the own
 //     state is dead-reckoned from the known maneuver, the remote's tracked from RSSI alone).
+//     `keep_learning_with_gps` keeps feeding the fitter on every control step with both GPS fixes (so
+//     `fused`, not `rssi`): the policy then uses the model refitted on the sliding window, while the remote
+//     estimator's RSSI measurement keeps the model frozen at the end of the learning phase.
 // GPS-denied windows of the scenario remove GPS from the observations whatever the phase.
 // Identifiability (learning/rssi_model.hpp): an antenna held at its estimated optimum excites theta_env and
 // G_min little. `probe_amplitude_rad` > 0 adds a probing sweep during the learning phase: the policy
@@ -39,6 +42,7 @@ struct LearnedControllerOptions {
   double learning_duration_s = 15.0;             ///< >= 0; the first third of Table II's 45 s.
   double probe_amplitude_rad = 0.0;              ///< >= 0, < pi/2; the probing sweep of the learning phase.
   double probe_period_s = 7.0;                   ///< > 0.
+  bool keep_learning_with_gps = false;           ///< fit on control-phase steps with both GPS fixes too.
   double rate_limit_radps = 1.5707963267948966;  ///< the motor limit, the policy search's range, > 0.
   double rssi_noise_std_db = 2.0;                ///< assumed by the remote estimator's RSSI update, > 0.
   ValueFunctionOptions value;

@@ -5,6 +5,11 @@
 // (10)-(13) with the analytic Jacobian of learning::RssiModel. rho is a robust loss when outliers are
 // expected. With more samples than unknowns the noise averages out, unlike the paper's three-sample solve
 // (solvers/newton); the excitation still decides what is identified (learning/rssi_model.hpp).
+// With `gain_min_prior_sd_db` > 0 the fit is a MAP estimate: a Gaussian prior on G_min centred at the first
+// guess (the datasheet pattern) adds the residual (sigma / sd) (G_min - guess), sigma the assumed RSSI
+// noise. G_min is what the data identify worst (little of it shows near the beam axis) and what trades off
+// against theta_env when the samples lie on one side of the optimum; the datasheet's -3 dB beamwidth gives
+// it, G_max and the array's shape known (PAPER-NOTES: G_min = -10 dBi for about 45 deg).
 #include <cstddef>
 #include <string>
 
@@ -27,6 +32,7 @@ struct CeresFitterOptions {
   std::size_t min_samples = 3;     ///< the first fit waits for this many, >= 3.
   RobustLoss loss = RobustLoss::none;
   double loss_scale_db = 3.0;         ///< where the robust loss leaves the quadratic, > 0 (dB of residual).
+  double gain_min_prior_sd_db = 0.0;  ///< sd of the prior on G_min, >= 0 (0: no prior).
   int max_iterations = 50;            ///< Ceres' max_num_iterations, >= 1.
   double function_tolerance = 1e-10;  ///< Ceres' relative cost-change tolerance, > 0.
   double gradient_tolerance = 1e-10;  ///< Ceres' projected-gradient tolerance, > 0.
