@@ -84,8 +84,8 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       "learned-fused)",
       [](ControlSettings& c) { return &c.control_phase_fit; });
   add("gain_min_prior_sd_db",
-      "dB, >= 0: ceres fitters, sd of a prior on G_min at -10 dBi (the datasheet's 45 deg -3 dB "
-      "beamwidth; 0: none)",
+      "dB, >= 0: ceres fitters (newton has none), sd of a prior on G_min at -10 dBi (the datasheet's 45 deg "
+      "-3 dB beamwidth; 0: none)",
       [](ControlSettings& c) { return &c.gain_min_prior_sd_db; });
   add("covariance_mixing", "remote estimator, Step 5: paper (eq. 24) or moment-matched",
       [](ControlSettings& c) { return &c.covariance_mixing; });

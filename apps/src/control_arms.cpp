@@ -68,9 +68,7 @@ std::unique_ptr<learning::EnvironmentFitter> make_fitter(const std::string& name
                                                          double gain_min_prior_sd_db) {
 #ifdef ACDA_HAVE_NEWTON
   if (name == "newton") {
-    if (gain_min_prior_sd_db != 0.0)
-      throw InvalidArgument("control.gain_min_prior_sd_db", to_text(gain_min_prior_sd_db),
-                            "must be 0 with fitter newton (three equations, three unknowns: no prior)");
+    (void)gain_min_prior_sd_db;  // three equations, three unknowns: no room for a prior
     solvers::newton::NewtonFitterOptions options;
     options.setup = setup;
     return std::make_unique<solvers::newton::NewtonFitter>(options);

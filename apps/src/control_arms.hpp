@@ -30,9 +30,13 @@ struct ControlSettings {
   double probe_amplitude_rad = 0.0;     ///< probing sweep of the learning phase (0: off)
   double probe_period_s = 7.0;
   /// frozen (the paper: the model is fixed after the learning phase) or with-gps (refit on the sliding
-  /// window on every control-phase step with GPS: learned-fused).
-  std::string control_phase_fit = "frozen";
-  double gain_min_prior_sd_db = 0.0;  ///< ceres: sd of a prior on G_min at the datasheet's -10 dBi (0: none)
+  /// window on every control-phase step with GPS: learned-fused). Default with-gps: over 200 paired
+  /// realisations learned-fused gains 0.21 +- 0.04 dB (learned-rssi, GPS-denied, is unchanged).
+  std::string control_phase_fit = "with-gps";
+  /// ceres: sd (dB) of a prior on G_min at the datasheet's -10 dBi (0: none). Default 3: G_min stays near
+  /// -10 instead of on its -40 bound, theta_env ends less biased; +0.16 +- 0.05 dB for learned-fused over
+  /// 200 paired realisations (on top of with-gps); sd 1 or 6 dB does the same.
+  double gain_min_prior_sd_db = 3.0;
   std::string covariance_mixing = "moment-matched";  ///< paper (eq. 24) or moment-matched
   std::string branch_weighting = "posterior";        ///< prior (the paper) or posterior
   int ceres_window = 20;                             ///< samples of the Ceres sliding window
@@ -46,7 +50,7 @@ struct ControlSettings {
 const std::vector<std::string>& fitter_names();
 std::vector<std::string> optimizer_names();
 
-/// `gain_min_prior_sd_db` > 0 only for the Ceres fitters (validated by ControlSettings).
+/// `ceres_window` and `gain_min_prior_sd_db` (> 0: a prior on G_min) apply to the Ceres fitters only.
 std::unique_ptr<learning::EnvironmentFitter> make_fitter(const std::string& name,
                                                          const learning::FitSetup& setup, int ceres_window,
                                                          double gain_min_prior_sd_db);

@@ -62,9 +62,10 @@ element_count = 6
 std::string other_value_text(const ConfigKey& key) {
   // Names (strings) and the values whose "+ 0.25" would leave their range.
   static const std::map<std::string, std::string> special = {
-      {"control.fitter", "\"newton\""},          {"control.optimizer", "\"golden_section\""},
-      {"control.backend", "\"unscented\""},      {"control.covariance_mixing", "\"paper\""},
-      {"control.branch_weighting", "\"prior\""}, {"control.discount", "0.8"}};
+      {"control.fitter", "\"newton\""},           {"control.optimizer", "\"golden_section\""},
+      {"control.backend", "\"unscented\""},       {"control.covariance_mixing", "\"paper\""},
+      {"control.branch_weighting", "\"prior\""},  {"control.discount", "0.8"},
+      {"control.control_phase_fit", "\"frozen\""}};
   if (const auto found = special.find(key.name); found != special.end())
     return found->second;
   Config config;
