@@ -20,18 +20,21 @@ Counts counts_of(const estimation::RemoteEstimator& estimator) {
   using namespace estimation;
   if (const auto* e = dynamic_cast<const RandomSwitchingEstimator*>(&estimator)) {
     const SwitchingEstimatorSummary s = e->summary();
-    return {s.rejected_measurements, s.ukf.gated_measurements, s.ukf.gate_recoveries, s.predict_only_steps};
+    return {s.rejected_measurements, s.ukf.gated_measurements, s.screened_rssi, s.ukf.gate_recoveries,
+            s.predict_only_steps};
   }
   if (const auto* e = dynamic_cast<const ImmEstimator*>(&estimator)) {
     const ImmSummary s = e->summary();
-    return {s.rejected_measurements, s.ukf.gated_measurements, s.ukf.gate_recoveries, s.predict_only_steps};
+    return {s.rejected_measurements, s.ukf.gated_measurements, s.screened_rssi, s.ukf.gate_recoveries,
+            s.predict_only_steps};
   }
   if (const auto* e = dynamic_cast<const ParticleFilter*>(&estimator)) {
     const ParticleFilterSummary s = e->summary();
-    return {s.rejected_measurements, s.gated_measurements, s.gate_recoveries, s.predict_only_steps};
+    return {s.rejected_measurements, s.gated_measurements, s.screened_rssi, s.gate_recoveries,
+            s.predict_only_steps};
   }
   if (const auto* e = dynamic_cast<const RawGpsReference*>(&estimator))
-    return {e->rejected_fixes(), e->implausible_fixes(), 0, e->held_steps()};
+    return {e->rejected_fixes(), e->implausible_fixes(), 0, 0, e->held_steps()};
   return {};
 }
 

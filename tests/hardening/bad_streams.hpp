@@ -22,6 +22,7 @@ Flight make_flight(std::uint64_t seed, double duration_s);
 struct Counts {
   long rejected = 0;      ///< NaN/Inf values dropped
   long gated = 0;         ///< beyond the innovation gate (raw GPS: refused as implausible)
+  long screened = 0;      ///< RSSI values dropped by the outlier screen
   long recoveries = 0;    ///< gate recoveries
   long predict_only = 0;  ///< steps without a usable measurement
 };

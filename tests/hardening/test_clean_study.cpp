@@ -4,7 +4,8 @@
 // not consistent, and do gate correct values, each time the ones their overconfident belief cannot explain:
 // the MPCM-UKF with the paper's eq. (24) mixture (it omits the spread of the branch means), and every filter
 // in the RSSI-only mode once it has lost the remote (Table I: errors of tens of metres against a predicted
-// spread of a few). Their counts are recorded, not asserted; their effect on Table I is in the README.
+// spread of a few). Their counts are recorded, not asserted; their effect on Table I is in the README. The
+// RSSI outlier screen needs no belief: it drops no value of any row.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -34,6 +35,7 @@ TEST(CleanStudy, NoConsistentEstimatorGatesACorrectMeasurement) {
       const std::string name = row.estimator + " " + sim::mode_label(row);
       EXPECT_TRUE(clean.all_finite) << name << " seed " << r;
       EXPECT_TRUE(clean.all_positive_definite) << name << " seed " << r;
+      EXPECT_EQ(clean.counts.screened, 0) << name << " seed " << r;
       gated_by_row[name] += clean.counts.gated + clean.counts.recoveries;
       if (consistent(row)) {
         ++consistent_runs;

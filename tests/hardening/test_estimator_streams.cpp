@@ -92,6 +92,7 @@ TEST_P(BadStream, CleanStreamHasNoFalseGating) {
   EXPECT_TRUE(clean().all_finite);
   EXPECT_TRUE(clean().all_positive_definite);
   EXPECT_EQ(clean().counts.gated, 0);
+  EXPECT_EQ(clean().counts.screened, 0);
   EXPECT_EQ(clean().counts.rejected, 0);
 }
 
@@ -126,15 +127,10 @@ TEST_P(BadStream, RssiOutliersOfFiftyDecibelsAreGated) {
     r += 50.0 * sign;
     sign = -sign;
   }));
-  EXPECT_TRUE(bad.all_finite);
-  EXPECT_TRUE(bad.all_positive_definite);
-  // Beside a fix the outlier is gated; RSSI alone is tested at the wider margin (innovation_gate.hpp), which
-  // a filter that has lost the remote spreads further: there the count is recorded, not asserted.
-  RecordProperty("gated", std::to_string(bad.counts.gated));
-  if (GetParam().mode == MeasurementMode::kFused) {
-    EXPECT_GE(bad.counts.gated, injected_rssi());
-    expect_recovered(bad);
-  }
+  // The screen (rssi_screen.hpp) drops each, in every mode; what it leaves, the gate would catch beside a
+  // fix.
+  EXPECT_EQ(bad.counts.screened, injected_rssi());
+  expect_recovered(bad);
 }
 
 TEST_P(BadStream, LastingGpsOffsetIsFollowedAfterTheRecoveryCount) {

@@ -83,6 +83,7 @@ std::string ImmSummary::report() const {
   std::ostringstream out;
   out << "steps: " << steps << "\npredict-only steps: " << predict_only_steps
       << "\nrejected measurements (NaN/Inf): " << rejected_measurements
+      << "\nscreened RSSI values: " << screened_rssi
       << "\nmean model probability (cv, ct): " << mean_model_probability[0] << ", "
       << mean_model_probability[1] << "\n"
       << ukf.report();
@@ -123,10 +124,11 @@ void ImmEstimator::initialize(const model::UavState& mean, const Eigen::Matrix3d
   models_[kConstantVelocity].mean[kTurnRate] = 0.0;
   probability_ = options_.initial_model_probability;
   combined_ = start;
+  rssi_screen_.reset();
 }
 
 void ImmEstimator::step(const RemoteObservation& observation) {
-  advance_with<5>(observation, options_.rssi, options_.gps_noise_std_m, rejected_measurements_,
+  advance_with<5>(observation, options_.rssi, options_.gps_noise_std_m, rssi_screen_, rejected_measurements_,
                   predict_only_steps_, [this](const auto* model, const auto* z) { advance(model, z); });
 }
 
@@ -179,6 +181,7 @@ ImmSummary ImmEstimator::summary() const {
   s.steps = steps_;
   s.predict_only_steps = predict_only_steps_;
   s.rejected_measurements = rejected_measurements_;
+  s.screened_rssi = rssi_screen_.screened();
   if (steps_ > 0)
     s.mean_model_probability = {probability_sum_[0] / steps_, probability_sum_[1] / steps_};
   s.ukf = ukf_.summary();

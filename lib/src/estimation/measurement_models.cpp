@@ -9,6 +9,7 @@ void RssiModel::validate(const std::string& prefix) const {
   local_antenna.validate(prefix + "local_antenna.");
   remote_antenna.validate(prefix + "remote_antenna.");
   require_positive(prefix + "noise_std_db", noise_std_db);
+  screen.validate(prefix + "screen.");
 }
 
 double predicted_rssi_dbm(const RssiModel& rssi, const LinkGeometry& geometry,

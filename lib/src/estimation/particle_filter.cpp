@@ -33,7 +33,8 @@ std::string ParticleFilterSummary::report() const {
   std::ostringstream out;
   out << "particles: " << particle_count << "\nswitch probability: " << switch_probability
       << "\nsteps: " << steps << "\npredict-only steps: " << predict_only_steps
-      << "\nrejected measurements (NaN/Inf): " << rejected_measurements << "\nresamples: " << resamples
+      << "\nrejected measurements (NaN/Inf): " << rejected_measurements
+      << "\nscreened RSSI values: " << screened_rssi << "\nresamples: " << resamples
       << "\ndegenerate updates (no finite likelihood, measurement ignored): " << degenerate_updates
       << "\nnon-finite likelihoods (particles weighted zero): " << nonfinite_likelihoods
       << "\ngated measurements (innovation gate): " << gated_measurements
@@ -82,6 +83,7 @@ void ParticleFilter::initialize(const model::UavState& mean, const Eigen::Matrix
   }
   weights_.setConstant(1.0 / static_cast<double>(particles_.cols()));
   gate_ = InnovationGate(options_.gate);
+  rssi_screen_ = RssiScreen(options_.rssi.screen);
   reset_summary();
   compute_estimate();
 }
@@ -206,8 +208,9 @@ void ParticleFilter::resample_if_needed(double effective_sample_size) {
 void ParticleFilter::step(const RemoteObservation& observation) {
   ++summary_.steps;
   propagate();
-  advance_with<5>(observation, options_.rssi, options_.gps_noise_std_m, summary_.rejected_measurements,
-                  summary_.predict_only_steps, [this](const auto* model, const auto* z) {
+  advance_with<5>(observation, options_.rssi, options_.gps_noise_std_m, rssi_screen_,
+                  summary_.rejected_measurements, summary_.predict_only_steps,
+                  [this](const auto* model, const auto* z) {
                     if (model != nullptr)
                       reweight(*model, *z);
                   });
@@ -240,7 +243,9 @@ model::Maneuver ParticleFilter::mean_maneuver() const {
 }
 
 ParticleFilterSummary ParticleFilter::summary() const {
-  return summary_;
+  ParticleFilterSummary s = summary_;
+  s.screened_rssi = rssi_screen_.screened();
+  return s;
 }
 
 }  // namespace acda::estimation

@@ -41,7 +41,8 @@ std::string SwitchingEstimatorSummary::report() const {
   out << "new-maneuver point set: " << point_set << " (" << new_maneuver_points << " points)"
       << "\nswitch probability: " << switch_probability << "\nsteps: " << steps
       << "\npredict-only steps: " << predict_only_steps << "\nbranch UKF steps: " << branch_steps
-      << "\nrejected measurements (NaN/Inf): " << rejected_measurements << "\n"
+      << "\nrejected measurements (NaN/Inf): " << rejected_measurements
+      << "\nscreened RSSI values: " << screened_rssi << "\n"
       << ukf.report();
   return out.str();
 }
@@ -68,6 +69,7 @@ void RandomSwitchingEstimator::initialize(const model::UavState& mean, const Eig
   estimate_.mean = add<3>(mean, Vector<3>::Zero(), uav_state_angles());
   estimate_.covariance = covariance;
   earlier_mean_.reset();
+  rssi_screen_.reset();
 }
 
 model::Maneuver RandomSwitchingEstimator::remark1_maneuver() const {
@@ -100,7 +102,7 @@ Eigen::VectorXd RandomSwitchingEstimator::branch_weights(const Eigen::VectorXd& 
 }
 
 void RandomSwitchingEstimator::step(const RemoteObservation& observation) {
-  advance_with<3>(observation, options_.rssi, options_.gps_noise_std_m, rejected_measurements_,
+  advance_with<3>(observation, options_.rssi, options_.gps_noise_std_m, rssi_screen_, rejected_measurements_,
                   predict_only_steps_, [this](const auto* model, const auto* z) { advance(model, z); });
 }
 
@@ -163,6 +165,7 @@ SwitchingEstimatorSummary RandomSwitchingEstimator::summary() const {
   s.predict_only_steps = predict_only_steps_;
   s.branch_steps = branch_steps_;
   s.rejected_measurements = rejected_measurements_;
+  s.screened_rssi = rssi_screen_.screened();
   s.ukf = ukf_.summary();
   return s;
 }

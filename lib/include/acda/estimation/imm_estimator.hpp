@@ -49,6 +49,7 @@ struct ImmSummary {
   long steps = 0;
   long predict_only_steps = 0;
   long rejected_measurements = 0;
+  long screened_rssi = 0;  ///< RSSI values dropped by the outlier screen (rssi_screen.hpp)
   std::array<double, 2> mean_model_probability{0.0, 0.0};  ///< CV, CT, averaged over steps
   UkfSummary ukf;
   std::string report() const;
@@ -84,6 +85,7 @@ class ImmEstimator final : public RemoteEstimator {
   Gaussian<5> combined_;
   std::array<double, 2> probability_sum_{0.0, 0.0};
   long steps_ = 0, predict_only_steps_ = 0, rejected_measurements_ = 0;
+  RssiScreen rssi_screen_{options_.rssi.screen};
 };
 
 }  // namespace acda::estimation

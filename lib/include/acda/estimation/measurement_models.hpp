@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "acda/estimation/innovation_gate.hpp"
+#include "acda/estimation/rssi_screen.hpp"
 #include "acda/estimation/state_space.hpp"
 #include "acda/model/link.hpp"
 
@@ -27,6 +28,8 @@ struct RssiModel {
   model::AntennaInEnvironment local_antenna;
   model::AntennaInEnvironment remote_antenna;
   double noise_std_db = 2.0;
+  /// The outlier screen of the RSSI stream (rssi_screen.hpp).
+  RssiScreenOptions screen;
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix) const;
 };

@@ -65,6 +65,7 @@ struct ParticleFilterSummary {
   long steps = 0;
   long predict_only_steps = 0;     ///< no usable measurement
   long rejected_measurements = 0;  ///< non-finite GPS/RSSI values dropped
+  long screened_rssi = 0;          ///< RSSI values dropped by the outlier screen (rssi_screen.hpp)
   long resamples = 0;
   /// Updates where no particle of non-zero weight had a non-zero likelihood (all zero, or NaN predictions):
   /// the measurement was ignored and the weights kept. Weights are combined in logs, so no update underflows.
@@ -121,6 +122,7 @@ class ParticleFilter final : public RemoteEstimator {
   Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Identity();
   ParticleFilterSummary summary_;
   InnovationGate gate_{options_.gate};
+  RssiScreen rssi_screen_{options_.rssi.screen};
 };
 
 }  // namespace acda::estimation

@@ -55,13 +55,14 @@ std::vector<model::UavState> estimate_track(RemoteEstimator& estimator, const mo
 /// One step of an estimator on state size N: calls `advance(&model, &z)` with the GPS, RSSI or fused model
 /// the observation calls for, or `advance(nullptr, nullptr)` (typed as the GPS model) when no usable
 /// measurement is left, counted in `predict_only`. Non-finite GPS or RSSI values are dropped and counted in
-/// `rejected`.
+/// `rejected`; finite RSSI values go through `screen` (rssi_screen.hpp), which counts those it drops.
 template <int N, class Advance>
 void advance_with(const RemoteObservation& observation, const RssiModel& rssi, double gps_noise_std_m,
-                  long& rejected, long& predict_only, Advance&& advance) {
+                  RssiScreen& screen, long& rejected, long& predict_only, Advance&& advance) {
   const bool gps = observation.gps_m.has_value() && observation.gps_m->allFinite();
-  const bool rssi_usable = observation.rssi_dbm.has_value() && std::isfinite(*observation.rssi_dbm);
-  rejected += (observation.gps_m && !gps ? 1 : 0) + (observation.rssi_dbm && !rssi_usable ? 1 : 0);
+  const bool rssi_finite = observation.rssi_dbm.has_value() && std::isfinite(*observation.rssi_dbm);
+  rejected += (observation.gps_m && !gps ? 1 : 0) + (observation.rssi_dbm && !rssi_finite ? 1 : 0);
+  const bool rssi_usable = rssi_finite && screen.admit(*observation.rssi_dbm);
   const GpsMeasurement<N> gps_model{gps_noise_std_m};
   const RssiMeasurement<N> rssi_model{&rssi, observation.geometry};
   if (gps && rssi_usable) {

@@ -61,6 +61,7 @@ struct SwitchingEstimatorSummary {
   long predict_only_steps = 0;     ///< no usable measurement
   long branch_steps = 0;           ///< UKF steps over all branches
   long rejected_measurements = 0;  ///< non-finite GPS/RSSI values dropped
+  long screened_rssi = 0;          ///< RSSI values dropped by the outlier screen (rssi_screen.hpp)
   UkfSummary ukf;
   std::string report() const;
 };
@@ -104,6 +105,7 @@ class RandomSwitchingEstimator final : public RemoteEstimator {
   std::vector<Gaussian<3>> switched_branches_;
   Eigen::VectorXd switched_log_likelihood_;
   long steps_ = 0, predict_only_steps_ = 0, branch_steps_ = 0, rejected_measurements_ = 0;
+  RssiScreen rssi_screen_{options_.rssi.screen};
 };
 
 }  // namespace acda::estimation
