@@ -88,6 +88,9 @@ nlohmann::json summary_json(const sim::LongFlightHealth& health, const LongFligh
                           {"max_covariance_eigenvalue", e.max_eigenvalue},
                           {"covariance_repairs", e.covariance_repairs},
                           {"covariance_resets", e.covariance_resets},
+                          {"gated_measurements", e.gated_measurements},
+                          {"gate_recoveries", e.gate_recoveries},
+                          {"screened_rssi", e.screened_rssi},
                           {"mean_error_m", e.mean_error_m}});
   return {{"seed", health.seed},
           {"hours", options.hours},

@@ -42,6 +42,8 @@ TEST(LongFlightCommand, OneHourFlightHasNoNanAndPositiveDefiniteCovariances) {
   for (const auto& estimator : summary["estimators"]) {
     EXPECT_EQ(estimator["steps"], 3600);
     EXPECT_GT(estimator["min_covariance_eigenvalue"].get<double>(), 0.0);
+    for (const char* count : {"gated_measurements", "gate_recoveries", "screened_rssi"})
+      EXPECT_GE(estimator.at(count).get<long>(), 0) << count;  // present, and a count
   }
 
   const CsvTable steps = read_csv(read_text(sandbox.work() / "out/estimator_steps.csv"));

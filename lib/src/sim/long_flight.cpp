@@ -11,6 +11,7 @@
 #include "acda/control/learned_controller.hpp"
 #include "acda/error.hpp"
 #include "acda/estimation/imm_estimator.hpp"
+#include "acda/estimation/particle_filter.hpp"
 #include "acda/estimation/switching_estimator.hpp"
 
 namespace acda::sim {
@@ -74,15 +75,24 @@ ArmHealth fly_arm(const Scenario& scenario, const ExperimentArm& arm, std::uint6
   return health;
 }
 
-/// The UKF counts of the estimators that have a UKF inside.
-void add_ukf_counts(const estimation::RemoteEstimator& estimator, EstimatorHealth& health) {
+/// The estimator's own counts: the UKF's repairs, resets, gatings and recoveries, the RSSI values screened.
+void add_estimator_counts(const estimation::RemoteEstimator& estimator, EstimatorHealth& health) {
   estimation::UkfSummary ukf;
-  if (const auto* mpcm = dynamic_cast<const estimation::RandomSwitchingEstimator*>(&estimator))
+  if (const auto* mpcm = dynamic_cast<const estimation::RandomSwitchingEstimator*>(&estimator)) {
     ukf = mpcm->summary().ukf;
-  else if (const auto* imm = dynamic_cast<const estimation::ImmEstimator*>(&estimator))
+    health.screened_rssi = mpcm->summary().screened_rssi;
+  } else if (const auto* imm = dynamic_cast<const estimation::ImmEstimator*>(&estimator)) {
     ukf = imm->summary().ukf;
+    health.screened_rssi = imm->summary().screened_rssi;
+  } else if (const auto* pf = dynamic_cast<const estimation::ParticleFilter*>(&estimator)) {
+    ukf.gated_measurements = pf->summary().gated_measurements;
+    ukf.gate_recoveries = pf->summary().gate_recoveries;
+    health.screened_rssi = pf->summary().screened_rssi;
+  }
   health.covariance_repairs = ukf.covariance_repairs;
   health.covariance_resets = ukf.covariance_resets;
+  health.gated_measurements = ukf.gated_measurements;
+  health.gate_recoveries = ukf.gate_recoveries;
 }
 
 /// Counts one estimate into `health`.
@@ -122,7 +132,7 @@ EstimatorHealth run_estimator(const Scenario& scenario, const LongFlightOptions&
       observer(health, static_cast<int>(k), state, covariance);
   }
   health.mean_error_m = observations.empty() ? 0.0 : error_sum / static_cast<double>(observations.size());
-  add_ukf_counts(*estimator, health);
+  add_estimator_counts(*estimator, health);
   return health;
 }
 
@@ -172,10 +182,11 @@ std::string LongFlightHealth::report() const {
   for (const EstimatorHealth& e : estimators) {
     std::snprintf(line, sizeof line,
                   "%-36s %-5s %8ld steps %6ld non-finite %6ld not PD  eigenvalues [%.3g, %.3g]  "
-                  "repairs %ld resets %ld  error %.3f m\n",
+                  "repairs %ld resets %ld  gated %ld recoveries %ld screened %ld  error %.3f m\n",
                   e.key.estimator.c_str(), mode_label(e.key).c_str(), e.steps, e.non_finite_steps,
                   e.not_positive_definite_steps, e.min_eigenvalue, e.max_eigenvalue, e.covariance_repairs,
-                  e.covariance_resets, e.mean_error_m);
+                  e.covariance_resets, e.gated_measurements, e.gate_recoveries, e.screened_rssi,
+                  e.mean_error_m);
     out << line;
   }
   return out.str();

@@ -51,6 +51,8 @@ struct EstimatorHealth {
   double min_eigenvalue = std::numeric_limits<double>::infinity();  ///< over every step's covariance
   double max_eigenvalue = 0.0;
   long covariance_repairs = 0, covariance_resets = 0;  ///< the UKF's own counts (0 for filters without)
+  long gated_measurements = 0, gate_recoveries = 0;    ///< the innovation gate's (innovation_gate.hpp)
+  long screened_rssi = 0;                              ///< RSSI values the outlier screen dropped
   double mean_error_m = 0.0;                           ///< over steps 1..K-1
 };
 
