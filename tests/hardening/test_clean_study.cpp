@@ -1,10 +1,9 @@
 // The innovation gate on clean data (issue 7), over the realisations of the default estimation study. A
 // consistent filter (its predicted spread that of its errors) given correct measurements gates none: with
-// the gate at probability 1e-12 per part, P(any false gating over these runs) < 1e-8. Two kinds of filter are
-// not consistent, and do gate correct values, each time the ones their overconfident belief cannot explain:
-// the MPCM-UKF with the paper's eq. (24) mixture (it omits the spread of the branch means), and every filter
-// in the RSSI-only mode once it has lost the remote (Table I: errors of tens of metres against a predicted
-// spread of a few). Their counts are recorded, not asserted; their effect on Table I is in the README. The
+// the gate at probability 1e-12 per part, P(any false gating over these runs) < 1e-8. The MPCM-UKF with the
+// paper's eq. (24) mixture is not consistent (it omits the spread of the branch means) and does gate some
+// correct values, those its overconfident belief cannot explain (1 fused and 3 RSSI-only over these seeds
+// when written); its counts are recorded, not asserted. Every other row, RSSI-only included, gates none. The
 // RSSI outlier screen needs no belief: it drops no value of any row.
 #include <gtest/gtest.h>
 
@@ -18,7 +17,7 @@ namespace acda::hardening {
 namespace {
 
 bool consistent(const sim::EstimationRowKey& row) {
-  return row.estimator != "mpcm-ukf paper" && row.mode != estimation::MeasurementMode::kRssi;
+  return row.estimator != "mpcm-ukf paper";
 }
 
 TEST(CleanStudy, NoConsistentEstimatorGatesACorrectMeasurement) {
