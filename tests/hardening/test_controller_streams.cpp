@@ -106,10 +106,12 @@ TEST(ControllerStreams, LearnedControllerGatesTheGpsJumpOfItsRemoteEstimate) {
     fused->command(bad_input_at(k));
   // Step 10's remote fix 5 km off: gated in the learning phase's GPS update, never the estimate.
   EXPECT_GE(fused->remote_estimator().summary().ukf.gated_measurements, 1);
-  for (const LearnedControlStep& step : fused->trace())
-    if (step.initialized && step.step < 28)
+  for (const LearnedControlStep& step : fused->trace()) {
+    if (step.initialized && step.step < 28) {
       EXPECT_LT((step.remote_estimate.head<2>() - input_at(step.step).remote_gps_m.value()).norm(), 20.0)
           << "step " << step.step;
+    }
+  }
 }
 
 TEST(ControllerStreams, DuplicatedAndOutOfOrderTimesAreHeldAndCounted) {

@@ -58,7 +58,8 @@ bool learned_step_finite(const control::LearnedControlStep& t) {
 
 ArmHealth fly_arm(const Scenario& scenario, const ExperimentArm& arm, std::uint64_t seed) {
   const RealizationRun run = run_realization(scenario, arm, seed);
-  ArmHealth health{arm.name};
+  ArmHealth health;
+  health.arm = arm.name;
   const std::vector<StepRecord>& steps = run.realization.steps;
   health.steps = static_cast<long>(steps.size());
   std::array<const control::LearnedController*, kUavCount> learned{};
