@@ -15,6 +15,7 @@
 // itself; a filter that has diverged (overconfident and far off) would gate every measurement for ever. So
 // once `recovery_after` consecutive updates have each had a part gated, the next one that would be is used
 // whole instead (a recovery, counted), the filter inflating its prior first (ukf.hpp).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
