@@ -196,5 +196,19 @@ TEST(IntentionEstimator, AGapSpansNoDisplacementAndEndsNoManeuver) {
   EXPECT_NEAR(estimator.smoothed_position()->x(), 12.0 * 298, 1e-9);  // mean of steps 297..299
 }
 
+TEST(IntentionEstimator, GpsJumpsAreDroppedAsGapsAndCounted) {
+  // Straight flight at 12 m/s; three fixes 5 km off. Each is dropped like a missing step: the speed stays
+  // the flight's, no maneuver is split.
+  IntentionEstimator estimator(1.0);
+  for (int k = 0; k < 100; ++k)
+    estimator.add_position(k == 20 || k == 40 || k == 60 ? Eigen::Vector2d(12.0 * k + 5000.0, 5.0)
+                                                         : Eigen::Vector2d(12.0 * k, 5.0));
+  const IntentionEstimate e = estimator.estimate();
+  EXPECT_EQ(e.implausible_samples, 3);
+  EXPECT_NEAR(e.speed_mean_mps, 12.0, 1e-9);
+  EXPECT_NEAR(e.speed_variance, 0.0, 1e-9);
+  EXPECT_TRUE(estimator.detected_switch_steps().empty());
+}
+
 }  // namespace
 }  // namespace acda::estimation

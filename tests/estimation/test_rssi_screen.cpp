@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "acda/error.hpp"
+#include "../support/rejected_field.hpp"
 #include "acda/estimation/rssi_screen.hpp"
 
 namespace acda::estimation {
@@ -54,12 +54,7 @@ TEST(RssiScreen, ResetForgetsTheValuesButNotTheCount) {
 }
 
 std::string field_rejected(const RssiScreenOptions& options) {
-  try {
-    options.validate("rssi.screen.");
-  } catch (const InvalidArgument& e) {
-    return e.field();
-  }
-  return "";
+  return testing_support::rejected_field([&] { options.validate("rssi.screen."); });
 }
 
 TEST(RssiScreen, OptionsOutOfRangeNameTheirField) {

@@ -4,19 +4,14 @@
 #include <cmath>
 #include <string>
 
-#include "acda/error.hpp"
+#include "../support/rejected_field.hpp"
 #include "acda/estimation/innovation_gate.hpp"
 
 namespace acda::estimation {
 namespace {
 
 std::string field_rejected(const GateOptions& options) {
-  try {
-    options.validate("ukf.gate.");
-  } catch (const InvalidArgument& e) {
-    return e.field();
-  }
-  return "";
+  return testing_support::rejected_field([&] { options.validate("ukf.gate."); });
 }
 
 TEST(InnovationGate, OptionsOutOfRangeNameTheirField) {

@@ -11,6 +11,11 @@ double rate_towards(double target_heading_rad, double heading_rad, double uav_tu
   return model::angle_difference(target_heading_rad, heading_rad) / step_s - uav_turn_rate_radps;
 }
 
+double hold_world_heading_rate(const ControllerInput& input) {
+  const double turn_rate = input.own_maneuver.turn_rate_radps();
+  return std::isfinite(turn_rate) ? -turn_rate : 0.0;
+}
+
 double OracleController::command(const ControllerInput& input) {
   const model::UavState own_next =
       model::step_smooth_turn(input.own_true_state, input.own_maneuver, input.step_s);
@@ -18,12 +23,12 @@ double OracleController::command(const ControllerInput& input) {
       model::step_smooth_turn(input.remote_true_state, input.remote_true_maneuver, input.step_s);
   const double gamma_next =
       model::optimal_antenna_heading(own_next.head<2>(), remote_next.head<2>(), environment_shift_rad_);
-  const double turn_rate = input.own_maneuver.turn_rate_radps();
-  const double rate = rate_towards(gamma_next, input.antenna_heading_rad, turn_rate, input.step_s);
+  const double rate =
+      rate_towards(gamma_next, input.antenna_heading_rad, input.own_maneuver.turn_rate_radps(), input.step_s);
   if (std::isfinite(rate))
     return rate;
   ++non_finite_inputs_;
-  return std::isfinite(turn_rate) ? -turn_rate : 0.0;  // keep the world heading
+  return hold_world_heading_rate(input);
 }
 
 }  // namespace acda::control

@@ -146,8 +146,7 @@ estimation::RemoteObservation LearnedController::observation(const std::optional
 
 double LearnedController::hold(const ControllerInput& input, LearnedControlStep& record) {
   ++totals_.held_steps;
-  const double turn_rate = input.own_maneuver.turn_rate_radps();
-  record.commanded_rate_radps = std::isfinite(turn_rate) ? -turn_rate : 0.0;
+  record.commanded_rate_radps = hold_world_heading_rate(input);
   previous_rate_radps_ = 0.0;
   trace_.push_back(record);
   return record.commanded_rate_radps;

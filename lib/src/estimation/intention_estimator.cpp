@@ -31,10 +31,9 @@ model::MobilityModel IntentionEstimate::to_mobility_model() const {
 }
 
 IntentionEstimator::IntentionEstimator(double step_s, IntentionOptions options)
-    : step_s_(step_s), options_(options) {
-  require_positive("step_s", step_s);
-  options_.validate();
-}
+    : step_s_((require_positive("step_s", step_s), step_s)),
+      options_((options.validate(), options)),
+      jump_check_({.max_speed_mps = options_.max_speed_mps, .step_s = step_s_}, "intention.") {}
 
 std::optional<Eigen::Vector2d> IntentionEstimator::push_position(const Eigen::Vector2d& position_m) {
   position_window_.push_back(position_m);
@@ -51,17 +50,10 @@ std::optional<Eigen::Vector2d> IntentionEstimator::push_position(const Eigen::Ve
 }
 
 bool IntentionEstimator::refused(const Eigen::Vector2d& position_m, bool finite) {
-  ++steps_since_accepted_;
   if (!finite) {
     ++rejected_;
-  } else if (last_accepted_m_ && refused_in_a_row_ < kImplausibleRecoveryAfter &&
-             (position_m - *last_accepted_m_).norm() >
-                 options_.max_speed_mps * step_s_ * steps_since_accepted_) {
-    ++implausible_;
-    ++refused_in_a_row_;
-  } else {
-    last_accepted_m_ = position_m;
-    steps_since_accepted_ = refused_in_a_row_ = 0;
+    jump_check_.skip();
+  } else if (jump_check_.accept(position_m)) {
     return false;
   }
   drop_step();
@@ -98,7 +90,7 @@ void IntentionEstimator::add_position(const Eigen::Vector2d& position_m) {
 
 void IntentionEstimator::add_missing() {
   ++missing_;
-  ++steps_since_accepted_;
+  jump_check_.skip();
   drop_step();
 }
 
@@ -182,7 +174,7 @@ IntentionEstimate IntentionEstimator::estimate() const {
   e.completed_maneuvers = completed_maneuvers_;
   e.rejected_samples = rejected_;
   e.missing_steps = missing_;
-  e.implausible_samples = implausible_;
+  e.implausible_samples = jump_check_.refused();
   if (completed_maneuvers_ > 0 && completed_duration_s_ > 0.0) {
     e.switch_rate_per_s = static_cast<double>(completed_maneuvers_) / completed_duration_s_;  // eq. (34)
     e.mean_duration_s = 1.0 / e.switch_rate_per_s;

@@ -43,6 +43,9 @@ class AntennaController {
 /// The motor rate that brings an antenna at `heading_rad` onto `target_heading_rad` one step later while its
 /// UAV turns at `uav_turn_rate_radps`: eq. (8) solved for omega' (before the motor limit).
 double rate_towards(double target_heading_rad, double heading_rad, double uav_turn_rate_radps, double step_s);
+/// The rate that keeps the antenna's world heading while its UAV turns (eq. 8): minus the UAV's turn rate, or
+/// 0 when that is not finite. What a controller commands when it has nothing to aim with.
+double hold_world_heading_rate(const ControllerInput& input);
 
 /// Keeps the antenna's rate at zero: its heading then turns with the UAV (eq. 8).
 class HoldHeadingController final : public AntennaController {

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "acda/estimation/position_jump_check.hpp"
 #include "acda/estimation/running_moments.hpp"
 #include "acda/model/mobility.hpp"
 
@@ -26,9 +27,9 @@ struct IntentionOptions {
   double min_speed_mps = 0.5;
   /// A position farther from the last accepted one than this speed allows over the steps since (> 0; it
   /// includes the margin for noise) is a GPS jump, not a flight: it is dropped as a gap of one step and
-  /// counted, so that it neither enters the speed statistics nor splits maneuvers. After
-  /// `kImplausibleRecoveryAfter` in a row the next position is accepted whatever its distance. 100 m/s: far
-  /// above the study's UAVs (10-15 m/s) and 1 m GPS, far below a jump of kilometres.
+  /// counted, so that it neither enters the speed statistics nor splits maneuvers (position_jump_check.hpp:
+  /// after 5 in a row the next position is accepted whatever its distance). 100 m/s: far above the study's
+  /// UAVs (10-15 m/s) and 1 m GPS, far below a jump of kilometres.
   double max_speed_mps = 100.0;
   /// Throws acda::InvalidArgument naming the field.
   void validate() const;
@@ -64,7 +65,6 @@ struct IntentionEstimate {
 
 class IntentionEstimator {
  public:
-  static constexpr int kImplausibleRecoveryAfter = 5;
   IntentionEstimator(double step_s, IntentionOptions options = {});
 
   /// Adds the estimated state at the next step (heading as estimated).
@@ -101,11 +101,7 @@ class IntentionEstimator {
   int steps_seen_ = 0;
   std::int64_t rejected_ = 0;
   std::int64_t missing_ = 0;
-  std::int64_t implausible_ = 0;
-  // The jump check on the raw inputs: the last accepted position, the steps since, the refusals in a row.
-  std::optional<Eigen::Vector2d> last_accepted_m_;
-  int steps_since_accepted_ = 0;
-  int refused_in_a_row_ = 0;
+  PositionJumpCheck jump_check_;  ///< on the raw inputs
   std::deque<Eigen::Vector2d> position_window_;
   std::deque<double> heading_window_;
   std::optional<Eigen::Vector2d> previous_position_;
