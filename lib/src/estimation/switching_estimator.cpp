@@ -124,11 +124,13 @@ void RandomSwitchingEstimator::advance(const Model* model, const Vector<Model::k
       switched_branches_[static_cast<std::size_t>(j)] =
           predict({new_maneuvers_.points(0, j), new_maneuvers_.points(1, j)});
   // The measurement update of every branch, gated together: log_likelihood[0] is the unchanged branch's.
-  std::vector<Gaussian<3>*> branches{&unchanged};
+  std::vector<Gaussian<3>*>& branches = branch_pointers_;  // a member: its capacity is kept
+  branches.assign(1, &unchanged);
   if (switching)
     for (Gaussian<3>& branch : switched_branches_)
       branches.push_back(&branch);
-  Eigen::VectorXd log_likelihood = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(branches.size()));
+  Eigen::VectorXd& log_likelihood = branch_log_likelihood_;
+  log_likelihood.setZero(static_cast<Eigen::Index>(branches.size()));
   if (model != nullptr)
     ukf_.correct_together(std::span<Gaussian<3>* const>(branches), *model, *z,
                           std::span<double>(log_likelihood.data(), branches.size()));

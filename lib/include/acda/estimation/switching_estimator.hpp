@@ -103,6 +103,9 @@ class RandomSwitchingEstimator final : public RemoteEstimator {
   std::optional<model::Maneuver> given_maneuver_;
   model::Maneuver previous_maneuver_;
   std::vector<Gaussian<3>> switched_branches_;
+  // Scratch of advance(), kept to reuse their storage: every branch (unchanged first) and its likelihood.
+  std::vector<Gaussian<3>*> branch_pointers_;
+  Eigen::VectorXd branch_log_likelihood_;
   Eigen::VectorXd switched_log_likelihood_;
   long steps_ = 0, predict_only_steps_ = 0, branch_steps_ = 0, rejected_measurements_ = 0;
   RssiScreen rssi_screen_{options_.rssi.screen};

@@ -184,8 +184,9 @@ class UnscentedKalmanFilter {
   void correct_together(std::span<Gaussian<N>* const> hypotheses, const Model& model,
                         const Vector<Model::kSize>& z, std::span<double> log_likelihoods) {
     constexpr int M = Model::kSize;
-    std::vector<MeasurementPrediction<M>> predictions;
-    predictions.reserve(hypotheses.size());
+    // Reused from update to update (the switching estimator calls this every step): no allocation per call.
+    thread_local std::vector<MeasurementPrediction<M>> predictions;
+    predictions.clear();
     for (Gaussian<N>* hypothesis : hypotheses)
       predictions.push_back(predict_measurement(*hypothesis, model, z));
     const GateDecision<M> decision = gate<M>(predictions, gate_parts_of(model));
