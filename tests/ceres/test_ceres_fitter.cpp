@@ -8,6 +8,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
 
+#include "../support/rejected_field.hpp"
 #include "acda/error.hpp"
 #include "acda/learning/synthetic_samples.hpp"
 #include "acda/solvers/ceres/ceres_fitter.hpp"
@@ -235,12 +236,7 @@ TEST(CeresFitter, GainMinPriorTightensAPoorlyIdentifiedGainMin) {
 TEST(CeresFitter, OptionsAreValidatedNamingTheField) {
   CeresFitterOptions options;
   options.window_length = 2;
-  try {
-    CeresFitter fitter(options);
-    FAIL();
-  } catch (const InvalidArgument& error) {
-    EXPECT_EQ(error.field(), "window_length");
-  }
+  EXPECT_EQ(testing_support::rejected_field([&] { CeresFitter fitter(options); }), "window_length");
   options = {};
   options.loss_scale_db = 0.0;
   EXPECT_THROW(CeresFitter{options}, InvalidArgument);

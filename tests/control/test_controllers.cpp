@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../support/straight_flight_input.hpp"
 #include "acda/control/golden_section_optimizer.hpp"
 #include "acda/control/gps_alignment_controller.hpp"
 #include "acda/control/learned_controller.hpp"
@@ -27,14 +28,7 @@ class KeepGuessFitter final : public learning::EnvironmentFitter {
 };
 
 ControllerInput input_at(int k) {
-  ControllerInput in;
-  in.step = k;
-  in.time_s = k;
-  in.own_gps_m = Eigen::Vector2d(12.0 * k, 0.0);
-  in.remote_gps_m = Eigen::Vector2d(40.0 + 12.0 * k, 5.0);
-  in.rssi_measured_dbm = -40.0;
-  in.own_maneuver = {12.0, 0.0};
-  in.antenna_heading_rad = 0.1;
+  ControllerInput in = testing_support::straight_flight_input(k, -40.0);
   // Truth fields deliberately absurd: a decentralised controller must not read them.
   in.own_true_state = model::UavState::Constant(kNaN);
   in.remote_true_state = model::UavState::Constant(kNaN);

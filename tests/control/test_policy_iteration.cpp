@@ -2,6 +2,7 @@
 // function.
 #include <gtest/gtest.h>
 
+#include "../support/rejected_field.hpp"
 #include "acda/control/dense_grid_optimizer.hpp"
 #include "acda/control/golden_section_optimizer.hpp"
 #include "acda/control/policy_iteration.hpp"
@@ -64,12 +65,8 @@ TEST(PolicyIteration, StopsAtTheCapAndSaysSo) {
 TEST(PolicyIteration, OptionsAreValidatedNamingTheField) {
   PolicyIterationOptions options;
   options.max_iterations = 0;
-  try {
-    options.validate("policy_iteration.");
-    FAIL();
-  } catch (const InvalidArgument& e) {
-    EXPECT_EQ(e.field(), "policy_iteration.max_iterations");
-  }
+  EXPECT_EQ(testing_support::rejected_field([&] { options.validate("policy_iteration."); }),
+            "policy_iteration.max_iterations");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "../support/rejected_field.hpp"
 #include "acda/error.hpp"
 #include "acda/estimation/measurement_models.hpp"
 #include "acda/estimation/smooth_turn_process.hpp"
@@ -83,12 +84,8 @@ TEST(UkfRobustness, ProcessReturningNanKeepsThePriorAndCounts) {
 TEST(UkfRobustness, OptionsOutOfRangeNameTheField) {
   UkfOptions options;
   options.covariance_floor = -1.0;
-  try {
-    UnscentedKalmanFilter<3> filter(options);
-    FAIL() << "no exception";
-  } catch (const InvalidArgument& error) {
-    EXPECT_EQ(error.field(), "ukf.covariance_floor");
-  }
+  EXPECT_EQ(testing_support::rejected_field([&] { UnscentedKalmanFilter<3> filter(options); }),
+            "ukf.covariance_floor");
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "../support/straight_flight_input.hpp"
 #include "acda/control/antenna_controller.hpp"
 #include "acda/control/golden_section_optimizer.hpp"
 #include "acda/control/gps_alignment_controller.hpp"
@@ -22,14 +23,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// A clean input of two UAVs flying +x, 40 m apart (truth filled in for the oracle).
 ControllerInput input_at(int k) {
-  ControllerInput in;
-  in.step = k;
-  in.time_s = k;
-  in.own_gps_m = Eigen::Vector2d(12.0 * k, 0.0);
-  in.remote_gps_m = Eigen::Vector2d(40.0 + 12.0 * k, 5.0);
-  in.rssi_measured_dbm = -45.0;
-  in.own_maneuver = {12.0, 0.0};
-  in.antenna_heading_rad = 0.1;
+  ControllerInput in = testing_support::straight_flight_input(k, -45.0);
   in.own_true_state = model::UavState(12.0 * k, 0.0, 0.0);
   in.remote_true_state = model::UavState(40.0 + 12.0 * k, 5.0, 0.0);
   in.remote_true_maneuver = {12.0, 0.0};

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/rejected_field.hpp"
 #include "acda/error.hpp"
 #include "acda/learning/rssi_model.hpp"
 #include "acda/learning/synthetic_samples.hpp"
@@ -106,12 +107,7 @@ TEST(ParameterBounds, ClampAndValidate) {
   EXPECT_NEAR(bounds.environment_shift_limit_rad, 20.0 * model::kPi / 180.0, 1e-15);
   ParameterBounds bad;
   bad.gain_min_upper_dbi = 5.0;  // would allow G_min > G_max
-  try {
-    bad.validate("bounds.");
-    FAIL();
-  } catch (const InvalidArgument& error) {
-    EXPECT_EQ(error.field(), "bounds.gain_min_upper_dbi");
-  }
+  EXPECT_EQ(testing_support::rejected_field([&] { bad.validate("bounds."); }), "bounds.gain_min_upper_dbi");
 }
 
 TEST(RssiSample, NonFiniteNumbersAreFound) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/rejected_field.hpp"
 #include "acda/error.hpp"
 
 namespace acda::model {
@@ -54,12 +55,8 @@ TEST(Gps, RejectsNonPositiveNoiseAndInvertedWindows) {
   EXPECT_THROW(gps.validate("uav1.gps."), InvalidArgument);
   gps = GpsModel{};
   gps.denied_windows = {{5.0, 2.0}};
-  try {
-    gps.validate("uav1.gps.");
-    FAIL();
-  } catch (const InvalidArgument& e) {
-    EXPECT_EQ(e.field(), "uav1.gps.denied_windows[0]");
-  }
+  EXPECT_EQ(testing_support::rejected_field([&] { gps.validate("uav1.gps."); }),
+            "uav1.gps.denied_windows[0]");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/rejected_field.hpp"
 #include "acda/error.hpp"
 #include "acda/model/angles.hpp"
 
@@ -159,12 +160,8 @@ TEST(StepSmoothTurn, HeadingWrapsAcrossPiWithoutAJump) {
 TEST(MobilityModel, RejectsBadValuesNamingTheField) {
   MobilityModel model;
   model.speed_min_mps = 16.0;
-  try {
-    model.validate("uav2.mobility.");
-    FAIL() << "speed_min > speed_max accepted";
-  } catch (const InvalidArgument& e) {
-    EXPECT_EQ(e.field(), "uav2.mobility.speed_min_mps");
-  }
+  EXPECT_EQ(testing_support::rejected_field([&] { model.validate("uav2.mobility."); }),
+            "uav2.mobility.speed_min_mps");
   model = MobilityModel{};
   model.speed_max_mps = -1.0;
   EXPECT_THROW(model.validate(""), InvalidArgument);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Cholesky>
 
+#include "../support/rejected_field.hpp"
 #include "acda/error.hpp"
 #include "acda/learning/synthetic_samples.hpp"
 #include "acda/solvers/newton/newton_fitter.hpp"
@@ -159,12 +160,8 @@ TEST(NewtonFitter, NonFiniteSamplesAreRejected) {
 TEST(NewtonFitter, OptionsAreValidatedNamingTheField) {
   NewtonFitterOptions options;
   options.min_reciprocal_condition = 2.0;
-  try {
-    NewtonFitter fitter(options);
-    FAIL();
-  } catch (const InvalidArgument& error) {
-    EXPECT_EQ(error.field(), "min_reciprocal_condition");
-  }
+  EXPECT_EQ(testing_support::rejected_field([&] { NewtonFitter fitter(options); }),
+            "min_reciprocal_condition");
   options = {};
   options.setup.bounds.environment_shift_limit_rad = -1.0;
   EXPECT_THROW(NewtonFitter{options}, InvalidArgument);

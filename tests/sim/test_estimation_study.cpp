@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "../support/rejected_field.hpp"
 #include "acda/error.hpp"
 #include "acda/sim/estimation_study.hpp"
 
@@ -96,12 +97,7 @@ TEST(EstimationStudy, ARealisationDependsOnItsSeedAlone) {
 
 TEST(EstimationStudy, RejectsOptionsNamingTheField) {
   const auto field_of = [](const EstimationStudyOptions& options) {
-    try {
-      options.validate();
-    } catch (const InvalidArgument& e) {
-      return e.field();
-    }
-    return std::string();
+    return testing_support::rejected_field([&] { options.validate(); });
   };
   EstimationStudyOptions options;
   options.realizations = 0;

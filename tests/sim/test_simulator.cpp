@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/rejected_field.hpp"
 #include "acda/error.hpp"
 #include "acda/model/angles.hpp"
 
@@ -127,12 +128,7 @@ TEST(Scenario, RejectsOutOfRangeValuesNamingTheField) {
   for (const Case& c : cases) {
     Scenario scenario;
     c.spoil(scenario);
-    try {
-      scenario.validate();
-      ADD_FAILURE() << c.field << ": accepted";
-    } catch (const InvalidArgument& e) {
-      EXPECT_EQ(e.field(), c.field);
-    }
+    EXPECT_EQ(testing_support::rejected_field([&] { scenario.validate(); }), c.field);
   }
 }
 

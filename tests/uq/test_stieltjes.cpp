@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/rejected_field.hpp"
 #include "acda/error.hpp"
 #include "acda/uq/distributions.hpp"
 #include "acda/uq/gauss_rule.hpp"
@@ -101,12 +102,7 @@ TEST(DiscretisedStieltjes, StopsAtTheRoundingFloorAndSaysSo) {
 TEST(DiscretisedStieltjes, OptionsAreValidatedNamingTheField) {
   StieltjesOptions bad;
   bad.nodes_per_panel = 1;
-  try {
-    bad.validate();
-    FAIL();
-  } catch (const InvalidArgument& e) {
-    EXPECT_EQ(e.field(), "stieltjes.nodes_per_panel");
-  }
+  EXPECT_EQ(testing_support::rejected_field([&] { bad.validate(); }), "stieltjes.nodes_per_panel");
 }
 
 }  // namespace
