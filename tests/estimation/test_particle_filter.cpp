@@ -1,6 +1,6 @@
 // The bootstrap particle filter: as good as the UKF where the UKF is near-optimal (a known straight flight,
 // GPS); reproducible by seed; degenerate weights, underflow and NaN/Inf measurements recovered and counted;
-// a heading crossing +-pi tracked on the circle.
+// a heading crossing +-pi tracked on the circle; a cloud out of reach of the fixes regenerated around them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +13,7 @@
 #include "acda/estimation/particle_filter.hpp"
 #include "acda/model/angles.hpp"
 #include "acda/model/gps.hpp"
+#include "../support/rejected_field.hpp"
 #include "two_uav_data.hpp"
 
 namespace acda::estimation {
@@ -183,6 +184,7 @@ TEST(ParticleFilter, CombinesWeightsInLogsThroughExtremeFixes) {
   options.resample_threshold = 0.0;
   options.rssi = testing::default_rssi_model();
   options.gate.probability = 0.0;  // the fixes 10 km off must reach the weights, not stop at the gate
+  options.regeneration_distance_sigmas = 0.0;  // nor redraw the cloud around them
   ParticleFilter pf(options);
   pf.initialize(model::UavState(40.0, 0.0, 0.0), Eigen::Vector3d(25.0, 25.0, 0.01).asDiagonal());
   RemoteObservation observation;
@@ -196,6 +198,39 @@ TEST(ParticleFilter, CombinesWeightsInLogsThroughExtremeFixes) {
   EXPECT_EQ(summary.degenerate_updates, 0);
   EXPECT_NEAR(pf.weights().sum(), 1.0, 1e-12);
   EXPECT_TRUE(pf.state().allFinite());
+}
+
+// Started 300 m off the truth, the cloud cannot reach the fixes: the gate holds them 5 steps, its recovery
+// admits the 6th, and the cloud is drawn again around it, once; it then tracks as a filter started there.
+// With regeneration off the weights collapse onto the particle nearest the fix and stay about 300 m off.
+TEST(ParticleFilter, RegeneratesOnceAroundAFixOutOfItsReach) {
+  const model::Maneuver maneuver{12.5, 0.0};
+  const Flight flight = fly(model::UavState(40.0, 0.0, 0.5), maneuver, 60, 5);
+  const model::UavState wrong_start = flight.truth[0] + Eigen::Vector3d(300.0, 0.0, 0.0);
+  const auto late_error = [&](double regeneration_sigmas, long& regenerations) {
+    ParticleFilterOptions options = known_maneuver_options(maneuver, 2000);
+    options.regeneration_distance_sigmas = regeneration_sigmas;
+    ParticleFilter pf(options);
+    const auto track =
+        estimate_track(pf, wrong_start, kInitialCovariance, flight.observations, MeasurementMode::kGps);
+    regenerations = pf.summary().regenerations;
+    double sum = 0.0;
+    for (std::size_t k = 40; k < flight.truth.size(); ++k)
+      sum += (track[k] - flight.truth[k]).head<2>().norm();
+    return sum / static_cast<double>(flight.truth.size() - 40);
+  };
+  long regenerations = 0;
+  EXPECT_LT(late_error(6.0, regenerations), 1.5);  // 1 m GPS: a tracking filter's error is below 1.25 m
+  EXPECT_EQ(regenerations, 1);
+  EXPECT_GT(late_error(0.0, regenerations), 100.0);
+  EXPECT_EQ(regenerations, 0);
+}
+
+TEST(ParticleFilter, RejectsANegativeRegenerationDistance) {
+  ParticleFilterOptions options;
+  options.regeneration_distance_sigmas = -1.0;
+  EXPECT_EQ(testing_support::rejected_field([&] { ParticleFilter pf(options); }),
+            "particle_filter.regeneration_distance_sigmas");
 }
 
 // A steady turn of 0.2 rad/s crosses +-pi every ~31 s: the circular mean follows it without a jump (a

@@ -134,8 +134,8 @@ TEST_P(BadStream, RssiOutliersOfFiftyDecibelsAreGated) {
 }
 
 TEST_P(BadStream, LastingGpsOffsetIsFollowedAfterTheRecoveryCount) {
-  if (!uses_gps() || GetParam().estimator == "particle filter")
-    GTEST_SKIP() << "no GPS, or a particle filter (recovers without spreading its cloud: see its header)";
+  if (!uses_gps())
+    GTEST_SKIP() << "no GPS in this mode";
   const std::size_t from = kBadSteps.front();
   const EstimatorRun bad = run_with([from](Observations& o) {
     for (std::size_t k = from; k < o.size(); ++k)
@@ -191,19 +191,10 @@ INSTANTIATE_TEST_SUITE_P(Estimators, LongGap,
                                          Case{"mpcm-ukf moment-matched", MeasurementMode::kFused},
                                          Case{"imm", MeasurementMode::kGps},
                                          Case{"imm", MeasurementMode::kFused},
+                                         Case{"particle filter", MeasurementMode::kGps},
+                                         Case{"particle filter", MeasurementMode::kFused},
                                          Case{"raw gps", MeasurementMode::kGps}),
                          case_name);
-
-// The particle filter stays sound through the gap but does not re-converge within the minute after it: its
-// 10^4 particles, spread over kilometres by 10 minutes of prediction, leave few near the returning fixes,
-// and the survivors' copies share one speed and curvature (26.7 m against the clean run's 2.5 m when
-// measured). It is the accuracy ceiling of the 45-s study, not a filter for long gaps.
-TEST(LongGapParticleFilter, StaysSound) {
-  const EstimatorRun bad = run_estimator(long_flight(), "particle filter", MeasurementMode::kGps, remove_gap);
-  EXPECT_TRUE(bad.all_finite);
-  EXPECT_TRUE(bad.all_positive_definite);
-  EXPECT_GE(bad.counts.predict_only, static_cast<long>(kGapSteps));
-}
 
 }  // namespace
 }  // namespace acda::hardening

@@ -2,12 +2,14 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <boost/random/normal_distribution.hpp>
 #include <boost/random/uniform_01.hpp>
+#include <boost/random/uniform_real_distribution.hpp>
 
 #include "acda/estimation/maneuver_uncertainty.hpp"
 #include "acda/model/angles.hpp"
@@ -24,6 +26,7 @@ void ParticleFilterOptions::validate(const std::string& prefix) const {
   require_non_negative(prefix + "roughening.heading_std_rad", roughening.heading_std_rad);
   require_non_negative(prefix + "roughening.speed_std_mps", roughening.speed_std_mps);
   require_non_negative(prefix + "roughening.curvature_std_per_m", roughening.curvature_std_per_m);
+  require_non_negative(prefix + "regeneration_distance_sigmas", regeneration_distance_sigmas);
   require_positive(prefix + "gps_noise_std_m", gps_noise_std_m);
   rssi.validate(prefix + "rssi.");
   gate.validate(prefix + "gate.");
@@ -38,7 +41,7 @@ std::string ParticleFilterSummary::report() const {
       << "\ndegenerate updates (no finite likelihood, measurement ignored): " << degenerate_updates
       << "\nnon-finite likelihoods (particles weighted zero): " << nonfinite_likelihoods
       << "\ngated measurements (innovation gate): " << gated_measurements
-      << "\ngate recoveries: " << gate_recoveries
+      << "\ngate recoveries: " << gate_recoveries << "\nregenerations around a fix: " << regenerations
       << "\nminimum effective sample size: " << min_effective_sample_size << "\n";
   return out.str();
 }
@@ -172,13 +175,21 @@ void ParticleFilter::reweight(const Model& model, const Vector<Model::kSize>& z)
   // and likelihoods would neither underflow cleanly nor keep their ratios.
   const Eigen::ArrayXd log_weight = weights_.array().log() + log_likelihood_.array();
   const double log_top = log_weight.maxCoeff();
-  if (!std::isfinite(log_top)) {  // no particle of non-zero weight explains the measurement: keep the weights
-    ++summary_.degenerate_updates;
+  // The GPS rows (the first two of the GPS and fused models), when admitted: what a regeneration centres on.
+  std::optional<Eigen::Vector2d> fix;
+  if constexpr (kSize >= 2)
+    if (decision.admitted[0] && decision.admitted[1])
+      fix = z.template head<2>();
+  if (!std::isfinite(log_top)) {  // no particle of non-zero weight explains the measurement
+    if (!(fix && regenerate_if_unreachable(*fix, true)))
+      ++summary_.degenerate_updates;  // the weights are kept
     return;
   }
   const Eigen::ArrayXd updated = (log_weight - log_top).exp();
   const double total = updated.sum();
   weights_ = updated / total;
+  if (fix && regenerate_if_unreachable(*fix, false))
+    return;
   const double effective_sample_size = 1.0 / weights_.squaredNorm();
   summary_.min_effective_sample_size = std::min(summary_.min_effective_sample_size, effective_sample_size);
   resample_if_needed(effective_sample_size);
@@ -203,6 +214,26 @@ void ParticleFilter::resample_if_needed(double effective_sample_size) {
   particles_.swap(resampled_);
   weights_.setConstant(spacing);
   ++summary_.resamples;
+}
+
+bool ParticleFilter::regenerate_if_unreachable(const Eigen::Vector2d& fix, bool unexplained) {
+  const double sigmas = options_.regeneration_distance_sigmas;
+  if (!(sigmas > 0.0))
+    return false;
+  const Eigen::Vector2d updated_mean = particles_.topRows<2>() * weights_;
+  if (!unexplained && (updated_mean - fix).norm() <= sigmas * options_.gps_noise_std_m)
+    return false;
+  boost::random::normal_distribution<double> normal;
+  boost::random::uniform_real_distribution<double> heading(-model::kPi, model::kPi);
+  for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
+    const model::Maneuver maneuver = model::draw_maneuver(options_.mobility, rng_);
+    particles_.col(i) << fix.x() + options_.gps_noise_std_m * normal(rng_),
+        fix.y() + options_.gps_noise_std_m * normal(rng_), model::wrap_angle(heading(rng_)),
+        maneuver.speed_mps, maneuver.curvature_per_m;
+  }
+  weights_.setConstant(1.0 / static_cast<double>(particles_.cols()));
+  ++summary_.regenerations;
+  return true;
 }
 
 void ParticleFilter::step(const RemoteObservation& observation) {

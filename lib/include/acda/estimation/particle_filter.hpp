@@ -9,7 +9,9 @@
 //   - moves by the smooth turn of eq. (4) (plus the optional roughening below);
 //   - is weighted by the Gaussian likelihood N(z; h(x), R) of the same GPS / RSSI / fused models as the UKF
 //     (measurement_models.hpp), behind the same innovation gate (innovation_gate.hpp).
-// Roughening (below) is on by default. Systematic resampling when the effective sample size 1 / sum w^2 falls
+// Regeneration (below): when a GPS fix lands where the cloud cannot reach it (after a long gap, or a gate
+// recovery onto a lasting offset), the cloud is drawn again around the fix. Roughening (below) is on by
+// default. Systematic resampling when the effective sample size 1 / sum w^2 falls
 // below a fraction of the count. The estimate is the weighted mean, the heading by the circular mean; its
 // covariance uses wrapped heading residuals, plus the roughening's kernel (compute_estimate). All draws come
 // from the filter's own generator, re-seeded from the options at initialize, so a run depends on its options
@@ -48,12 +50,19 @@ struct ParticleFilterOptions {
     double speed_std_mps = 0.2;
     double curvature_std_per_m = 0.002;
   } roughening;
+  /// Regeneration: after an admitted GPS fix, when the fix is more than `distance_sigmas` GPS standard
+  /// deviations from the updated estimate, or no particle explains it, every particle is drawn again:
+  /// position ~ N(fix, gps_noise_std_m^2 I), heading uniform, maneuver from the pdfs (the filter's
+  /// initialisation around the fix, with the heading unknown). Without it, 10 minutes without fixes spread
+  /// 10^4 particles over kilometres and the few near the returning fixes, copied by resampling, kept one
+  /// speed and curvature: 26.7 m error in the minute after, against 2.5 m clean. 0: off.
+  double regeneration_distance_sigmas = 6.0;
   double gps_noise_std_m = 1.0;  ///< > 0
   RssiModel rssi;                ///< used when observations carry RSSI
   std::uint64_t seed = 1;
   /// The innovation gate, as the UKF's (innovation_gate.hpp), on the cloud's predicted measurement; a
-  /// recovery uses the measurement whole (the cloud is not spread: it follows a lasting offset at the pace
-  /// of its roughening).
+  /// recovery uses the measurement whole (the cloud is not spread; a fix on a lasting offset, out of its
+  /// reach, regenerates it there).
   GateOptions gate;
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix = "particle_filter.") const;
@@ -73,6 +82,7 @@ struct ParticleFilterSummary {
   long nonfinite_likelihoods = 0;          ///< particles whose likelihood was NaN (weighted zero)
   long gated_measurements = 0;             ///< GPS fixes / RSSI values beyond the gate: weights kept
   long gate_recoveries = 0;                ///< updates used whole after gate.recovery_after gated in a row
+  long regenerations = 0;                  ///< clouds drawn again around a fix they could not reach
   double min_effective_sample_size = 0.0;  ///< over the updates, before resampling
   std::string report() const;
 };
@@ -107,6 +117,9 @@ class ParticleFilter final : public RemoteEstimator {
   template <class Model>
   void reweight(const Model& model, const Vector<Model::kSize>& z);
   void resample_if_needed(double effective_sample_size);
+  /// Regenerates when `fix` is beyond options.regeneration_distance_sigmas of the estimate (or
+  /// `unexplained`).
+  bool regenerate_if_unreachable(const Eigen::Vector2d& fix, bool unexplained);
   void compute_estimate();
   void reset_summary();
 
