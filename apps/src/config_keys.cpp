@@ -87,6 +87,10 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       "dB, >= 0: ceres fitters (newton has none), sd of a prior on G_min at -10 dBi (the datasheet's 45 deg "
       "-3 dB beamwidth; 0: none)",
       [](ControlSettings& c) { return &c.gain_min_prior_sd_db; });
+  add("lobe_amplitude_rad",
+      "rad in [0, pi/2): sequential lobing of the antenna on control steps without GPS, uav1 + - + -, uav2 "
+      "+ + - - (0: off, the paper's policy)",
+      [](ControlSettings& c) { return &c.lobe_amplitude_rad; });
   add("covariance_mixing", "remote estimator, Step 5: paper (eq. 24) or moment-matched",
       [](ControlSettings& c) { return &c.covariance_mixing; });
   add("branch_weighting", "remote estimator: prior (the paper) or posterior branch weights",

@@ -37,6 +37,12 @@ struct ControlSettings {
   /// -10 instead of on its -40 bound, theta_env ends less biased; +0.16 +- 0.05 dB for learned-fused over
   /// 200 paired realisations (on top of with-gps); sd 1 or 6 dB does the same.
   double gain_min_prior_sd_db = 3.0;
+  /// Sequential lobing (control/lobing.hpp) on control steps without GPS, rad in [0, pi/2): UAV 1 + - + -,
+  /// UAV 2 + + - - (0: the paper's policy). Default 0.2: over 200 paired realisations learned-rssi gains
+  /// 1.75 +- 0.43 dB and still loses 2.04 +- 0.39 dB to GPS alignment (100 realisations after learning: 0.1 /
+  /// 0.15 / 0.2 / 0.25 / 0.3 rad lose -3.27 / -2.50 / -1.96 / -2.22 / -2.72 dB to GPS alignment, -4.85
+  /// without; one code on both UAVs: -3.68).
+  double lobe_amplitude_rad = 0.2;
   std::string covariance_mixing = "moment-matched";  ///< paper (eq. 24) or moment-matched
   std::string branch_weighting = "posterior";        ///< prior (the paper) or posterior
   int ceres_window = 20;                             ///< samples of the Ceres sliding window

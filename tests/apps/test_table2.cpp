@@ -53,8 +53,10 @@ TEST(TableTwo, LearnedFusionBeatsGpsAlignment) {
 }
 
 // A finding, asserted so that a change which alters it is noticed (issue 5 stays open on it): on our
-// defaults the RSSI-only controller does NOT beat GPS alignment (50 realisations, Ceres: -50.1 dBm / 0.34 rad
-// against -46.5 dBm / 0.26 rad; paired -3.6 +- 1.0 dB). Measured causes (issue 5):
+// defaults the RSSI-only controller does NOT beat GPS alignment (50 realisations, Ceres, lobing 0.2 rad:
+// -47.65 dBm / 0.263 rad against -46.49 dBm / 0.255 rad, paired -1.16 +- 0.62 dB; over 200 -2.04 +- 0.39).
+// The sequential lobing (control/lobing.hpp) gains 1.75 +- 0.43 dB (200 paired); what follows was measured
+// before it, without lobing (-50.1 dBm / 0.34 rad, paired -3.6 +- 1.0 dB). Measured causes (issue 5):
 // - Not the learning: with the true environment parameters it is no better (-50.6 dBm).
 // - Not the separation: starting 20 m or 100 m apart instead of 40 m loses as much (-3.8 dB both); nor the
 //   RSSI noise (0.5 dB: -3.0 dB). Bearing errors in rad of an ideal predictor shrink with distance, and the

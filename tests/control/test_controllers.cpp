@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "../support/straight_flight_input.hpp"
 #include "acda/control/golden_section_optimizer.hpp"
@@ -109,6 +110,41 @@ TEST(Controllers, KeepLearningWithGpsFeedsTheFitterOnControlStepsWithBothFixes) 
   EXPECT_EQ(samples_fed(estimation::MeasurementMode::kFused, false), 4);
   EXPECT_EQ(samples_fed(estimation::MeasurementMode::kFused, true), 4 + 13);
   EXPECT_EQ(samples_fed(estimation::MeasurementMode::kRssi, true), 4);  // GPS-denied: nothing to learn from
+}
+
+// With lobing, each GPS-denied control step brings the antenna onto the derived optimum plus the code's
+// offset (the plant here: the UAV flies straight, so the heading moves by rate * dt); with both fixes the
+// policy commands as before.
+TEST(Controllers, LobingPointsEitherSideOfTheDerivedOptimumWithoutGps) {
+  const auto run = [](estimation::MeasurementMode mode, LobeCode code, std::vector<double>& offsets) {
+    LearnedControllerOptions options;
+    options.mode_after_learning = mode;
+    options.learning_duration_s = 5.0;
+    options.lobing = {0.2, code};
+    LearnedController controller(options, std::make_unique<KeepGuessFitter>(),
+                                 std::make_unique<GoldenSectionOptimizer>());
+    double heading = 0.1;
+    for (int k = 0; k < 20; ++k) {
+      ControllerInput in = input_at(k);
+      in.antenna_heading_rad = heading;
+      const double rate = controller.command(in);
+      const double next = heading + rate * in.step_s;
+      if (k >= 5) {
+        EXPECT_LT(std::abs(rate), options.rate_limit_radps) << "step " << k;  // no clamping by the motor
+        offsets.push_back(next - controller.trace().back().derived_optimal_heading_rad);
+      }
+      heading = next;
+    }
+    return controller.totals().lobed_commands;
+  };
+  std::vector<double> alternate, pairs, fused;
+  EXPECT_EQ(run(estimation::MeasurementMode::kRssi, LobeCode::kAlternate, alternate), 15);
+  EXPECT_EQ(run(estimation::MeasurementMode::kRssi, LobeCode::kPairs, pairs), 15);
+  for (std::size_t i = 0; i < alternate.size(); ++i) {
+    EXPECT_NEAR(alternate[i], i % 2 == 0 ? 0.2 : -0.2, 1e-12) << i;
+    EXPECT_NEAR(pairs[i], i % 4 < 2 ? 0.2 : -0.2, 1e-12) << i;
+  }
+  EXPECT_EQ(run(estimation::MeasurementMode::kFused, LobeCode::kAlternate, fused), 0);  // both fixes
 }
 
 TEST(Controllers, GpsAlignmentPointsAtTheRemoteGps) {

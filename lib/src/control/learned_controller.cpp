@@ -50,6 +50,7 @@ void LearnedControllerOptions::validate(const std::string& prefix) const {
   require_positive(prefix + "probe_period_s", probe_period_s);
   require_positive(prefix + "rate_limit_radps", rate_limit_radps);
   require_positive(prefix + "rssi_noise_std_db", rssi_noise_std_db);
+  lobing.validate(prefix + "lobing.");
   value.validate(prefix + "value.", remote_estimator.mobility);
   policy_iteration.validate(prefix + "policy_iteration.");
   remote_estimator.validate(prefix + "remote_estimator.");
@@ -78,6 +79,7 @@ void LearnedController::reset() {
   local_ = estimation::LocalUavFilter(options_.local_filter);
   first_fix_.reset();
   initialized_ = control_phase_ = false;
+  lobed_commands_ = 0;
   previous_rate_radps_ = 0.0;
   last_time_s_.reset();
   trace_.clear();
@@ -218,6 +220,19 @@ double LearnedController::command(const ControllerInput& input) {
     return hold(input, record);
   const PreparedValue value = value_.prepare(inputs);
   record.derived_optimal_heading_rad = value.optimal_heading_now_rad();
+  if (control_phase_ && !(own_gps && remote_gps) && options_.lobing.amplitude_rad > 0.0) {
+    const double rate =
+        rate_towards(record.derived_optimal_heading_rad + options_.lobing.offset_rad(lobed_commands_++),
+                     input.antenna_heading_rad, input.own_maneuver.turn_rate_radps(), input.step_s);
+    if (!std::isfinite(rate)) {
+      ++totals_.non_finite_commands;
+      return hold(input, record);
+    }
+    ++totals_.lobed_commands;
+    record.commanded_rate_radps = previous_rate_radps_ = rate;
+    trace_.push_back(record);
+    return rate;
+  }
   const PolicyIterationSummary policy =
       iterate_policy(value.objective(), *optimizer_, options_.rate_limit_radps, previous_rate_radps_,
                      options_.policy_iteration);

@@ -13,6 +13,9 @@
 //     `fused`, not `rssi`): the policy then uses the model refitted on the sliding window, while the remote
 //     estimator's RSSI measurement keeps the model frozen at the end of the learning phase.
 // GPS-denied windows of the scenario remove GPS from the observations whatever the phase.
+// `lobing` (control/lobing.hpp, beyond the paper): on control-phase steps without both GPS fixes (all of
+// them for `rssi`), the command points the antenna at the derived optimum plus the lobe's offset instead of
+// the policy's maximiser, so that the RSSI carries the bearing.
 // Identifiability (learning/rssi_model.hpp): an antenna held at its estimated optimum excites theta_env and
 // G_min little. `probe_amplitude_rad` > 0 adds a probing sweep during the learning phase: the policy
 // maximises the value of pointing amplitude * sin(2 pi t / period) off the predicted optimum (off by
@@ -26,6 +29,7 @@
 #include <vector>
 
 #include "acda/control/antenna_controller.hpp"
+#include "acda/control/lobing.hpp"
 #include "acda/control/policy_iteration.hpp"
 #include "acda/control/value_function.hpp"
 #include "acda/estimation/local_filter.hpp"
@@ -45,6 +49,7 @@ struct LearnedControllerOptions {
   bool keep_learning_with_gps = false;           ///< fit on control-phase steps with both GPS fixes too.
   double rate_limit_radps = 1.5707963267948966;  ///< the motor limit, the policy search's range, > 0.
   double rssi_noise_std_db = 2.0;                ///< assumed by the remote estimator's RSSI update, > 0.
+  SequentialLobing lobing;                       ///< off by default (amplitude 0).
   ValueFunctionOptions value;
   PolicyIterationOptions policy_iteration;
   /// The remote estimator (its `mobility` holds the remote's pdfs; `rssi` is replaced by the learned model).
@@ -83,6 +88,7 @@ struct LearnedControllerTotals {
   long policy_not_converged = 0;  ///< steps whose policy iteration hit its cap.
   long optimizer_failures = 0;
   long stale_inputs = 0;  ///< time_s not after the previous input's (duplicated, out of order) or NaN: held.
+  long lobed_commands = 0;  ///< commands of the sequential lobing (not the policy's).
 };
 
 class LearnedController final : public AntennaController {
@@ -124,6 +130,7 @@ class LearnedController final : public AntennaController {
   std::unique_ptr<estimation::RandomSwitchingEstimator> remote_;
   std::optional<Fix> first_fix_;
   bool initialized_ = false, control_phase_ = false;
+  long lobed_commands_ = 0;
   model::Maneuver previous_own_maneuver_;
   double previous_rate_radps_ = 0.0;
   std::optional<double> last_time_s_;  // of the last input accepted
