@@ -91,6 +91,10 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       "rad in [0, pi/2): sequential lobing of the antenna on control steps without GPS, uav1 + - + -, uav2 "
       "+ + - - (0: off, the paper's policy)",
       [](ControlSettings& c) { return &c.lobe_amplitude_rad; });
+  add("lobe_bearing_sigmas",
+      ">= 0: the lobes shrink to this many standard deviations of the estimate's bearing (0: always "
+      "lobe_amplitude_rad)",
+      [](ControlSettings& c) { return &c.lobe_bearing_sigmas; });
   add("covariance_mixing", "remote estimator, Step 5: paper (eq. 24) or moment-matched",
       [](ControlSettings& c) { return &c.covariance_mixing; });
   add("branch_weighting", "remote estimator: prior (the paper) or posterior branch weights",

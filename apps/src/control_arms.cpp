@@ -138,6 +138,7 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
   require_non_negative("control.gain_min_prior_sd_db", gain_min_prior_sd_db);
   if (!(lobe_amplitude_rad >= 0.0 && lobe_amplitude_rad < 0.5 * model::kPi))
     throw InvalidArgument("control.lobe_amplitude_rad", to_text(lobe_amplitude_rad), "must be in [0, pi/2)");
+  require_non_negative("control.lobe_bearing_sigmas", lobe_bearing_sigmas);
   make_fitter(fitter, learning::FitSetup{}, ceres_window, gain_min_prior_sd_db);
   make_optimizer(optimizer);
   make_backend(backend, backend_points);
@@ -178,6 +179,7 @@ control::LearnedControllerOptions learned_options(const ControlSettings& setting
   options.keep_learning_with_gps = settings.control_phase_fit == "with-gps";
   options.rate_limit_radps = own.antenna_max_rate_radps;
   options.lobing.amplitude_rad = settings.lobe_amplitude_rad;
+  options.lobing.bearing_sigmas = settings.lobe_bearing_sigmas;
   options.lobing.code = uav == 0 ? control::LobeCode::kAlternate : control::LobeCode::kPairs;
   options.rssi_noise_std_db = scenario.rssi_noise_std_db > 0.0 ? scenario.rssi_noise_std_db : 1.0;
   options.value.window.steps = settings.look_ahead_steps;

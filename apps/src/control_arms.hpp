@@ -38,11 +38,12 @@ struct ControlSettings {
   /// 200 paired realisations (on top of with-gps); sd 1 or 6 dB does the same.
   double gain_min_prior_sd_db = 3.0;
   /// Sequential lobing (control/lobing.hpp) on control steps without GPS, rad in [0, pi/2): UAV 1 + - + -,
-  /// UAV 2 + + - - (0: the paper's policy). Default 0.2: over 200 paired realisations learned-rssi gains
-  /// 1.75 +- 0.43 dB and still loses 2.04 +- 0.39 dB to GPS alignment (100 realisations after learning: 0.1 /
-  /// 0.15 / 0.2 / 0.25 / 0.3 rad lose -3.27 / -2.50 / -1.96 / -2.22 / -2.72 dB to GPS alignment, -4.85
-  /// without; one code on both UAVs: -3.68).
+  /// UAV 2 + + - - (0: the paper's policy). Default 0.2, scaled down to 3 standard deviations of the
+  /// estimate's bearing (lobe_bearing_sigmas). Over 200 paired realisations, learned-rssi - GPS alignment
+  /// (dB) with no lobing / fixed 0.2 rad / these defaults: 40 m apart -3.79 / -2.04 / -2.03, 200 m -2.12 /
+  /// -0.37 / -0.25, 1 km +0.74 / +0.13 / +0.65. One code on both UAVs loses most of the gain.
   double lobe_amplitude_rad = 0.2;
+  double lobe_bearing_sigmas = 3.0;                  ///< >= 0 (0: always lobe_amplitude_rad)
   std::string covariance_mixing = "moment-matched";  ///< paper (eq. 24) or moment-matched
   std::string branch_weighting = "posterior";        ///< prior (the paper) or posterior
   int ceres_window = 20;                             ///< samples of the Ceres sliding window

@@ -3,6 +3,7 @@
 // GPS alignment.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "acda/sim/experiment.hpp"
@@ -28,9 +29,12 @@ const sim::ExperimentResult& table_two() {
   return result;
 }
 
+std::size_t arm_index(const sim::ExperimentResult& result, const std::string& name) {
+  return static_cast<std::size_t>(std::find(result.arms.begin(), result.arms.end(), name) -
+                                  result.arms.begin());
+}
 std::size_t arm(const std::string& name) {
-  const auto& arms = table_two().arms;
-  return static_cast<std::size_t>(std::find(arms.begin(), arms.end(), name) - arms.begin());
+  return arm_index(table_two(), name);
 }
 
 TEST(TableTwo, OracleHasTheLargestRssiOnEverySeed) {
@@ -53,14 +57,13 @@ TEST(TableTwo, LearnedFusionBeatsGpsAlignment) {
 }
 
 // A finding, asserted so that a change which alters it is noticed (issue 5 stays open on it): on our
-// defaults the RSSI-only controller does NOT beat GPS alignment (50 realisations, Ceres, lobing 0.2 rad:
-// -47.65 dBm / 0.263 rad against -46.49 dBm / 0.255 rad, paired -1.16 +- 0.62 dB; over 200 -2.04 +- 0.39).
-// The sequential lobing (control/lobing.hpp) gains 1.75 +- 0.43 dB (200 paired); what follows was measured
-// before it, without lobing (-50.1 dBm / 0.34 rad, paired -3.6 +- 1.0 dB). Measured causes (issue 5):
+// defaults the RSSI-only controller does NOT beat GPS alignment (50 realisations, Ceres, lobing: -47.94 dBm /
+// 0.263 rad against -46.49 dBm / 0.255 rad, paired -1.44 +- 0.73 dB; over 200 -2.03 +- 0.42). The sequential
+// lobing (control/lobing.hpp) gains 1.76 +- 0.44 dB (200 paired); what follows was measured before it,
+// without lobing (-50.1 dBm / 0.34 rad, paired -3.6 +- 1.0 dB). Measured causes (issue 5):
 // - Not the learning: with the true environment parameters it is no better (-50.6 dBm).
-// - Not the separation: starting 20 m or 100 m apart instead of 40 m loses as much (-3.8 dB both); nor the
-//   RSSI noise (0.5 dB: -3.0 dB). Bearing errors in rad of an ideal predictor shrink with distance, and the
-//   antenna pattern's bearing information does not depend on it.
+// - Not the separation up to 100 m: starting 20 m or 100 m apart instead of 40 m loses as much (-3.8 dB
+//   both; at 1 km it wins, see the next test); nor the RSSI noise (0.5 dB: -3.0 dB).
 // - The GPS-denied window: 30 s (15 s of learning, then no GPS) of a remote flying unknown 2-s maneuvers at
 //   10-15 m/s. In closed loop the antenna points at the estimate, where the pattern is flat (dAF/da = 0), so
 //   the RSSI says almost nothing of the bearing: the MPCM-UKF with RSSI does as well as with no measurement
@@ -75,6 +78,22 @@ TEST(TableTwo, LearnedRssiOnlyLosesToGpsAlignmentOnOurDefaults) {
   const sim::ArmSummary& rssi_only = table_two().summaries[arm("learned-rssi")];
   const sim::ArmSummary& gps = table_two().summaries[arm("gps-alignment")];
   EXPECT_LT(rssi_only.rssi_true_dbm.mean, gps.rssi_true_dbm.mean);
+}
+
+// On a long link it wins: UAV 2 starting 1 km ahead instead of 40 m, the remote's bearing moves slowly, and
+// the learned RSSI-only controller beats GPS alignment in mean RSSI and in angle error (50 realisations:
+// -63.24 dBm / 0.176 rad against -63.90 / 0.250, paired +0.65 +- 0.17 dB; 200: +0.65 +- 0.08; without lobing
+// +0.74 +- 0.09, with fixed 0.2-rad lobes +0.13 +- 0.07: the lobes shrink with the bearing's uncertainty).
+TEST(TableTwo, LearnedRssiOnlyBeatsGpsAlignmentOnAOneKilometreLink) {
+  sim::Scenario scenario;
+  scenario.uavs[1].initial_state[0] = 1000.0;
+  sim::ExperimentOptions options;
+  options.realizations = kRealisations;
+  const sim::ExperimentResult r = sim::run_experiment(scenario, table2_arms(ControlSettings{}), options);
+  const sim::ArmSummary &rssi_only = r.summaries[arm_index(r, "learned-rssi")],
+                        &gps = r.summaries[arm_index(r, "gps-alignment")];
+  EXPECT_GT(rssi_only.rssi_true_dbm.mean, gps.rssi_true_dbm.mean);
+  EXPECT_LT(rssi_only.antenna_error_both_rad.mean, gps.antenna_error_both_rad.mean);
 }
 
 }  // namespace

@@ -120,7 +120,7 @@ TEST(Controllers, LobingPointsEitherSideOfTheDerivedOptimumWithoutGps) {
     LearnedControllerOptions options;
     options.mode_after_learning = mode;
     options.learning_duration_s = 5.0;
-    options.lobing = {0.2, code};
+    options.lobing = {.amplitude_rad = 0.2, .code = code};
     LearnedController controller(options, std::make_unique<KeepGuessFitter>(),
                                  std::make_unique<GoldenSectionOptimizer>());
     double heading = 0.1;
