@@ -1,8 +1,8 @@
 // `acda reproduce`: every study of the paper's Section V on the embedded defaults (or a config file), and
 // ours beside it -- Table I (estimation), Table II (control), Table III (intention estimation over 10-min
 // flights), the uncertainty backends (error against evaluations, and their effect on Table II), the loop of
-// Fig. 3 closed (Tables I and II with the estimated remote pdfs), the data of Figs. 4-10, the figures, and
-// report.md. The main job of ./scripts/run.
+// Fig. 3 closed (Tables I and II with the estimated remote pdfs), Table II on a 1-km link, the data of
+// Figs. 4-10, the figures, and report.md. The main job of ./scripts/run.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -71,13 +71,30 @@ std::vector<sim::ExperimentArm> learned_arms(const ControlSettings& settings, co
   return arms;
 }
 
-sim::ExperimentResult run_arms(const Config& config, const StudyRunOptions& options,
-                               const std::vector<sim::ExperimentArm>& arms, const std::string& label) {
+/// Table II's arms (or `arms`) on `scenario` with the run's seeds and the config's metrics window.
+sim::ExperimentResult run_arms(const Config& config, const sim::Scenario& scenario,
+                               const StudyRunOptions& options, const std::vector<sim::ExperimentArm>& arms,
+                               const std::string& label) {
   sim::ExperimentOptions experiment;
   experiment.first_seed = options.seed;
   experiment.realizations = options.realizations;
   experiment.metrics_from_step = config.control.metrics_from_step;
-  return spread_experiment(config.scenario, arms, experiment, options, label);
+  return spread_experiment(scenario, arms, experiment, options, label);
+}
+sim::ExperimentResult run_arms(const Config& config, const StudyRunOptions& options,
+                               const std::vector<sim::ExperimentArm>& arms, const std::string& label) {
+  return run_arms(config, config.scenario, options, arms, label);
+}
+
+/// `scenario` with UAV 2 starting `metres` from UAV 1, on the line between their starts.
+sim::Scenario with_separation(const sim::Scenario& scenario, double metres) {
+  sim::Scenario moved = scenario;
+  const Eigen::Vector2d from = scenario.uavs[0].initial_state.head<2>();
+  Eigen::Vector2d line = scenario.uavs[1].initial_state.head<2>() - from;
+  if (!(line.norm() > 0.0))
+    line = Eigen::Vector2d::UnitX();
+  moved.uavs[1].initial_state.head<2>() = from + metres * line.normalized();
+  return moved;
 }
 
 sim::IntentionStudyResult run_intention(const Config& config, const StudyRunOptions& options,
@@ -161,11 +178,18 @@ void run_reproduce(const ReproduceOptions& reproduce) {
       arms.push_back(std::move(arm));
     results.table2_backends = run_arms(config, options, arms, "acda reproduce: Table II, backends");
   }
+  {
+    PartTimer timer(results.parts, "Table II on a 1-km link", options.quiet);
+    results.table2_long_link =
+        run_arms(config, with_separation(config.scenario, results.long_link_m), options,
+                 table2_arms(config.control), "acda reproduce: Table II, long link");
+  }
   if (!root)
     return;
   write_output_files(out, "--out",
                      {{"loop.csv", loop_csv(results)},
                       {"backends.csv", backends_csv(results)},
+                      {"long_link.csv", long_link_csv(results)},
                       {"parameters.toml", results.config_text}});
   if (reproduce.plots) {
     PartTimer timer(results.parts, "figures", options.quiet);

@@ -1,4 +1,5 @@
-// report.md of `acda reproduce`, and its two small CSVs (loop.csv, backends.csv).
+// report.md of `acda reproduce`, and its small CSVs (loop.csv, backends.csv, long_link.csv).
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -243,6 +244,34 @@ void loop_section(std::ostringstream& md, const ReproduceResults& r) {
   md << "\n";
 }
 
+void long_link_section(std::ostringstream& md, const ReproduceResults& r) {
+  const sim::ExperimentResult& t = r.table2_long_link;
+  md << format("## Table II on a %.0f-m link (ours)\n\n", r.long_link_m)
+     << "The same controllers and seeds with UAV 2 starting this far from UAV 1 instead of the default's "
+        "distance: the long links of the paper's title, where the remote's bearing moves slowly. "
+        "`long_link.csv`.\n\n"
+     << "| controller | mean RSSI | angle error | RSSI - GPS alignment (paired, dB) "
+        "|\n|---|---:|---:|---:|\n";
+  const std::size_t gps_index =
+      static_cast<std::size_t>(std::find(t.arms.begin(), t.arms.end(), "gps-alignment") - t.arms.begin());
+  for (std::size_t a = 0; a < t.summaries.size(); ++a) {
+    const sim::ArmSummary& s = t.summaries[a];
+    md << "| " << s.name << " | " << with_error(s.rssi_true_dbm, "%.2f") << " | "
+       << with_error(s.antenna_error_both_rad) << " | "
+       << (a == gps_index ? std::string("-") : with_error(t.paired_rssi_difference(a, gps_index), "%.2f"))
+       << " |\n";
+  }
+  const sim::ArmSummary &fused = arm(t, "learned-fused"), &rssi = arm(t, "learned-rssi"),
+                        &gps = arm(t, "gps-alignment");
+  md << "\n- The paper's ordering (RSSI: fusion > RSSI only > GPS alignment; angle error the reverse): "
+     << holds(fused.rssi_true_dbm.mean > rssi.rssi_true_dbm.mean &&
+              rssi.rssi_true_dbm.mean > gps.rssi_true_dbm.mean &&
+              fused.antenna_error_both_rad.mean < rssi.antenna_error_both_rad.mean &&
+              rssi.antenna_error_both_rad.mean < gps.antenna_error_both_rad.mean)
+     << ". With few realisations the standard errors are as large as these gaps: `--realizations 200` "
+        "settles them.\n\n";
+}
+
 void figures_section(std::ostringstream& md, const ReproduceResults& r) {
   md << "## Figures\n\n" << r.plots.message << ".\n\n";
   for (const std::string& figure : r.plots.figures)
@@ -267,6 +296,7 @@ std::string reproduce_report(const ReproduceResults& results) {
   table3_section(md, results);
   uq_section(md, results);
   loop_section(md, results);
+  long_link_section(md, results);
   figures_section(md, results);
   return md.str();
 }
@@ -295,19 +325,35 @@ std::string loop_csv(const ReproduceResults& results) {
   return csv.str();
 }
 
+namespace {
+
+constexpr const char* kArmRowsHeader =
+    "controller,rssi_mean_dbm,rssi_se_db,angle_error_rad,angle_error_se_rad\n";
+
+void arm_row(std::ostringstream& csv, const std::string& name, const sim::ArmSummary& s) {
+  csv << name << ',' << number_text(s.rssi_true_dbm.mean) << ','
+      << number_text(s.rssi_true_dbm.standard_error) << ',' << number_text(s.antenna_error_both_rad.mean)
+      << ',' << number_text(s.antenna_error_both_rad.standard_error) << '\n';
+}
+
+}  // namespace
+
 std::string backends_csv(const ReproduceResults& results) {
   std::ostringstream csv;
-  csv << "controller,rssi_mean_dbm,rssi_se_db,angle_error_rad,angle_error_se_rad\n";
-  const auto row = [&](const std::string& name, const sim::ArmSummary& s) {
-    csv << name << ',' << number_text(s.rssi_true_dbm.mean) << ','
-        << number_text(s.rssi_true_dbm.standard_error) << ',' << number_text(s.antenna_error_both_rad.mean)
-        << ',' << number_text(s.antenna_error_both_rad.standard_error) << '\n';
-  };
+  csv << kArmRowsHeader;
   for (const sim::ArmSummary& s : results.table2.summaries)
     if (s.name.rfind("learned", 0) == 0)
-      row(s.name + " (mpcm)", s);
+      arm_row(csv, s.name + " (mpcm)", s);
   for (const sim::ArmSummary& s : results.table2_backends.summaries)
-    row(s.name, s);
+    arm_row(csv, s.name, s);
+  return csv.str();
+}
+
+std::string long_link_csv(const ReproduceResults& results) {
+  std::ostringstream csv;
+  csv << kArmRowsHeader;
+  for (const sim::ArmSummary& s : results.table2_long_link.summaries)
+    arm_row(csv, s.name, s);
   return csv.str();
 }
 

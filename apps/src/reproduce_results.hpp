@@ -34,6 +34,10 @@ struct ReproduceResults {
   sim::ExperimentResult table2_estimated_pdfs;
   /// The learned controllers with Monte Carlo and unscented points for the new maneuver instead of MPCM.
   sim::ExperimentResult table2_backends;
+  /// Table II again with UAV 2 starting `long_link_m` from UAV 1 (along the default's line): ours, for the
+  /// long-distance links of the paper's title, where the remote's bearing moves slowly.
+  double long_link_m = 1000.0;
+  sim::ExperimentResult table2_long_link;
   PlotOutcome plots;
   std::vector<TimedPart> parts;
 };
@@ -46,5 +50,7 @@ std::string reproduce_report(const ReproduceResults& results);
 std::string loop_csv(const ReproduceResults& results);
 /// backends.csv: the learned controllers' Table II rows for each new-maneuver backend.
 std::string backends_csv(const ReproduceResults& results);
+/// long_link.csv: Table II's rows on the long link.
+std::string long_link_csv(const ReproduceResults& results);
 
 }  // namespace acda::app

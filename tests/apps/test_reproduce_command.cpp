@@ -47,7 +47,7 @@ TEST(ReproduceCommand, WritesEveryTableWithEveryRowBesideThePublishedValues) {
   for (const char* file :
        {"report.md", "parameters.toml", "table1.csv", "table1.md", "estimates.csv", "table2.csv", "table2.md",
         "realizations.csv", "steps.csv", "table3.csv", "intention_trajectory.csv", "uq_compare.csv",
-        "uq_compare.md", "loop.csv", "backends.csv", "plot_figures.py"})
+        "uq_compare.md", "loop.csv", "backends.csv", "long_link.csv", "plot_figures.py"})
     EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
 
   const auto paper = published_values();
@@ -102,6 +102,8 @@ TEST(ReproduceCommand, WritesEveryTableWithEveryRowBesideThePublishedValues) {
   EXPECT_GT(uq.rows.size(), 4u * 20u);  // four mappings, every backend size
   EXPECT_EQ(read_csv(read_text(out / "loop.csv")).rows.size(), 3u + 2u * 2u);
   EXPECT_EQ(read_csv(read_text(out / "backends.csv")).rows.size(), 6u);
+  EXPECT_EQ(read_csv(read_text(out / "long_link.csv")).rows.size(), 4u);  // Table II's controllers
+  EXPECT_NE(read_text(out / "report.md").find("## Table II on a 1000-m link"), std::string::npos);
 
   const std::string report = read_text(out / "report.md");
   for (const char* section : {"## Table I", "## Table II", "## Table III", "## Uncertainty backends",
