@@ -136,9 +136,8 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
   if (control_phase_fit != "frozen" && control_phase_fit != "with-gps")
     unknown("control.control_phase_fit", control_phase_fit, {"frozen", "with-gps"});
   require_non_negative("control.gain_min_prior_sd_db", gain_min_prior_sd_db);
-  if (!(lobe_amplitude_rad >= 0.0 && lobe_amplitude_rad < 0.5 * model::kPi))
-    throw InvalidArgument("control.lobe_amplitude_rad", to_text(lobe_amplitude_rad), "must be in [0, pi/2)");
-  require_non_negative("control.lobe_bearing_sigmas", lobe_bearing_sigmas);
+  control::SequentialLobing{.amplitude_rad = lobe_amplitude_rad, .bearing_sigmas = lobe_bearing_sigmas}
+      .validate("control.lobe_");  // names control.lobe_amplitude_rad, control.lobe_bearing_sigmas
   make_fitter(fitter, learning::FitSetup{}, ceres_window, gain_min_prior_sd_db);
   make_optimizer(optimizer);
   make_backend(backend, backend_points);

@@ -204,7 +204,9 @@ INSTANTIATE_TEST_SUITE_P(
         OutOfRange{"rssi_noise_std_db = 0", "rssi_noise_std_db", 1},
         OutOfRange{"\nuav2.gps.noise_std_m = -0.5", "uav2.gps.noise_std_m", 2},
         OutOfRange{"uav1.initial_state = [0, nan, 0]", "uav1.initial_state[1]", 1},
-        OutOfRange{"uav1.gps.denied_windows = [[1, 2],\n [5, inf]]", "uav1.gps.denied_windows[1].end_s", 2}));
+        OutOfRange{"uav1.gps.denied_windows = [[1, 2],\n [5, inf]]", "uav1.gps.denied_windows[1].end_s", 2},
+        OutOfRange{"[control]\nlobe_amplitude_rad = 2", "control.lobe_amplitude_rad", 2},
+        OutOfRange{"[control]\nlobe_bearing_sigmas = -1", "control.lobe_bearing_sigmas", 2}));
 
 TEST(ConfigFile, OutOfRangeDefaultNamedWithoutLineWhenTheUserDidNotWriteIt) {
   // speed_max below the default speed_min: validate names speed_min_mps, which the file does not hold.

@@ -9,11 +9,11 @@
 
 #include <boost/random/normal_distribution.hpp>
 
+#include "../support/rejected_field.hpp"
 #include "acda/estimation/local_filter.hpp"
 #include "acda/estimation/particle_filter.hpp"
 #include "acda/model/angles.hpp"
 #include "acda/model/gps.hpp"
-#include "../support/rejected_field.hpp"
 #include "two_uav_data.hpp"
 
 namespace acda::estimation {

@@ -55,7 +55,8 @@ struct ParticleFilterOptions {
   /// position ~ N(fix, gps_noise_std_m^2 I), heading uniform, maneuver from the pdfs (the filter's
   /// initialisation around the fix, with the heading unknown). Without it, 10 minutes without fixes spread
   /// 10^4 particles over kilometres and the few near the returning fixes, copied by resampling, kept one
-  /// speed and curvature: 26.7 m error in the minute after, against 2.5 m clean. 0: off.
+  /// speed and curvature: 26.7 m error in the minute after (tests/hardening's 12-minute flight); with it 1.02
+  /// m against 1.03 m clean from 20 s after the gap. 0: off.
   double regeneration_distance_sigmas = 6.0;
   double gps_noise_std_m = 1.0;  ///< > 0
   RssiModel rssi;                ///< used when observations carry RSSI

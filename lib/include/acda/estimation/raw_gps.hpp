@@ -13,7 +13,6 @@
 #include <Eigen/Core>
 
 #include "acda/estimation/position_jump_check.hpp"
-
 #include "acda/estimation/remote_estimator.hpp"
 
 namespace acda::estimation {
