@@ -83,6 +83,10 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       "after the learning phase: frozen (the paper) or with-gps (refit on every step with GPS: "
       "learned-fused)",
       [](ControlSettings& c) { return &c.control_phase_fit; });
+  add("environment_parameters",
+      "learned (the paper) or true (an ablation: each learned controller is given its antenna's true G_max, "
+      "G_min, theta_env and fits nothing)",
+      [](ControlSettings& c) { return &c.environment_parameters; });
   add("gain_min_prior_sd_db",
       "dB, >= 0: ceres fitters (newton has none), sd of a prior on G_min at -10 dBi (the datasheet's 45 deg "
       "-3 dB beamwidth; 0: none)",

@@ -135,6 +135,8 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
   require_positive("control.probe_period_s", probe_period_s);
   if (control_phase_fit != "frozen" && control_phase_fit != "with-gps")
     unknown("control.control_phase_fit", control_phase_fit, {"frozen", "with-gps"});
+  if (environment_parameters != "learned" && environment_parameters != "true")
+    unknown("control.environment_parameters", environment_parameters, {"learned", "true"});
   require_non_negative("control.gain_min_prior_sd_db", gain_min_prior_sd_db);
   control::SequentialLobing{.amplitude_rad = lobe_amplitude_rad, .bearing_sigmas = lobe_bearing_sigmas}
       .validate("control.lobe_");  // names control.lobe_amplitude_rad, control.lobe_bearing_sigmas
@@ -153,7 +155,7 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
     throw InvalidArgument("control.metrics_from_step", std::to_string(metrics_from_step), "must be >= 0");
 }
 
-learning::FitSetup fit_setup(const sim::Scenario& scenario, int uav) {
+learning::FitSetup fit_setup(const sim::Scenario& scenario, int uav, bool true_guess) {
   const sim::UavConfig& own = scenario.uavs[static_cast<std::size_t>(uav)];
   const sim::UavConfig& remote = scenario.uavs[static_cast<std::size_t>(1 - uav)];
   learning::FitSetup setup;
@@ -162,6 +164,9 @@ learning::FitSetup fit_setup(const sim::Scenario& scenario, int uav) {
   setup.model.remote_model = learning::RemoteAntennaModel::same_type;
   setup.model.remote_antenna.pattern = remote.antenna.pattern;  // its shape; the gains are learned
   setup.rssi_noise_sigma_db = scenario.rssi_noise_std_db > 0.0 ? scenario.rssi_noise_std_db : 1.0;
+  if (true_guess)
+    setup.initial_guess = {own.antenna.pattern.gain_max_dbi, own.antenna.pattern.gain_min_dbi,
+                           own.antenna.environment_shift_rad};
   return setup;
 }
 
@@ -176,6 +181,7 @@ control::LearnedControllerOptions learned_options(const ControlSettings& setting
   options.probe_amplitude_rad = settings.probe_amplitude_rad;
   options.probe_period_s = settings.probe_period_s;
   options.keep_learning_with_gps = settings.control_phase_fit == "with-gps";
+  options.learn_environment = settings.environment_parameters == "learned";
   options.rate_limit_radps = own.antenna_max_rate_radps;
   options.lobing.amplitude_rad = settings.lobe_amplitude_rad;
   options.lobing.bearing_sigmas = settings.lobe_bearing_sigmas;
@@ -206,7 +212,8 @@ std::vector<sim::ExperimentArm> table2_arms(const ControlSettings& settings) {
                             int uav) -> std::unique_ptr<control::AntennaController> {
       return std::make_unique<control::LearnedController>(
           learned_options(settings, scenario, uav, mode),
-          make_fitter(settings.fitter, fit_setup(scenario, uav), settings.ceres_window,
+          make_fitter(settings.fitter, fit_setup(scenario, uav, settings.environment_parameters == "true"),
+                      settings.ceres_window,
                       settings.gain_min_prior_sd_db),
           make_optimizer(settings.optimizer));
     };

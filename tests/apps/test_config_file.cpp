@@ -65,7 +65,7 @@ std::string other_value_text(const ConfigKey& key) {
       {"control.fitter", "\"newton\""},           {"control.optimizer", "\"golden_section\""},
       {"control.backend", "\"unscented\""},       {"control.covariance_mixing", "\"paper\""},
       {"control.branch_weighting", "\"prior\""},  {"control.discount", "0.8"},
-      {"control.control_phase_fit", "\"frozen\""}};
+      {"control.control_phase_fit", "\"frozen\""},  {"control.environment_parameters", "\"true\""}};
   if (const auto found = special.find(key.name); found != special.end())
     return found->second;
   Config config;
@@ -206,7 +206,8 @@ INSTANTIATE_TEST_SUITE_P(
         OutOfRange{"uav1.initial_state = [0, nan, 0]", "uav1.initial_state[1]", 1},
         OutOfRange{"uav1.gps.denied_windows = [[1, 2],\n [5, inf]]", "uav1.gps.denied_windows[1].end_s", 2},
         OutOfRange{"[control]\nlobe_amplitude_rad = 2", "control.lobe_amplitude_rad", 2},
-        OutOfRange{"[control]\nlobe_bearing_sigmas = -1", "control.lobe_bearing_sigmas", 2}));
+        OutOfRange{"[control]\nlobe_bearing_sigmas = -1", "control.lobe_bearing_sigmas", 2},
+        OutOfRange{"[control]\nenvironment_parameters = \"guessed\"", "control.environment_parameters", 2}));
 
 TEST(ConfigFile, OutOfRangeDefaultNamedWithoutLineWhenTheUserDidNotWriteIt) {
   // speed_max below the default speed_min: validate names speed_min_mps, which the file does not hold.

@@ -31,6 +31,29 @@ TEST(ControlCommand, BadRealisationCountExitsTwoWithoutOutput) {
   EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
 }
 
+// The ablation: with the true environment parameters given, every learned step's model is the truth.
+TEST(ControlCommand, TrueEnvironmentParametersAreTheLearnedControllersModelOnEveryStep) {
+  AcdaSandbox sandbox;
+  write_text(sandbox.work() / "given.toml", "[control]\nenvironment_parameters = \"true\"\n");
+  const AcdaResult result = sandbox.run("control --config given.toml --realizations 1 --out out");
+  ASSERT_EQ(result.exit_status, 0) << result.err;
+  const CsvTable steps = read_csv(read_text(sandbox.work() / "out/steps.csv"));
+  int compared = 0;
+  for (std::size_t row = 0; row < steps.rows.size(); ++row) {
+    if (steps.cell(row, "controller").rfind("learned-", 0) != 0 ||
+        steps.cell(row, "learned_environment_shift_rad").empty())
+      continue;
+    ++compared;
+    for (const char* parameter : {"gain_max_dbi", "gain_min_dbi", "environment_shift_rad"})
+      EXPECT_EQ(steps.number(row, std::string("learned_") + parameter),
+                steps.number(row, std::string("true_") + parameter))
+          << parameter << " row " << row;
+  }
+  EXPECT_EQ(compared, 2 * 2 * 45);  // 2 controllers x 2 UAVs x 45 steps
+  EXPECT_NE(read_text(sandbox.work() / "out/table2.md").find("the true environment parameters given"),
+            std::string::npos);
+}
+
 TEST(ControlCommand, UnknownFitterInTheConfigIsNamed) {
   AcdaSandbox sandbox;
   write_text(sandbox.work() / "bad.toml", "[control]\nfitter = \"simplex\"\n");

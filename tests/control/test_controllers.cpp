@@ -37,10 +37,12 @@ ControllerInput input_at(int k) {
 }
 
 std::unique_ptr<LearnedController> learned(estimation::MeasurementMode mode,
-                                           bool keep_learning_with_gps = false) {
+                                           bool keep_learning_with_gps = false,
+                                           bool learn_environment = true) {
   LearnedControllerOptions options;
   options.mode_after_learning = mode;
   options.keep_learning_with_gps = keep_learning_with_gps;
+  options.learn_environment = learn_environment;
   options.learning_duration_s = 5.0;
   options.probe_amplitude_rad = 0.2;
   return std::make_unique<LearnedController>(options, std::make_unique<KeepGuessFitter>(),
@@ -110,6 +112,16 @@ TEST(Controllers, KeepLearningWithGpsFeedsTheFitterOnControlStepsWithBothFixes) 
   EXPECT_EQ(samples_fed(estimation::MeasurementMode::kFused, false), 4);
   EXPECT_EQ(samples_fed(estimation::MeasurementMode::kFused, true), 4 + 13);
   EXPECT_EQ(samples_fed(estimation::MeasurementMode::kRssi, true), 4);  // GPS-denied: nothing to learn from
+}
+
+TEST(Controllers, WithoutLearningTheEnvironmentTheFitterIsNeverFedAndItsGuessIsTheModel) {
+  auto controller = learned(estimation::MeasurementMode::kFused, true, false);
+  const learning::EnvironmentParameters guess = controller->fitter().setup().initial_guess;
+  for (int k = 0; k < 20; ++k)
+    EXPECT_TRUE(std::isfinite(controller->command(input_at(k))));
+  EXPECT_EQ(controller->fitter().totals().samples, 0);
+  for (const LearnedControlStep& step : controller->trace())
+    EXPECT_EQ(step.parameters.as_vector(), guess.as_vector()) << "step " << step.step;
 }
 
 // With lobing, each GPS-denied control step brings the antenna onto the derived optimum plus the code's

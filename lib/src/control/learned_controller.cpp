@@ -159,6 +159,7 @@ double LearnedController::command(const ControllerInput& input) {
   LearnedControlStep record;
   record.step = input.step;
   record.time_s = input.time_s;
+  record.parameters = fitter_->parameters();  // a held step reports the model it holds too
   // The filters advance one step per input: a time that does not move forward would advance them twice.
   if (!std::isfinite(input.time_s) || (last_time_s_ && input.time_s <= *last_time_s_)) {
     ++totals_.stale_inputs;
@@ -194,7 +195,8 @@ double LearnedController::command(const ControllerInput& input) {
   record.local_estimate = local_.state();
   record.remote_estimate = remote_->state();
 
-  const bool fit_now = record.learning || (options_.keep_learning_with_gps && own_gps && remote_gps);
+  const bool fit_now = options_.learn_environment &&
+                       (record.learning || (options_.keep_learning_with_gps && own_gps && remote_gps));
   if (fit_now && std::isfinite(input.rssi_measured_dbm)) {
     learning::RssiSample sample;
     sample.own_position_m = local_.state().head<2>();

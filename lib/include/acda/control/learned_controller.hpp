@@ -47,6 +47,9 @@ struct LearnedControllerOptions {
   double probe_amplitude_rad = 0.0;              ///< >= 0, < pi/2; the probing sweep of the learning phase.
   double probe_period_s = 7.0;                   ///< > 0.
   bool keep_learning_with_gps = false;           ///< fit on control-phase steps with both GPS fixes too.
+  /// false: nothing is fitted, the fitter's first guess is the model throughout (an ablation: given the true
+  /// parameters as that guess, the controller shows what learning them costs).
+  bool learn_environment = true;
   double rate_limit_radps = 1.5707963267948966;  ///< the motor limit, the policy search's range, > 0.
   double rssi_noise_std_db = 2.0;                ///< assumed by the remote estimator's RSSI update, > 0.
   SequentialLobing lobing;                       ///< off by default (amplitude 0).
