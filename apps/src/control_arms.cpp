@@ -213,8 +213,7 @@ std::vector<sim::ExperimentArm> table2_arms(const ControlSettings& settings) {
       return std::make_unique<control::LearnedController>(
           learned_options(settings, scenario, uav, mode),
           make_fitter(settings.fitter, fit_setup(scenario, uav, settings.environment_parameters == "true"),
-                      settings.ceres_window,
-                      settings.gain_min_prior_sd_db),
+                      settings.ceres_window, settings.gain_min_prior_sd_db),
           make_optimizer(settings.optimizer));
     };
   };

@@ -61,11 +61,14 @@ element_count = 6
 // A valid value other than the default, written as TOML, for the field of `key`.
 std::string other_value_text(const ConfigKey& key) {
   // Names (strings) and the values whose "+ 0.25" would leave their range.
-  static const std::map<std::string, std::string> special = {
-      {"control.fitter", "\"newton\""},           {"control.optimizer", "\"golden_section\""},
-      {"control.backend", "\"unscented\""},       {"control.covariance_mixing", "\"paper\""},
-      {"control.branch_weighting", "\"prior\""},  {"control.discount", "0.8"},
-      {"control.control_phase_fit", "\"frozen\""},  {"control.environment_parameters", "\"true\""}};
+  static const std::map<std::string, std::string> special = {{"control.fitter", "\"newton\""},
+                                                             {"control.optimizer", "\"golden_section\""},
+                                                             {"control.backend", "\"unscented\""},
+                                                             {"control.covariance_mixing", "\"paper\""},
+                                                             {"control.branch_weighting", "\"prior\""},
+                                                             {"control.discount", "0.8"},
+                                                             {"control.control_phase_fit", "\"frozen\""},
+                                                             {"control.environment_parameters", "\"true\""}};
   if (const auto found = special.find(key.name); found != special.end())
     return found->second;
   Config config;

@@ -43,10 +43,10 @@ struct LearnedControllerOptions {
   /// What the remote estimator uses after the learning phase: kFused (RL-fusion) or kRssi (RL-RSSI,
   /// GPS-denied). kGps is allowed (GPS only, no RSSI in the estimate).
   estimation::MeasurementMode mode_after_learning = estimation::MeasurementMode::kFused;
-  double learning_duration_s = 15.0;             ///< >= 0; the first third of Table II's 45 s.
-  double probe_amplitude_rad = 0.0;              ///< >= 0, < pi/2; the probing sweep of the learning phase.
-  double probe_period_s = 7.0;                   ///< > 0.
-  bool keep_learning_with_gps = false;           ///< fit on control-phase steps with both GPS fixes too.
+  double learning_duration_s = 15.0;    ///< >= 0; the first third of Table II's 45 s.
+  double probe_amplitude_rad = 0.0;     ///< >= 0, < pi/2; the probing sweep of the learning phase.
+  double probe_period_s = 7.0;          ///< > 0.
+  bool keep_learning_with_gps = false;  ///< fit on control-phase steps with both GPS fixes too.
   /// false: nothing is fitted, the fitter's first guess is the model throughout (an ablation: given the true
   /// parameters as that guess, the controller shows what learning them costs).
   bool learn_environment = true;
