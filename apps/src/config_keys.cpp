@@ -72,6 +72,10 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       [](ControlSettings& c) { return &c.look_ahead_steps; });
   add("discount", "alpha in (0, 1], the discount of eq. (25)",
       [](ControlSettings& c) { return &c.discount; });
+  add("window_policy",
+      "the own antenna over the look-ahead window after its first step: held (eq. 25, the rate held) or "
+      "track (a rollout: then towards the predicted optimum at the motor limit)",
+      [](ControlSettings& c) { return &c.window_policy; });
   add("learning_duration_s",
       "s: the learning phase with GPS (Section III-A); then fused or GPS-denied (III-B)",
       [](ControlSettings& c) { return &c.learning_duration_s; });

@@ -135,6 +135,8 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
   require_positive("control.probe_period_s", probe_period_s);
   if (control_phase_fit != "frozen" && control_phase_fit != "with-gps")
     unknown("control.control_phase_fit", control_phase_fit, {"frozen", "with-gps"});
+  if (window_policy != "held" && window_policy != "track")
+    unknown("control.window_policy", window_policy, {"held", "track"});
   if (environment_parameters != "learned" && environment_parameters != "true")
     unknown("control.environment_parameters", environment_parameters, {"learned", "true"});
   require_non_negative("control.gain_min_prior_sd_db", gain_min_prior_sd_db);
@@ -190,6 +192,9 @@ control::LearnedControllerOptions learned_options(const ControlSettings& setting
   options.value.window.steps = settings.look_ahead_steps;
   options.value.window.discount = settings.discount;
   options.value.window.step_s = scenario.step_s;
+  options.value.window_policy =
+      settings.window_policy == "track" ? control::WindowPolicy::kTrackOptimum : control::WindowPolicy::kHeld;
+  options.value.motor_limit_radps = own.antenna_max_rate_radps;
   options.value.backend = make_backend(settings.backend, settings.backend_points);
   estimation::SwitchingEstimatorOptions& estimator = options.remote_estimator;
   estimator.mobility = remote.mobility;

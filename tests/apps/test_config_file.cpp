@@ -68,7 +68,8 @@ std::string other_value_text(const ConfigKey& key) {
                                                              {"control.branch_weighting", "\"prior\""},
                                                              {"control.discount", "0.8"},
                                                              {"control.control_phase_fit", "\"frozen\""},
-                                                             {"control.environment_parameters", "\"true\""}};
+                                                             {"control.environment_parameters", "\"true\""},
+                                                             {"control.window_policy", "\"held\""}};
   if (const auto found = special.find(key.name); found != special.end())
     return found->second;
   Config config;

@@ -124,9 +124,9 @@ TEST(Controllers, WithoutLearningTheEnvironmentTheFitterIsNeverFedAndItsGuessIsT
     EXPECT_EQ(step.parameters.as_vector(), guess.as_vector()) << "step " << step.step;
 }
 
-// With lobing, each GPS-denied control step brings the antenna onto the derived optimum plus the code's
-// offset (the plant here: the UAV flies straight, so the heading moves by rate * dt); with both fixes the
-// policy commands as before.
+// With lobing, each GPS-denied control step brings the antenna onto its lobe centre (the derived optimum
+// predicted for the next step) plus the code's offset (the plant here: the UAV flies straight, so the
+// heading moves by rate * dt); with both fixes the policy commands as before.
 TEST(Controllers, LobingPointsEitherSideOfTheDerivedOptimumWithoutGps) {
   const auto run = [](estimation::MeasurementMode mode, LobeCode code, std::vector<double>& offsets) {
     LearnedControllerOptions options;
@@ -143,7 +143,9 @@ TEST(Controllers, LobingPointsEitherSideOfTheDerivedOptimumWithoutGps) {
       const double next = heading + rate * in.step_s;
       if (k >= 5) {
         EXPECT_LT(std::abs(rate), options.rate_limit_radps) << "step " << k;  // no clamping by the motor
-        offsets.push_back(next - controller.trace().back().derived_optimal_heading_rad);
+        const LearnedControlStep& step = controller.trace().back();
+        if (!std::isnan(step.lobe_centre_rad))
+          offsets.push_back(next - step.lobe_centre_rad);
       }
       heading = next;
     }
@@ -152,6 +154,8 @@ TEST(Controllers, LobingPointsEitherSideOfTheDerivedOptimumWithoutGps) {
   std::vector<double> alternate, pairs, fused;
   EXPECT_EQ(run(estimation::MeasurementMode::kRssi, LobeCode::kAlternate, alternate), 15);
   EXPECT_EQ(run(estimation::MeasurementMode::kRssi, LobeCode::kPairs, pairs), 15);
+  ASSERT_EQ(alternate.size(), 15u);
+  ASSERT_EQ(pairs.size(), 15u);
   for (std::size_t i = 0; i < alternate.size(); ++i) {
     EXPECT_NEAR(alternate[i], i % 2 == 0 ? 0.2 : -0.2, 1e-12) << i;
     EXPECT_NEAR(pairs[i], i % 4 < 2 ? 0.2 : -0.2, 1e-12) << i;

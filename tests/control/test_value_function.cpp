@@ -3,6 +3,7 @@
 // learning::RssiModel), and its derivative against a central difference.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <boost/random/normal_distribution.hpp>
@@ -34,23 +35,34 @@ ValueInputs some_inputs() {
 }
 
 /// sum_l alpha^l z_R[l] for one draw of the remote's future: the first switch at transition `first_switch`
-/// (window.steps: never) to `new_maneuver`.
+/// (window.steps: never) to `new_maneuver`. With `tracking_limit` > 0 the antenna turns at `rate` on the
+/// first step only, then towards the optimum of the remote on its current maneuver, at most at that rate.
 double discounted_rssi(const ValueInputs& in, const model::LookAheadWindow& w, double rate, int first_switch,
-                       const model::Maneuver& new_maneuver) {
+                       const model::Maneuver& new_maneuver, double tracking_limit = 0.0) {
   const learning::RssiModel model = same_type_model();
   const model::AntennaInEnvironment own = model.own_antenna(in.own_parameters);
   model::AntennaInEnvironment remote = own;  // same type, at its optimum (shift 0, pointed along the LOS)
   remote.environment_shift_rad = 0.0;
-  model::UavState local = in.local_state, far = in.remote_state;
+  model::UavState local = in.local_state, far = in.remote_state, unswitched = in.remote_state;
   double heading = in.local_antenna_heading_rad, sum = 0.0, weight = 1.0;
   for (int l = 0; l <= w.steps; ++l) {
+    if (tracking_limit > 0.0 && l >= 2) {  // the turn of step l - 1 -> l, towards the optimum at l
+      const double target = std::atan2(unswitched.y() - local.y(), unswitched.x() - local.x()) +
+                            in.own_parameters.environment_shift_rad;
+      const double turn = in.local_maneuver.turn_rate_radps() * w.step_s;
+      heading = std::clamp(model::wrap_angle(target - heading), turn - tracking_limit * w.step_s,
+                           turn + tracking_limit * w.step_s) +
+                heading;
+    }
     const double remote_heading = model::optimal_antenna_heading(far.head<2>(), local.head<2>(), 0.0);
     sum += weight * model::rssi_dbm(model.link, {local.head<2>(), heading, &own},
                                     {far.head<2>(), remote_heading, &remote});
     weight *= w.discount;
-    heading += (rate + in.local_maneuver.turn_rate_radps()) * w.step_s;
+    if (tracking_limit <= 0.0 || l == 0)
+      heading += (rate + in.local_maneuver.turn_rate_radps()) * w.step_s;
     local = model::step_smooth_turn(local, in.local_maneuver, w.step_s);
     far = model::step_smooth_turn(far, l >= first_switch ? new_maneuver : in.remote_maneuver, w.step_s);
+    unswitched = model::step_smooth_turn(unswitched, in.remote_maneuver, w.step_s);
   }
   return sum;
 }
@@ -95,15 +107,73 @@ TEST(ValueFunction, NoSwitchingIsTheDeterministicSum) {
   EXPECT_NEAR(value.prepare(in).value(0.1), discounted_rssi(in, {}, 0.1, 5, {}), 1e-9);
 }
 
+ValueFunctionOptions tracking() {
+  ValueFunctionOptions options;
+  options.window_policy = WindowPolicy::kTrackOptimum;
+  options.motor_limit_radps = 0.5;  // below the default limit, so that the tracking saturates on some rates
+  return options;
+}
+
+TEST(ValueFunction, TrackedWindowWithoutSwitchingIsTheDeterministicRollout) {
+  model::MobilityModel mobility;
+  mobility.switch_rate_per_s = 0.0;
+  const LookAheadValueFunction value(tracking(), same_type_model(), mobility);
+  for (double heading : {0.4, 2.0, -2.9}) {  // near the optimum (about 0.49), far off, pointing backwards
+    ValueInputs in = some_inputs();
+    in.local_antenna_heading_rad = heading;
+    const PreparedValue prepared = value.prepare(in);
+    for (double rate : {-1.5, -0.3, 0.0, 0.1, 0.9})
+      EXPECT_NEAR(prepared.value(rate), discounted_rssi(in, {}, rate, 5, {}, 0.5), 1e-9)
+          << "heading " << heading << ", rate " << rate;
+  }
+}
+
+TEST(ValueFunction, BothWindowPoliciesAgreeOnAOneStepWindow) {
+  ValueFunctionOptions held, tracked = tracking();
+  held.window.steps = tracked.window.steps = 1;
+  const LookAheadValueFunction a(held, same_type_model(), model::MobilityModel{});
+  const LookAheadValueFunction b(tracked, same_type_model(), model::MobilityModel{});
+  for (double rate : {-1.0, 0.0, 0.7})
+    EXPECT_DOUBLE_EQ(a.prepare(some_inputs()).value(rate), b.prepare(some_inputs()).value(rate));
+}
+
+// From pointing backwards the rollout's best first step turns the antenna round, one way or the other, by
+// more than half the motor limit (the base policy then takes it the short way to the optimum): staying on
+// the back lobe between the two nulls of eq. (11) is worth less.
+TEST(ValueFunction, TrackedWindowTurnsAnAntennaPointingBackwardsRound) {
+  model::MobilityModel mobility;
+  mobility.switch_rate_per_s = 0.0;
+  ValueInputs in = some_inputs();
+  ValueFunctionOptions options;
+  options.window_policy = WindowPolicy::kTrackOptimum;
+  const LookAheadValueFunction value(options, same_type_model(), mobility);
+  in.local_antenna_heading_rad = model::wrap_angle(value.prepare(in).optimal_heading_next_rad() + 2.8);
+  const PreparedValue prepared = value.prepare(in);
+  const double limit = options.motor_limit_radps;
+  double best_rate = 0.0, best = -INFINITY;
+  for (int i = -200; i <= 200; ++i) {
+    const double rate = limit * i / 200.0;
+    if (const double v = prepared.value(rate); v > best) {
+      best = v;
+      best_rate = rate;
+    }
+  }
+  EXPECT_GT(std::abs(best_rate), 0.5 * limit);
+  EXPECT_GT(best, prepared.value(0.0));
+}
+
 TEST(ValueFunction, DerivativeMatchesCentralDifference) {
-  const LookAheadValueFunction value(ValueFunctionOptions{}, same_type_model(), model::MobilityModel{});
-  const PreparedValue prepared = value.prepare(some_inputs());
-  for (double rate : {-1.0, -0.2, 0.0, 0.3, 1.2}) {
-    double derivative = 0.0;
-    const double v = prepared.value_and_derivative(rate, derivative);
-    EXPECT_DOUBLE_EQ(v, prepared.value(rate));
-    const double h = 1e-6;
-    EXPECT_NEAR(derivative, (prepared.value(rate + h) - prepared.value(rate - h)) / (2 * h), 1e-4);
+  for (const ValueFunctionOptions& options : {ValueFunctionOptions{}, tracking()}) {
+    const LookAheadValueFunction value(options, same_type_model(), model::MobilityModel{});
+    const PreparedValue prepared = value.prepare(some_inputs());
+    for (double rate : {-1.0, -0.2, 0.0, 0.3, 1.2}) {
+      double derivative = 0.0;
+      const double v = prepared.value_and_derivative(rate, derivative);
+      EXPECT_DOUBLE_EQ(v, prepared.value(rate));
+      const double h = 1e-6;
+      EXPECT_NEAR(derivative, (prepared.value(rate + h) - prepared.value(rate - h)) / (2 * h), 1e-4)
+          << to_string(options.window_policy) << " rate " << rate;
+    }
   }
 }
 

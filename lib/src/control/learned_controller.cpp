@@ -225,9 +225,10 @@ double LearnedController::command(const ControllerInput& input) {
   if (control_phase_ && !(own_gps && remote_gps) && options_.lobing.amplitude_rad > 0.0) {
     const double bearing_std = bearing_standard_deviation_rad(
         local_.state().head<2>(), remote_->state().head<2>(), remote_->covariance().topLeftCorner<2, 2>());
-    const double rate = rate_towards(
-        record.derived_optimal_heading_rad + options_.lobing.offset_rad(lobed_commands_++, bearing_std),
-        input.antenna_heading_rad, input.own_maneuver.turn_rate_radps(), input.step_s);
+    const double rate =
+        rate_towards((record.lobe_centre_rad = value.optimal_heading_next_rad()) +
+                         options_.lobing.offset_rad(lobed_commands_++, bearing_std),
+                     input.antenna_heading_rad, input.own_maneuver.turn_rate_radps(), input.step_s);
     if (!std::isfinite(rate)) {
       ++totals_.non_finite_commands;
       return hold(input, record);

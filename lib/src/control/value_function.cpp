@@ -1,5 +1,6 @@
 #include "acda/control/value_function.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -9,9 +10,14 @@
 
 namespace acda::control {
 
+const char* to_string(WindowPolicy policy) {
+  return policy == WindowPolicy::kHeld ? "held" : "track";
+}
+
 void ValueFunctionOptions::validate(const std::string& prefix,
                                     const model::MobilityModel& remote_mobility) const {
   window.validate(prefix + "window.");
+  require_positive(prefix + "motor_limit_radps", motor_limit_radps);
   remote_mobility.validate(prefix + "remote_mobility.");
   const double p = remote_mobility.switch_probability(window.step_s, switch_probability);
   if (!(p >= 0.0 && p <= 1.0))
@@ -40,6 +46,9 @@ PreparedValue LookAheadValueFunction::prepare(const ValueInputs& in) const {
   value.parameters_ = in.own_parameters;
   value.antenna_heading_rad_ = in.local_antenna_heading_rad;
   value.local_turn_rate_radps_ = in.local_maneuver.turn_rate_radps();
+  value.step_s_ = w.step_s;
+  value.window_policy_ = options_.window_policy;
+  value.motor_limit_radps_ = options_.motor_limit_radps;
 
   std::vector<model::UavState> local(static_cast<std::size_t>(n) + 1), remote(local.size());
   local[0] = in.local_state;
@@ -56,7 +65,7 @@ PreparedValue LookAheadValueFunction::prepare(const ValueInputs& in) const {
     learning::RssiSample sample;  // remote heading empty: the remote antenna is at its optimum (u_2^*)
     sample.own_position_m = local[l].head<2>();
     sample.remote_position_m = remote_state.head<2>();
-    PreparedValue::Term term{model_.prepare(sample), weight * discount[l], static_cast<double>(l) * w.step_s};
+    PreparedValue::Term term{model_.prepare(sample), weight * discount[l], l};
     term.sample.line_of_sight_rad -= in.aim_offset_rad;
     value.terms_.push_back(term);
   };
@@ -79,20 +88,55 @@ PreparedValue LookAheadValueFunction::prepare(const ValueInputs& in) const {
   }
   value.optimal_heading_now_rad_ = model::optimal_antenna_heading(
       in.local_state.head<2>(), in.remote_state.head<2>(), in.own_parameters.environment_shift_rad);
+  const std::size_t next = local.size() > 1 ? 1 : 0;
+  value.optimal_heading_next_rad_ = model::optimal_antenna_heading(
+      local[next].head<2>(), remote[next].head<2>(), in.own_parameters.environment_shift_rad);
+  if (options_.window_policy == WindowPolicy::kTrackOptimum)
+    for (std::size_t l = 0; l < local.size(); ++l)
+      value.tracked_heading_rad_.push_back(
+          model::optimal_antenna_heading(local[l].head<2>(), remote[l].head<2>(),
+                                         in.own_parameters.environment_shift_rad) +
+          in.aim_offset_rad);
+  value.steps_ = local.size();
   return value;
 }
 
+void PreparedValue::own_headings(double rate_radps, std::vector<double>& heading,
+                                 std::vector<double>& slope) const {
+  // eq. (8): theta[k+1] = theta[k] + delta (u + omega_1)
+  const double turn = step_s_ * local_turn_rate_radps_;
+  heading.assign(steps_, antenna_heading_rad_);
+  slope.assign(steps_, 0.0);
+  for (std::size_t l = 1; l < steps_; ++l) {
+    if (l == 1 || window_policy_ == WindowPolicy::kHeld) {
+      heading[l] = heading[l - 1] + step_s_ * rate_radps + turn;
+      slope[l] = slope[l - 1] + step_s_;
+      continue;
+    }
+    // The base policy: as far towards the target as the motor allows in one step. Saturated, the heading
+    // keeps the first step's offset (slope carried); on the target, it no longer depends on u.
+    const double wanted = model::wrap_angle(tracked_heading_rad_[l] - heading[l - 1]);
+    const double reach = step_s_ * motor_limit_radps_;
+    const double move = std::clamp(wanted, turn - reach, turn + reach);
+    heading[l] = heading[l - 1] + move;
+    slope[l] = move == wanted ? 0.0 : slope[l - 1];
+  }
+}
+
 double PreparedValue::evaluate(double rate_radps, double* derivative) const {
-  const double heading_rate = rate_radps + local_turn_rate_radps_;
+  // Reused from evaluation to evaluation (an optimiser calls this many times), one pair per thread: several
+  // optimisers may evaluate one PreparedValue at once (acda compare-solvers).
+  thread_local std::vector<double> heading, heading_slope;
+  own_headings(rate_radps, heading, heading_slope);
   double sum = 0.0, slope = 0.0;
   Eigen::RowVector3d jacobian;
   for (const Term& term : terms_) {
     learning::PreparedSample sample = term.sample;
-    sample.own_antenna_heading_rad = antenna_heading_rad_ + term.heading_steps * heading_rate;
+    sample.own_antenna_heading_rad = heading[term.step];
     sum += term.weight * model_->predict_rssi_dbm(parameters_, sample, derivative ? &jacobian : nullptr);
-    // dz/dtheta = -dz/d(offset) = -dz/d(theta_env); dtheta/du = l delta.
+    // dz/dtheta = -dz/d(offset) = -dz/d(theta_env); dtheta/du: l delta held, own_headings() tracked.
     if (derivative)
-      slope -= term.weight * jacobian[2] * term.heading_steps;
+      slope -= term.weight * jacobian[2] * heading_slope[term.step];
   }
   if (derivative)
     *derivative = slope;

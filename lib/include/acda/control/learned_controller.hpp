@@ -15,7 +15,10 @@
 // GPS-denied windows of the scenario remove GPS from the observations whatever the phase.
 // `lobing` (control/lobing.hpp, beyond the paper): on control-phase steps without both GPS fixes (all of
 // them for `rssi`), the command points the antenna at the derived optimum plus the lobe's offset instead of
-// the policy's maximiser, so that the RSSI carries the bearing.
+// the policy's maximiser, so that the RSSI carries the bearing. The optimum is the one predicted for the
+// next step, when the antenna gets there and the next RSSI is measured (PreparedValue::
+// optimal_heading_next_rad; centred on the current one, the lobes lag a bearing that turns: over 200
+// paired realisations learned-rssi - GPS alignment -1.68 +- 0.41 dB against -1.07 +- 0.31).
 // Identifiability (learning/rssi_model.hpp): an antenna held at its estimated optimum excites theta_env and
 // G_min little. `probe_amplitude_rad` > 0 adds a probing sweep during the learning phase: the policy
 // maximises the value of pointing amplitude * sin(2 pi t / period) off the predicted optimum (off by
@@ -23,6 +26,7 @@
 //
 // The fitter and the policy optimiser are handed in (solvers/ implement them); each controller owns its
 // own, so controllers of different realisations share no mutable state.
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -78,6 +82,9 @@ struct LearnedControlStep {
   model::UavState local_estimate = model::UavState::Zero();
   model::UavState remote_estimate = model::UavState::Zero();
   double derived_optimal_heading_rad = 0.0;  ///< gamma at step k from the estimates and the learned shift.
+  /// A lobed step's centre: gamma predicted for step k + 1, when the command has brought the antenna there
+  /// (NaN on the policy's steps).
+  double lobe_centre_rad = std::numeric_limits<double>::quiet_NaN();
   double commanded_rate_radps = 0.0;
   PolicyIterationTermination policy = PolicyIterationTermination::converged;
   int policy_iterations = 0;

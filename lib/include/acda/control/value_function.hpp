@@ -3,8 +3,10 @@
 //   V(u) = E[ sum_{l=0..N} alpha^l z_R[k+l](x[k+l], u, u_2^*) ],
 // the expected discounted RSSI over the look-ahead window, predicted by the learned RSSI model of the
 // current iteration (learning::RssiModel with the fitter's parameters, eq. 26's z_{j,R}). Here:
-// - u is the local antenna's motor rate omega'_1, held over the whole window as eq. (25) writes u_1[k]
-//   (theta_1[k+l] = theta_1[k] + l (u + omega_1) delta, eq. 8); z_R[k] does not depend on u.
+// - u is the local antenna's motor rate omega'_1 on the window's first step. WindowPolicy::kHeld holds it
+//   over the whole window as eq. (25) writes u_1[k] (theta_1[k+l] = theta_1[k] + l (u + omega_1) delta,
+//   eq. 8); kTrackOptimum (beyond the paper, our default) then turns the antenna towards the predicted
+//   optimum at most at the motor limit, a rollout of that base policy. z_R[k] does not depend on u.
 // - The local UAV flies its own, known maneuver over the window (a switch of its own is not foreseen).
 // - The remote antenna is at its optimum (u_2^*, decentralised): its array factor is 1, so its gain is
 //   G_max (the learned one when both antennas are of one type).
@@ -32,8 +34,22 @@
 
 namespace acda::control {
 
+/// How the own antenna moves over the window after the first step, whose rate u is the decision.
+enum class WindowPolicy {
+  kHeld,  ///< eq. (25) as written: u_1[k] held over the whole window
+  /// A rollout (one policy improvement over a base policy): u on the first step, then the base policy
+  /// "turn towards the predicted optimum, at most at the motor limit" (the no-switch branch's optimum).
+  /// A held rate that brings the antenna onto the optimum keeps turning past it, so from a heading far off
+  /// (after a close pass the antenna may point backwards, on the back lobe between two nulls of eq. 11) no
+  /// held rate is worth more than staying; the rollout's first step is judged by what can follow it.
+  kTrackOptimum,
+};
+const char* to_string(WindowPolicy policy);
+
 struct ValueFunctionOptions {
   model::LookAheadWindow window;  ///< N = 5, alpha = 0.9, delta = 1 s.
+  WindowPolicy window_policy = WindowPolicy::kHeld;
+  double motor_limit_radps = 1.5707963267948966;  ///< the base policy's limit (kTrackOptimum), > 0
   /// The point set of the remote's new maneuver (speed, curvature); null: MPCM with 3 points per input.
   std::shared_ptr<const uq::PointSetBackend> backend;
   model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kPaper;
@@ -63,6 +79,9 @@ class PreparedValue {
   ScalarObjective objective() const;
   /// The predicted optimal heading gamma of the own antenna at step k (learned shift, no aim offset).
   double optimal_heading_now_rad() const { return optimal_heading_now_rad_; }
+  /// The same at step k + 1, where the remote is predicted on its current maneuver (the heading a command
+  /// now reaches when the next RSSI is measured); the one at k when N = 0.
+  double optimal_heading_next_rad() const { return optimal_heading_next_rad_; }
   std::size_t terms() const { return terms_.size(); }
 
  private:
@@ -70,14 +89,22 @@ class PreparedValue {
   struct Term {
     learning::PreparedSample sample;  ///< its own antenna heading is set per evaluation.
     double weight = 0.0;              ///< probability of the branch times alpha^l.
-    double heading_steps = 0.0;       ///< l delta: theta[k+l] = theta[k] + l delta (u + omega_1).
+    std::size_t step = 0;             ///< l
   };
+  /// theta[k+l] and d theta[k+l] / du for l = 0..N under the window policy, into `heading`, `slope`.
+  void own_headings(double rate_radps, std::vector<double>& heading, std::vector<double>& slope) const;
   double evaluate(double rate_radps, double* derivative) const;
   const learning::RssiModel* model_ = nullptr;
   learning::EnvironmentParameters parameters_;
   double antenna_heading_rad_ = 0.0;
   double local_turn_rate_radps_ = 0.0;
   double optimal_heading_now_rad_ = 0.0;
+  double optimal_heading_next_rad_ = 0.0;
+  double step_s_ = 1.0;
+  std::size_t steps_ = 1;  ///< N + 1
+  WindowPolicy window_policy_ = WindowPolicy::kHeld;
+  double motor_limit_radps_ = 0.0;
+  std::vector<double> tracked_heading_rad_;  ///< kTrackOptimum: the base policy's target at k + l
   std::vector<Term> terms_;
 };
 
