@@ -57,22 +57,22 @@ TEST(TableTwo, LearnedFusionBeatsGpsAlignment) {
 }
 
 // A finding, asserted so that a change which alters it is noticed (issue 5 stays open on it): on our
-// defaults the RSSI-only controller does NOT beat GPS alignment (50 realisations, Ceres, lobing: -47.94 dBm /
-// 0.263 rad against -46.49 dBm / 0.255 rad, paired -1.44 +- 0.73 dB; over 200 -2.03 +- 0.42). The sequential
-// lobing (control/lobing.hpp) gains 1.76 +- 0.44 dB (200 paired); what follows was measured before it,
-// without lobing (-50.1 dBm / 0.34 rad, paired -3.6 +- 1.0 dB). Measured causes (issue 5):
-// - Not the learning: with the true environment parameters it is no better (-50.6 dBm).
-// - Not the separation up to 100 m: starting 20 m or 100 m apart instead of 40 m loses as much (-3.8 dB
-//   both; at 1 km it wins, see the next test); nor the RSSI noise (0.5 dB: -3.0 dB).
-// - The GPS-denied window: 30 s (15 s of learning, then no GPS) of a remote flying unknown 2-s maneuvers at
-//   10-15 m/s. In closed loop the antenna points at the estimate, where the pattern is flat (dAF/da = 0), so
-//   the RSSI says almost nothing of the bearing: the MPCM-UKF with RSSI does as well as with no measurement
-//   at all (-50.0 dBm both), its bearing error 0.2 rad 5 s after the cut. (Table I's RSSI-only row, with the
-//   oracle's antennas, has 0.12 rad: there the pointing carries the truth.) A particle filter (1000
-//   particles) in place of the MPCM-UKF after the cut gains 2 dB and still loses (-1.6 +- 0.7 dB); with a
-//   +-0.3 rad conical scan of the antenna, -0.8 +- 0.5 dB.
-//   RSSI-only wins only when the window is shorter (15 s: +0.4 +- 0.3 dB) or the remote nearly hovers
-//   (speeds U[1, 1.5] m/s: +0.3 +- 0.2 dB; U[2, 3] m/s still loses), neither of which the paper states.
+// defaults the RSSI-only controller does NOT beat GPS alignment in mean RSSI (50 realisations: -47.77 dBm /
+// 0.265 rad against -46.49 dBm / 0.255 rad, paired -1.28 +- 0.65 dB; over 200 -1.07 +- 0.31, angle error
+// 0.250 against 0.254 rad). The median realisation wins (+0.5 dB); about one in seven loses the remote after
+// GPS is cut and then lies 10-25 dB below: a close pass, or the RSSI model off by 1.4-1.7 dB rms at the cut
+// (mostly the remote antenna's pointing loss, which the estimator takes for distance). Measured, 200 paired:
+// - What our additions gain: the lobing (control/lobing.hpp) 2.3 dB (-3.38 +- 0.50 without), its lobes
+//   centred on the optimum predicted for the next step 0.6 dB, the rollout window policy 0.5 dB.
+// - Not the learning alone: with the true environment parameters -0.54 +- 0.36 dB (angle error 0.204 rad).
+// - Not the RSSI noise alone: at 0.5 dB (before the rollout and the lobe centring) -0.37 +- 0.36 dB, 11 % of
+//   the realisations still losing the remote.
+// - The separation, i.e. how fast the remote's bearing moves: 100 m -0.69 +- 0.23 dB, 200 m -0.19 +- 0.17,
+//   400 m +0.10 +- 0.11, 1 km +0.46 +- 0.08 (the next test).
+// - Before the lobing (the paper's policy), the MPCM-UKF with RSSI did as well as with no measurement at all:
+//   the antenna points at the estimate, where the pattern is flat (dAF/da = 0); a particle filter in its
+//   place gained 2 dB and still lost; RSSI-only won only with a 15-s GPS-denied window or a remote that
+//   nearly hovers, neither of which the paper states.
 // When a change makes RSSI-only win, replace this by expect_beats_gps_alignment("learned-rssi").
 TEST(TableTwo, LearnedRssiOnlyLosesToGpsAlignmentOnOurDefaults) {
   const sim::ArmSummary& rssi_only = table_two().summaries[arm("learned-rssi")];
@@ -82,8 +82,8 @@ TEST(TableTwo, LearnedRssiOnlyLosesToGpsAlignmentOnOurDefaults) {
 
 // On a long link it wins: UAV 2 starting 1 km ahead instead of 40 m, the remote's bearing moves slowly, and
 // the learned RSSI-only controller beats GPS alignment in mean RSSI and in angle error (50 realisations:
-// -63.24 dBm / 0.176 rad against -63.90 / 0.250, paired +0.65 +- 0.17 dB; 200: +0.65 +- 0.08; without lobing
-// +0.74 +- 0.09, with fixed 0.2-rad lobes +0.13 +- 0.07: the lobes shrink with the bearing's uncertainty).
+// -63.56 dBm / 0.192 rad against -63.90 / 0.250, paired +0.33 +- 0.17 dB; 200: +0.46 +- 0.08, with the held
+// window policy +0.65 +- 0.08: on a link this long the rollout gives up a little, see README, Table II).
 TEST(TableTwo, LearnedRssiOnlyBeatsGpsAlignmentOnAOneKilometreLink) {
   sim::Scenario scenario;
   scenario.uavs[1].initial_state[0] = 1000.0;
