@@ -8,6 +8,7 @@
 
 #include <boost/random/normal_distribution.hpp>
 
+#include "acda/error.hpp"
 #include "acda/estimation/imm_estimator.hpp"
 #include "acda/estimation/smooth_turn_process.hpp"
 #include "acda/estimation/switching_estimator.hpp"
@@ -99,6 +100,42 @@ TEST(SwitchingEstimator, OtherBackendsAndMixingsRunOnTheSameData) {
                                       observations, MeasurementMode::kGps);
     for (std::size_t k = 0; k < track.size(); ++k)
       EXPECT_LT((track[k] - data.remote_truth[k]).head<2>().norm(), 8.0) << estimator.name() << " step " << k;
+  }
+}
+
+// A model set midway acts as if it had been there from the start: RSSI-free steps do not read it, and the
+// estimate and Remark 1's history are kept (the learned controller's switch to its learned model).
+TEST(SwitchingEstimator, AnRssiModelSetMidwayKeepsTheEstimateAndItsHistory) {
+  const testing::TwoUavData data = testing::make_two_uav_data(4);
+  RssiModel learned = testing::default_rssi_model();
+  learned.local_antenna.pattern.gain_max_dbi = 11.0;
+  learned.local_antenna.environment_shift_rad = 0.1;
+  SwitchingEstimatorOptions from_start = options_with_rate(0.5);
+  from_start.rssi = learned;
+  RandomSwitchingEstimator reference(from_start), switched(options_with_rate(0.5));
+  const std::vector<RemoteObservation> observations = testing::remote_observations(data, data.local_truth);
+  for (RandomSwitchingEstimator* estimator : {&reference, &switched})
+    estimator->initialize(data.remote_truth[0], Eigen::Vector3d(1.0, 1.0, 0.01).asDiagonal());
+  for (std::size_t k = 0; k < observations.size(); ++k) {
+    RemoteObservation observation = observations[k];
+    if (k < 15)
+      observation.rssi_dbm.reset();  // GPS alone while "learning"
+    else
+      observation.gps_m.reset();  // then RSSI alone
+    if (k == 15)
+      switched.set_rssi_model(learned);
+    reference.step(observation);
+    switched.step(observation);
+    ASSERT_EQ(switched.state(), reference.state()) << "step " << k;
+    ASSERT_EQ(switched.covariance(), reference.covariance()) << "step " << k;
+  }
+  EXPECT_EQ(switched.summary().steps, static_cast<long>(observations.size()));
+  learned.noise_std_db = 0.0;
+  try {
+    switched.set_rssi_model(learned);
+    ADD_FAILURE() << "no throw";
+  } catch (const InvalidArgument& error) {
+    EXPECT_EQ(error.field(), "rssi.noise_std_db");
   }
 }
 

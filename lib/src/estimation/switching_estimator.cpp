@@ -72,6 +72,13 @@ void RandomSwitchingEstimator::initialize(const model::UavState& mean, const Eig
   rssi_screen_.reset();
 }
 
+void RandomSwitchingEstimator::set_rssi_model(const RssiModel& rssi) {
+  rssi.validate("rssi.");
+  const RssiScreenOptions screen = options_.rssi.screen;
+  options_.rssi = rssi;
+  options_.rssi.screen = screen;
+}
+
 model::Maneuver RandomSwitchingEstimator::remark1_maneuver() const {
   if (!earlier_mean_) {  // no two estimates yet: the mean maneuver of the pdfs
     const model::MobilityModel& m = options_.mobility;

@@ -80,6 +80,10 @@ class RandomSwitchingEstimator final : public RemoteEstimator {
 
   /// The remote UAV's maneuver in force over the coming step when it is known; nullopt: Remark 1's estimate.
   void set_previous_maneuver(std::optional<model::Maneuver> maneuver) { given_maneuver_ = maneuver; }
+  /// The RSSI model of the updates from now on (a learned model in place of the first); the estimate, the
+  /// history Remark 1 reads and the counts are kept, and the outlier screen keeps its values and options.
+  /// Throws acda::InvalidArgument naming the field when `rssi` is out of range.
+  void set_rssi_model(const RssiModel& rssi);
   /// The maneuver Step 3 used at the last step.
   const model::Maneuver& last_previous_maneuver() const { return previous_maneuver_; }
   const uq::WeightedPoints& new_maneuver_points() const { return new_maneuvers_; }
