@@ -28,7 +28,7 @@ struct ControlSettings {
   double discount = 0.9;                ///< alpha of eq. (25)
   /// The own antenna over the window after the first step: held (eq. 25 as written, u held) or track (a
   /// rollout: then towards the predicted optimum at the motor limit; control::WindowPolicy). Default
-  /// track: over 200 paired realisations learned-fused - oracle -1.04 +- 0.05 dB against -1.42 +- 0.10
+  /// track: over 200 paired realisations learned-fused - oracle -1.05 +- 0.05 dB against -1.47 +- 0.12
   /// held (a held rate is stuck on the back lobe after some close passes: -16 dB on such a seed).
   std::string window_policy = "track";
   double learning_duration_s = 15.0;  ///< the learning phase (GPS available, Section III-A)
@@ -40,7 +40,7 @@ struct ControlSettings {
   std::string control_phase_fit = "with-gps";
   /// learned (the paper: fitted online) or true (an ablation: each learned controller is given its own
   /// antenna's true G_max, G_min and theta_env and fits nothing, so Table II shows what learning costs).
-  /// Over 200 paired realisations learned-fused - oracle is -1.42 +- 0.10 dB learned, -0.61 +- 0.09 true.
+  /// Over 200 paired realisations learned-fused - oracle is -1.05 +- 0.05 dB learned, -0.12 +- 0.01 true.
   std::string environment_parameters = "learned";
   /// ceres: sd (dB) of a prior on G_min at the datasheet's -10 dBi (0: none). Default 3: G_min stays near
   /// -10 instead of on its -40 bound, theta_env ends less biased; +0.16 +- 0.05 dB for learned-fused over

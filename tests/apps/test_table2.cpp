@@ -57,18 +57,19 @@ TEST(TableTwo, LearnedFusionBeatsGpsAlignment) {
 }
 
 // A finding, asserted so that a change which alters it is noticed (issue 5 stays open on it): on our
-// defaults the RSSI-only controller does NOT beat GPS alignment in mean RSSI (50 realisations: -47.77 dBm /
-// 0.265 rad against -46.49 dBm / 0.255 rad, paired -1.28 +- 0.65 dB; over 200 -1.07 +- 0.31, angle error
-// 0.250 against 0.254 rad). The median realisation wins (+0.5 dB); about one in seven loses the remote after
+// defaults the RSSI-only controller does NOT beat GPS alignment in mean RSSI (50 realisations: -47.54 dBm /
+// 0.249 rad against -46.49 dBm / 0.255 rad, paired -1.04 +- 0.63 dB; over 200 -0.95 +- 0.28, angle error
+// 0.244 against 0.254 rad). The median realisation wins (+0.5 dB); about one in seven loses the remote after
 // GPS is cut and then lies 10-25 dB below: a close pass, or the RSSI model off by 1.4-1.7 dB rms at the cut
 // (mostly the remote antenna's pointing loss, which the estimator takes for distance). Measured, 200 paired:
-// - What our additions gain: the lobing (control/lobing.hpp) 2.3 dB (-3.38 +- 0.50 without), its lobes
-//   centred on the optimum predicted for the next step 0.6 dB, the rollout window policy 0.5 dB.
-// - Not the learning alone: with the true environment parameters -0.54 +- 0.36 dB (angle error 0.204 rad).
+// - What our additions gain: the lobing (control/lobing.hpp) 2.7 dB (-3.62 +- 0.52 without), of which its
+//   lobes centred on the optimum predicted for the next step 0.6 dB; the rollout window policy 0.35 dB; the
+//   remote estimator kept across the end of learning 0.1 dB.
+// - Not the learning alone: with the true environment parameters -0.27 +- 0.31 dB (angle error 0.197 rad).
 // - Not the RSSI noise alone: at 0.5 dB (before the rollout and the lobe centring) -0.37 +- 0.36 dB, 11 % of
 //   the realisations still losing the remote.
-// - The separation, i.e. how fast the remote's bearing moves: 100 m -0.69 +- 0.23 dB, 200 m -0.19 +- 0.17,
-//   400 m +0.10 +- 0.11, 1 km +0.46 +- 0.08 (the next test).
+// - The separation, i.e. how fast the remote's bearing moves: 100 m -0.58 +- 0.22 dB, 200 m -0.22 +- 0.17,
+//   400 m +0.17 +- 0.10, 1 km +0.46 +- 0.08 (the next test).
 // - Before the lobing (the paper's policy), the MPCM-UKF with RSSI did as well as with no measurement at all:
 //   the antenna points at the estimate, where the pattern is flat (dAF/da = 0); a particle filter in its
 //   place gained 2 dB and still lost; RSSI-only won only with a 15-s GPS-denied window or a remote that
@@ -82,8 +83,8 @@ TEST(TableTwo, LearnedRssiOnlyLosesToGpsAlignmentOnOurDefaults) {
 
 // On a long link it wins: UAV 2 starting 1 km ahead instead of 40 m, the remote's bearing moves slowly, and
 // the learned RSSI-only controller beats GPS alignment in mean RSSI and in angle error (50 realisations:
-// -63.56 dBm / 0.192 rad against -63.90 / 0.250, paired +0.33 +- 0.17 dB; 200: +0.46 +- 0.08, with the held
-// window policy +0.65 +- 0.08: on a link this long the rollout gives up a little, see README, Table II).
+// -63.54 dBm / 0.191 rad against -63.90 / 0.250, paired +0.36 +- 0.17 dB; 200: +0.46 +- 0.08, with the held
+// window policy +0.63 +- 0.08: on a link this long the rollout gives up a little, see README, Table II).
 TEST(TableTwo, LearnedRssiOnlyBeatsGpsAlignmentOnAOneKilometreLink) {
   sim::Scenario scenario;
   scenario.uavs[1].initial_state[0] = 1000.0;
