@@ -38,6 +38,9 @@ foreach(dir ${ACDA_TEST_DIRS})
     continue()
   endif()
   add_executable(test_${folder} ${sources})
+  # GoogleTest's and Eigen's headers parsed once per test executable instead of once per file: under the
+  # sanitizers of scripts/build test they are about 40 % of a test file's compile time.
+  target_precompile_headers(test_${folder} PRIVATE <gtest/gtest.h> <Eigen/Core>)
   target_link_libraries(test_${folder} PRIVATE ${under_test} GTest::gtest GTest::gmock GTest::gtest_main acda_warnings)
   if(folder STREQUAL "hardening" AND TARGET acda_solvers_newton)
     target_link_libraries(test_${folder} PRIVATE acda_solvers_newton)  # a real fitter behind the controller
