@@ -103,6 +103,12 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       ">= 0: the lobes shrink to this many standard deviations of the estimate's bearing (0: always "
       "lobe_amplitude_rad)",
       [](ControlSettings& c) { return &c.lobe_bearing_sigmas; });
+  add("search_spread_sigmas",
+      ">= 0: the search for a lost remote without GPS starts when the estimate moves further in a step than "
+      "the remote can fly by more than this many of its position spreads (and search_floor_m); 0: off",
+      [](ControlSettings& c) { return &c.search_spread_sigmas; });
+  add("search_floor_m", "m, > 0: the least such excess",
+      [](ControlSettings& c) { return &c.search_floor_m; });
   add("covariance_mixing", "remote estimator, Step 5: paper (eq. 24) or moment-matched",
       [](ControlSettings& c) { return &c.covariance_mixing; });
   add("branch_weighting", "remote estimator: prior (the paper) or posterior branch weights",

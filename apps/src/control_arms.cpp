@@ -142,6 +142,8 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
   require_non_negative("control.gain_min_prior_sd_db", gain_min_prior_sd_db);
   control::SequentialLobing{.amplitude_rad = lobe_amplitude_rad, .bearing_sigmas = lobe_bearing_sigmas}
       .validate("control.lobe_");  // names control.lobe_amplitude_rad, control.lobe_bearing_sigmas
+  control::RemoteSearchOptions{.spread_sigmas = search_spread_sigmas, .floor_m = search_floor_m}.validate(
+      "control.search_");  // names control.search_spread_sigmas, control.search_floor_m
   make_fitter(fitter, learning::FitSetup{}, ceres_window, gain_min_prior_sd_db);
   make_optimizer(optimizer);
   make_backend(backend, backend_points);
@@ -188,6 +190,9 @@ control::LearnedControllerOptions learned_options(const ControlSettings& setting
   options.lobing.amplitude_rad = settings.lobe_amplitude_rad;
   options.lobing.bearing_sigmas = settings.lobe_bearing_sigmas;
   options.lobing.code = uav == 0 ? control::LobeCode::kAlternate : control::LobeCode::kPairs;
+  options.search.spread_sigmas = settings.search_spread_sigmas;
+  options.search.floor_m = settings.search_floor_m;
+  options.search.slot = uav;
   options.rssi_noise_std_db = scenario.rssi_noise_std_db > 0.0 ? scenario.rssi_noise_std_db : 1.0;
   options.value.window.steps = settings.look_ahead_steps;
   options.value.window.discount = settings.discount;

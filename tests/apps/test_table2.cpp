@@ -57,11 +57,12 @@ TEST(TableTwo, LearnedFusionBeatsGpsAlignment) {
 }
 
 // A finding, asserted so that a change which alters it is noticed (issue 5 stays open on it): on our
-// defaults the RSSI-only controller does NOT beat GPS alignment in mean RSSI (50 realisations: -47.54 dBm /
-// 0.249 rad against -46.49 dBm / 0.255 rad, paired -1.04 +- 0.63 dB; over 200 -0.95 +- 0.28, angle error
-// 0.244 against 0.254 rad). The median realisation wins (+0.5 dB); about one in seven loses the remote after
-// GPS is cut and then lies 10-25 dB below: a close pass, or the RSSI model off by 1.4-1.7 dB rms at the cut
-// (mostly the remote antenna's pointing loss, which the estimator takes for distance). Measured, 200 paired:
+// defaults the RSSI-only controller does NOT beat GPS alignment in mean RSSI (50 realisations: -47.77 dBm /
+// 0.259 rad against -46.49 dBm / 0.255 rad, paired -1.27 +- 0.64 dB; over 200 -1.02 +- 0.28, -0.95 +- 0.28
+// without the search for a lost remote, which is for long flights). The median realisation wins (+0.5 dB);
+// about one in seven loses the remote after GPS is cut and then lies 10-25 dB below: a close pass, or the
+// RSSI model off by 1.4-1.7 dB rms at the cut (mostly the remote antenna's pointing loss, which the estimator
+// takes for distance). Measured, 200 paired:
 // - What our additions gain: the lobing (control/lobing.hpp) 2.7 dB (-3.62 +- 0.52 without), of which its
 //   lobes centred on the optimum predicted for the next step 0.6 dB; the rollout window policy 0.35 dB; the
 //   remote estimator kept across the end of learning 0.1 dB.

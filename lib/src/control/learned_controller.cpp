@@ -1,6 +1,8 @@
 #include "acda/control/learned_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "acda/model/angles.hpp"
@@ -51,6 +53,7 @@ void LearnedControllerOptions::validate(const std::string& prefix) const {
   require_positive(prefix + "rate_limit_radps", rate_limit_radps);
   require_positive(prefix + "rssi_noise_std_db", rssi_noise_std_db);
   lobing.validate(prefix + "lobing.");
+  search.validate(prefix + "search.");
   value.validate(prefix + "value.", remote_estimator.mobility);
   policy_iteration.validate(prefix + "policy_iteration.");
   remote_estimator.validate(prefix + "remote_estimator.");
@@ -65,7 +68,8 @@ LearnedController::LearnedController(LearnedControllerOptions options,
       optimizer_(optimizer ? std::move(optimizer)
                            : throw InvalidArgument("optimizer", "null", "must be given")),
       value_(options_.value, fitter_->setup().model, options_.remote_estimator.mobility),
-      local_(options_.local_filter) {
+      local_(options_.local_filter),
+      search_(options_.search) {
   reset();
 }
 
@@ -80,6 +84,7 @@ void LearnedController::reset() {
   first_fix_.reset();
   initialized_ = control_phase_ = false;
   lobed_commands_ = 0;
+  search_.reset();
   previous_rate_radps_ = 0.0;
   last_time_s_.reset();
   trace_.clear();
@@ -221,7 +226,18 @@ double LearnedController::command(const ControllerInput& input) {
     return hold(input, record);
   const PreparedValue value = value_.prepare(inputs);
   record.derived_optimal_heading_rad = value.optimal_heading_now_rad();
-  if (control_phase_ && !(own_gps && remote_gps) && options_.lobing.amplitude_rad > 0.0) {
+  const bool gps_denied_control = control_phase_ && !(own_gps && remote_gps);
+  if (gps_denied_control && options_.search.enabled()) {
+    const double rate = search_command(input);
+    if (std::isfinite(rate)) {
+      ++totals_.search_commands;
+      record.commanded_rate_radps = previous_rate_radps_ = rate;
+      trace_.push_back(record);
+      return rate;
+    }
+    record.remote_estimate = remote_->state();  // a finished scan may have moved it
+  }
+  if (gps_denied_control && options_.lobing.amplitude_rad > 0.0) {
     const double bearing_std = bearing_standard_deviation_rad(
         local_.state().head<2>(), remote_->state().head<2>(), remote_->covariance().topLeftCorner<2, 2>());
     const double rate =
@@ -253,6 +269,55 @@ double LearnedController::command(const ControllerInput& input) {
   previous_rate_radps_ = policy.rate_radps;
   trace_.push_back(record);
   return policy.rate_radps;
+}
+
+double LearnedController::search_command(const ControllerInput& input) {
+  const Eigen::Matrix2d covariance = remote_->covariance().topLeftCorner<2, 2>();
+  const double spread = std::sqrt(std::max(covariance.eigenvalues().real().maxCoeff(), 0.0));
+  const SearchCommand search = search_.step(input.step, remote_->state().head<2>(), spread,
+                                            options_.remote_estimator.mobility.speed_max_mps, input.step_s,
+                                            input.antenna_heading_rad, input.rssi_measured_dbm);
+  if (search.strongest_heading_rad) {
+    ++totals_.searches;
+    put_estimate_on(*search.strongest_heading_rad, search.strongest_rssi_dbm);
+  }
+  switch (search.kind) {
+    case SearchCommand::Kind::kHold:
+      return hold_world_heading_rate(input);
+    case SearchCommand::Kind::kTurn:
+      return rate_towards(search.target_heading_rad, input.antenna_heading_rad,
+                          input.own_maneuver.turn_rate_radps(), input.step_s);
+    case SearchCommand::Kind::kNone:
+      break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+void LearnedController::put_estimate_on(double antenna_heading_rad, double rssi_dbm) {
+  const learning::EnvironmentParameters parameters = fitter_->parameters();
+  const double bearing = antenna_heading_rad - parameters.environment_shift_rad;
+  const Eigen::Vector2d own = local_.state().head<2>(), along(std::cos(bearing), std::sin(bearing));
+  // The range from the RSSI's value at 100 m on this line with both antennas on their optimum.
+  const estimation::RssiModel rssi =
+      estimator_rssi_model(fitter_->setup().model, parameters, options_.rssi_noise_std_db);
+  constexpr double kReference_m = 100.0;
+  const Eigen::Vector2d reference = own + kReference_m * along;
+  const double at_reference = estimation::predicted_rssi_dbm(
+      rssi, {own, antenna_heading_rad, model::optimal_antenna_heading(reference, own, 0.0)}, reference);
+  const double range = range_from_rssi_m(rssi_dbm, at_reference, kReference_m);
+  // Spread: half the range along the line of sight (the remote antenna need not have been on its
+  // optimum), the scan's heading spacing across it (uniform over +-pi/scan_steps), the heading unknown.
+  const double across = range * model::kPi / options_.search.scan_steps / std::sqrt(3.0);
+  Eigen::Matrix2d rotation;
+  rotation << along.x(), -along.y(), along.y(), along.x();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  covariance.topLeftCorner<2, 2>() =
+      rotation * Eigen::Vector2d(0.25 * range * range, across * across).asDiagonal() * rotation.transpose();
+  covariance(2, 2) = 1.0;
+  model::UavState state = remote_->state();
+  state.head<2>() = own + range * along;
+  remote_->initialize(state, covariance);
+  search_.moved_estimate(state.head<2>(), 0.5 * range);
 }
 
 }  // namespace acda::control

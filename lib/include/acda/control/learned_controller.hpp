@@ -35,6 +35,7 @@
 #include "acda/control/antenna_controller.hpp"
 #include "acda/control/lobing.hpp"
 #include "acda/control/policy_iteration.hpp"
+#include "acda/control/remote_search.hpp"
 #include "acda/control/value_function.hpp"
 #include "acda/estimation/local_filter.hpp"
 #include "acda/estimation/remote_estimator.hpp"
@@ -57,6 +58,7 @@ struct LearnedControllerOptions {
   double rate_limit_radps = 1.5707963267948966;  ///< the motor limit, the policy search's range, > 0.
   double rssi_noise_std_db = 2.0;                ///< assumed by the remote estimator's RSSI update, > 0.
   SequentialLobing lobing;                       ///< off by default (amplitude 0).
+  RemoteSearchOptions search;                    ///< off by default (spread_sigmas 0).
   ValueFunctionOptions value;
   PolicyIterationOptions policy_iteration;
   /// The remote estimator (its `mobility` holds the remote's pdfs; `rssi` is replaced by the learned model).
@@ -98,7 +100,9 @@ struct LearnedControllerTotals {
   long policy_not_converged = 0;  ///< steps whose policy iteration hit its cap.
   long optimizer_failures = 0;
   long stale_inputs = 0;  ///< time_s not after the previous input's (duplicated, out of order) or NaN: held.
-  long lobed_commands = 0;  ///< commands of the sequential lobing (not the policy's).
+  long lobed_commands = 0;   ///< commands of the sequential lobing (not the policy's).
+  long search_commands = 0;  ///< commands of the search for a lost remote (remote_search.hpp).
+  long searches = 0;         ///< its scans, each ending with the estimate put on the strongest heading.
 };
 
 class LearnedController final : public AntennaController {
@@ -131,6 +135,11 @@ class LearnedController final : public AntennaController {
   estimation::RemoteObservation observation(const std::optional<Eigen::Vector2d>& remote_gps,
                                             const ControllerInput& input) const;
   double hold(const ControllerInput& input, LearnedControlStep& record);
+  /// The search's command on a GPS-denied control step (NaN: none); a finished scan moves the estimate.
+  double search_command(const ControllerInput& input);
+  /// The remote estimate put on `antenna_heading_rad` (less the learned shift) at the range the RSSI
+  /// `rssi_dbm` implies with both antennas on their optimum, with a wide spread.
+  void put_estimate_on(double antenna_heading_rad, double rssi_dbm);
 
   LearnedControllerOptions options_;
   std::unique_ptr<learning::EnvironmentFitter> fitter_;
@@ -141,6 +150,7 @@ class LearnedController final : public AntennaController {
   std::optional<Fix> first_fix_;
   bool initialized_ = false, control_phase_ = false;
   long lobed_commands_ = 0;
+  RemoteSearch search_;
   model::Maneuver previous_own_maneuver_;
   double previous_rate_radps_ = 0.0;
   std::optional<double> last_time_s_;  // of the last input accepted
