@@ -48,16 +48,17 @@ struct ControlSettings {
   double gain_min_prior_sd_db = 3.0;
   /// Sequential lobing (control/lobing.hpp) on control steps without GPS, rad in [0, pi/2): UAV 1 + - + -,
   /// UAV 2 + + - - (0: the paper's policy). Default 0.2, scaled down to 3 standard deviations of the
-  /// estimate's bearing (lobe_bearing_sigmas). Over 200 paired realisations, learned-rssi - GPS alignment
-  /// (dB) with no lobing / fixed 0.2 rad / these defaults: 40 m apart -3.79 / -2.04 / -2.03, 200 m -2.12 /
-  /// -0.37 / -0.25, 1 km +0.74 / +0.13 / +0.65. One code on both UAVs loses most of the gain.
+  /// estimate's bearing (lobe_bearing_sigmas). Over 200 paired realisations with the held window policy,
+  /// learned-rssi - GPS alignment (dB) with no lobing / fixed 0.2 rad / these defaults: 40 m apart -3.79 /
+  /// -2.04 / -2.03, 200 m -2.12 / -0.37 / -0.25, 1 km +0.74 / +0.13 / +0.65. One code on both UAVs loses most
+  /// of the gain.
   double lobe_amplitude_rad = 0.2;
   double lobe_bearing_sigmas = 3.0;  ///< >= 0 (0: always lobe_amplitude_rad)
   /// The search for a lost remote on control steps without GPS (control/remote_search.hpp): it starts when
   /// the estimate moves further in a step than the remote can fly by more than max(search_floor_m,
   /// search_spread_sigmas x its position spread); 0: no search. Default 4 and 60 m: over 20 day-long
-  /// flights learned-rssi - GPS alignment -1.87 dB on average against -8.60 without (2 flights of 20 lose
-  /// the remote for good against 5); Table II unchanged (-0.07 +- 0.06 dB, 200 paired).
+  /// flights learned-rssi - GPS alignment -2.71 dB on average against -8.60 without (3 flights of 20 end
+  /// far below GPS alignment against 5); Table II unchanged (-0.01 +- 0.07 dB, 200 paired).
   double search_spread_sigmas = 4.0;
   double search_floor_m = 60.0;                      ///< > 0
   std::string covariance_mixing = "moment-matched";  ///< paper (eq. 24) or moment-matched

@@ -1,5 +1,4 @@
 // report.md of `acda reproduce`, and its small CSVs (loop.csv, backends.csv, long_link.csv).
-#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -37,10 +36,7 @@ const char* holds(bool condition) {
 }
 
 const sim::ArmSummary& arm(const sim::ExperimentResult& result, const std::string& name) {
-  for (const sim::ArmSummary& summary : result.summaries)
-    if (summary.name == name)
-      return summary;
-  throw std::out_of_range("no arm " + name);
+  return result.summaries.at(result.arm_index(name));
 }
 
 double error_m(const sim::EstimationStudyResult& result, const char* estimator, MeasurementMode mode) {
@@ -252,8 +248,7 @@ void long_link_section(std::ostringstream& md, const ReproduceResults& r) {
         "`long_link.csv`.\n\n"
      << "| controller | mean RSSI | angle error | RSSI - GPS alignment (paired, dB) "
         "|\n|---|---:|---:|---:|\n";
-  const std::size_t gps_index =
-      static_cast<std::size_t>(std::find(t.arms.begin(), t.arms.end(), "gps-alignment") - t.arms.begin());
+  const std::size_t gps_index = t.arm_index("gps-alignment");
   for (std::size_t a = 0; a < t.summaries.size(); ++a) {
     const sim::ArmSummary& s = t.summaries[a];
     md << "| " << s.name << " | " << with_error(s.rssi_true_dbm, "%.2f") << " | "

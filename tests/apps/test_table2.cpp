@@ -3,7 +3,6 @@
 // GPS alignment.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <iostream>
 
 #include "acda/sim/experiment.hpp"
@@ -29,12 +28,8 @@ const sim::ExperimentResult& table_two() {
   return result;
 }
 
-std::size_t arm_index(const sim::ExperimentResult& result, const std::string& name) {
-  return static_cast<std::size_t>(std::find(result.arms.begin(), result.arms.end(), name) -
-                                  result.arms.begin());
-}
 std::size_t arm(const std::string& name) {
-  return arm_index(table_two(), name);
+  return table_two().arm_index(name);
 }
 
 TEST(TableTwo, OracleHasTheLargestRssiOnEverySeed) {
@@ -57,8 +52,8 @@ TEST(TableTwo, LearnedFusionBeatsGpsAlignment) {
 }
 
 // A finding, asserted so that a change which alters it is noticed (issue 5 stays open on it): on our
-// defaults the RSSI-only controller does NOT beat GPS alignment in mean RSSI (50 realisations: -47.77 dBm /
-// 0.259 rad against -46.49 dBm / 0.255 rad, paired -1.27 +- 0.64 dB; over 200 -1.02 +- 0.28, -0.95 +- 0.28
+// defaults the RSSI-only controller does NOT beat GPS alignment in mean RSSI (50 realisations: -47.65 dBm /
+// 0.256 rad against -46.49 dBm / 0.255 rad, paired -1.16 +- 0.58 dB; over 200 -0.96 +- 0.26, -0.95 +- 0.28
 // without the search for a lost remote, which is for long flights). The median realisation wins (+0.5 dB);
 // about one in seven loses the remote after GPS is cut and then lies 10-25 dB below: a close pass, or the
 // RSSI model off by 1.4-1.7 dB rms at the cut (mostly the remote antenna's pointing loss, which the estimator
@@ -92,8 +87,8 @@ TEST(TableTwo, LearnedRssiOnlyBeatsGpsAlignmentOnAOneKilometreLink) {
   sim::ExperimentOptions options;
   options.realizations = kRealisations;
   const sim::ExperimentResult r = sim::run_experiment(scenario, table2_arms(ControlSettings{}), options);
-  const sim::ArmSummary &rssi_only = r.summaries[arm_index(r, "learned-rssi")],
-                        &gps = r.summaries[arm_index(r, "gps-alignment")];
+  const sim::ArmSummary &rssi_only = r.summaries[r.arm_index("learned-rssi")],
+                        &gps = r.summaries[r.arm_index("gps-alignment")];
   EXPECT_GT(rssi_only.rssi_true_dbm.mean, gps.rssi_true_dbm.mean);
   EXPECT_LT(rssi_only.antenna_error_both_rad.mean, gps.antenna_error_both_rad.mean);
 }

@@ -41,21 +41,21 @@ TEST(RemoteSearch, OffDoesNothingWhateverTheEstimateDoes) {
   EXPECT_EQ(search.scans(), 0);
 }
 
+/// What the search wants after steps 0-4 of `fly` at spread `spread` and then a step of `jump_m`.
+SearchCommand::Kind after_a_jump(double spread, double jump_m) {
+  RemoteSearch search(searching());
+  fly(search, 0, 5, spread);
+  return search.step(5, Eigen::Vector2d(48.0 + jump_m, 0.0), spread, kSpeed, 1.0, 0.0, -40.0).kind;
+}
+
+// The reach is the remote's 15 m plus max(60 m, 4 spreads): 75 m at a spread of 1 m (the floor decides),
+// 415 m at 100 m (a far remote's estimate, which one RSSI value moves by hundreds of metres). Step 5 is
+// outside slot 0, so a loss shows as a hold.
 TEST(RemoteSearch, StartsOnAJumpBeyondTheRemotesReachAndItsSpread) {
-  RemoteSearch tight(searching());
-  fly(tight, 0, 5, 1.0);
-  // 12 m a step is flyable; 15 + 60 m is not (spread 1 m: the floor decides).
-  EXPECT_EQ(tight.step(5, Eigen::Vector2d(48.0 + 74.0, 0.0), 1.0, kSpeed, 1.0, 0.0, -40.0).kind,
-            SearchCommand::Kind::kNone);
-  EXPECT_EQ(tight.step(6, Eigen::Vector2d(122.0 + 76.0, 0.0), 1.0, kSpeed, 1.0, 0.0, -40.0).kind,
-            SearchCommand::Kind::kHold);
-  // A far remote's estimate, spread 100 m: a 300-m step is within 4 spreads, no loss.
-  RemoteSearch wide(searching());
-  fly(wide, 0, 5, 100.0);
-  EXPECT_EQ(wide.step(5, Eigen::Vector2d(48.0 + 300.0, 0.0), 100.0, kSpeed, 1.0, 0.0, -40.0).kind,
-            SearchCommand::Kind::kNone);
-  EXPECT_EQ(wide.step(6, Eigen::Vector2d(348.0 + 500.0, 0.0), 100.0, kSpeed, 1.0, 0.0, -40.0).kind,
-            SearchCommand::Kind::kHold);
+  EXPECT_EQ(after_a_jump(1.0, 74.0), SearchCommand::Kind::kNone);
+  EXPECT_EQ(after_a_jump(1.0, 76.0), SearchCommand::Kind::kHold);
+  EXPECT_EQ(after_a_jump(100.0, 414.0), SearchCommand::Kind::kNone);
+  EXPECT_EQ(after_a_jump(100.0, 416.0), SearchCommand::Kind::kHold);
 }
 
 // Lost at step 5: UAV 1 (slot 0) scans at steps 8-11, UAV 2 (slot 1) at steps 12-15, each holding before;

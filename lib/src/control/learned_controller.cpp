@@ -5,6 +5,8 @@
 #include <limits>
 #include <utility>
 
+#include <Eigen/Eigenvalues>
+
 #include "acda/model/angles.hpp"
 #include "acda/model/link.hpp"
 #include "acda/require.hpp"
@@ -211,6 +213,21 @@ double LearnedController::command(const ControllerInput& input) {
   }
   record.parameters = fitter_->parameters();
 
+  // The search first: a scan that ends moves the estimate, which everything after this step then uses.
+  const bool gps_denied_control = control_phase_ && !(own_gps && remote_gps);
+  if (gps_denied_control && options_.search.enabled() && local_.state().allFinite()) {
+    const double rate = search_command(input);
+    record.remote_estimate = remote_->state();
+    if (std::isfinite(rate)) {
+      ++totals_.search_commands;
+      record.derived_optimal_heading_rad = model::optimal_antenna_heading(
+          local_.state().head<2>(), remote_->state().head<2>(), record.parameters.environment_shift_rad);
+      record.commanded_rate_radps = previous_rate_radps_ = rate;
+      trace_.push_back(record);
+      return rate;
+    }
+  }
+
   ValueInputs inputs;
   inputs.local_state = local_.state();
   inputs.local_maneuver = input.own_maneuver;
@@ -226,17 +243,6 @@ double LearnedController::command(const ControllerInput& input) {
     return hold(input, record);
   const PreparedValue value = value_.prepare(inputs);
   record.derived_optimal_heading_rad = value.optimal_heading_now_rad();
-  const bool gps_denied_control = control_phase_ && !(own_gps && remote_gps);
-  if (gps_denied_control && options_.search.enabled()) {
-    const double rate = search_command(input);
-    if (std::isfinite(rate)) {
-      ++totals_.search_commands;
-      record.commanded_rate_radps = previous_rate_radps_ = rate;
-      trace_.push_back(record);
-      return rate;
-    }
-    record.remote_estimate = remote_->state();  // a finished scan may have moved it
-  }
   if (gps_denied_control && options_.lobing.amplitude_rad > 0.0) {
     const double bearing_std = bearing_standard_deviation_rad(
         local_.state().head<2>(), remote_->state().head<2>(), remote_->covariance().topLeftCorner<2, 2>());
@@ -273,7 +279,8 @@ double LearnedController::command(const ControllerInput& input) {
 
 double LearnedController::search_command(const ControllerInput& input) {
   const Eigen::Matrix2d covariance = remote_->covariance().topLeftCorner<2, 2>();
-  const double spread = std::sqrt(std::max(covariance.eigenvalues().real().maxCoeff(), 0.0));
+  const double spread =
+      std::sqrt(std::max(covariance.selfadjointView<Eigen::Lower>().eigenvalues().maxCoeff(), 0.0));
   const SearchCommand search = search_.step(input.step, remote_->state().head<2>(), spread,
                                             options_.remote_estimator.mobility.speed_max_mps, input.step_s,
                                             input.antenna_heading_rad, input.rssi_measured_dbm);

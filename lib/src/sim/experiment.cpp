@@ -2,6 +2,7 @@
 
 #include "acda/sim/parallel.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -75,6 +76,13 @@ ArmSummary summarise_arm(const std::string& name, const std::vector<RealizationM
 }
 
 }  // namespace
+
+std::size_t ExperimentResult::arm_index(const std::string& name) const {
+  const auto found = std::find(arms.begin(), arms.end(), name);
+  if (found == arms.end())
+    throw std::out_of_range("no arm " + name);
+  return static_cast<std::size_t>(found - arms.begin());
+}
 
 MeanWithError ExperimentResult::paired_rssi_difference(std::size_t a, std::size_t b) const {
   std::vector<double> differences;

@@ -41,7 +41,8 @@ enum class WindowPolicy {
   /// "turn towards the predicted optimum, at most at the motor limit" (the no-switch branch's optimum).
   /// A held rate that brings the antenna onto the optimum keeps turning past it, so from a heading far off
   /// (after a close pass the antenna may point backwards, on the back lobe between two nulls of eq. 11) no
-  /// held rate is worth more than staying; the rollout's first step is judged by what can follow it.
+  /// held rate may be worth more than staying (on a seed of Table II it was so for 30 s); the rollout's
+  /// first step is judged by what can follow it.
   kTrackOptimum,
 };
 const char* to_string(WindowPolicy policy);

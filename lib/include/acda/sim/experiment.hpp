@@ -64,6 +64,8 @@ struct ExperimentResult {
   std::vector<ArmSummary> summaries;                     ///< [arm]
   double time_s = 0.0;
 
+  /// The index of the arm named `name`; throws std::out_of_range when there is none.
+  std::size_t arm_index(const std::string& name) const;
   /// Arm a's mean noise-free RSSI minus arm b's, realisation by realisation (paired), with its error.
   MeanWithError paired_rssi_difference(std::size_t a, std::size_t b) const;
   std::string report() const;  ///< a table, one line per arm.
