@@ -83,6 +83,12 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       [](ControlSettings& c) { return &c.probe_amplitude_rad; });
   add("probe_period_s", "s: period of the probing sweep",
       [](ControlSettings& c) { return &c.probe_period_s; });
+  add("opening_lobe_steps",
+      ">= 0: the first this many commands of the learning phase lobe either side of the derived optimum, "
+      "uav1 + - + -, uav2 + + - - (beyond the paper: they tell the fitter theta_env's sign; 0: off)",
+      [](ControlSettings& c) { return &c.opening_lobe_steps; });
+  add("opening_lobe_amplitude_rad", "rad in [0, pi/2): the opening lobes' offset",
+      [](ControlSettings& c) { return &c.opening_lobe_amplitude_rad; });
   add("control_phase_fit",
       "after the learning phase: frozen (the paper) or with-gps (refit on every step with GPS: "
       "learned-fused)",

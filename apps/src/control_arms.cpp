@@ -133,6 +133,10 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
     throw InvalidArgument("control.probe_amplitude_rad", to_text(probe_amplitude_rad),
                           "must be in [0, pi/2)");
   require_positive("control.probe_period_s", probe_period_s);
+  if (opening_lobe_steps < 0)
+    throw InvalidArgument("control.opening_lobe_steps", std::to_string(opening_lobe_steps), "must be >= 0");
+  control::SequentialLobing{.amplitude_rad = opening_lobe_amplitude_rad}.validate(
+      "control.opening_lobe_");  // names control.opening_lobe_amplitude_rad
   if (control_phase_fit != "frozen" && control_phase_fit != "with-gps")
     unknown("control.control_phase_fit", control_phase_fit, {"frozen", "with-gps"});
   if (window_policy != "held" && window_policy != "track")
@@ -184,6 +188,8 @@ control::LearnedControllerOptions learned_options(const ControlSettings& setting
   options.learning_duration_s = settings.learning_duration_s;
   options.probe_amplitude_rad = settings.probe_amplitude_rad;
   options.probe_period_s = settings.probe_period_s;
+  options.opening_lobe_steps = settings.opening_lobe_steps;
+  options.opening_lobe_amplitude_rad = settings.opening_lobe_amplitude_rad;
   options.keep_learning_with_gps = settings.control_phase_fit == "with-gps";
   options.learn_environment = settings.environment_parameters == "learned";
   options.rate_limit_radps = own.antenna_max_rate_radps;

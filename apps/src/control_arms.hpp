@@ -34,6 +34,12 @@ struct ControlSettings {
   double learning_duration_s = 15.0;  ///< the learning phase (GPS available, Section III-A)
   double probe_amplitude_rad = 0.0;   ///< probing sweep of the learning phase (0: off)
   double probe_period_s = 7.0;
+  /// Opening lobes (beyond the paper): the first opening_lobe_steps commands of the learning phase point
+  /// the antenna opening_lobe_amplitude_rad (in [0, pi/2)) either side of the derived optimum, UAV 1 + - + -,
+  /// UAV 2 + + - -, so that the first samples tell the fitter theta_env's sign (0 steps: off). Default 4 x
+  /// 0.2 rad: over 200 paired realisations learned-fused - oracle -0.67 +- 0.02 dB against -1.05 +- 0.05.
+  int opening_lobe_steps = 4;
+  double opening_lobe_amplitude_rad = 0.2;
   /// frozen (the paper: the model is fixed after the learning phase) or with-gps (refit on the sliding
   /// window on every control-phase step with GPS: learned-fused). Default with-gps: over 200 paired
   /// realisations learned-fused gains 0.21 +- 0.04 dB (learned-rssi, GPS-denied, is unchanged).

@@ -51,10 +51,26 @@ TEST(TableTwo, LearnedFusionBeatsGpsAlignment) {
   expect_beats_gps_alignment("learned-fused");
 }
 
+// Issue 5's goal: learned fusion within 1 dB of the oracle in mean RSSI, paired realisation by realisation,
+// by more than three standard errors (50 realisations: -0.76 +- 0.03 dB; 10,000: -0.83 +- 0.00; without the
+// opening lobes of the learning phase -0.99 +- 0.08 and -1.12 +- 0.01).
+TEST(TableTwo, LearnedFusionIsWithinOneDecibelOfTheOracle) {
+  const sim::MeanWithError d = table_two().paired_rssi_difference(arm("learned-fused"), arm("oracle"));
+  EXPECT_GT(d.mean - 3.0 * d.standard_error, -1.0) << d.mean << " +- " << d.standard_error;
+}
+
+// The RSSI-only controller's angle error is below GPS alignment's (50 realisations: 0.237 against 0.255 rad),
+// though its mean RSSI is not above it (the next test).
+TEST(TableTwo, LearnedRssiOnlyHasTheSmallerAngleError) {
+  EXPECT_LT(table_two().summaries[arm("learned-rssi")].antenna_error_both_rad.mean,
+            table_two().summaries[arm("gps-alignment")].antenna_error_both_rad.mean);
+}
+
 // A finding, asserted so that a change which alters it is noticed (issue 5 stays open on it): on our
-// defaults the RSSI-only controller does NOT beat GPS alignment in mean RSSI (50 realisations: -47.65 dBm /
-// 0.256 rad against -46.49 dBm / 0.255 rad, paired -1.16 +- 0.58 dB; over 200 -0.96 +- 0.26, -0.95 +- 0.28
-// without the search for a lost remote, which is for long flights). The median realisation wins (+0.5 dB);
+// defaults the RSSI-only controller does NOT beat GPS alignment in mean RSSI (50 realisations: -47.25 dBm /
+// 0.237 rad against -46.49 dBm / 0.255 rad, paired -0.76 +- 0.58 dB; over 200 -0.66 +- 0.28, over 10,000
+// -0.79 +- 0.04; before the opening lobes of the learning phase -1.16, -0.96 and -1.30). The figures below
+// were measured before the opening lobes. The median realisation wins (+0.5 dB);
 // about one in seven loses the remote after GPS is cut and then lies 10-25 dB below: a close pass, or the
 // RSSI model off by 1.4-1.7 dB rms at the cut (mostly the remote antenna's pointing loss, which the estimator
 // takes for distance). Measured, 200 paired:

@@ -9,6 +9,7 @@
 #include "acda/control/golden_section_optimizer.hpp"
 #include "acda/control/gps_alignment_controller.hpp"
 #include "acda/control/learned_controller.hpp"
+#include "acda/require.hpp"
 
 namespace acda::control {
 namespace {
@@ -161,6 +162,53 @@ TEST(Controllers, LobingPointsEitherSideOfTheDerivedOptimumWithoutGps) {
     EXPECT_NEAR(pairs[i], i % 4 < 2 ? 0.2 : -0.2, 1e-12) << i;
   }
   EXPECT_EQ(run(estimation::MeasurementMode::kFused, LobeCode::kAlternate, fused), 0);  // both fixes
+}
+
+// The opening lobes: the first commands of the learning phase (step 0 is the first fix, held) bring the
+// antenna onto the lobe centre plus the code's offset; the policy commands from then on.
+TEST(Controllers, OpeningLobesPointEitherSideOfTheDerivedOptimumOnTheFirstLearningCommands) {
+  LearnedControllerOptions options;
+  options.mode_after_learning = estimation::MeasurementMode::kFused;
+  options.learning_duration_s = 5.0;
+  options.opening_lobe_steps = 3;
+  options.opening_lobe_amplitude_rad = 0.15;
+  options.lobing.code = LobeCode::kPairs;  // + + - -
+  LearnedController controller(options, std::make_unique<KeepGuessFitter>(),
+                               std::make_unique<GoldenSectionOptimizer>());
+  std::vector<double> offsets;
+  double heading = 0.1;
+  for (int k = 0; k < 10; ++k) {
+    ControllerInput in = input_at(k);
+    in.antenna_heading_rad = heading;
+    const double next = heading + controller.command(in) * in.step_s;
+    const LearnedControlStep& step = controller.trace().back();
+    if (!std::isnan(step.lobe_centre_rad))
+      offsets.push_back(next - step.lobe_centre_rad);
+    heading = next;
+  }
+  ASSERT_EQ(offsets.size(), 3u);
+  EXPECT_NEAR(offsets[0], 0.15, 1e-12);
+  EXPECT_NEAR(offsets[1], 0.15, 1e-12);
+  EXPECT_NEAR(offsets[2], -0.15, 1e-12);
+  EXPECT_EQ(controller.totals().opening_lobed_commands, 3);
+  EXPECT_EQ(controller.totals().lobed_commands, 0);
+  for (int k = 4; k < 10; ++k)
+    EXPECT_TRUE(std::isnan(controller.trace()[static_cast<std::size_t>(k)].lobe_centre_rad)) << k;
+  controller.reset();
+  EXPECT_EQ(controller.totals().opening_lobed_commands, 0);
+}
+
+TEST(Controllers, OpeningLobeOptionsAreChecked) {
+  LearnedControllerOptions options;
+  options.opening_lobe_steps = -1;
+  EXPECT_THROW(options.validate(), InvalidArgument);
+  options.opening_lobe_steps = 4;
+  for (const double amplitude : {-0.1, 1.6, kNaN}) {
+    options.opening_lobe_amplitude_rad = amplitude;
+    EXPECT_THROW(options.validate(), InvalidArgument) << amplitude;
+  }
+  options.opening_lobe_amplitude_rad = 0.2;
+  EXPECT_NO_THROW(options.validate());
 }
 
 TEST(Controllers, GpsAlignmentPointsAtTheRemoteGps) {

@@ -52,6 +52,9 @@ void LearnedControllerOptions::validate(const std::string& prefix) const {
     throw InvalidArgument(prefix + "probe_amplitude_rad", to_text(probe_amplitude_rad),
                           "must be in [0, pi/2)");
   require_positive(prefix + "probe_period_s", probe_period_s);
+  if (opening_lobe_steps < 0)
+    throw InvalidArgument(prefix + "opening_lobe_steps", std::to_string(opening_lobe_steps), "must be >= 0");
+  SequentialLobing{.amplitude_rad = opening_lobe_amplitude_rad}.validate(prefix + "opening_lobe_");
   require_positive(prefix + "rate_limit_radps", rate_limit_radps);
   require_positive(prefix + "rssi_noise_std_db", rssi_noise_std_db);
   lobing.validate(prefix + "lobing.");
@@ -85,7 +88,7 @@ void LearnedController::reset() {
   local_ = estimation::LocalUavFilter(options_.local_filter);
   first_fix_.reset();
   initialized_ = control_phase_ = false;
-  lobed_commands_ = 0;
+  lobed_commands_ = opening_lobed_commands_ = 0;
   search_.reset();
   previous_rate_radps_ = 0.0;
   last_time_s_.reset();
@@ -243,21 +246,17 @@ double LearnedController::command(const ControllerInput& input) {
     return hold(input, record);
   const PreparedValue value = value_.prepare(inputs);
   record.derived_optimal_heading_rad = value.optimal_heading_now_rad();
+  if (record.learning && opening_lobed_commands_ < options_.opening_lobe_steps &&
+      options_.opening_lobe_amplitude_rad > 0.0) {
+    const SequentialLobing opening{options_.opening_lobe_amplitude_rad, 0.0, options_.lobing.code};
+    return lobed_command(input, value, opening.offset_rad(opening_lobed_commands_++, 0.0),
+                         totals_.opening_lobed_commands, record);
+  }
   if (gps_denied_control && options_.lobing.amplitude_rad > 0.0) {
     const double bearing_std = bearing_standard_deviation_rad(
         local_.state().head<2>(), remote_->state().head<2>(), remote_->covariance().topLeftCorner<2, 2>());
-    const double rate =
-        rate_towards((record.lobe_centre_rad = value.optimal_heading_next_rad()) +
-                         options_.lobing.offset_rad(lobed_commands_++, bearing_std),
-                     input.antenna_heading_rad, input.own_maneuver.turn_rate_radps(), input.step_s);
-    if (!std::isfinite(rate)) {
-      ++totals_.non_finite_commands;
-      return hold(input, record);
-    }
-    ++totals_.lobed_commands;
-    record.commanded_rate_radps = previous_rate_radps_ = rate;
-    trace_.push_back(record);
-    return rate;
+    return lobed_command(input, value, options_.lobing.offset_rad(lobed_commands_++, bearing_std),
+                         totals_.lobed_commands, record);
   }
   const PolicyIterationSummary policy =
       iterate_policy(value.objective(), *optimizer_, options_.rate_limit_radps, previous_rate_radps_,
@@ -275,6 +274,21 @@ double LearnedController::command(const ControllerInput& input) {
   previous_rate_radps_ = policy.rate_radps;
   trace_.push_back(record);
   return policy.rate_radps;
+}
+
+double LearnedController::lobed_command(const ControllerInput& input, const PreparedValue& value,
+                                        double offset_rad, long& commands, LearnedControlStep& record) {
+  record.lobe_centre_rad = value.optimal_heading_next_rad();
+  const double rate = rate_towards(record.lobe_centre_rad + offset_rad, input.antenna_heading_rad,
+                                   input.own_maneuver.turn_rate_radps(), input.step_s);
+  if (!std::isfinite(rate)) {
+    ++totals_.non_finite_commands;
+    return hold(input, record);
+  }
+  ++commands;
+  record.commanded_rate_radps = previous_rate_radps_ = rate;
+  trace_.push_back(record);
+  return rate;
 }
 
 double LearnedController::search_command(const ControllerInput& input) {

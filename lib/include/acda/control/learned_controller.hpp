@@ -22,7 +22,11 @@
 // Identifiability (learning/rssi_model.hpp): an antenna held at its estimated optimum excites theta_env and
 // G_min little. `probe_amplitude_rad` > 0 adds a probing sweep during the learning phase: the policy
 // maximises the value of pointing amplitude * sin(2 pi t / period) off the predicted optimum (off by
-// default).
+// default). `opening_lobe_steps` > 0 (beyond the paper) lobes the first commands of the learning phase
+// instead, with the lobing's code: AF is even, so samples from an antenna on the line of sight fit
+// +theta_env and -theta_env alike, and the fit's first sign, warm-started from then on, was wrong for a
+// quarter of the antennas; lobes in the two UAVs' orthogonal codes tell the sign from the first samples.
+// A probing sweep with one phase for both UAVs does not (README, Table II).
 //
 // The fitter and the policy optimiser are handed in (solvers/ implement them); each controller owns its
 // own, so controllers of different realisations share no mutable state.
@@ -48,9 +52,13 @@ struct LearnedControllerOptions {
   /// What the remote estimator uses after the learning phase: kFused (RL-fusion) or kRssi (RL-RSSI,
   /// GPS-denied). kGps is allowed (GPS only, no RSSI in the estimate).
   estimation::MeasurementMode mode_after_learning = estimation::MeasurementMode::kFused;
-  double learning_duration_s = 15.0;    ///< >= 0; the first third of Table II's 45 s.
-  double probe_amplitude_rad = 0.0;     ///< >= 0, < pi/2; the probing sweep of the learning phase.
-  double probe_period_s = 7.0;          ///< > 0.
+  double learning_duration_s = 15.0;  ///< >= 0; the first third of Table II's 45 s.
+  double probe_amplitude_rad = 0.0;   ///< >= 0, < pi/2; the probing sweep of the learning phase.
+  double probe_period_s = 7.0;        ///< > 0.
+  /// >= 0: the first this many commands of the learning phase point the antenna
+  /// `opening_lobe_amplitude_rad` (in [0, pi/2)) either side of the derived optimum, in `lobing.code`.
+  int opening_lobe_steps = 0;
+  double opening_lobe_amplitude_rad = 0.0;
   bool keep_learning_with_gps = false;  ///< fit on control-phase steps with both GPS fixes too.
   /// false: nothing is fitted, the fitter's first guess is the model throughout (an ablation: given the true
   /// parameters as that guess, the controller shows what learning them costs).
@@ -100,9 +108,10 @@ struct LearnedControllerTotals {
   long policy_not_converged = 0;  ///< steps whose policy iteration hit its cap.
   long optimizer_failures = 0;
   long stale_inputs = 0;  ///< time_s not after the previous input's (duplicated, out of order) or NaN: held.
-  long lobed_commands = 0;   ///< commands of the sequential lobing (not the policy's).
-  long search_commands = 0;  ///< commands of the search for a lost remote (remote_search.hpp).
-  long searches = 0;         ///< its scans, each ending with the estimate put on the strongest heading.
+  long lobed_commands = 0;          ///< commands of the sequential lobing (not the policy's).
+  long opening_lobed_commands = 0;  ///< commands of the learning phase's opening lobes.
+  long search_commands = 0;         ///< commands of the search for a lost remote (remote_search.hpp).
+  long searches = 0;  ///< its scans, each ending with the estimate put on the strongest heading.
 };
 
 class LearnedController final : public AntennaController {
@@ -137,6 +146,10 @@ class LearnedController final : public AntennaController {
   double hold(const ControllerInput& input, LearnedControlStep& record);
   /// The search's command on a GPS-denied control step (NaN: none); a finished scan moves the estimate.
   double search_command(const ControllerInput& input);
+  /// The command that turns the antenna to `offset_rad` off the optimum predicted for the next step;
+  /// counted in `commands`, or held if it is not finite.
+  double lobed_command(const ControllerInput& input, const PreparedValue& value, double offset_rad,
+                       long& commands, LearnedControlStep& record);
   /// The remote estimate put on `antenna_heading_rad` (less the learned shift) at the range the RSSI
   /// `rssi_dbm` implies with both antennas on their optimum, with a wide spread.
   void put_estimate_on(double antenna_heading_rad, double rssi_dbm);
@@ -150,6 +163,7 @@ class LearnedController final : public AntennaController {
   std::optional<Fix> first_fix_;
   bool initialized_ = false, control_phase_ = false;
   long lobed_commands_ = 0;
+  long opening_lobed_commands_ = 0;
   RemoteSearch search_;
   model::Maneuver previous_own_maneuver_;
   double previous_rate_radps_ = 0.0;
