@@ -46,7 +46,7 @@ struct ControlSettings {
   std::string control_phase_fit = "with-gps";
   /// learned (the paper: fitted online) or true (an ablation: each learned controller is given its own
   /// antenna's true G_max, G_min and theta_env and fits nothing, so Table II shows what learning costs).
-  /// Over 200 paired realisations learned-fused - oracle is -1.05 +- 0.05 dB learned, -0.12 +- 0.01 true.
+  /// Over 200 paired realisations learned-fused - oracle is -0.79 +- 0.03 dB learned, -0.12 +- 0.01 true.
   std::string environment_parameters = "learned";
   /// ceres: sd (dB) of a prior on G_min at the datasheet's -10 dBi (0: none). Default 3: G_min stays near
   /// -10 instead of on its -40 bound, theta_env ends less biased; +0.16 +- 0.05 dB for learned-fused over
