@@ -95,8 +95,8 @@ TEST(TableTwo, LearnedRssiOnlyLosesToGpsAlignmentOnOurDefaults) {
 
 // On a long link it wins: UAV 2 starting 1 km ahead instead of 40 m, the remote's bearing moves slowly, and
 // the learned RSSI-only controller beats GPS alignment in mean RSSI and in angle error (50 realisations:
-// -63.54 dBm / 0.191 rad against -63.90 / 0.250, paired +0.36 +- 0.17 dB; 200: +0.46 +- 0.08, with the held
-// window policy +0.63 +- 0.08: on a link this long the rollout gives up a little, see README, Table II).
+// -62.69 dBm / 0.138 rad against -63.90 / 0.250, paired +1.21 +- 0.07 dB; 200: +1.19 +- 0.04; before the
+// opening lobes of the learning phase +0.36 +- 0.17 and +0.46 +- 0.08).
 TEST(TableTwo, LearnedRssiOnlyBeatsGpsAlignmentOnAOneKilometreLink) {
   sim::Scenario scenario;
   scenario.uavs[1].initial_state[0] = 1000.0;
