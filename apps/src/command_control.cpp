@@ -119,60 +119,69 @@ std::string realizations_csv(const sim::ExperimentResult& result) {
   return csv.str();
 }
 
-/// Every arm on the first seed, one row per step and UAV; the learned columns are empty for the others.
+/// Every arm on `count` seeds from `first_seed`, one row per step and UAV (each row led by its seed when
+/// `seed_column`); the learned columns are empty for the arms that do not learn.
 std::string steps_csv(const sim::Scenario& scenario, const std::vector<sim::ExperimentArm>& arms,
-                      std::uint64_t seed) {
+                      std::uint64_t first_seed, int count, bool seed_column) {
   std::ostringstream csv;
-  csv << "controller,uav,step,time_s,true_optimal_heading_rad,antenna_heading_rad,antenna_error_rad,rssi_"
+  csv << (seed_column ? "seed," : "")
+      << "controller,uav,step,time_s,true_optimal_heading_rad,antenna_heading_rad,antenna_error_rad,rssi_"
          "true_dbm,"
          "rssi_measured_dbm,learning,gps_used,derived_optimal_heading_rad,learned_gain_max_dbi,"
          "learned_gain_min_dbi,learned_environment_shift_rad,true_gain_max_dbi,true_gain_min_dbi,"
          "true_environment_shift_rad,remote_estimate_error_m,policy_iterations,value_evaluations,remote_true_"
          "x_m,"
          "remote_true_y_m,remote_estimated_x_m,remote_estimated_y_m\n";
-  for (const sim::ExperimentArm& arm : arms) {
-    const sim::RealizationRun run = sim::run_realization(scenario, arm, seed);
-    for (std::size_t uav = 0; uav < sim::kUavCount; ++uav) {
-      const auto* learned = dynamic_cast<const control::LearnedController*>(run.controllers[uav].get());
-      const model::AntennaInEnvironment& truth = scenario.uavs[uav].antenna;
-      for (std::size_t k = 0; k < run.realization.steps.size(); ++k) {
-        const sim::StepRecord& s = run.realization.steps[k];
-        const model::UavState& remote_truth = s.true_state[1 - uav];
-        csv << arm.name << ',' << sim::uav_key(static_cast<int>(uav)) << ',' << k << ','
-            << number_text(s.time_s) << ',' << number_text(s.optimal_heading_rad[uav]) << ','
-            << number_text(s.antenna_heading_rad[uav]) << ','
-            << number_text(model::angle_difference(s.antenna_heading_rad[uav], s.optimal_heading_rad[uav]))
-            << ',' << number_text(s.rssi_true_dbm) << ',' << number_text(s.rssi_measured_dbm[uav]) << ',';
-        if (learned != nullptr && k < learned->trace().size()) {
-          const control::LearnedControlStep& t = learned->trace()[k];
-          const double remote_error = (t.remote_estimate.head<2>() - remote_truth.head<2>()).norm();
-          csv << t.learning << ',' << t.gps_used << ','
-              << (t.initialized ? number_text(t.derived_optimal_heading_rad) : "") << ','
-              << number_text(t.parameters.gain_max_dbi) << ',' << number_text(t.parameters.gain_min_dbi)
-              << ',' << number_text(t.parameters.environment_shift_rad) << ',';
-          csv << number_text(truth.pattern.gain_max_dbi) << ',' << number_text(truth.pattern.gain_min_dbi)
-              << ',' << number_text(truth.environment_shift_rad) << ','
-              << (t.initialized ? number_text(remote_error) : "") << ',' << t.policy_iterations << ','
-              << t.value_evaluations << ',' << number_text(remote_truth.x()) << ','
-              << number_text(remote_truth.y()) << ','
-              << (t.initialized
-                      ? number_text(t.remote_estimate.x()) + ',' + number_text(t.remote_estimate.y())
-                      : ",")
-              << '\n';
-        } else {
-          csv << ",,,,,," << number_text(truth.pattern.gain_max_dbi) << ','
-              << number_text(truth.pattern.gain_min_dbi) << ',' << number_text(truth.environment_shift_rad)
-              << ",,,," << number_text(remote_truth.x()) << ',' << number_text(remote_truth.y()) << ",,\n";
+  for (std::uint64_t seed = first_seed; seed < first_seed + static_cast<std::uint64_t>(count); ++seed)
+    for (const sim::ExperimentArm& arm : arms) {
+      const sim::RealizationRun run = sim::run_realization(scenario, arm, seed);
+      for (std::size_t uav = 0; uav < sim::kUavCount; ++uav) {
+        const auto* learned = dynamic_cast<const control::LearnedController*>(run.controllers[uav].get());
+        const model::AntennaInEnvironment& truth = scenario.uavs[uav].antenna;
+        for (std::size_t k = 0; k < run.realization.steps.size(); ++k) {
+          const sim::StepRecord& s = run.realization.steps[k];
+          const model::UavState& remote_truth = s.true_state[1 - uav];
+          if (seed_column)
+            csv << seed << ',';
+          csv << arm.name << ',' << sim::uav_key(static_cast<int>(uav)) << ',' << k << ','
+              << number_text(s.time_s) << ',' << number_text(s.optimal_heading_rad[uav]) << ','
+              << number_text(s.antenna_heading_rad[uav]) << ','
+              << number_text(model::angle_difference(s.antenna_heading_rad[uav], s.optimal_heading_rad[uav]))
+              << ',' << number_text(s.rssi_true_dbm) << ',' << number_text(s.rssi_measured_dbm[uav]) << ',';
+          if (learned != nullptr && k < learned->trace().size()) {
+            const control::LearnedControlStep& t = learned->trace()[k];
+            const double remote_error = (t.remote_estimate.head<2>() - remote_truth.head<2>()).norm();
+            csv << t.learning << ',' << t.gps_used << ','
+                << (t.initialized ? number_text(t.derived_optimal_heading_rad) : "") << ','
+                << number_text(t.parameters.gain_max_dbi) << ',' << number_text(t.parameters.gain_min_dbi)
+                << ',' << number_text(t.parameters.environment_shift_rad) << ',';
+            csv << number_text(truth.pattern.gain_max_dbi) << ',' << number_text(truth.pattern.gain_min_dbi)
+                << ',' << number_text(truth.environment_shift_rad) << ','
+                << (t.initialized ? number_text(remote_error) : "") << ',' << t.policy_iterations << ','
+                << t.value_evaluations << ',' << number_text(remote_truth.x()) << ','
+                << number_text(remote_truth.y()) << ','
+                << (t.initialized
+                        ? number_text(t.remote_estimate.x()) + ',' + number_text(t.remote_estimate.y())
+                        : ",")
+                << '\n';
+          } else {
+            csv << ",,,,,," << number_text(truth.pattern.gain_max_dbi) << ','
+                << number_text(truth.pattern.gain_min_dbi) << ',' << number_text(truth.environment_shift_rad)
+                << ",,,," << number_text(remote_truth.x()) << ',' << number_text(remote_truth.y()) << ",,\n";
+          }
         }
       }
     }
-  }
   return csv.str();
 }
 
 }  // namespace
 
-sim::ExperimentResult run_table2(const Config& config, const StudyRunOptions& options) {
+sim::ExperimentResult run_table2(const Config& config, const StudyRunOptions& options,
+                                 int traced_realizations) {
+  if (traced_realizations < 0 || traced_realizations > options.realizations)
+    throw InvalidArgument("--traces", std::to_string(traced_realizations),
+                          "must be in [0, --realizations = " + std::to_string(options.realizations) + "]");
   const std::vector<sim::ExperimentArm> arms = table2_arms(config.control);
   sim::ExperimentOptions experiment;
   experiment.first_seed = options.seed;
@@ -180,24 +189,30 @@ sim::ExperimentResult run_table2(const Config& config, const StudyRunOptions& op
   experiment.metrics_from_step = config.control.metrics_from_step;
   const sim::ExperimentResult result =
       spread_experiment(config.scenario, arms, experiment, options, "acda control");
-  if (is_root_process())
-    write_output_files(options.out_dir, "--out",
-                       {{"table2.csv", table2_csv(result)},
-                        {"table2.md", table2_markdown(result, options, config.control)},
-                        {"realizations.csv", realizations_csv(result)},
-                        {"steps.csv", steps_csv(config.scenario, arms, options.seed)}});
+  if (!is_root_process())
+    return result;
+  std::vector<OutputFile> files{{"table2.csv", table2_csv(result)},
+                                {"table2.md", table2_markdown(result, options, config.control)},
+                                {"realizations.csv", realizations_csv(result)},
+                                {"steps.csv", steps_csv(config.scenario, arms, options.seed, 1, false)}};
+  if (traced_realizations > 0)
+    files.push_back(
+        {"traces.csv", steps_csv(config.scenario, arms, options.seed, traced_realizations, true)});
+  write_output_files(options.out_dir, "--out", files);
   return result;
 }
 
 namespace {
 
-void run_control(const StudyRunOptions& options) {
+void run_control(const StudyRunOptions& options, int traced_realizations) {
   options.validate();
-  const sim::ExperimentResult result = run_table2(load_config_or_defaults(options.config_file), options);
+  const sim::ExperimentResult result =
+      run_table2(load_config_or_defaults(options.config_file), options, traced_realizations);
   if (!is_root_process())
     return;
   std::cout << result.report() << "-> " << options.out_dir
-            << "/{table2.csv,table2.md,realizations.csv,steps.csv}\n";
+            << "/{table2.csv,table2.md,realizations.csv,steps.csv"
+            << (traced_realizations > 0 ? ",traces.csv" : "") << "}\n";
 }
 
 }  // namespace
@@ -210,7 +225,14 @@ void add_control_command(CLI::App& app) {
                          "alignment on the same seeds; "
                          "write table2.csv, table2.md, realizations.csv and steps.csv (Figs. 5, 6, 8)");
   add_study_options(*command, *options, "out/control");
-  command->callback([options] { run_control(*options); });
+  auto traced = std::make_shared<int>(0);
+  command
+      ->add_option("--traces", *traced,
+                   "N: also write traces.csv, steps.csv's rows (with a seed column) for the first N "
+                   "realisations, to average per step over seeds (0: none)")
+      ->type_name("N")
+      ->capture_default_str();
+  command->callback([options, traced] { run_control(*options, *traced); });
 }
 
 }  // namespace acda::app

@@ -50,6 +50,9 @@ sim::IntentionStudyResult spread_intention_study(const sim::Scenario& scenario,
 sim::EstimationStudyResult run_table1(const Config& config, const StudyRunOptions& options);
 
 /// Table II: writes table2.csv, table2.md, realizations.csv, steps.csv into options.out_dir (on rank 0).
-sim::ExperimentResult run_table2(const Config& config, const StudyRunOptions& options);
+/// `traced_realizations` > 0 also writes traces.csv: steps.csv's rows, with a leading seed column, for that
+/// many of the first realisations (at most options.realizations).
+sim::ExperimentResult run_table2(const Config& config, const StudyRunOptions& options,
+                                 int traced_realizations = 0);
 
 }  // namespace acda::app

@@ -23,6 +23,30 @@ TEST(ControlCommand, TwoRealisationsWriteTableTwoAndTheTraces) {
   EXPECT_NE(steps.find("learned-rssi,uav2,44,"), std::string::npos);
 }
 
+// --traces N: steps.csv's rows for the first N seeds, each led by its seed; the first seed's are steps.csv's.
+TEST(ControlCommand, TracesHoldEveryStepOfTheFirstSeedsAndTheFirstIsStepsCsv) {
+  AcdaSandbox sandbox;
+  const AcdaResult result = sandbox.run("control --realizations 3 --seed 5 --traces 2 --out out");
+  ASSERT_EQ(result.exit_status, 0) << result.err;
+  const CsvTable steps = read_csv(read_text(sandbox.work() / "out/steps.csv"));
+  const CsvTable traces = read_csv(read_text(sandbox.work() / "out/traces.csv"));
+  ASSERT_EQ(traces.header.size(), steps.header.size() + 1);
+  EXPECT_EQ(traces.header[0], "seed");
+  ASSERT_EQ(traces.rows.size(), 2 * steps.rows.size());  // 4 controllers x 2 UAVs x 45 steps per seed
+  for (std::size_t row = 0; row < traces.rows.size(); ++row) {
+    const bool first = row < steps.rows.size();
+    EXPECT_EQ(traces.cell(row, "seed"), first ? "5" : "6") << row;
+    if (first)
+      EXPECT_EQ(std::vector<std::string>(traces.rows[row].begin() + 1, traces.rows[row].end()),
+                steps.rows[row])
+          << row;
+  }
+  const AcdaResult too_many = sandbox.run("control --realizations 3 --traces 4 --out more");
+  EXPECT_EQ(too_many.exit_status, 2);
+  EXPECT_NE(too_many.err.find("--traces"), std::string::npos) << too_many.err;
+  EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "more"));
+}
+
 TEST(ControlCommand, BadRealisationCountExitsTwoWithoutOutput) {
   AcdaSandbox sandbox;
   const AcdaResult result = sandbox.run("control --realizations 0 --out out");
