@@ -196,6 +196,13 @@ TEST(Controllers, OpeningLobesPointEitherSideOfTheDerivedOptimumOnTheFirstLearni
     EXPECT_TRUE(std::isnan(controller.trace()[static_cast<std::size_t>(k)].lobe_centre_rad)) << k;
   controller.reset();
   EXPECT_EQ(controller.totals().opening_lobed_commands, 0);
+
+  options.learn_environment = false;  // nothing to learn: no opening lobes
+  LearnedController given(options, std::make_unique<KeepGuessFitter>(),
+                          std::make_unique<GoldenSectionOptimizer>());
+  for (int k = 0; k < 10; ++k)
+    given.command(input_at(k));
+  EXPECT_EQ(given.totals().opening_lobed_commands, 0);
 }
 
 TEST(Controllers, OpeningLobeOptionsAreChecked) {

@@ -246,8 +246,8 @@ double LearnedController::command(const ControllerInput& input) {
     return hold(input, record);
   const PreparedValue value = value_.prepare(inputs);
   record.derived_optimal_heading_rad = value.optimal_heading_now_rad();
-  if (record.learning && opening_lobed_commands_ < options_.opening_lobe_steps &&
-      options_.opening_lobe_amplitude_rad > 0.0) {
+  if (record.learning && options_.learn_environment &&
+      opening_lobed_commands_ < options_.opening_lobe_steps && options_.opening_lobe_amplitude_rad > 0.0) {
     const SequentialLobing opening{options_.opening_lobe_amplitude_rad, 0.0, options_.lobing.code};
     return lobed_command(input, value, opening.offset_rad(opening_lobed_commands_++, 0.0),
                          totals_.opening_lobed_commands, record);

@@ -56,7 +56,8 @@ struct LearnedControllerOptions {
   double probe_amplitude_rad = 0.0;   ///< >= 0, < pi/2; the probing sweep of the learning phase.
   double probe_period_s = 7.0;        ///< > 0.
   /// >= 0: the first this many commands of the learning phase point the antenna
-  /// `opening_lobe_amplitude_rad` (in [0, pi/2)) either side of the derived optimum, in `lobing.code`.
+  /// `opening_lobe_amplitude_rad` (in [0, pi/2)) either side of the derived optimum, in `lobing.code`
+  /// (not when `learn_environment` is false: there is nothing for them to tell).
   int opening_lobe_steps = 0;
   double opening_lobe_amplitude_rad = 0.0;
   bool keep_learning_with_gps = false;  ///< fit on control-phase steps with both GPS fixes too.
