@@ -6,7 +6,6 @@
 #include "acda/control/golden_section_optimizer.hpp"
 #include "acda/control/gps_alignment_controller.hpp"
 #include "acda/error.hpp"
-#include "acda/model/angles.hpp"
 #include "acda/require.hpp"
 #include "acda/uq/monte_carlo.hpp"
 #include "acda/uq/mpcm.hpp"
@@ -129,14 +128,6 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
   if (!(discount > 0.0 && discount <= 1.0))
     throw InvalidArgument("control.discount", to_text(discount), "must be in (0, 1]");
   require_non_negative("control.learning_duration_s", learning_duration_s);
-  if (!(probe_amplitude_rad >= 0.0 && probe_amplitude_rad < 0.5 * model::kPi))
-    throw InvalidArgument("control.probe_amplitude_rad", to_text(probe_amplitude_rad),
-                          "must be in [0, pi/2)");
-  require_positive("control.probe_period_s", probe_period_s);
-  if (opening_lobe_steps < 0)
-    throw InvalidArgument("control.opening_lobe_steps", std::to_string(opening_lobe_steps), "must be >= 0");
-  control::SequentialLobing{.amplitude_rad = opening_lobe_amplitude_rad}.validate(
-      "control.opening_lobe_");  // names control.opening_lobe_amplitude_rad
   if (control_phase_fit != "frozen" && control_phase_fit != "with-gps")
     unknown("control.control_phase_fit", control_phase_fit, {"frozen", "with-gps"});
   if (window_policy != "held" && window_policy != "track")
@@ -157,6 +148,7 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
     unknown("control.branch_weighting", branch_weighting, {"prior", "posterior"});
   if (ceres_window < 3)
     throw InvalidArgument("control.ceres_window", std::to_string(ceres_window), "must be >= 3");
+  // The probing sweep's and the opening lobes' keys are checked here, under the same names.
   for (int uav = 0; uav < sim::kUavCount; ++uav)
     learned_options(*this, scenario, uav, estimation::MeasurementMode::kFused).validate("control.");
   if (metrics_from_step < 0)

@@ -211,6 +211,9 @@ INSTANTIATE_TEST_SUITE_P(
         OutOfRange{"uav1.gps.denied_windows = [[1, 2],\n [5, inf]]", "uav1.gps.denied_windows[1].end_s", 2},
         OutOfRange{"[control]\nlobe_amplitude_rad = 2", "control.lobe_amplitude_rad", 2},
         OutOfRange{"[control]\nlobe_bearing_sigmas = -1", "control.lobe_bearing_sigmas", 2},
+        OutOfRange{"[control]\nopening_lobe_steps = -1", "control.opening_lobe_steps", 2},
+        OutOfRange{"[control]\nopening_lobe_amplitude_rad = 1.6", "control.opening_lobe_amplitude_rad", 2},
+        OutOfRange{"[control]\nprobe_amplitude_rad = 2", "control.probe_amplitude_rad", 2},
         OutOfRange{"[control]\nenvironment_parameters = \"guessed\"", "control.environment_parameters", 2}));
 
 TEST(ConfigFile, OutOfRangeDefaultNamedWithoutLineWhenTheUserDidNotWriteIt) {

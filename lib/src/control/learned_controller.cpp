@@ -88,7 +88,7 @@ void LearnedController::reset() {
   local_ = estimation::LocalUavFilter(options_.local_filter);
   first_fix_.reset();
   initialized_ = control_phase_ = false;
-  lobed_commands_ = opening_lobed_commands_ = 0;
+  lobed_commands_ = 0;
   search_.reset();
   previous_rate_radps_ = 0.0;
   last_time_s_.reset();
@@ -247,9 +247,10 @@ double LearnedController::command(const ControllerInput& input) {
   const PreparedValue value = value_.prepare(inputs);
   record.derived_optimal_heading_rad = value.optimal_heading_now_rad();
   if (record.learning && options_.learn_environment &&
-      opening_lobed_commands_ < options_.opening_lobe_steps && options_.opening_lobe_amplitude_rad > 0.0) {
+      totals_.opening_lobed_commands < options_.opening_lobe_steps &&
+      options_.opening_lobe_amplitude_rad > 0.0) {
     const SequentialLobing opening{options_.opening_lobe_amplitude_rad, 0.0, options_.lobing.code};
-    return lobed_command(input, value, opening.offset_rad(opening_lobed_commands_++, 0.0),
+    return lobed_command(input, value, opening.offset_rad(totals_.opening_lobed_commands, 0.0),
                          totals_.opening_lobed_commands, record);
   }
   if (gps_denied_control && options_.lobing.amplitude_rad > 0.0) {

@@ -55,7 +55,7 @@ struct LearnedControllerOptions {
   double learning_duration_s = 15.0;  ///< >= 0; the first third of Table II's 45 s.
   double probe_amplitude_rad = 0.0;   ///< >= 0, < pi/2; the probing sweep of the learning phase.
   double probe_period_s = 7.0;        ///< > 0.
-  /// >= 0: the first this many commands of the learning phase point the antenna
+  /// >= 0: the first this many commands of the learning phase (held steps not counted) point the antenna
   /// `opening_lobe_amplitude_rad` (in [0, pi/2)) either side of the derived optimum, in `lobing.code`
   /// (not when `learn_environment` is false: there is nothing for them to tell).
   int opening_lobe_steps = 0;
@@ -164,7 +164,6 @@ class LearnedController final : public AntennaController {
   std::optional<Fix> first_fix_;
   bool initialized_ = false, control_phase_ = false;
   long lobed_commands_ = 0;
-  long opening_lobed_commands_ = 0;
   RemoteSearch search_;
   model::Maneuver previous_own_maneuver_;
   double previous_rate_radps_ = 0.0;
