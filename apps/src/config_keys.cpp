@@ -115,6 +115,10 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       [](ControlSettings& c) { return &c.search_spread_sigmas; });
   add("search_floor_m", "m, > 0: the least such excess",
       [](ControlSettings& c) { return &c.search_floor_m; });
+  add("particle_filter_particles",
+      ">= 0: a particle filter of this many particles tracks the remote beside the MPCM-UKF and drives the "
+      "control phase (beyond the paper: the accuracy ceiling in the loop; 0: the MPCM-UKF)",
+      [](ControlSettings& c) { return &c.particle_filter_particles; });
   add("covariance_mixing", "remote estimator, Step 5: paper (eq. 24) or moment-matched",
       [](ControlSettings& c) { return &c.covariance_mixing; });
   add("branch_weighting", "remote estimator: prior (the paper) or posterior branch weights",

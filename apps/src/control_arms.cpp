@@ -209,6 +209,7 @@ control::LearnedControllerOptions learned_options(const ControlSettings& setting
                                     : estimation::CovarianceMixing::kMomentMatched;
   estimator.branch_weighting = settings.branch_weighting == "prior" ? estimation::BranchWeighting::kPrior
                                                                     : estimation::BranchWeighting::kPosterior;
+  options.particle_filter_particles = settings.particle_filter_particles;
   options.local_filter.step_s = scenario.step_s;
   options.local_filter.gps_noise_std_m = own.gps.noise_std_m;
   return options;

@@ -67,6 +67,11 @@ struct ControlSettings {
   /// far below GPS alignment against 5); Table II unchanged (-0.01 +- 0.07 dB, 200 paired).
   double search_spread_sigmas = 4.0;
   double search_floor_m = 60.0;                      ///< > 0
+  /// > 0: a particle filter of this many particles tracks the remote beside the MPCM-UKF and its estimate
+  /// drives the control phase (beyond the paper: the accuracy ceiling in the loop; 0, the default: the
+  /// MPCM-UKF). Over 200 paired realisations learned-rssi - GPS alignment -0.44 +- 0.26 dB with 2000,
+  /// -0.20 +- 0.23 with 10^4, -0.11 +- 0.21 with 4 x 10^4 particles, against -0.66 +- 0.28 with the UKF.
+  int particle_filter_particles = 0;
   std::string covariance_mixing = "moment-matched";  ///< paper (eq. 24) or moment-matched
   std::string branch_weighting = "posterior";        ///< prior (the paper) or posterior
   int ceres_window = 20;                             ///< samples of the Ceres sliding window

@@ -214,6 +214,7 @@ INSTANTIATE_TEST_SUITE_P(
         OutOfRange{"[control]\nopening_lobe_steps = -1", "control.opening_lobe_steps", 2},
         OutOfRange{"[control]\nopening_lobe_amplitude_rad = 1.6", "control.opening_lobe_amplitude_rad", 2},
         OutOfRange{"[control]\nprobe_amplitude_rad = 2", "control.probe_amplitude_rad", 2},
+        OutOfRange{"[control]\nparticle_filter_particles = -1", "control.particle_filter_particles", 2},
         OutOfRange{"[control]\nenvironment_parameters = \"guessed\"", "control.environment_parameters", 2}));
 
 TEST(ConfigFile, OutOfRangeDefaultNamedWithoutLineWhenTheUserDidNotWriteIt) {

@@ -218,6 +218,36 @@ TEST(Controllers, OpeningLobeOptionsAreChecked) {
   EXPECT_NO_THROW(options.validate());
 }
 
+// With particle_filter_particles > 0 the learning phase runs on the MPCM-UKF and the control phase on the
+// particle filter run beside it from the first fix: the trace's remote estimate is then the filter's, and on
+// GPS fixes exactly on the remote's straight path (1 m noise assumed) it stays on that path.
+TEST(Controllers, ParticleFilterTracksTheRemoteFromTheControlPhaseOn) {
+  LearnedControllerOptions options;
+  options.mode_after_learning = estimation::MeasurementMode::kFused;
+  options.learning_duration_s = 5.0;
+  options.particle_filter_particles = 2000;
+  LearnedController controller(options, std::make_unique<KeepGuessFitter>(),
+                               std::make_unique<GoldenSectionOptimizer>());
+  for (int k = 0; k < 15; ++k) {
+    ControllerInput in = input_at(k);
+    in.rssi_measured_dbm = NAN;  // GPS only: the path is the truth to check against
+    EXPECT_TRUE(std::isfinite(controller.command(in))) << k;
+    const bool on_ukf = &controller.tracking_estimator() == &controller.remote_estimator();
+    EXPECT_EQ(on_ukf, k < 5) << k;
+    const model::UavState estimate = controller.tracking_estimator().state();
+    EXPECT_EQ(controller.trace().back().remote_estimate, estimate) << k;
+    if (k >= 5) {
+      EXPECT_NEAR(estimate.x(), 40.0 + 12.0 * k, 1.5) << k;
+      EXPECT_NEAR(estimate.y(), 5.0, 1.5) << k;
+    }
+  }
+  controller.reset();
+  EXPECT_EQ(&controller.tracking_estimator(), &controller.remote_estimator());
+
+  options.particle_filter_particles = -1;
+  EXPECT_THROW(options.validate(), InvalidArgument);
+}
+
 TEST(Controllers, GpsAlignmentPointsAtTheRemoteGps) {
   GpsAlignmentController alignment;
   ControllerInput in = input_at(0);

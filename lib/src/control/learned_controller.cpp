@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "acda/estimation/particle_filter.hpp"
 #include "acda/model/angles.hpp"
 #include "acda/model/link.hpp"
 #include "acda/require.hpp"
@@ -62,6 +63,9 @@ void LearnedControllerOptions::validate(const std::string& prefix) const {
   value.validate(prefix + "value.", remote_estimator.mobility);
   policy_iteration.validate(prefix + "policy_iteration.");
   remote_estimator.validate(prefix + "remote_estimator.");
+  if (particle_filter_particles < 0)
+    throw InvalidArgument(prefix + "particle_filter_particles", std::to_string(particle_filter_particles),
+                          "must be >= 0");
   local_filter.validate(prefix + "local_filter.");
 }
 
@@ -78,6 +82,8 @@ LearnedController::LearnedController(LearnedControllerOptions options,
   reset();
 }
 
+LearnedController::~LearnedController() = default;
+
 std::string LearnedController::name() const {
   return "learned-" + estimation::to_string(options_.mode_after_learning);
 }
@@ -85,6 +91,19 @@ std::string LearnedController::name() const {
 void LearnedController::reset() {
   fitter_->reset(fitter_->setup().initial_guess);
   remote_ = std::make_unique<estimation::RandomSwitchingEstimator>(options_.remote_estimator);
+  particle_filter_.reset();
+  if (options_.particle_filter_particles > 0) {
+    const estimation::SwitchingEstimatorOptions& ukf = options_.remote_estimator;
+    estimation::ParticleFilterOptions particles;
+    particles.mobility = ukf.mobility;
+    particles.step_s = ukf.step_s;
+    particles.integrator = ukf.integrator;
+    particles.gps_noise_std_m = ukf.gps_noise_std_m;
+    particles.rssi = ukf.rssi;
+    particles.particle_count = options_.particle_filter_particles;
+    particles.seed = options_.particle_filter_seed;
+    particle_filter_ = std::make_unique<estimation::ParticleFilter>(particles);
+  }
   local_ = estimation::LocalUavFilter(options_.local_filter);
   first_fix_.reset();
   initialized_ = control_phase_ = false;
@@ -129,6 +148,8 @@ bool LearnedController::initialize(const std::optional<Eigen::Vector2d>& own_gps
       Eigen::Vector3d(gps_var, gps_var,
                       heading_variance(first_fix_->remote_m, *remote_gps) + turn_std * turn_std)
           .asDiagonal());
+  if (particle_filter_)
+    particle_filter_->initialize(remote_->state(), remote_->covariance());
   return true;
 }
 
@@ -137,19 +158,39 @@ void LearnedController::start_control_phase() {
   // The same estimator goes on with the learned model: a new one would forget the estimates Remark 1 reads
   // the remote's maneuver from (200 paired realisations: learned-rssi - GPS alignment -1.07 +- 0.31 dB with
   // a new one, -0.95 +- 0.28 with this).
-  remote_->set_rssi_model(
-      estimator_rssi_model(fitter_->setup().model, fitter_->parameters(), options_.rssi_noise_std_db));
+  const estimation::RssiModel learned =
+      estimator_rssi_model(fitter_->setup().model, fitter_->parameters(), options_.rssi_noise_std_db);
+  remote_->set_rssi_model(learned);
+  if (particle_filter_)
+    particle_filter_->set_rssi_model(learned);
+}
+
+const estimation::RemoteEstimator& LearnedController::tracking_estimator() const {
+  if (particle_filter_ && control_phase_)
+    return *particle_filter_;
+  return *remote_;
+}
+
+estimation::RemoteEstimator& LearnedController::mutable_tracking_estimator() {
+  return const_cast<estimation::RemoteEstimator&>(std::as_const(*this).tracking_estimator());
+}
+
+model::Maneuver LearnedController::tracked_maneuver() const {
+  if (particle_filter_ && control_phase_)
+    return particle_filter_->mean_maneuver();
+  return remote_->last_previous_maneuver();
 }
 
 estimation::RemoteObservation LearnedController::observation(const std::optional<Eigen::Vector2d>& remote_gps,
-                                                             const ControllerInput& input) const {
+                                                             const ControllerInput& input,
+                                                             const model::UavState& remote,
+                                                             const model::Maneuver& maneuver) const {
   estimation::RemoteObservation o;
   o.gps_m = remote_gps;
   if (std::isfinite(input.rssi_measured_dbm))
     o.rssi_dbm = input.rssi_measured_dbm;
   // The remote antenna is assumed at its optimum: along the line of sight from where the remote should be.
-  const model::UavState remote_predicted =
-      model::step_smooth_turn(remote_->state(), remote_->last_previous_maneuver(), input.step_s);
+  const model::UavState remote_predicted = model::step_smooth_turn(remote, maneuver, input.step_s);
   o.geometry = {local_.state().head<2>(), input.antenna_heading_rad,
                 model::optimal_antenna_heading(remote_predicted.head<2>(), local_.state().head<2>(), 0.0)};
   return restrict_to(o, control_phase_ ? options_.mode_after_learning : estimation::MeasurementMode::kGps);
@@ -197,19 +238,22 @@ double LearnedController::command(const ControllerInput& input) {
       start_control_phase();
   } else {
     local_.step(previous_own_maneuver_, own_gps);
-    remote_->step(observation(remote_gps, input));
+    if (particle_filter_)
+      particle_filter_->step(
+          observation(remote_gps, input, particle_filter_->state(), particle_filter_->mean_maneuver()));
+    remote_->step(observation(remote_gps, input, remote_->state(), remote_->last_previous_maneuver()));
   }
   previous_own_maneuver_ = input.own_maneuver;
   record.initialized = true;
   record.local_estimate = local_.state();
-  record.remote_estimate = remote_->state();
+  record.remote_estimate = tracking_estimator().state();
 
   const bool fit_now = options_.learn_environment &&
                        (record.learning || (options_.keep_learning_with_gps && own_gps && remote_gps));
   if (fit_now && std::isfinite(input.rssi_measured_dbm)) {
     learning::RssiSample sample;
     sample.own_position_m = local_.state().head<2>();
-    sample.remote_position_m = remote_->state().head<2>();
+    sample.remote_position_m = tracking_estimator().state().head<2>();
     sample.own_antenna_heading_rad = input.antenna_heading_rad;
     sample.rssi_dbm = input.rssi_measured_dbm;
     record.fit = fitter_->update(sample).termination;
@@ -220,11 +264,12 @@ double LearnedController::command(const ControllerInput& input) {
   const bool gps_denied_control = control_phase_ && !(own_gps && remote_gps);
   if (gps_denied_control && options_.search.enabled() && local_.state().allFinite()) {
     const double rate = search_command(input);
-    record.remote_estimate = remote_->state();
+    record.remote_estimate = tracking_estimator().state();
     if (std::isfinite(rate)) {
       ++totals_.search_commands;
-      record.derived_optimal_heading_rad = model::optimal_antenna_heading(
-          local_.state().head<2>(), remote_->state().head<2>(), record.parameters.environment_shift_rad);
+      record.derived_optimal_heading_rad =
+          model::optimal_antenna_heading(local_.state().head<2>(), tracking_estimator().state().head<2>(),
+                                         record.parameters.environment_shift_rad);
       record.commanded_rate_radps = previous_rate_radps_ = rate;
       trace_.push_back(record);
       return rate;
@@ -235,8 +280,8 @@ double LearnedController::command(const ControllerInput& input) {
   inputs.local_state = local_.state();
   inputs.local_maneuver = input.own_maneuver;
   inputs.local_antenna_heading_rad = input.antenna_heading_rad;
-  inputs.remote_state = remote_->state();
-  inputs.remote_maneuver = remote_->last_previous_maneuver();
+  inputs.remote_state = tracking_estimator().state();
+  inputs.remote_maneuver = tracked_maneuver();
   inputs.own_parameters = record.parameters;
   if (record.learning && options_.probe_amplitude_rad > 0.0)
     inputs.aim_offset_rad =
@@ -254,8 +299,9 @@ double LearnedController::command(const ControllerInput& input) {
                          totals_.opening_lobed_commands, record);
   }
   if (gps_denied_control && options_.lobing.amplitude_rad > 0.0) {
-    const double bearing_std = bearing_standard_deviation_rad(
-        local_.state().head<2>(), remote_->state().head<2>(), remote_->covariance().topLeftCorner<2, 2>());
+    const double bearing_std =
+        bearing_standard_deviation_rad(local_.state().head<2>(), tracking_estimator().state().head<2>(),
+                                       tracking_estimator().covariance().topLeftCorner<2, 2>());
     return lobed_command(input, value, options_.lobing.offset_rad(lobed_commands_++, bearing_std),
                          totals_.lobed_commands, record);
   }
@@ -293,10 +339,10 @@ double LearnedController::lobed_command(const ControllerInput& input, const Prep
 }
 
 double LearnedController::search_command(const ControllerInput& input) {
-  const Eigen::Matrix2d covariance = remote_->covariance().topLeftCorner<2, 2>();
+  const Eigen::Matrix2d covariance = tracking_estimator().covariance().topLeftCorner<2, 2>();
   const double spread =
       std::sqrt(std::max(covariance.selfadjointView<Eigen::Lower>().eigenvalues().maxCoeff(), 0.0));
-  const SearchCommand search = search_.step(input.step, remote_->state().head<2>(), spread,
+  const SearchCommand search = search_.step(input.step, tracking_estimator().state().head<2>(), spread,
                                             options_.remote_estimator.mobility.speed_max_mps, input.step_s,
                                             input.antenna_heading_rad, input.rssi_measured_dbm);
   if (search.strongest_heading_rad) {
@@ -336,9 +382,9 @@ void LearnedController::put_estimate_on(double antenna_heading_rad, double rssi_
   covariance.topLeftCorner<2, 2>() =
       rotation * Eigen::Vector2d(0.25 * range * range, across * across).asDiagonal() * rotation.transpose();
   covariance(2, 2) = 1.0;
-  model::UavState state = remote_->state();
+  model::UavState state = tracking_estimator().state();
   state.head<2>() = own + range * along;
-  remote_->initialize(state, covariance);
+  mutable_tracking_estimator().initialize(state, covariance);
   search_.moved_estimate(state.head<2>(), 0.5 * range);
 }
 

@@ -12,6 +12,13 @@ void RssiModel::validate(const std::string& prefix) const {
   screen.validate(prefix + "screen.");
 }
 
+RssiModel keeping_screen(const RssiModel& replacement, const RssiModel& current) {
+  replacement.validate("rssi.");
+  RssiModel kept = replacement;
+  kept.screen = current.screen;
+  return kept;
+}
+
 double predicted_rssi_dbm(const RssiModel& rssi, const LinkGeometry& geometry,
                           const Eigen::Vector2d& remote_position_m) {
   const model::LinkEnd local{geometry.local_position_m, geometry.local_antenna_heading_rad,

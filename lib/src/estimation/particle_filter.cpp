@@ -269,6 +269,10 @@ void ParticleFilter::compute_estimate() {
   }
 }
 
+void ParticleFilter::set_rssi_model(const RssiModel& rssi) {
+  options_.rssi = keeping_screen(rssi, options_.rssi);
+}
+
 model::Maneuver ParticleFilter::mean_maneuver() const {
   return {particles_.row(kSpeedRow).dot(weights_), particles_.row(kCurvatureRow).dot(weights_)};
 }

@@ -73,10 +73,7 @@ void RandomSwitchingEstimator::initialize(const model::UavState& mean, const Eig
 }
 
 void RandomSwitchingEstimator::set_rssi_model(const RssiModel& rssi) {
-  rssi.validate("rssi.");
-  const RssiScreenOptions screen = options_.rssi.screen;
-  options_.rssi = rssi;
-  options_.rssi.screen = screen;
+  options_.rssi = keeping_screen(rssi, options_.rssi);
 }
 
 model::Maneuver RandomSwitchingEstimator::remark1_maneuver() const {

@@ -30,6 +30,7 @@
 //
 // The fitter and the policy optimiser are handed in (solvers/ implement them); each controller owns its
 // own, so controllers of different realisations share no mutable state.
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -45,6 +46,10 @@
 #include "acda/estimation/remote_estimator.hpp"
 #include "acda/estimation/switching_estimator.hpp"
 #include "acda/learning/environment_fitter.hpp"
+
+namespace acda::estimation {
+class ParticleFilter;
+}
 
 namespace acda::control {
 
@@ -75,6 +80,14 @@ struct LearnedControllerOptions {
   /// Table I's ordering (tests/estimation/test_table1.cpp); the paper's eq. (24) + prior weights is
   /// selectable.
   estimation::SwitchingEstimatorOptions remote_estimator = default_remote_estimator();
+  /// Beyond the paper: > 0 runs a bootstrap particle filter of this many particles beside the MPCM-UKF from
+  /// the first fix on (estimation/particle_filter.hpp: the remote's true random-switching model from
+  /// `remote_estimator.mobility`, the same GPS model, the learned RSSI model from the control phase on, its
+  /// generator seeded with `particle_filter_seed` at every initialisation); from the control phase on its
+  /// estimate, not the UKF's, is what the controller uses: the accuracy ceiling in the loop. 0: the
+  /// MPCM-UKF alone (the paper).
+  int particle_filter_particles = 0;
+  std::uint64_t particle_filter_seed = 1;
   estimation::LocalFilterOptions local_filter;
   /// Throws InvalidArgument naming the field and its range.
   void validate(const std::string& prefix = "controller.") const;
@@ -121,6 +134,7 @@ class LearnedController final : public AntennaController {
   /// fitter's (`fitter->setup().model`), its remote mobility `options.remote_estimator.mobility`.
   LearnedController(LearnedControllerOptions options, std::unique_ptr<learning::EnvironmentFitter> fitter,
                     std::unique_ptr<PolicyOptimizer> optimizer);
+  ~LearnedController() override;
 
   std::string name() const override;  ///< "learned-fused", "learned-rssi", "learned-gps".
   void reset() override;
@@ -130,8 +144,11 @@ class LearnedController final : public AntennaController {
   const LearnedControllerTotals& totals() const { return totals_; }
   const learning::EnvironmentFitter& fitter() const { return *fitter_; }
   const estimation::LocalUavFilter& local_filter() const { return local_; }
-  /// The remote estimator of the current phase (a new one from the control phase on).
+  /// The MPCM-UKF of the remote (the same one through both phases).
   const estimation::RandomSwitchingEstimator& remote_estimator() const { return *remote_; }
+  /// The estimator whose estimate the controller uses now: the particle filter from the control phase on
+  /// when `particle_filter_particles` > 0, else the MPCM-UKF.
+  const estimation::RemoteEstimator& tracking_estimator() const;
   const LookAheadValueFunction& value_function() const { return value_; }
 
  private:
@@ -142,8 +159,13 @@ class LearnedController final : public AntennaController {
   bool initialize(const std::optional<Eigen::Vector2d>& own_gps,
                   const std::optional<Eigen::Vector2d>& remote_gps, const ControllerInput& input);
   void start_control_phase();
+  estimation::RemoteEstimator& mutable_tracking_estimator();
+  /// The remote's maneuver by the tracking estimator: Remark 1's, or the particles' mean.
+  model::Maneuver tracked_maneuver() const;
+  /// This step's observation for an estimator whose last estimate is `remote` moving by `maneuver`.
   estimation::RemoteObservation observation(const std::optional<Eigen::Vector2d>& remote_gps,
-                                            const ControllerInput& input) const;
+                                            const ControllerInput& input, const model::UavState& remote,
+                                            const model::Maneuver& maneuver) const;
   double hold(const ControllerInput& input, LearnedControlStep& record);
   /// The search's command on a GPS-denied control step (NaN: none); a finished scan moves the estimate.
   double search_command(const ControllerInput& input);
@@ -161,6 +183,7 @@ class LearnedController final : public AntennaController {
   LookAheadValueFunction value_;
   estimation::LocalUavFilter local_;
   std::unique_ptr<estimation::RandomSwitchingEstimator> remote_;
+  std::unique_ptr<estimation::ParticleFilter> particle_filter_;  // null when the option is 0
   std::optional<Fix> first_fix_;
   bool initialized_ = false, control_phase_ = false;
   long lobed_commands_ = 0;

@@ -34,6 +34,10 @@ struct RssiModel {
   void validate(const std::string& prefix) const;
 };
 
+/// `replacement` validated (acda::InvalidArgument naming the field) with `current`'s outlier screen: an
+/// estimator that swaps its RSSI model (e.g. for a learned one) keeps screening as before.
+RssiModel keeping_screen(const RssiModel& replacement, const RssiModel& current);
+
 /// What the RSSI depends on besides the remote position, at one step.
 struct LinkGeometry {
   Eigen::Vector2d local_position_m = Eigen::Vector2d::Zero();  ///< the local UAV's (estimated) position
