@@ -163,7 +163,8 @@ void run_reproduce(const ReproduceOptions& reproduce) {
                  "acda reproduce: Table II, estimated pdfs");
   }
   {
-    PartTimer timer(results.parts, "Table II with Monte Carlo and unscented new-maneuver points",
+    PartTimer timer(results.parts,
+                    "Table II with Monte Carlo and unscented new-maneuver points, and a particle filter",
                     options.quiet);
     std::vector<sim::ExperimentArm> arms;
     ControlSettings monte_carlo = config.control;
@@ -175,6 +176,11 @@ void run_reproduce(const ReproduceOptions& reproduce) {
          learned_arms(monte_carlo, " (monte carlo " + std::to_string(monte_carlo.backend_points) + ")"))
       arms.push_back(std::move(arm));
     for (auto& arm : learned_arms(unscented, " (unscented)"))
+      arms.push_back(std::move(arm));
+    ControlSettings particles = config.control;
+    particles.particle_filter_particles = results.ceiling_particles;
+    for (auto& arm :
+         learned_arms(particles, " (particle filter " + std::to_string(results.ceiling_particles) + ")"))
       arms.push_back(std::move(arm));
     results.table2_backends = run_arms(config, options, arms, "acda reproduce: Table II, backends");
   }

@@ -66,7 +66,7 @@ struct ControlSettings {
   /// flights learned-rssi - GPS alignment -2.71 dB on average against -8.60 without (3 flights of 20 end
   /// far below GPS alignment against 5); Table II unchanged (-0.01 +- 0.07 dB, 200 paired).
   double search_spread_sigmas = 4.0;
-  double search_floor_m = 60.0;                      ///< > 0
+  double search_floor_m = 60.0;  ///< > 0
   /// > 0: a particle filter of this many particles tracks the remote beside the MPCM-UKF and its estimate
   /// drives the control phase (beyond the paper: the accuracy ceiling in the loop; 0, the default: the
   /// MPCM-UKF). Over 200 paired realisations learned-rssi - GPS alignment -0.44 +- 0.26 dB with 2000,

@@ -203,7 +203,11 @@ void uq_section(std::ostringstream& md, const ReproduceResults& r) {
     md << " |\n";
   }
   md << "\nThe backend's effect on Table II (learned controllers; `backends.csv`), new-maneuver points "
-        "from MPCM 3x3 against as many Monte Carlo samples and the unscented transform:\n\n"
+        "from MPCM 3x3 against as many Monte Carlo samples and the unscented transform; last, the remote "
+        "tracked by a particle filter of "
+     << r.ceiling_particles
+     << " particles instead of the MPCM-UKF (beyond the paper: the estimator's ceiling in the loop, to set "
+        "beside Table II's GPS alignment on the same seeds):\n\n"
      << "| controller | mean RSSI | angle error |\n|---|---:|---:|\n";
   for (const sim::ArmSummary& s : r.table2.summaries)
     if (s.name.rfind("learned", 0) == 0)
