@@ -119,6 +119,11 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       ">= 0: a particle filter of this many particles tracks the remote beside the MPCM-UKF and drives the "
       "control phase (beyond the paper: the accuracy ceiling in the loop; 0: the MPCM-UKF)",
       [](ControlSettings& c) { return &c.particle_filter_particles; });
+  add("remote_antenna",
+      "the remote's antenna in the remote estimators' RSSI update: optimum (the paper: on its optimum) or "
+      "sent-aim (beyond the paper: along the aim the remote sends over the link, its heading less its "
+      "learned theta_env)",
+      [](ControlSettings& c) { return &c.remote_antenna; });
   add("covariance_mixing", "remote estimator, Step 5: paper (eq. 24) or moment-matched",
       [](ControlSettings& c) { return &c.covariance_mixing; });
   add("branch_weighting", "remote estimator: prior (the paper) or posterior branch weights",

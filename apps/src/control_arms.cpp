@@ -134,6 +134,8 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
     unknown("control.window_policy", window_policy, {"held", "track"});
   if (environment_parameters != "learned" && environment_parameters != "true")
     unknown("control.environment_parameters", environment_parameters, {"learned", "true"});
+  if (remote_antenna != "optimum" && remote_antenna != "sent-aim")
+    unknown("control.remote_antenna", remote_antenna, {"optimum", "sent-aim"});
   require_non_negative("control.gain_min_prior_sd_db", gain_min_prior_sd_db);
   control::SequentialLobing{.amplitude_rad = lobe_amplitude_rad, .bearing_sigmas = lobe_bearing_sigmas}
       .validate("control.lobe_");  // names control.lobe_amplitude_rad, control.lobe_bearing_sigmas
@@ -210,6 +212,7 @@ control::LearnedControllerOptions learned_options(const ControlSettings& setting
   estimator.branch_weighting = settings.branch_weighting == "prior" ? estimation::BranchWeighting::kPrior
                                                                     : estimation::BranchWeighting::kPosterior;
   options.particle_filter_particles = settings.particle_filter_particles;
+  options.use_remote_antenna_aim = settings.remote_antenna == "sent-aim";
   options.local_filter.step_s = scenario.step_s;
   options.local_filter.gps_noise_std_m = own.gps.noise_std_m;
   return options;

@@ -68,10 +68,15 @@ struct ControlSettings {
   double search_spread_sigmas = 4.0;
   double search_floor_m = 60.0;  ///< > 0
   /// > 0: a particle filter of this many particles tracks the remote beside the MPCM-UKF and its estimate
-  /// drives the control phase (beyond the paper: the accuracy ceiling in the loop; 0, the default: the
-  /// MPCM-UKF). Over 200 paired realisations learned-rssi - GPS alignment -0.44 +- 0.26 dB with 2000,
-  /// -0.20 +- 0.23 with 10^4, -0.11 +- 0.21 with 4 x 10^4 particles, against -0.66 +- 0.28 with the UKF.
-  int particle_filter_particles = 0;
+  /// drives the control phase (beyond the paper; 0: the MPCM-UKF, the paper's).
+  /// The remote's antenna in the remote estimators' RSSI update: optimum (the paper: on its optimum) or
+  /// sent-aim (beyond the paper: along the aim the remote sends over the link each step, its heading less
+  /// its learned theta_env). Defaults 2000 and sent-aim: learned-rssi - GPS alignment over 1000 fresh
+  /// paired realisations (seeds 5001-6000) +0.72 +- 0.04 dB, against -0.65 +- 0.12 with the MPCM-UKF and
+  /// optimum; the particle filter alone (10^4) -0.03 +- 0.10; sent-aim alone (UKF, seeds 1-200) -0.49 +-
+  /// 0.25. Neither changes learned-fused (-0.81 +- 0.01 against the oracle).
+  int particle_filter_particles = 2000;
+  std::string remote_antenna = "sent-aim";
   std::string covariance_mixing = "moment-matched";  ///< paper (eq. 24) or moment-matched
   std::string branch_weighting = "posterior";        ///< prior (the paper) or posterior
   int ceres_window = 20;                             ///< samples of the Ceres sliding window

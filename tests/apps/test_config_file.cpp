@@ -69,7 +69,8 @@ std::string other_value_text(const ConfigKey& key) {
                                                              {"control.discount", "0.8"},
                                                              {"control.control_phase_fit", "\"frozen\""},
                                                              {"control.environment_parameters", "\"true\""},
-                                                             {"control.window_policy", "\"held\""}};
+                                                             {"control.window_policy", "\"held\""},
+                                                             {"control.remote_antenna", "\"optimum\""}};
   if (const auto found = special.find(key.name); found != special.end())
     return found->second;
   Config config;

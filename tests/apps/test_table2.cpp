@@ -1,6 +1,6 @@
 // Table II on our defaults over 50 realisations, through the library with the app's solvers (Ceres fitter,
-// NLopt LN_BOBYQA, MPCM 3x3): the oracle is the upper limit on every seed; the learned controllers against
-// GPS alignment.
+// NLopt LN_BOBYQA, MPCM 3x3, the particle filter after learning): the oracle is the upper limit on every
+// seed; the learned controllers against GPS alignment.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -59,38 +59,29 @@ TEST(TableTwo, LearnedFusionIsWithinOneDecibelOfTheOracle) {
   EXPECT_GT(d.mean - 3.0 * d.standard_error, -1.0) << d.mean << " +- " << d.standard_error;
 }
 
-// The RSSI-only controller's angle error is below GPS alignment's (50 realisations: 0.237 against 0.255 rad),
-// though its mean RSSI is not above it (the next test).
-TEST(TableTwo, LearnedRssiOnlyHasTheSmallerAngleError) {
-  EXPECT_LT(table_two().summaries[arm("learned-rssi")].antenna_error_both_rad.mean,
-            table_two().summaries[arm("gps-alignment")].antenna_error_both_rad.mean);
+// Table II's ordering for the RSSI-only controller on our defaults (a particle filter of 2000 tracking the
+// remote after learning, each UAV's antenna aim sent over the link): 50 realisations -46.26 dBm / 0.207 rad
+// against -46.49 / 0.255, paired +0.24 dB; 200: +0.61 +- 0.12; 1000 fresh seeds (5001-6000): +0.72 +- 0.04.
+TEST(TableTwo, LearnedRssiOnlyBeatsGpsAlignment) {
+  expect_beats_gps_alignment("learned-rssi");
 }
 
-// A finding, asserted so that a change which alters it is noticed (issue 5 stays open on it): on our
-// defaults the RSSI-only controller does NOT beat GPS alignment in mean RSSI (50 realisations: -47.25 dBm /
-// 0.237 rad against -46.49 dBm / 0.255 rad, paired -0.76 +- 0.58 dB; over 200 -0.66 +- 0.28, over 10,000
-// -0.79 +- 0.04; before the opening lobes of the learning phase -1.16, -0.96 and -1.30). The figures below
-// were measured before the opening lobes. The median realisation wins (+0.5 dB);
-// about one in seven loses the remote after GPS is cut and then lies 10-25 dB below: a close pass, or the
-// RSSI model off by 1.4-1.7 dB rms at the cut (mostly the remote antenna's pointing loss, which the estimator
-// takes for distance). Measured, 200 paired:
-// - What our additions gain: the lobing (control/lobing.hpp) 2.7 dB (-3.62 +- 0.52 without), of which its
-//   lobes centred on the optimum predicted for the next step 0.6 dB; the rollout window policy 0.35 dB; the
-//   remote estimator kept across the end of learning 0.1 dB.
-// - Not the learning alone: with the true environment parameters -0.27 +- 0.31 dB (angle error 0.197 rad).
-// - Not the RSSI noise alone: at 0.5 dB (before the rollout and the lobe centring) -0.37 +- 0.36 dB, 11 % of
-//   the realisations still losing the remote.
-// - The separation, i.e. how fast the remote's bearing moves: 100 m -0.58 +- 0.22 dB, 200 m -0.22 +- 0.17,
-//   400 m +0.17 +- 0.10, 1 km +0.46 +- 0.08 (the next test).
-// - Before the lobing (the paper's policy), the MPCM-UKF with RSSI did as well as with no measurement at all:
-//   the antenna points at the estimate, where the pattern is flat (dAF/da = 0); a particle filter in its
-//   place gained 2 dB and still lost; RSSI-only won only with a 15-s GPS-denied window or a remote that
-//   nearly hovers, neither of which the paper states.
-// When a change makes RSSI-only win, replace this by expect_beats_gps_alignment("learned-rssi").
-TEST(TableTwo, LearnedRssiOnlyLosesToGpsAlignmentOnOurDefaults) {
-  const sim::ArmSummary& rssi_only = table_two().summaries[arm("learned-rssi")];
-  const sim::ArmSummary& gps = table_two().summaries[arm("gps-alignment")];
-  EXPECT_LT(rssi_only.rssi_true_dbm.mean, gps.rssi_true_dbm.mean);
+// A finding, asserted so that a change which alters it is noticed: with the paper's tracker (the MPCM-UKF,
+// the remote antenna taken on its optimum) the RSSI-only controller does NOT beat GPS alignment in mean
+// RSSI at 40 m (50 realisations paired -0.76 +- 0.58 dB; 200: -0.66 +- 0.28; 10,000: -0.79 +- 0.04), though
+// its median realisation wins (+0.8 dB). About one in nine loses the remote on a close pass: one UAV's
+// estimate drifts, its antenna swings off, the RSSI falls at both ends, and the other's estimator, taking
+// the remote antenna on its optimum, reads the fall as distance. Each addition alone, 200 paired: the
+// particle filter (10^4) -0.20 +- 0.23 (1000 fresh seeds: -0.03 +- 0.10), the sent aim (UKF) -0.49 +- 0.25.
+TEST(TableTwo, WithThePapersTrackerLearnedRssiOnlyLosesToGpsAlignment) {
+  ControlSettings paper;
+  paper.particle_filter_particles = 0;
+  paper.remote_antenna = "optimum";
+  sim::ExperimentOptions options;
+  options.realizations = kRealisations;
+  const sim::ExperimentResult r = sim::run_experiment(sim::Scenario{}, table2_arms(paper), options);
+  EXPECT_LT(r.summaries[r.arm_index("learned-rssi")].rssi_true_dbm.mean,
+            r.summaries[r.arm_index("gps-alignment")].rssi_true_dbm.mean);
 }
 
 // On a long link it wins: UAV 2 starting 1 km ahead instead of 40 m, the remote's bearing moves slowly, and

@@ -19,7 +19,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// A fitter that keeps its first guess: the controller's plumbing without a solver back-end.
 class KeepGuessFitter final : public learning::EnvironmentFitter {
  public:
-  KeepGuessFitter() : EnvironmentFitter(learning::FitSetup{}, 3, 3) {}
+  explicit KeepGuessFitter(const learning::FitSetup& setup = {}) : EnvironmentFitter(setup, 3, 3) {}
   std::string name() const override { return "keep-guess"; }
 
  private:
@@ -246,6 +246,42 @@ TEST(Controllers, ParticleFilterTracksTheRemoteFromTheControlPhaseOn) {
 
   options.particle_filter_particles = -1;
   EXPECT_THROW(options.validate(), InvalidArgument);
+}
+
+// The aim a learned controller sends: its antenna heading less the theta_env it has learned (here the
+// fitter's guess), wrapped.
+TEST(Controllers, LearnedAimIsTheHeadingLessTheLearnedShift) {
+  learning::FitSetup setup;
+  setup.initial_guess.environment_shift_rad = 0.25;
+  LearnedController controller(LearnedControllerOptions{}, std::make_unique<KeepGuessFitter>(setup),
+                               std::make_unique<GoldenSectionOptimizer>());
+  EXPECT_DOUBLE_EQ(controller.antenna_aim_rad(0.4), 0.4 - 0.25);
+  EXPECT_NEAR(controller.antenna_aim_rad(3.2), model::wrap_angle(3.2 - 0.25), 1e-12);
+  EXPECT_TRUE(std::isnan(GpsAlignmentController().antenna_aim_rad(0.4)));
+}
+
+// The remote's aim enters the RSSI update only when the option is on and an aim is sent: a remote antenna
+// said to point away explains a low RSSI otherwise read as distance, so the estimates part.
+TEST(Controllers, ReceivedAimMovesTheRssiOnlyEstimateOnlyWhenUsedAndSent) {
+  const auto track = [](bool use, double aim_rad) {
+    LearnedControllerOptions options;
+    options.mode_after_learning = estimation::MeasurementMode::kRssi;
+    options.learning_duration_s = 5.0;
+    options.use_remote_antenna_aim = use;
+    LearnedController controller(options, std::make_unique<KeepGuessFitter>(),
+                                 std::make_unique<GoldenSectionOptimizer>());
+    for (int k = 0; k < 9; ++k) {
+      ControllerInput in = input_at(k);
+      in.rssi_measured_dbm = -60.0;
+      in.remote_antenna_aim_rad = aim_rad;
+      controller.command(in);
+    }
+    return controller.tracking_estimator().state();
+  };
+  const model::UavState paper = track(false, 0.0), away = track(true, 0.0), unsent = track(true, NAN);
+  EXPECT_EQ(track(false, 0.0), paper);
+  EXPECT_EQ(unsent, paper);
+  EXPECT_GT((away - paper).head<2>().norm(), 1.0);
 }
 
 TEST(Controllers, GpsAlignmentPointsAtTheRemoteGps) {

@@ -80,6 +80,44 @@ TEST(Simulator, OracleKeepsBothAntennasOnTheirOptimalHeadings) {
   }
 }
 
+// Sends its antenna heading plus a fixed offset as its aim, and keeps the aims it receives.
+class AimRecorder final : public control::AntennaController {
+ public:
+  explicit AimRecorder(double offset_rad) : offset_rad_(offset_rad) {}
+  std::string name() const override { return "aim recorder"; }
+  double command(const control::ControllerInput& input) override {
+    received.push_back(input.remote_antenna_aim_rad);
+    ++commands_;
+    return 0.1 * offset_rad_;
+  }
+  double antenna_aim_rad(double antenna_heading_rad) const override {
+    return antenna_heading_rad + offset_rad_ + 1e-3 * commands_;  // changes once this UAV has commanded
+  }
+  std::vector<double> received;
+
+ private:
+  double offset_rad_;
+  int commands_ = 0;
+};
+
+// The link carries each UAV's aim of this step to the other, both taken before either commands: UAV 2's aim
+// at step k is its antenna heading of step k with k commands behind it, though UAV 1 commands first.
+TEST(Simulator, EachUavReceivesTheOthersAimOfTheSameStep) {
+  Scenario scenario;
+  AimRecorder a(0.5), b(-0.25);
+  const Realization r = run(scenario, 7, a, b);
+  ASSERT_EQ(a.received.size(), r.steps.size());
+  for (std::size_t k = 0; k < r.steps.size(); ++k) {
+    EXPECT_DOUBLE_EQ(a.received[k], r.steps[k].antenna_heading_rad[1] - 0.25 + 1e-3 * k) << k;
+    EXPECT_DOUBLE_EQ(b.received[k], r.steps[k].antenna_heading_rad[0] + 0.5 + 1e-3 * k) << k;
+  }
+  control::HoldHeadingController hold;  // sends nothing
+  AimRecorder c(0.5);
+  run(scenario, 7, hold, c);
+  for (const double aim : c.received)
+    EXPECT_TRUE(std::isnan(aim));
+}
+
 TEST(Simulator, TheMotorLimitIsRespected) {
   Scenario scenario;
   scenario.uavs[0].antenna_initial_heading_rad =

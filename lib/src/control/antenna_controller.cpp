@@ -1,10 +1,15 @@
 #include "acda/control/antenna_controller.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "acda/model/angles.hpp"
 
 namespace acda::control {
+
+double AntennaController::antenna_aim_rad(double) const {
+  return std::numeric_limits<double>::quiet_NaN();
+}
 
 double rate_towards(double target_heading_rad, double heading_rad, double uav_turn_rate_radps,
                     double step_s) {

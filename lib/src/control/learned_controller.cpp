@@ -189,10 +189,14 @@ estimation::RemoteObservation LearnedController::observation(const std::optional
   o.gps_m = remote_gps;
   if (std::isfinite(input.rssi_measured_dbm))
     o.rssi_dbm = input.rssi_measured_dbm;
-  // The remote antenna is assumed at its optimum: along the line of sight from where the remote should be.
+  // The remote antenna along the aim it sent, or else on its optimum: along the line of sight from where the
+  // remote should be (the estimator's model gives the remote antenna no shift of its own).
   const model::UavState remote_predicted = model::step_smooth_turn(remote, maneuver, input.step_s);
-  o.geometry = {local_.state().head<2>(), input.antenna_heading_rad,
-                model::optimal_antenna_heading(remote_predicted.head<2>(), local_.state().head<2>(), 0.0)};
+  const bool aim_sent = options_.use_remote_antenna_aim && std::isfinite(input.remote_antenna_aim_rad);
+  o.geometry = {
+      local_.state().head<2>(), input.antenna_heading_rad,
+      aim_sent ? input.remote_antenna_aim_rad
+               : model::optimal_antenna_heading(remote_predicted.head<2>(), local_.state().head<2>(), 0.0)};
   return restrict_to(o, control_phase_ ? options_.mode_after_learning : estimation::MeasurementMode::kGps);
 }
 
@@ -321,6 +325,10 @@ double LearnedController::command(const ControllerInput& input) {
   previous_rate_radps_ = policy.rate_radps;
   trace_.push_back(record);
   return policy.rate_radps;
+}
+
+double LearnedController::antenna_aim_rad(double antenna_heading_rad) const {
+  return model::wrap_angle(antenna_heading_rad - fitter_->parameters().environment_shift_rad);
 }
 
 double LearnedController::lobed_command(const ControllerInput& input, const PreparedValue& value,

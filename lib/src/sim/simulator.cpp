@@ -1,5 +1,8 @@
 #include "acda/sim/simulator.hpp"
 
+#include <array>
+#include <limits>
+
 #include <boost/random/normal_distribution.hpp>
 
 #include "acda/model/angles.hpp"
@@ -64,6 +67,12 @@ Realization simulate(const Scenario& scenario, std::uint64_t seed,
     for (std::size_t i = 0; i < kUavCount; ++i)
       record.rssi_measured_dbm[i] = record.rssi_true_dbm + rssi_noise(rssi_rng[i]);
 
+    // What each UAV sends over the link this step, taken before either commands (neither sees the other's
+    // update of this step).
+    std::array<double, kUavCount> aim_rad{};
+    for (std::size_t i = 0; i < kUavCount; ++i)
+      aim_rad[i] = controllers[i] != nullptr ? controllers[i]->antenna_aim_rad(antenna_heading[i])
+                                             : std::numeric_limits<double>::quiet_NaN();
     for (std::size_t i = 0; i < kUavCount; ++i) {
       const std::size_t other = 1 - i;
       double command = 0.0;
@@ -77,6 +86,7 @@ Realization simulate(const Scenario& scenario, std::uint64_t seed,
         input.rssi_measured_dbm = record.rssi_measured_dbm[i];
         input.own_maneuver = record.maneuver[i];
         input.antenna_heading_rad = antenna_heading[i];
+        input.remote_antenna_aim_rad = aim_rad[other];
         input.own_true_state = state[i];
         input.remote_true_state = state[other];
         input.remote_true_maneuver = record.maneuver[other];

@@ -1,6 +1,7 @@
 #pragma once
 // The interface through which a UAV drives its antenna, and the two trivial controllers (hold, oracle).
 // Decentralised: each UAV has its own controller and sees only its own observation.
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,9 @@ struct ControllerInput {
   // What this UAV knows of itself: its own maneuver (Section III-A1) and its antenna heading.
   model::Maneuver own_maneuver;
   double antenna_heading_rad = 0.0;
+  /// The remote UAV's antenna aim at this step, sent over the link as the remote's controller gives it
+  /// (AntennaController::antenna_aim_rad; NaN: none sent).
+  double remote_antenna_aim_rad = std::numeric_limits<double>::quiet_NaN();
   // Truth, for the oracle and for evaluation only: a learned controller must not read it.
   model::UavState own_true_state = model::UavState::Zero();
   model::UavState remote_true_state = model::UavState::Zero();
@@ -38,6 +42,10 @@ class AntennaController {
   virtual void reset() {}
   /// The commanded antenna rate omega' (rad/s) for the coming step; the motor limit is applied by the plant.
   virtual double command(const ControllerInput& input) = 0;
+  /// What this UAV sends over the link of its antenna at `antenna_heading_rad` (beyond the paper): the
+  /// heading less the environment shift it believes in, i.e. the line of sight it aims along. NaN (the
+  /// default): nothing.
+  virtual double antenna_aim_rad(double antenna_heading_rad) const;
 };
 
 /// The motor rate that brings an antenna at `heading_rad` onto `target_heading_rad` one step later while its

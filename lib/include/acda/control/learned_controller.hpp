@@ -88,6 +88,10 @@ struct LearnedControllerOptions {
   /// MPCM-UKF alone (the paper).
   int particle_filter_particles = 0;
   std::uint64_t particle_filter_seed = 1;
+  /// Beyond the paper: the remote estimators' RSSI update takes the remote antenna along the aim the remote
+  /// sends over the link (ControllerInput::remote_antenna_aim_rad), when it sends one, instead of on its
+  /// optimum. false: on its optimum, as the paper (which has no such message).
+  bool use_remote_antenna_aim = false;
   estimation::LocalFilterOptions local_filter;
   /// Throws InvalidArgument naming the field and its range.
   void validate(const std::string& prefix = "controller.") const;
@@ -139,6 +143,8 @@ class LearnedController final : public AntennaController {
   std::string name() const override;  ///< "learned-fused", "learned-rssi", "learned-gps".
   void reset() override;
   double command(const ControllerInput& input) override;
+  /// The heading less the learned theta_env.
+  double antenna_aim_rad(double antenna_heading_rad) const override;
 
   const std::vector<LearnedControlStep>& trace() const { return trace_; }
   const LearnedControllerTotals& totals() const { return totals_; }
