@@ -164,7 +164,7 @@ void run_reproduce(const ReproduceOptions& reproduce) {
   }
   {
     PartTimer timer(results.parts,
-                    "Table II with Monte Carlo and unscented new-maneuver points, and a particle filter",
+                    "Table II with Monte Carlo and unscented new-maneuver points, and the paper's tracker",
                     options.quiet);
     std::vector<sim::ExperimentArm> arms;
     ControlSettings monte_carlo = config.control;
@@ -177,10 +177,10 @@ void run_reproduce(const ReproduceOptions& reproduce) {
       arms.push_back(std::move(arm));
     for (auto& arm : learned_arms(unscented, " (unscented)"))
       arms.push_back(std::move(arm));
-    ControlSettings particles = config.control;
-    particles.particle_filter_particles = results.ceiling_particles;
-    for (auto& arm :
-         learned_arms(particles, " (particle filter " + std::to_string(results.ceiling_particles) + ")"))
+    ControlSettings paper = config.control;  // the paper's tracker: the MPCM-UKF, no aim over the link
+    paper.particle_filter_particles = 0;
+    paper.remote_antenna = "optimum";
+    for (auto& arm : learned_arms(paper, " (the paper's tracker)"))
       arms.push_back(std::move(arm));
     results.table2_backends = run_arms(config, options, arms, "acda reproduce: Table II, backends");
   }

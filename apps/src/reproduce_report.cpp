@@ -144,6 +144,10 @@ void table2_section(std::ostringstream& md, const ReproduceResults& r) {
      << format("; it is %.2f dB below the oracle.\n", oracle.rssi_true_dbm.mean - fused.rssi_true_dbm.mean)
      << "- Learned with RSSI only (GPS denied) beats GPS alignment: " << holds(beats(rssi))
      << format("; %.2f dB below the oracle.\n", oracle.rssi_true_dbm.mean - rssi.rssi_true_dbm.mean)
+     << "- After learning, our learned controllers go beyond the paper (each a config key of [control]): "
+        "a particle filter tracks the remote (particle_filter_particles) and each UAV sends its antenna's "
+        "aim over the link (remote_antenna = 'sent-aim'). The rows of the paper's tracker are in the "
+        "backends section below.\n"
      << "- The paper's RSSI levels (-29 to -47 dBm) imply UAVs a few metres to tens of metres apart; ours "
         "start "
         "40 m apart and drift apart with their random maneuvers, so our absolute RSSI is lower. What carries "
@@ -203,11 +207,11 @@ void uq_section(std::ostringstream& md, const ReproduceResults& r) {
     md << " |\n";
   }
   md << "\nThe backend's effect on Table II (learned controllers; `backends.csv`), new-maneuver points "
-        "from MPCM 3x3 against as many Monte Carlo samples and the unscented transform; last, the remote "
-        "tracked by a particle filter of "
-     << r.ceiling_particles
-     << " particles instead of the MPCM-UKF (beyond the paper: the estimator's ceiling in the loop, to set "
-        "beside Table II's GPS alignment on the same seeds):\n\n"
+        "from MPCM 3x3 against as many Monte Carlo samples and the unscented transform; last, the paper's "
+        "tracker after learning (the MPCM-UKF with the remote antenna taken on its optimum) instead of our "
+        "default's (a particle filter, the remote's antenna aim sent over the link), to set beside Table "
+        "II's "
+        "GPS alignment on the same seeds:\n\n"
      << "| controller | mean RSSI | angle error |\n|---|---:|---:|\n";
   for (const sim::ArmSummary& s : r.table2.summaries)
     if (s.name.rfind("learned", 0) == 0)

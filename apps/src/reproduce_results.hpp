@@ -33,9 +33,7 @@ struct ReproduceResults {
   sim::EstimationStudyResult table1_estimated_pdfs;
   sim::ExperimentResult table2_estimated_pdfs;
   /// The learned controllers with Monte Carlo and unscented points for the new maneuver instead of MPCM,
-  /// then with the remote tracked by a particle filter of `ceiling_particles` instead of the MPCM-UKF
-  /// (control.particle_filter_particles: the estimator's ceiling in the loop).
-  int ceiling_particles = 10000;
+  /// then with the paper's tracker after learning (the MPCM-UKF, the remote antenna on its optimum).
   sim::ExperimentResult table2_backends;
   /// Table II again with UAV 2 starting `long_link_m` from UAV 1 (along the default's line): ours, for the
   /// long-distance links of the paper's title, where the remote's bearing moves slowly.

@@ -101,7 +101,8 @@ TEST(ReproduceCommand, WritesEveryTableWithEveryRowBesideThePublishedValues) {
   const CsvTable uq = read_csv(read_text(out / "uq_compare.csv"));
   EXPECT_GT(uq.rows.size(), 4u * 20u);  // four mappings, every backend size
   EXPECT_EQ(read_csv(read_text(out / "loop.csv")).rows.size(), 3u + 2u * 2u);
-  EXPECT_EQ(read_csv(read_text(out / "backends.csv")).rows.size(), 8u);   // 2 learned x 4 backends
+  EXPECT_EQ(read_csv(read_text(out / "backends.csv")).rows.size(),
+            8u);  // 2 learned x 4 (3 backends, the paper's tracker)
   EXPECT_EQ(read_csv(read_text(out / "long_link.csv")).rows.size(), 4u);  // Table II's controllers
   EXPECT_NE(read_text(out / "report.md").find("## Table II on a 1000-m link"), std::string::npos);
 
