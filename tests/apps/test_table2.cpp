@@ -84,10 +84,10 @@ TEST(TableTwo, WithThePapersTrackerLearnedRssiOnlyLosesToGpsAlignment) {
             r.summaries[r.arm_index("gps-alignment")].rssi_true_dbm.mean);
 }
 
-// On a long link it wins: UAV 2 starting 1 km ahead instead of 40 m, the remote's bearing moves slowly, and
-// the learned RSSI-only controller beats GPS alignment in mean RSSI and in angle error (50 realisations:
-// -62.69 dBm / 0.138 rad against -63.90 / 0.250, paired +1.21 +- 0.07 dB; 200: +1.19 +- 0.04; before the
-// opening lobes of the learning phase +0.36 +- 0.17 and +0.46 +- 0.08).
+// On a long link it wins by more: UAV 2 starting 1 km ahead instead of 40 m, the remote's bearing moves
+// slowly, and the learned RSSI-only controller beats GPS alignment in mean RSSI and in angle error (200
+// realisations: paired +1.14 +- 0.04 dB, 0.146 rad against 0.250; with the paper's tracker +1.19 +- 0.04,
+// and before the opening lobes of the learning phase +0.46 +- 0.08).
 TEST(TableTwo, LearnedRssiOnlyBeatsGpsAlignmentOnAOneKilometreLink) {
   sim::Scenario scenario;
   scenario.uavs[1].initial_state[0] = 1000.0;
