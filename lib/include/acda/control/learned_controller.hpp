@@ -13,6 +13,13 @@
 //     `fused`, not `rssi`): the policy then uses the model refitted on the sliding window, while the remote
 //     estimator's RSSI measurement keeps the model frozen at the end of the learning phase.
 // GPS-denied windows of the scenario remove GPS from the observations whatever the phase.
+// Beyond the paper, both off by default here (on in the app's defaults): `particle_filter_particles` > 0
+// runs a particle filter beside the MPCM-UKF whose estimate drives the control phase, and
+// `use_remote_antenna_aim` puts the remote antenna, in the RSSI update, along the aim the remote sends over
+// the link (antenna_aim_rad: its heading less its learned theta_env) instead of on its optimum. With the
+// paper's tracker a GPS-denied pair loses each other together: one estimate drifts, its antenna swings off,
+// the RSSI falls at both ends, and the other estimator reads the fall as distance; the aim explains the fall,
+// the particle filter carries the multimodal belief a close pass leaves (README, Table II).
 // `lobing` (control/lobing.hpp, beyond the paper): on control-phase steps without both GPS fixes (all of
 // them for `rssi`), the command points the antenna at the derived optimum plus the lobe's offset instead of
 // the policy's maximiser, so that the RSSI carries the bearing. The optimum is the one predicted for the
