@@ -117,7 +117,8 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       [](ControlSettings& c) { return &c.search_floor_m; });
   add("particle_filter_particles",
       ">= 0: a particle filter of this many particles tracks the remote beside the MPCM-UKF and drives the "
-      "control phase (beyond the paper: the accuracy ceiling in the loop; 0: the MPCM-UKF)",
+      "control phase of learned-rssi, and of learned-fused when GPS has denied windows (beyond the paper; 0: "
+      "the MPCM-UKF)",
       [](ControlSettings& c) { return &c.particle_filter_particles; });
   add("remote_antenna",
       "the remote's antenna in the remote estimators' RSSI update: optimum (the paper: on its optimum) or "

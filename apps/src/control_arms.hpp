@@ -68,7 +68,8 @@ struct ControlSettings {
   double search_spread_sigmas = 4.0;
   double search_floor_m = 60.0;  ///< > 0
   /// > 0: a particle filter of this many particles tracks the remote beside the MPCM-UKF and its estimate
-  /// drives the control phase (beyond the paper; 0: the MPCM-UKF, the paper's).
+  /// drives the control phase (beyond the paper; 0: the MPCM-UKF, the paper's), for the controllers that may
+  /// lack GPS after learning: learned-rssi, and learned-fused when the scenario has GPS-denied windows.
   /// The remote's antenna in the remote estimators' RSSI update: optimum (the paper: on its optimum) or
   /// sent-aim (beyond the paper: along the aim the remote sends over the link each step, its heading less
   /// its learned theta_env). Defaults 2000 and sent-aim: learned-rssi - GPS alignment over 1000 fresh

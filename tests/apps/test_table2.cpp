@@ -84,6 +84,22 @@ TEST(TableTwo, WithThePapersTrackerLearnedRssiOnlyLosesToGpsAlignment) {
             r.summaries[r.arm_index("gps-alignment")].rssi_true_dbm.mean);
 }
 
+// The defaults' particle filter goes to the controllers that may lack GPS after learning: learned-rssi, and
+// learned-fused only when the scenario has GPS-denied windows; the sent aim goes to both.
+TEST(TableTwo, TheParticleFilterGoesWhereGpsMayBeMissing) {
+  using estimation::MeasurementMode;
+  const ControlSettings settings;
+  sim::Scenario scenario;
+  EXPECT_EQ(learned_options(settings, scenario, 0, MeasurementMode::kRssi).particle_filter_particles,
+            settings.particle_filter_particles);
+  EXPECT_EQ(learned_options(settings, scenario, 0, MeasurementMode::kFused).particle_filter_particles, 0);
+  EXPECT_TRUE(learned_options(settings, scenario, 1, MeasurementMode::kFused).use_remote_antenna_aim);
+  scenario.uavs[1].gps.denied_windows = {{20.0, 30.0}};
+  for (int uav = 0; uav < sim::kUavCount; ++uav)
+    EXPECT_EQ(learned_options(settings, scenario, uav, MeasurementMode::kFused).particle_filter_particles,
+              settings.particle_filter_particles);
+}
+
 // On a long link it wins by more: UAV 2 starting 1 km ahead instead of 40 m, the remote's bearing moves
 // slowly, and the learned RSSI-only controller beats GPS alignment in mean RSSI and in angle error (200
 // realisations: paired +1.14 +- 0.04 dB, 0.146 rad against 0.250; with the paper's tracker +1.19 +- 0.04,
