@@ -53,7 +53,7 @@ void BM_Estimator(benchmark::State& state, const char* estimator, MeasurementMod
 }
 
 void particle_counts(benchmark::internal::Benchmark* b) {
-  for (int count : {1000, 4000, 10000, 32000})
+  for (int count : {1000, 2000, 4000, 10000, 32000})
     b->Arg(count);
   b->Iterations(kRealisations)->Unit(benchmark::kMillisecond);
 }
@@ -73,6 +73,11 @@ BENCHMARK_CAPTURE(BM_Estimator, mpcm_ukf_unscented_gps, "mpcm-ukf moment-matched
     ->Apply(fixed);
 BENCHMARK_CAPTURE(BM_Estimator, mpcm_ukf_paper_gps, "mpcm-ukf paper", MeasurementMode::kGps)->Apply(fixed);
 BENCHMARK_CAPTURE(BM_Estimator, particle_filter_gps, "particle filter", MeasurementMode::kGps)
+    ->Apply(particle_counts);
+// RSSI only: the GPS-denied learned controller's tracker after learning (control.particle_filter_particles).
+BENCHMARK_CAPTURE(BM_Estimator, mpcm_ukf_mpcm_rssi, "mpcm-ukf moment-matched", MeasurementMode::kRssi)
+    ->Apply(fixed);
+BENCHMARK_CAPTURE(BM_Estimator, particle_filter_rssi, "particle filter", MeasurementMode::kRssi)
     ->Apply(particle_counts);
 BENCHMARK_CAPTURE(BM_Estimator, mpcm_ukf_mpcm_fused, "mpcm-ukf moment-matched", MeasurementMode::kFused)
     ->Apply(fixed);

@@ -213,7 +213,8 @@ control::LearnedControllerOptions learned_options(const ControlSettings& setting
   estimator.branch_weighting = settings.branch_weighting == "prior" ? estimation::BranchWeighting::kPrior
                                                                     : estimation::BranchWeighting::kPosterior;
   // The particle filter where GPS can be missing after learning: it changes nothing with GPS on every step
-  // (learned-fused - oracle -0.79 +- 0.03 dB either way, 200 paired) and costs about 0.4 ms a step.
+  // (learned-fused - oracle -0.79 +- 0.03 dB either way, 200 paired) and costs 0.50 ms a step at 2000
+  // particles, RSSI only, against 17 us for the MPCM-UKF (bench_estimation_particle_filter).
   bool denied_windows = false;
   for (const sim::UavConfig& uav : scenario.uavs)
     denied_windows = denied_windows || !uav.gps.denied_windows.empty();

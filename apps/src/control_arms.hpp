@@ -67,16 +67,16 @@ struct ControlSettings {
   /// far below GPS alignment against 5); Table II unchanged (-0.01 +- 0.07 dB, 200 paired).
   double search_spread_sigmas = 4.0;
   double search_floor_m = 60.0;  ///< > 0
+  /// Both beyond the paper, and won together: learned-rssi - GPS alignment over 1000 fresh paired
+  /// realisations (seeds 5001-6000) +0.72 +- 0.04 dB with these defaults, -0.65 +- 0.12 with 0 and optimum;
+  /// the particle filter alone (10^4) -0.03 +- 0.10, sent-aim alone (UKF, seeds 1-200) -0.49 +- 0.25.
   /// > 0: a particle filter of this many particles tracks the remote beside the MPCM-UKF and its estimate
-  /// drives the control phase (beyond the paper; 0: the MPCM-UKF, the paper's), for the controllers that may
-  /// lack GPS after learning: learned-rssi, and learned-fused when the scenario has GPS-denied windows.
-  /// The remote's antenna in the remote estimators' RSSI update: optimum (the paper: on its optimum) or
-  /// sent-aim (beyond the paper: along the aim the remote sends over the link each step, its heading less
-  /// its learned theta_env). Defaults 2000 and sent-aim: learned-rssi - GPS alignment over 1000 fresh
-  /// paired realisations (seeds 5001-6000) +0.72 +- 0.04 dB, against -0.65 +- 0.12 with the MPCM-UKF and
-  /// optimum; the particle filter alone (10^4) -0.03 +- 0.10; sent-aim alone (UKF, seeds 1-200) -0.49 +-
-  /// 0.25. Neither changes learned-fused (-0.81 +- 0.01 against the oracle).
+  /// drives the control phase (0: the MPCM-UKF, the paper's), for the controllers that may lack GPS after
+  /// learning: learned-rssi, and learned-fused when the scenario has GPS-denied windows.
   int particle_filter_particles = 2000;
+  /// The remote's antenna in the remote estimators' RSSI update: optimum (the paper: on its optimum) or
+  /// sent-aim (along the aim the remote sends over the link each step, its heading less its learned
+  /// theta_env).
   std::string remote_antenna = "sent-aim";
   std::string covariance_mixing = "moment-matched";  ///< paper (eq. 24) or moment-matched
   std::string branch_weighting = "posterior";        ///< prior (the paper) or posterior

@@ -245,7 +245,8 @@ double LearnedController::command(const ControllerInput& input) {
     if (particle_filter_)
       particle_filter_->step(
           observation(remote_gps, input, particle_filter_->state(), particle_filter_->mean_maneuver()));
-    remote_->step(observation(remote_gps, input, remote_->state(), remote_->last_previous_maneuver()));
+    if (&tracking_estimator() == remote_.get())  // once the particle filter tracks, nothing reads the UKF
+      remote_->step(observation(remote_gps, input, remote_->state(), remote_->last_previous_maneuver()));
   }
   previous_own_maneuver_ = input.own_maneuver;
   record.initialized = true;

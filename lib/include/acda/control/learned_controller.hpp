@@ -91,7 +91,7 @@ struct LearnedControllerOptions {
   /// the first fix on (estimation/particle_filter.hpp: the remote's true random-switching model from
   /// `remote_estimator.mobility`, the same GPS model, the learned RSSI model from the control phase on, its
   /// generator seeded with `particle_filter_seed` at every initialisation); from the control phase on its
-  /// estimate, not the UKF's, is what the controller uses: the accuracy ceiling in the loop. 0: the
+  /// estimate, not the UKF's, is what the controller uses (and the UKF is no longer stepped). 0: the
   /// MPCM-UKF alone (the paper).
   int particle_filter_particles = 0;
   std::uint64_t particle_filter_seed = 1;
@@ -157,7 +157,8 @@ class LearnedController final : public AntennaController {
   const LearnedControllerTotals& totals() const { return totals_; }
   const learning::EnvironmentFitter& fitter() const { return *fitter_; }
   const estimation::LocalUavFilter& local_filter() const { return local_; }
-  /// The MPCM-UKF of the remote (the same one through both phases).
+  /// The MPCM-UKF of the remote (the same one through both phases; it stops where the particle filter
+  /// takes over).
   const estimation::RandomSwitchingEstimator& remote_estimator() const { return *remote_; }
   /// The estimator whose estimate the controller uses now: the particle filter from the control phase on
   /// when `particle_filter_particles` > 0, else the MPCM-UKF.
