@@ -22,14 +22,8 @@ add_library(acda_app STATIC ${ACDA_APP_SOURCES})
 target_include_directories(acda_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(acda_app PUBLIC acda::core CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
                                PRIVATE acda_warnings)
-# The solver back-ends that were built: `acda control` and `acda compare-solvers` offer them (ACDA_HAVE_<NAME>).
-foreach(backend newton ceres nlopt)
-  if(TARGET acda_solvers_${backend})
-    string(TOUPPER ${backend} upper)
-    target_link_libraries(acda_app PUBLIC acda_solvers_${backend})
-    target_compile_definitions(acda_app PUBLIC ACDA_HAVE_${upper})
-  endif()
-endforeach()
+# The solver back-ends that were built, by name through the library's registries (acda::solvers).
+target_link_libraries(acda_app PUBLIC acda::solvers)
 # ACDA_WITH_MPI: the realisations of reproduce, estimate, control and compare-solvers spread over the ranks of mpirun
 # (Debian: libopenmpi-dev openmpi-bin); src/processes.hpp.
 option(ACDA_WITH_MPI "Spread the realisations of acda reproduce, estimate, control and compare-solvers over MPI ranks" OFF)

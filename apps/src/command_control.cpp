@@ -71,8 +71,9 @@ std::string table2_markdown(const sim::ExperimentResult& result, const StudyRunO
   md << "# Table II: control performance\n\n"
      << result.seeds.size() << " realisations, seeds " << options.seed << ".." << result.seeds.back()
      << " (every controller on the same seeds); fitter " << settings.fitter
-     << (settings.environment_parameters == "true" ? " (not used: the true environment parameters given)"
-                                                   : "")
+     << (settings.environment_parameters == EnvironmentSource::kTrue
+             ? " (not used: the true environment parameters given)"
+             : "")
      << ", policy optimiser " << settings.optimizer << ", new-maneuver points " << settings.backend << " "
      << settings.backend_points << ", learning phase " << settings.learning_duration_s
      << " s. Mean over steps " << settings.metrics_from_step

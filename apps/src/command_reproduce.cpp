@@ -179,7 +179,7 @@ void run_reproduce(const ReproduceOptions& reproduce) {
       arms.push_back(std::move(arm));
     ControlSettings paper = config.control;  // the paper's tracker: the MPCM-UKF, no aim over the link
     paper.particle_filter_particles = 0;
-    paper.remote_antenna = "optimum";
+    paper.remote_antenna = RemoteAntennaPlacement::kOptimum;
     for (auto& arm : learned_arms(paper, " (the paper's tracker)"))
       arms.push_back(std::move(arm));
     results.table2_backends = run_arms(config, options, arms, "acda reproduce: Table II, backends");

@@ -75,7 +75,7 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
   add("window_policy",
       "the own antenna over the look-ahead window after its first step: held (eq. 25, the rate held) or "
       "track (a rollout: then towards the predicted optimum at the motor limit)",
-      [](ControlSettings& c) { return &c.window_policy; });
+      [](ControlSettings& c) { return ChoiceField(&c.window_policy); });
   add("learning_duration_s",
       "s: the learning phase with GPS (Section III-A); then fused or GPS-denied (III-B)",
       [](ControlSettings& c) { return &c.learning_duration_s; });
@@ -92,11 +92,11 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
   add("control_phase_fit",
       "after the learning phase: frozen (the paper) or with-gps (refit on every step with GPS: "
       "learned-fused)",
-      [](ControlSettings& c) { return &c.control_phase_fit; });
+      [](ControlSettings& c) { return ChoiceField(&c.control_phase_fit); });
   add("environment_parameters",
       "learned (the paper) or true (an ablation: each learned controller is given its antenna's true G_max, "
       "G_min, theta_env and fits nothing)",
-      [](ControlSettings& c) { return &c.environment_parameters; });
+      [](ControlSettings& c) { return ChoiceField(&c.environment_parameters); });
   add("gain_min_prior_sd_db",
       "dB, >= 0: ceres fitters (newton has none), sd of a prior on G_min at -10 dBi (the datasheet's 45 deg "
       "-3 dB beamwidth; 0: none)",
@@ -124,11 +124,11 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       "the remote's antenna in the remote estimators' RSSI update: optimum (the paper: on its optimum) or "
       "sent-aim (beyond the paper: along the aim the remote sends over the link, its heading less its "
       "learned theta_env)",
-      [](ControlSettings& c) { return &c.remote_antenna; });
+      [](ControlSettings& c) { return ChoiceField(&c.remote_antenna); });
   add("covariance_mixing", "remote estimator, Step 5: paper (eq. 24) or moment-matched",
-      [](ControlSettings& c) { return &c.covariance_mixing; });
+      [](ControlSettings& c) { return ChoiceField(&c.covariance_mixing); });
   add("branch_weighting", "remote estimator: prior (the paper) or posterior branch weights",
-      [](ControlSettings& c) { return &c.branch_weighting; });
+      [](ControlSettings& c) { return ChoiceField(&c.branch_weighting); });
   add("ceres_window", "samples in the Ceres fitter's sliding window, >= 3",
       [](ControlSettings& c) { return &c.ceres_window; });
   add("metrics_from_step", "Table II averages the steps from this one to the end, >= 0",

@@ -75,6 +75,17 @@ void read_into(const toml::node& node, const std::string& key, std::string* fiel
   *field = *value;
 }
 
+void read_into(const toml::node& node, const std::string& key, const ChoiceField& field) {
+  const std::optional<std::string> value = node.value_exact<std::string>();
+  if (!value)
+    throw InvalidArgument(key, toml_text(node), "must be a string, one of " + joined_names(field.names()));
+  field.set(key, *value);
+}
+
+void write_from(toml::table& table, const std::string& leaf, const ChoiceField& field) {
+  table.insert_or_assign(leaf, field.text());
+}
+
 void write_from(toml::table& table, const std::string& leaf, const std::string* value) {
   table.insert_or_assign(leaf, *value);
 }
@@ -101,11 +112,11 @@ void write_from(toml::table& table, const std::string& leaf, const std::vector<m
 }  // namespace
 
 void read_config_value(const toml::node& node, const std::string& key, ConfigField field) {
-  std::visit([&](auto* target) { read_into(node, key, target); }, field);
+  std::visit([&](const auto& target) { read_into(node, key, target); }, field);
 }
 
 void write_config_value(toml::table& table, const std::string& leaf, ConfigField field) {
-  std::visit([&](const auto* value) { write_from(table, leaf, value); }, field);
+  std::visit([&](const auto& value) { write_from(table, leaf, value); }, field);
 }
 
 std::string toml_text(const toml::node& node) {

@@ -1,25 +1,49 @@
 #pragma once
 // The kinds of value a config key can hold, and how each is read from TOML and written back.
 // A new kind of value: add an alternative to ConfigField and its branch in config_value.cpp.
+#include <functional>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include <toml++/toml.h>
 
+#include "acda/choice.hpp"
 #include "acda/model/gps.hpp"
 #include "acda/model/mobility.hpp"
 
 namespace acda::app {
+
+/// A field of a typed choice (acda/choice.hpp), any enum: a TOML string, one of the enum's names.
+class ChoiceField {
+ public:
+  template <Choice Enum>
+  explicit ChoiceField(Enum* field)
+      : text_([field] { return std::string(choice_text(*field)); }),
+        set_([field](const std::string& key, const std::string& name) {
+          *field = parse_choice<Enum>(key, name);
+        }),
+        names_(choice_names<Enum>()) {}
+  std::string text() const { return text_(); }
+  /// Sets the field to the form `name`; throws InvalidArgument(key, name, the names) for another name.
+  void set(const std::string& key, const std::string& name) const { set_(key, name); }
+  const std::vector<std::string>& names() const { return names_; }
+
+ private:
+  std::function<std::string()> text_;
+  std::function<void(const std::string&, const std::string&)> set_;
+  std::vector<std::string> names_;
+};
 
 /// The field a config key refers to, inside a Config.
 ///   double*                    a TOML float or integer
 ///   int*                       a TOML integer
 ///   model::UavState*           [x_m, y_m, heading_rad]
 ///   std::vector<TimeWindow>*   [[begin_s, end_s], ...]
-///   std::string*               a TOML string (a name: of a solver, a backend, a form)
+///   std::string*               a TOML string (the name of a registered component: a solver, a backend)
+///   ChoiceField                a TOML string, one of a typed choice's names (a form, a policy)
 using ConfigField =
-    std::variant<double*, int*, model::UavState*, std::vector<model::TimeWindow>*, std::string*>;
+    std::variant<double*, int*, model::UavState*, std::vector<model::TimeWindow>*, std::string*, ChoiceField>;
 
 /// Reads `node` into `field`. Throws acda::InvalidArgument(key, the node as TOML text, the expected kind)
 /// when the node has the wrong type or shape; ranges are checked later, by the structs' validate().

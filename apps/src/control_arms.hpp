@@ -7,11 +7,51 @@
 #include <string>
 #include <vector>
 
+#include "acda/choice.hpp"
 #include "acda/control/learned_controller.hpp"
 #include "acda/control/policy_optimizer.hpp"
 #include "acda/learning/environment_fitter.hpp"
 #include "acda/sim/experiment.hpp"
 #include "acda/uq/point_set.hpp"
+
+namespace acda::app {
+
+/// Whether a learned controller keeps fitting after the learning phase.
+enum class ControlPhaseFit {
+  kFrozen,   ///< the paper: the model is fixed after the learning phase
+  kWithGps,  ///< refit on the sliding window on every control-phase step with GPS
+};
+/// Where a learned controller's environment parameters come from.
+enum class EnvironmentSource {
+  kLearned,  ///< the paper: fitted online
+  kTrue,     ///< an ablation: its own antenna's true G_max, G_min and theta_env, nothing fitted
+};
+/// Where the remote estimators' RSSI update puts the remote antenna.
+enum class RemoteAntennaPlacement {
+  kOptimum,  ///< the paper: on its optimum
+  kSentAim,  ///< along the aim the remote sends over the link each step
+};
+
+}  // namespace acda::app
+
+template <>
+struct acda::ChoiceNames<acda::app::ControlPhaseFit> {
+  using Fit = acda::app::ControlPhaseFit;
+  static constexpr std::pair<Fit, std::string_view> entries[] = {{Fit::kFrozen, "frozen"},
+                                                                 {Fit::kWithGps, "with-gps"}};
+};
+template <>
+struct acda::ChoiceNames<acda::app::EnvironmentSource> {
+  using Source = acda::app::EnvironmentSource;
+  static constexpr std::pair<Source, std::string_view> entries[] = {{Source::kLearned, "learned"},
+                                                                    {Source::kTrue, "true"}};
+};
+template <>
+struct acda::ChoiceNames<acda::app::RemoteAntennaPlacement> {
+  using Placement = acda::app::RemoteAntennaPlacement;
+  static constexpr std::pair<Placement, std::string_view> entries[] = {{Placement::kOptimum, "optimum"},
+                                                                       {Placement::kSentAim, "sent-aim"}};
+};
 
 namespace acda::app {
 
@@ -30,7 +70,7 @@ struct ControlSettings {
   /// rollout: then towards the predicted optimum at the motor limit; control::WindowPolicy). Default
   /// track: over 200 paired realisations learned-fused - oracle -1.05 +- 0.05 dB against -1.47 +- 0.12
   /// held (a held rate is stuck on the back lobe after some close passes: -16 dB on such a seed).
-  std::string window_policy = "track";
+  control::WindowPolicy window_policy = control::WindowPolicy::kTrackOptimum;
   double learning_duration_s = 15.0;  ///< the learning phase (GPS available, Section III-A)
   double probe_amplitude_rad = 0.0;   ///< probing sweep of the learning phase (0: off)
   double probe_period_s = 7.0;
@@ -43,11 +83,11 @@ struct ControlSettings {
   /// frozen (the paper: the model is fixed after the learning phase) or with-gps (refit on the sliding
   /// window on every control-phase step with GPS: learned-fused). Default with-gps: over 200 paired
   /// realisations learned-fused gains 0.21 +- 0.04 dB (learned-rssi, GPS-denied, is unchanged).
-  std::string control_phase_fit = "with-gps";
+  ControlPhaseFit control_phase_fit = ControlPhaseFit::kWithGps;
   /// learned (the paper: fitted online) or true (an ablation: each learned controller is given its own
   /// antenna's true G_max, G_min and theta_env and fits nothing, so Table II shows what learning costs).
   /// Over 200 paired realisations learned-fused - oracle is -0.79 +- 0.03 dB learned, -0.12 +- 0.01 true.
-  std::string environment_parameters = "learned";
+  EnvironmentSource environment_parameters = EnvironmentSource::kLearned;
   /// ceres: sd (dB) of a prior on G_min at the datasheet's -10 dBi (0: none). Default 3: G_min stays near
   /// -10 instead of on its -40 bound, theta_env ends less biased; +0.16 +- 0.05 dB for learned-fused over
   /// 200 paired realisations (on top of with-gps); sd 1 or 6 dB does the same.
@@ -77,18 +117,21 @@ struct ControlSettings {
   /// The remote's antenna in the remote estimators' RSSI update: optimum (the paper: on its optimum) or
   /// sent-aim (along the aim the remote sends over the link each step, its heading less its learned
   /// theta_env).
-  std::string remote_antenna = "sent-aim";
-  std::string covariance_mixing = "moment-matched";  ///< paper (eq. 24) or moment-matched
-  std::string branch_weighting = "posterior";        ///< prior (the paper) or posterior
-  int ceres_window = 20;                             ///< samples of the Ceres sliding window
-  int metrics_from_step = 0;                         ///< Table II averages steps [from, K)
+  RemoteAntennaPlacement remote_antenna = RemoteAntennaPlacement::kSentAim;
+  /// paper (eq. 24) or moment-matched
+  estimation::CovarianceMixing covariance_mixing = estimation::CovarianceMixing::kMomentMatched;
+  /// prior (the paper) or posterior
+  estimation::BranchWeighting branch_weighting = estimation::BranchWeighting::kPosterior;
+  int ceres_window = 20;      ///< samples of the Ceres sliding window
+  int metrics_from_step = 0;  ///< Table II averages steps [from, K)
   /// Throws InvalidArgument naming "control.<field>" (names checked by making each once, the controller's
   /// options by validating them for `scenario`).
   void validate(const sim::Scenario& scenario) const;
 };
 
-/// The names each setting accepts.
-const std::vector<std::string>& fitter_names();
+/// The names each setting accepts: the registered fitters and optimisers, the solver back-ends of this
+/// build among them.
+std::vector<std::string> fitter_names();
 std::vector<std::string> optimizer_names();
 
 /// `ceres_window` and `gain_min_prior_sd_db` (> 0: a prior on G_min) apply to the Ceres fitters only.

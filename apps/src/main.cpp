@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   acda::app::add_compare_solvers_command(app);
   acda::app::add_reproduce_command(app);
   acda::app::add_long_flight_command(app);
+  acda::app::add_list_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -127,7 +127,7 @@ SolverComparisonRuns run_solver_comparison(const sim::Scenario& scenario,
                                            int count) {
   SolverComparisonRuns runs;
   const std::vector<DataSetting> settings_of_data = data_settings();
-  const std::vector<std::string>& fitters = fitter_names();
+  const std::vector<std::string> fitters = fitter_names();
   runs.fitters.assign(settings_of_data.size() * fitters.size(),
                       std::vector<FitterRun>(static_cast<std::size_t>(count)));
   // Task i: fitter row i / count on repetition first_repetition + i % count, each writing its own slot.
@@ -181,7 +181,7 @@ SolverComparisonRuns merge_solver_comparison_runs(std::vector<SolverComparisonRu
 
 std::vector<FitterRow> fitter_rows(const SolverComparisonRuns& runs, int samples) {
   const std::vector<DataSetting> settings_of_data = data_settings();
-  const std::vector<std::string>& fitters = fitter_names();
+  const std::vector<std::string> fitters = fitter_names();
   std::vector<FitterRow> rows;
   for (std::size_t i = 0; i < runs.fitters.size(); ++i) {
     FitterRow row{fitters[i % fitters.size()], settings_of_data[i / fitters.size()].name};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <type_traits>
 #include <variant>
 
 #include "config_keys.hpp"
@@ -37,7 +38,13 @@ inline bool same_value(const std::vector<model::TimeWindow>& a, const std::vecto
 inline bool same_key_value(const app::ConfigKey& key, app::Config a, app::Config b) {
   const app::ConfigField field_b = key.field(b);
   return std::visit(
-      [&](auto* value_a) { return same_value(*value_a, *std::get<decltype(value_a)>(field_b)); },
+      [&](const auto& value_a) {
+        using Field = std::decay_t<decltype(value_a)>;
+        if constexpr (std::is_same_v<Field, app::ChoiceField>)
+          return value_a.text() == std::get<Field>(field_b).text();
+        else
+          return same_value(*value_a, *std::get<Field>(field_b));
+      },
       key.field(a));
 }
 

@@ -77,8 +77,8 @@ std::string other_value_text(const ConfigKey& key) {
   std::ostringstream text;
   text.precision(17);
   std::visit(
-      [&](auto* value) {
-        using Value = std::remove_pointer_t<decltype(value)>;
+      [&](const auto& value) {
+        using Value = std::remove_pointer_t<std::decay_t<decltype(value)>>;
         if constexpr (std::is_same_v<Value, double>)
           text << *value + 0.25;
         if constexpr (std::is_same_v<Value, int>)

@@ -76,7 +76,7 @@ TEST(TableTwo, LearnedRssiOnlyBeatsGpsAlignment) {
 TEST(TableTwo, WithThePapersTrackerLearnedRssiOnlyLosesToGpsAlignment) {
   ControlSettings paper;
   paper.particle_filter_particles = 0;
-  paper.remote_antenna = "optimum";
+  paper.remote_antenna = RemoteAntennaPlacement::kOptimum;
   sim::ExperimentOptions options;
   options.realizations = kRealisations;
   const sim::ExperimentResult r = sim::run_experiment(sim::Scenario{}, table2_arms(paper), options);

@@ -107,7 +107,7 @@ TEST(CeresFitter, RobustLossesResistOutliers) {
   const double bound = std::sqrt((*feed(reference, swept_link(kTruth, 0.0), 20, 1).covariance)(2, 2));
   for (const auto& [loss, squared] : squared_shift_error)
     std::printf("15 %% outliers: rms shift error %-6s %.4f rad (bound without outliers %.4f)\n",
-                to_string(loss), std::sqrt(squared), bound);
+                std::string(choice_text(loss)).c_str(), std::sqrt(squared), bound);
   EXPECT_GT(std::sqrt(squared_shift_error[RobustLoss::none]), 3.0 * bound);
   EXPECT_LT(std::sqrt(squared_shift_error[RobustLoss::cauchy]), 2.0 * bound);
   EXPECT_LT(std::sqrt(squared_shift_error[RobustLoss::huber]),
@@ -243,9 +243,9 @@ TEST(CeresFitter, OptionsAreValidatedNamingTheField) {
   options = {};
   options.gain_min_prior_sd_db = -1.0;
   EXPECT_THROW(CeresFitter{options}, InvalidArgument);
-  EXPECT_EQ(robust_loss_from_name("ceres.loss", "cauchy"), RobustLoss::cauchy);
+  EXPECT_EQ(parse_choice<RobustLoss>("ceres.loss", "cauchy"), RobustLoss::cauchy);
   try {
-    robust_loss_from_name("ceres.loss", "tukey");
+    parse_choice<RobustLoss>("ceres.loss", "tukey");
     FAIL();
   } catch (const InvalidArgument& error) {
     EXPECT_NE(std::string(error.what()).find("none, huber, cauchy"), std::string::npos);

@@ -11,7 +11,7 @@
 namespace acda::control {
 
 const char* to_string(WindowPolicy policy) {
-  return policy == WindowPolicy::kHeld ? "held" : "track";
+  return choice_text(policy).data();
 }
 
 void ValueFunctionOptions::validate(const std::string& prefix,

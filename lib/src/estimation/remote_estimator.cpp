@@ -17,7 +17,7 @@ std::string to_string(MeasurementMode mode) {
 }
 
 std::string to_string(CovarianceMixing mixing) {
-  return mixing == CovarianceMixing::kPaper ? "paper" : "moment-matched";
+  return std::string(choice_text(mixing));
 }
 
 RemoteObservation restrict_to(const RemoteObservation& observation, MeasurementMode mode) {

@@ -25,7 +25,7 @@ double log_sum_exp(const Eigen::VectorXd& a) {
 }  // namespace
 
 std::string to_string(BranchWeighting weighting) {
-  return weighting == BranchWeighting::kPrior ? "prior weights" : "posterior weights";
+  return std::string(choice_text(weighting)) + " weights";
 }
 
 void SwitchingEstimatorOptions::validate(const std::string& prefix) const {

@@ -77,25 +77,6 @@ learning::FitTermination termination_of(::ceres::TerminationType type) {
 
 }  // namespace
 
-RobustLoss robust_loss_from_name(const std::string& field, const std::string& name) {
-  for (const auto loss : {RobustLoss::none, RobustLoss::huber, RobustLoss::cauchy})
-    if (name == to_string(loss))
-      return loss;
-  throw InvalidArgument(field, name, "must be one of: none, huber, cauchy");
-}
-
-const char* to_string(RobustLoss loss) {
-  switch (loss) {
-    case RobustLoss::huber:
-      return "huber";
-    case RobustLoss::cauchy:
-      return "cauchy";
-    case RobustLoss::none:
-      break;
-  }
-  return "none";
-}
-
 void CeresFitterOptions::validate() const {
   setup.validate("setup.");
   if (min_samples < 3)
@@ -117,7 +98,7 @@ CeresFitter::CeresFitter(CeresFitterOptions options)
       options_(std::move(options)) {}
 
 std::string CeresFitter::name() const {
-  return options_.loss == RobustLoss::none ? "ceres" : std::string("ceres-") + to_string(options_.loss);
+  return ceres_fitter_name(options_.loss);
 }
 
 void CeresFitter::fit(std::span<const learning::PreparedSample> window, Eigen::Vector3d& estimate,

@@ -52,13 +52,6 @@ control::PolicyTermination termination_of(nlopt_result result) {
 
 }  // namespace
 
-const std::vector<std::string>& nlopt_algorithm_names() {
-  static const std::vector<std::string> names{"LN_COBYLA", "LN_BOBYQA",   "LN_NELDERMEAD", "LN_SBPLX",
-                                              "GN_DIRECT", "GN_DIRECT_L", "LD_MMA",        "LD_CCSAQ",
-                                              "LD_SLSQP",  "LD_LBFGS"};
-  return names;
-}
-
 void NloptPolicyOptions::validate() const {
   common.validate("common.");
   const auto& names = nlopt_algorithm_names();

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "acda/choice.hpp"
 #include "acda/control/policy_optimizer.hpp"
 #include "acda/learning/environment_parameters.hpp"
 #include "acda/learning/rssi_model.hpp"
@@ -45,7 +46,19 @@ enum class WindowPolicy {
   /// first step is judged by what can follow it.
   kTrackOptimum,
 };
+/// "held", "track" (the names of its ChoiceNames below).
 const char* to_string(WindowPolicy policy);
+
+}  // namespace acda::control
+
+template <>
+struct acda::ChoiceNames<acda::control::WindowPolicy> {
+  using WindowPolicy = acda::control::WindowPolicy;
+  static constexpr std::pair<WindowPolicy, std::string_view> entries[] = {
+      {WindowPolicy::kHeld, "held"}, {WindowPolicy::kTrackOptimum, "track"}};
+};
+
+namespace acda::control {
 
 struct ValueFunctionOptions {
   model::LookAheadWindow window;  ///< N = 5, alpha = 0.9, delta = 1 s.

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "acda/choice.hpp"
 #include "acda/estimation/state_space.hpp"
 
 namespace acda::estimation {
@@ -17,8 +18,19 @@ enum class CovarianceMixing {
   kMomentMatched  ///< plus the spread of the means: the covariance of the mixture
 };
 
-/// "paper" or "moment-matched".
+/// "paper" or "moment-matched" (the names of its ChoiceNames below).
 std::string to_string(CovarianceMixing mixing);
+
+}  // namespace acda::estimation
+
+template <>
+struct acda::ChoiceNames<acda::estimation::CovarianceMixing> {
+  using CovarianceMixing = acda::estimation::CovarianceMixing;
+  static constexpr std::pair<CovarianceMixing, std::string_view> entries[] = {
+      {CovarianceMixing::kPaper, "paper"}, {CovarianceMixing::kMomentMatched, "moment-matched"}};
+};
+
+namespace acda::estimation {
 
 /// The mixture of `components` with `weights` (same size, summing to 1).
 template <int N>

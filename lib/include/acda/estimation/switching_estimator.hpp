@@ -29,7 +29,19 @@ enum class BranchWeighting {
   kPrior,     ///< the paper: the point set's weights and P, 1 - P (Theorem 1), whatever the measurement says
   kPosterior  ///< Bayes: those weights times each branch's measurement likelihood, renormalised
 };
+/// "prior weights", "posterior weights": its ChoiceNames' name (below) and " weights", for descriptions.
 std::string to_string(BranchWeighting weighting);
+
+}  // namespace acda::estimation
+
+template <>
+struct acda::ChoiceNames<acda::estimation::BranchWeighting> {
+  using BranchWeighting = acda::estimation::BranchWeighting;
+  static constexpr std::pair<BranchWeighting, std::string_view> entries[] = {
+      {BranchWeighting::kPrior, "prior"}, {BranchWeighting::kPosterior, "posterior"}};
+};
+
+namespace acda::estimation {
 
 struct SwitchingEstimatorOptions {
   /// The remote UAV's maneuver pdfs (speed U[min, max], curvature N(mean, std^2), std > 0) and switch rate.

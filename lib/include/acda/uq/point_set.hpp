@@ -42,7 +42,10 @@ class PointSetBackend {
   /// A short name with its size, e.g. "mpcm 5x5", "monte-carlo 1000".
   virtual std::string name() const = 0;
   /// The weighted point set of `joint`; fills `summary` when given. Throws acda::InvalidArgument when the
-  /// backend's options do not fit the joint (e.g. a size per input for a different number of inputs).
+  /// backend's options do not fit the joint (e.g. a size per input for a different number of inputs), and,
+  /// naming the backend, when what build() made is not a valid set: a row count other than the joint's
+  /// inputs, no point, a weight count other than the points', a non-finite point or weight, or weights
+  /// whose sum is not 1 (to rounding).
   WeightedPoints generate(const JointDistribution& joint, GenerationSummary* summary = nullptr) const;
 
  protected:

@@ -12,7 +12,10 @@
 // it, G_max and the array's shape known (PAPER-NOTES: G_min = -10 dBi for about 45 deg).
 #include <cstddef>
 #include <string>
+#include <string_view>
+#include <utility>
 
+#include "acda/choice.hpp"
 #include "acda/learning/environment_fitter.hpp"
 
 namespace acda::solvers::ceres {
@@ -22,9 +25,32 @@ enum class RobustLoss {
   huber,   ///< rho(s) = s for sqrt(s) <= scale, linear beyond.
   cauchy,  ///< rho(s) = scale^2 log(1 + s / scale^2).
 };
-/// Parses "none" / "huber" / "cauchy"; anything else is an InvalidArgument naming `field`.
-RobustLoss robust_loss_from_name(const std::string& field, const std::string& name);
-const char* to_string(RobustLoss loss);
+
+}  // namespace acda::solvers::ceres
+
+template <>
+struct acda::ChoiceNames<acda::solvers::ceres::RobustLoss> {
+  using RobustLoss = acda::solvers::ceres::RobustLoss;
+  static constexpr std::pair<RobustLoss, std::string_view> entries[] = {
+      {RobustLoss::none, "none"}, {RobustLoss::huber, "huber"}, {RobustLoss::cauchy, "cauchy"}};
+};
+
+namespace acda::solvers::ceres {
+
+/// The fitter's registered name: "ceres" (plain least squares), "ceres-huber", "ceres-cauchy".
+inline std::string ceres_fitter_name(RobustLoss loss) {
+  return loss == RobustLoss::none ? "ceres" : "ceres-" + std::string(choice_text(loss));
+}
+/// One line on the fitter of `loss`, for listings.
+inline std::string ceres_fitter_description(RobustLoss loss) {
+  return loss == RobustLoss::none
+             ? "Ceres least squares on a sliding window of samples"
+             : "Ceres least squares on a sliding window, " + std::string(choice_text(loss)) + " loss";
+}
+
+/// Adds "ceres", "ceres-huber" and "ceres-cauchy" to learning::fitter_registry(), each made with the
+/// request's setup, window (at least 3) and prior on G_min (once: later calls do nothing). Thread-safe.
+void register_ceres_fitters();
 
 struct CeresFitterOptions {
   learning::FitSetup setup;

@@ -36,6 +36,12 @@ struct NewtonFitterOptions {
   void validate() const;  ///< throws InvalidArgument naming the field and its range.
 };
 
+/// One line on the Newton fitter, for listings.
+inline constexpr const char* kNewtonDescription = "Newton's method on the latest three samples (the paper's)";
+/// Adds "newton" to learning::fitter_registry(), made with the request's setup (once: later calls do
+/// nothing). Thread-safe.
+void register_newton_fitter();
+
 class NewtonFitter final : public learning::EnvironmentFitter {
  public:
   explicit NewtonFitter(NewtonFitterOptions options = {});

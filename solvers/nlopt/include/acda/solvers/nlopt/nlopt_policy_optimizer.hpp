@@ -15,6 +15,12 @@ namespace acda::solvers::nlopt {
 
 /// The names above, in that order.
 const std::vector<std::string>& nlopt_algorithm_names();
+/// One line on the algorithm `name` (one of the names above), for listings.
+std::string nlopt_algorithm_description(const std::string& name);
+
+/// Adds every algorithm above to control::optimizer_registry() under its NLopt name, made with the
+/// registry's common options (once: later calls do nothing). Thread-safe.
+void register_nlopt_optimizers();
 
 struct NloptPolicyOptions {
   control::PolicyOptimizerOptions common;

@@ -1,0 +1,18 @@
+// Compiled into acda::solvers when solvers/ceres is left out of the build (ACDA_WITH_CERES=OFF).
+#include <mutex>
+
+#include "acda/learning/fitter_registry.hpp"
+#include "acda/solvers/ceres/ceres_fitter.hpp"
+
+namespace acda::solvers::ceres {
+
+void register_ceres_fitters() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (const RobustLoss loss : {RobustLoss::none, RobustLoss::huber, RobustLoss::cauchy})
+      learning::fitter_registry().add_unavailable(ceres_fitter_name(loss), kCeresDescription,
+                                                  "acda was built without Ceres (ACDA_WITH_CERES=OFF)");
+  });
+}
+
+}  // namespace acda::solvers::ceres
