@@ -1,9 +1,10 @@
-# acda::core: models, uncertainty, estimation, learning, control, simulation. Public interface: Eigen only.
+# acda::core: models, uncertainty, estimation, learning, control, simulation, studies. Public interface: Eigen
+# only.
 #
 # Each module is its own library (acda_<module>), linked only to the modules below it, so the one-way
-# arrows of ARCHITECTURE.md (sim -> control -> {estimation, learning} -> {uq, model}) are enforced by the
+# arrows of ARCHITECTURE.md (studies -> sim -> control -> {estimation, learning} -> {uq, model}) are enforced by the
 # linker: a module that calls upwards does not link. acda::core is all of them together.
-set(ACDA_MODULES model uq estimation learning control sim)
+set(ACDA_MODULES model uq estimation learning control sim studies)
 set(ACDA_DEPS_model)
 set(ACDA_DEPS_uq)
 set(ACDA_DEPS_estimation acda_model acda_uq)
@@ -11,6 +12,8 @@ set(ACDA_DEPS_learning acda_model acda_uq)
 set(ACDA_DEPS_control acda_estimation acda_learning acda_model acda_uq)
 # sim runs realisations on threads (acda/sim/parallel.hpp).
 set(ACDA_DEPS_sim acda_control acda_estimation acda_learning acda_model acda_uq Threads::Threads)
+# studies: the paper's protocols and acda's comparisons, specs in and results out.
+set(ACDA_DEPS_studies acda_sim acda_control acda_estimation acda_learning acda_model acda_uq)
 
 # PCG (libpcg-cpp-dev, header-only): the engine of acda::Rng, part of the public interface (acda/random.hpp).
 find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)

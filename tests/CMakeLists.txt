@@ -45,6 +45,9 @@ foreach(dir ${ACDA_TEST_DIRS})
   if(folder STREQUAL "hardening" AND TARGET acda_solvers_newton)
     target_link_libraries(test_${folder} PRIVATE acda_solvers_newton)  # a real fitter behind the controller
   endif()
+  if(folder STREQUAL "studies")
+    target_link_libraries(test_${folder} PRIVATE acda_solvers)  # the studies name their solvers
+  endif()
   if(folder STREQUAL "apps")
     target_compile_definitions(test_${folder} PRIVATE ACDA_EXECUTABLE="$<TARGET_FILE:acda>"
                                ACDA_PUBLISHED_TOML="${PROJECT_SOURCE_DIR}/papers/liu2020/published.toml")
@@ -91,16 +94,24 @@ add_test(NAME core_headers_include_no_solver
 # Fuzzing of the text acda reads from users (config files, distribution specs): tests/fuzz/CMakeLists.txt.
 add_subdirectory(fuzz)
 
-# The installed package, used from outside: `cmake --install` of this tree into a fresh prefix, then
-# examples/consumer configured (find_package(acda)), built with the same compiler, generator, build type and
-# sanitizer flags, and run (tests/consumer/run_consumer.cmake).
+# The installed package, used from outside: `cmake --install` of this tree into a fresh prefix, then an example
+# configured (find_package(acda)), built with the same compiler, generator, build type and sanitizer flags,
+# and run (tests/consumer/run_consumer.cmake). examples/consumer uses the library (a flight, an MPCM mean, a filter, a Ceres fit); examples/framework extends
+# it (its own backend and controller, registered by name, in the library's studies). Each prints what its
+# expected_output.txt matches.
 if(TARGET acda_solvers_ceres)
   string(REPLACE ";" " " consumer_flags "${ACDA_SANITIZE_FLAGS}")
-  add_test(NAME consumer_example_installed
-           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer "-DGENERATOR=${CMAKE_GENERATOR}"
-                   -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
-                   -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DCXX_FLAGS=${consumer_flags}" -P
-                   ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
-  set_tests_properties(consumer_example_installed PROPERTIES LABELS consumer TIMEOUT 900 COST 500)
+  foreach(example consumer framework)
+    set(executable acda_consumer)
+    if(example STREQUAL "framework")
+      set(executable acda_framework_example)
+    endif()
+    add_test(NAME ${example}_example_installed
+             COMMAND ${CMAKE_COMMAND} -DEXAMPLE=${example} -DEXECUTABLE=${executable} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${example}
+                     "-DGENERATOR=${CMAKE_GENERATOR}" -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+                     -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DCXX_FLAGS=${consumer_flags}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+    set_tests_properties(${example}_example_installed PROPERTIES LABELS consumer TIMEOUT 900 COST 500)
+  endforeach()
 endif()

@@ -17,7 +17,8 @@
 #include "acda/sim/experiment.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
-#include "control_arms.hpp"
+#include "acda/studies/control_settings.hpp"
+#include "acda/studies/table2.hpp"
 #include "output_files.hpp"
 #include "output_number.hpp"
 #include "processes.hpp"
@@ -66,12 +67,12 @@ std::string format(const char* pattern, double a, double b) {
 }
 
 std::string table2_markdown(const sim::ExperimentResult& result, const StudyRunOptions& options,
-                            const ControlSettings& settings) {
+                            const studies::ControlSettings& settings) {
   std::ostringstream md;
   md << "# Table II: control performance\n\n"
      << result.seeds.size() << " realisations, seeds " << options.seed << ".." << result.seeds.back()
      << " (every controller on the same seeds); fitter " << settings.fitter
-     << (settings.environment_parameters == EnvironmentSource::kTrue
+     << (settings.environment_parameters == studies::EnvironmentSource::kTrue
              ? " (not used: the true environment parameters given)"
              : "")
      << ", policy optimiser " << settings.optimizer << ", new-maneuver points " << settings.backend << " "
@@ -183,7 +184,7 @@ sim::ExperimentResult run_table2(const Config& config, const StudyRunOptions& op
   if (traced_realizations < 0 || traced_realizations > options.realizations)
     throw InvalidArgument("--traces", std::to_string(traced_realizations),
                           "must be in [0, --realizations = " + std::to_string(options.realizations) + "]");
-  const std::vector<sim::ExperimentArm> arms = table2_arms(config.control);
+  const std::vector<sim::ExperimentArm> arms = studies::table2_arms(config.control);
   sim::ExperimentOptions experiment;
   experiment.first_seed = options.seed;
   experiment.realizations = options.realizations;

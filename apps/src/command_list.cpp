@@ -9,7 +9,7 @@
 
 #include "acda/control/optimizer_registry.hpp"
 #include "acda/learning/fitter_registry.hpp"
-#include "acda/solvers/register.hpp"
+#include "acda/studies/table2.hpp"
 #include "acda/uq/backend_registry.hpp"
 #include "commands.hpp"
 
@@ -52,6 +52,8 @@ const std::vector<ListedKind>& listed_kinds() {
        [](std::ostream& out) {
          print_registry(out, control::optimizer_registry(), "control.optimizer; acda compare-solvers");
        }},
+      {"controllers",
+       [](std::ostream& out) { print_registry(out, studies::controller_registry(), "Table II: acda control"); }},
   };
   return kinds;
 }
@@ -63,13 +65,12 @@ void add_list_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "list",
       "List every registered component by kind (uncertainty backends, environment fitters, policy "
-      "optimizers), one line each: the names a config file or a study can use");
+      "optimizers, antenna controllers), one line each: the names a config file or a study can use");
   std::vector<std::string> names;
   for (const ListedKind& listed : listed_kinds())
     names.push_back(listed.name);
   command->add_option("kind", *kind, "Only this kind")->check(CLI::IsMember(names));
   command->callback([kind] {
-    solvers::register_solvers();
     bool first = true;
     for (const ListedKind& listed : listed_kinds()) {
       if (!kind->empty() && *kind != listed.name)

@@ -22,7 +22,8 @@
 #include "acda/sim/long_flight.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
-#include "control_arms.hpp"
+#include "acda/studies/control_settings.hpp"
+#include "acda/studies/table2.hpp"
 #include "output_files.hpp"
 #include "output_number.hpp"
 
@@ -31,7 +32,7 @@ namespace {
 
 std::vector<std::string> table2_arm_names() {
   std::vector<std::string> names;
-  for (const sim::ExperimentArm& arm : table2_arms(ControlSettings{}))
+  for (const sim::ExperimentArm& arm : studies::table2_arms(studies::ControlSettings{}))
     names.push_back(arm.name);
   return names;
 }
@@ -113,7 +114,7 @@ void run_long_flight(const LongFlightCommandOptions& options) {
         "must hold at least two steps of step_s = " + number_text(config.scenario.step_s) + " s");
   config.scenario.validate();
   std::vector<sim::ExperimentArm> arms;
-  for (const sim::ExperimentArm& arm : table2_arms(config.control))
+  for (const sim::ExperimentArm& arm : studies::table2_arms(config.control))
     if (std::find(options.controllers.begin(), options.controllers.end(), arm.name) !=
         options.controllers.end())
       arms.push_back(arm);

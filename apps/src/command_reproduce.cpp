@@ -14,7 +14,8 @@
 #include "acda/error.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
-#include "control_arms.hpp"
+#include "acda/studies/control_settings.hpp"
+#include "acda/studies/table2.hpp"
 #include "output_files.hpp"
 #include "processes.hpp"
 #include "reproduce_results.hpp"
@@ -55,10 +56,10 @@ class PartTimer {
 
 /// The learned arms of Table II, each renamed with `suffix`, their controllers made for `believed` (the
 /// scenario with the pdfs the controllers assume) instead of the true scenario.
-std::vector<sim::ExperimentArm> learned_arms(const ControlSettings& settings, const std::string& suffix,
+std::vector<sim::ExperimentArm> learned_arms(const studies::ControlSettings& settings, const std::string& suffix,
                                              const sim::Scenario* believed = nullptr) {
   std::vector<sim::ExperimentArm> arms;
-  for (sim::ExperimentArm& arm : table2_arms(settings)) {
+  for (sim::ExperimentArm& arm : studies::table2_arms(settings)) {
     if (arm.name.rfind("learned", 0) != 0)
       continue;
     arm.name += suffix;
@@ -167,19 +168,19 @@ void run_reproduce(const ReproduceOptions& reproduce) {
                     "Table II with Monte Carlo and unscented new-maneuver points, and the paper's tracker",
                     options.quiet);
     std::vector<sim::ExperimentArm> arms;
-    ControlSettings monte_carlo = config.control;
+    studies::ControlSettings monte_carlo = config.control;
     monte_carlo.backend = "monte-carlo";  // as many samples as the MPCM rule has points
     monte_carlo.backend_points = config.control.backend_points * config.control.backend_points;
-    ControlSettings unscented = config.control;
+    studies::ControlSettings unscented = config.control;
     unscented.backend = "unscented";
     for (auto& arm :
          learned_arms(monte_carlo, " (monte carlo " + std::to_string(monte_carlo.backend_points) + ")"))
       arms.push_back(std::move(arm));
     for (auto& arm : learned_arms(unscented, " (unscented)"))
       arms.push_back(std::move(arm));
-    ControlSettings paper = config.control;  // the paper's tracker: the MPCM-UKF, no aim over the link
+    studies::ControlSettings paper = config.control;  // the paper's tracker: the MPCM-UKF, no aim over the link
     paper.particle_filter_particles = 0;
-    paper.remote_antenna = RemoteAntennaPlacement::kOptimum;
+    paper.remote_antenna = studies::RemoteAntennaPlacement::kOptimum;
     for (auto& arm : learned_arms(paper, " (the paper's tracker)"))
       arms.push_back(std::move(arm));
     results.table2_backends = run_arms(config, options, arms, "acda reproduce: Table II, backends");
@@ -188,7 +189,7 @@ void run_reproduce(const ReproduceOptions& reproduce) {
     PartTimer timer(results.parts, "Table II on a 1-km link", options.quiet);
     results.table2_long_link =
         run_arms(config, with_separation(config.scenario, results.long_link_m), options,
-                 table2_arms(config.control), "acda reproduce: Table II, long link");
+                 studies::table2_arms(config.control), "acda reproduce: Table II, long link");
   }
   if (!root)
     return;

@@ -33,8 +33,8 @@ void run_rule(const std::string& distribution_text, int points) {
 }
 
 void run_compare(const std::string& config_file, const std::string& out_dir) {
-  const CompareSettings settings = load_compare_settings(config_file);
-  const std::vector<MappingResult> results = compare_backends(settings);
+  const studies::BackendComparisonSpec settings = load_compare_settings(config_file);
+  const std::vector<studies::MappingResult> results = compare_backends(settings);
   write_output_files(
       out_dir, "--out",
       {{"compare.csv", comparison_csv(results)}, {"compare.md", comparison_markdown(results, settings)}});

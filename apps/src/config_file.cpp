@@ -79,6 +79,10 @@ Config parse_config(std::string_view text, const std::string& source_name) {
   }
   Config config;
   try {
+    // The preset first: the file's other [control] keys are read over it, wherever they stand.
+    if (const toml::node* preset = toml::at_path(document, "control.preset").node())
+      read_config_value(*preset, "control.preset", ChoiceField(&config.control.preset));
+    config.control = studies::control_preset(config.control.preset);
     read_table(document, "", config);
     config.scenario.validate();
     config.estimation.validate("estimation.");

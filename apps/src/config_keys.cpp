@@ -52,87 +52,91 @@ void add_uav_keys(std::vector<ConfigKey>& keys, int uav) {
       [](sim::UavConfig& u) { return &u.gps.denied_windows; });
 }
 
-// The [control] table: the learned controllers' solvers and settings (ControlSettings).
+// The [control] table: the learned controllers' solvers and settings (studies::ControlSettings).
 void add_control_keys(std::vector<ConfigKey>& keys) {
   const auto add = [&](const std::string& name, const std::string& doc,
-                       std::function<ConfigField(ControlSettings&)> field) {
+                       std::function<ConfigField(studies::ControlSettings&)> field) {
     keys.push_back({"control." + name, doc, [field](Config& config) { return field(config.control); }});
   };
+  add("preset",
+      "recommended (acda's settings) or paper (the paper's method as printed): what every other key of "
+      "[control] starts from",
+      [](studies::ControlSettings& c) { return ChoiceField(&c.preset); });
   add("fitter", "environment fitter: newton (the paper's, 3 samples), ceres, ceres-huber, ceres-cauchy",
-      [](ControlSettings& c) { return &c.fitter; });
+      [](studies::ControlSettings& c) { return &c.fitter; });
   add("optimizer",
       "policy improvement (eq. 27): an NLopt algorithm (LN_BOBYQA, GN_DIRECT_L, LD_MMA, ...), "
       "golden_section or dense_grid",
-      [](ControlSettings& c) { return &c.optimizer; });
+      [](studies::ControlSettings& c) { return &c.optimizer; });
   add("backend", "point set of the remote's new maneuver: mpcm, monte-carlo or unscented",
-      [](ControlSettings& c) { return &c.backend; });
+      [](studies::ControlSettings& c) { return &c.backend; });
   add("backend_points", "mpcm: points per input (3: the paper's 3x3); monte-carlo: samples",
-      [](ControlSettings& c) { return &c.backend_points; });
+      [](studies::ControlSettings& c) { return &c.backend_points; });
   add("look_ahead_steps", "N, the look-ahead window of eq. (25)",
-      [](ControlSettings& c) { return &c.look_ahead_steps; });
+      [](studies::ControlSettings& c) { return &c.look_ahead_steps; });
   add("discount", "alpha in (0, 1], the discount of eq. (25)",
-      [](ControlSettings& c) { return &c.discount; });
+      [](studies::ControlSettings& c) { return &c.discount; });
   add("window_policy",
       "the own antenna over the look-ahead window after its first step: held (eq. 25, the rate held) or "
       "track (a rollout: then towards the predicted optimum at the motor limit)",
-      [](ControlSettings& c) { return ChoiceField(&c.window_policy); });
+      [](studies::ControlSettings& c) { return ChoiceField(&c.window_policy); });
   add("learning_duration_s",
       "s: the learning phase with GPS (Section III-A); then fused or GPS-denied (III-B)",
-      [](ControlSettings& c) { return &c.learning_duration_s; });
+      [](studies::ControlSettings& c) { return &c.learning_duration_s; });
   add("probe_amplitude_rad", "rad: probing sweep of the learning phase, in [0, pi/2) (0: off)",
-      [](ControlSettings& c) { return &c.probe_amplitude_rad; });
+      [](studies::ControlSettings& c) { return &c.probe_amplitude_rad; });
   add("probe_period_s", "s: period of the probing sweep",
-      [](ControlSettings& c) { return &c.probe_period_s; });
+      [](studies::ControlSettings& c) { return &c.probe_period_s; });
   add("opening_lobe_steps",
       ">= 0: the first this many commands of the learning phase lobe either side of the derived optimum, "
       "uav1 + - + -, uav2 + + - - (beyond the paper: they tell the fitter theta_env's sign; 0: off)",
-      [](ControlSettings& c) { return &c.opening_lobe_steps; });
+      [](studies::ControlSettings& c) { return &c.opening_lobe_steps; });
   add("opening_lobe_amplitude_rad", "rad in [0, pi/2): the opening lobes' offset",
-      [](ControlSettings& c) { return &c.opening_lobe_amplitude_rad; });
+      [](studies::ControlSettings& c) { return &c.opening_lobe_amplitude_rad; });
   add("control_phase_fit",
       "after the learning phase: frozen (the paper) or with-gps (refit on every step with GPS: "
       "learned-fused)",
-      [](ControlSettings& c) { return ChoiceField(&c.control_phase_fit); });
+      [](studies::ControlSettings& c) { return ChoiceField(&c.control_phase_fit); });
   add("environment_parameters",
       "learned (the paper) or true (an ablation: each learned controller is given its antenna's true G_max, "
       "G_min, theta_env and fits nothing)",
-      [](ControlSettings& c) { return ChoiceField(&c.environment_parameters); });
+      [](studies::ControlSettings& c) { return ChoiceField(&c.environment_parameters); });
   add("gain_min_prior_sd_db",
       "dB, >= 0: ceres fitters (newton has none), sd of a prior on G_min at -10 dBi (the datasheet's 45 deg "
       "-3 dB beamwidth; 0: none)",
-      [](ControlSettings& c) { return &c.gain_min_prior_sd_db; });
+      [](studies::ControlSettings& c) { return &c.gain_min_prior_sd_db; });
   add("lobe_amplitude_rad",
       "rad in [0, pi/2): sequential lobing of the antenna on control steps without GPS, uav1 + - + -, uav2 "
       "+ + - - (0: off, the paper's policy)",
-      [](ControlSettings& c) { return &c.lobe_amplitude_rad; });
+      [](studies::ControlSettings& c) { return &c.lobe_amplitude_rad; });
   add("lobe_bearing_sigmas",
       ">= 0: the lobes shrink to this many standard deviations of the estimate's bearing (0: always "
       "lobe_amplitude_rad)",
-      [](ControlSettings& c) { return &c.lobe_bearing_sigmas; });
+      [](studies::ControlSettings& c) { return &c.lobe_bearing_sigmas; });
   add("search_spread_sigmas",
       ">= 0: the search for a lost remote without GPS starts when the estimate moves further in a step than "
       "the remote can fly by more than this many of its position spreads (and search_floor_m); 0: off",
-      [](ControlSettings& c) { return &c.search_spread_sigmas; });
+      [](studies::ControlSettings& c) { return &c.search_spread_sigmas; });
   add("search_floor_m", "m, > 0: the least such excess",
-      [](ControlSettings& c) { return &c.search_floor_m; });
+      [](studies::ControlSettings& c) { return &c.search_floor_m; });
   add("particle_filter_particles",
       ">= 0: a particle filter of this many particles tracks the remote beside the MPCM-UKF and drives the "
       "control phase of learned-rssi, and of learned-fused when GPS has denied windows (beyond the paper; 0: "
       "the MPCM-UKF)",
-      [](ControlSettings& c) { return &c.particle_filter_particles; });
+      [](studies::ControlSettings& c) { return &c.particle_filter_particles; });
   add("remote_antenna",
       "the remote's antenna in the remote estimators' RSSI update: optimum (the paper: on its optimum) or "
       "sent-aim (beyond the paper: along the aim the remote sends over the link, its heading less its "
       "learned theta_env)",
-      [](ControlSettings& c) { return ChoiceField(&c.remote_antenna); });
+      [](studies::ControlSettings& c) { return ChoiceField(&c.remote_antenna); });
   add("covariance_mixing", "remote estimator, Step 5: paper (eq. 24) or moment-matched",
-      [](ControlSettings& c) { return ChoiceField(&c.covariance_mixing); });
+      [](studies::ControlSettings& c) { return ChoiceField(&c.covariance_mixing); });
   add("branch_weighting", "remote estimator: prior (the paper) or posterior branch weights",
-      [](ControlSettings& c) { return ChoiceField(&c.branch_weighting); });
+      [](studies::ControlSettings& c) { return ChoiceField(&c.branch_weighting); });
   add("ceres_window", "samples in the Ceres fitter's sliding window, >= 3",
-      [](ControlSettings& c) { return &c.ceres_window; });
+      [](studies::ControlSettings& c) { return &c.ceres_window; });
   add("metrics_from_step", "Table II averages the steps from this one to the end, >= 0",
-      [](ControlSettings& c) { return &c.metrics_from_step; });
+      [](studies::ControlSettings& c) { return &c.metrics_from_step; });
 }
 
 // The keys of `acda estimate`'s estimators (sim::EstimationStudyOptions; seeds and R are its options).

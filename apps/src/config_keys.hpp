@@ -13,7 +13,8 @@
 #include "acda/sim/estimation_study.hpp"
 #include "acda/sim/scenario.hpp"
 #include "config_value.hpp"
-#include "control_arms.hpp"
+#include "acda/studies/control_settings.hpp"
+#include "acda/studies/table2.hpp"
 
 namespace acda::app {
 
@@ -21,7 +22,7 @@ namespace acda::app {
 struct Config {
   sim::Scenario scenario;
   sim::EstimationStudyOptions estimation;  ///< [estimation]: the estimators of `acda estimate` (Table I).
-  ControlSettings control;                 ///< [control]: the controllers of `acda control` (Table II).
+  studies::ControlSettings control;                 ///< [control]: the controllers of `acda control` (Table II).
 };
 
 struct ConfigKey {

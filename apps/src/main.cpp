@@ -3,11 +3,13 @@
 #include <iostream>
 
 #include "acda/error.hpp"
+#include "acda/solvers/register.hpp"
 #include "commands.hpp"
 #include "processes.hpp"
 
 int main(int argc, char** argv) {
   const acda::app::ProcessSession processes(argc, argv);  // MPI_Init when built with MPI
+  acda::solvers::register_solvers();                      // the solver back-ends of this build, by name
   CLI::App app{"acda: directional antenna control for UAV-to-UAV links (Liu et al., IEEE TVT 2020)"};
   app.require_subcommand(1);
   acda::app::add_config_command(app);

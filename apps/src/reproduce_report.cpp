@@ -193,10 +193,10 @@ void uq_section(std::ostringstream& md, const ReproduceResults& r) {
         "Evaluations for the same error (Monte Carlo's from its standard error, M = (s/e)^2):\n\n"
      << "| mapping | MPCM (1e-3) | Monte Carlo (1e-3) | ratio | MPCM (1e-6) | Monte Carlo (1e-6) | ratio |\n"
      << "|---|---:|---:|---:|---:|---:|---:|\n";
-  for (const MappingResult& m : r.uq) {
+  for (const studies::MappingResult& m : r.uq) {
     md << "| " << m.mapping;
     for (int t = 0; t < 2; ++t) {
-      const double monte_carlo = std::ceil(std::pow(m.largest_std / kTargets[t], 2));
+      const double monte_carlo = std::ceil(std::pow(m.largest_std / studies::kTargets[t], 2));
       const int n = m.mpcm_points_for[t];
       if (n == 0)
         md << " | > 1600 | " << format("%.3g", monte_carlo) << " | -";

@@ -26,8 +26,8 @@ struct ReproduceResults {
   sim::ExperimentResult table2;
   sim::IntentionStudyResult table3;
   std::vector<ThresholdSweepRow> threshold_sweep;
-  CompareSettings uq_settings;
-  std::vector<MappingResult> uq;
+  studies::BackendComparisonSpec uq_settings;
+  std::vector<studies::MappingResult> uq;
   /// The loop of Fig. 3 closed: the remote pdfs the estimators and controllers assume are Table III's.
   model::MobilityModel estimated_mobility;
   sim::EstimationStudyResult table1_estimated_pdfs;

@@ -15,7 +15,9 @@
 #include "acda/learning/synthetic_samples.hpp"
 #include "acda/model/angles.hpp"
 #include "acda/sim/parallel.hpp"
-#include "control_arms.hpp"
+#include "acda/control/optimizer_registry.hpp"
+#include "acda/learning/fitter_registry.hpp"
+#include "acda/studies/control_settings.hpp"
 #include "output_number.hpp"
 
 namespace acda::app {
@@ -57,7 +59,10 @@ FitterRun run_fitter(const std::string& name, const DataSetting& data, const sim
   setup.rssi_noise_sigma_db = std::max(data.noise_db, 0.5);
   Rng rng = make_stream(static_cast<std::uint64_t>(repetition + 1), 77);
   const std::vector<learning::RssiSample> samples = learning::synthetic_samples(link, settings.samples, rng);
-  auto fitter = make_fitter(name, setup, settings.ceres_window, 0.0);  // the fitters' own least squares
+  learning::FitterRequest request;  // the fitters' own least squares: no prior
+  request.setup = setup;
+  request.window_length = static_cast<std::size_t>(std::max(settings.ceres_window, 3));
+  auto fitter = learning::make_fitter(name, request, "fitter");
   FitterRun run;
   for (const learning::RssiSample& sample : samples) {
     const auto start = std::chrono::steady_clock::now();
@@ -127,7 +132,7 @@ SolverComparisonRuns run_solver_comparison(const sim::Scenario& scenario,
                                            int count) {
   SolverComparisonRuns runs;
   const std::vector<DataSetting> settings_of_data = data_settings();
-  const std::vector<std::string> fitters = fitter_names();
+  const std::vector<std::string> fitters = learning::fitter_registry().names();
   runs.fitters.assign(settings_of_data.size() * fitters.size(),
                       std::vector<FitterRun>(static_cast<std::size_t>(count)));
   // Task i: fitter row i / count on repetition first_repetition + i % count, each writing its own slot.
@@ -140,15 +145,15 @@ SolverComparisonRuns run_solver_comparison(const sim::Scenario& scenario,
   });
 
   const double limit = scenario.uavs[0].antenna_max_rate_radps;
-  const control::LookAheadValueFunction value(control::ValueFunctionOptions{}, fit_setup(scenario, 0).model,
+  const control::LookAheadValueFunction value(control::ValueFunctionOptions{}, studies::fit_setup(scenario, 0).model,
                                               scenario.uavs[1].mobility);
   const ReferencedValues referenced = referenced_values(value, limit, first_repetition, count, settings.jobs);
-  const std::vector<std::string> optimizers = optimizer_names();
+  const std::vector<std::string> optimizers = control::optimizer_registry().names();
   runs.optimizers.assign(optimizers.size(), std::vector<OptimizerCall>(static_cast<std::size_t>(count)));
   sim::for_each_index(static_cast<int>(optimizers.size()) * count, settings.jobs, [&](int i) {
     const auto o = static_cast<std::size_t>(i / count);
     const auto r = static_cast<std::size_t>(i % count);
-    auto optimizer = make_optimizer(optimizers[o]);
+    auto optimizer = control::make_optimizer(optimizers[o]);
     const auto start = std::chrono::steady_clock::now();
     const control::PolicyOptimizationSummary s =
         optimizer->maximize(referenced.values[r].objective(), limit, 0.0);
@@ -181,7 +186,7 @@ SolverComparisonRuns merge_solver_comparison_runs(std::vector<SolverComparisonRu
 
 std::vector<FitterRow> fitter_rows(const SolverComparisonRuns& runs, int samples) {
   const std::vector<DataSetting> settings_of_data = data_settings();
-  const std::vector<std::string> fitters = fitter_names();
+  const std::vector<std::string> fitters = learning::fitter_registry().names();
   std::vector<FitterRow> rows;
   for (std::size_t i = 0; i < runs.fitters.size(); ++i) {
     FitterRow row{fitters[i % fitters.size()], settings_of_data[i / fitters.size()].name};
@@ -206,7 +211,7 @@ std::vector<FitterRow> fitter_rows(const SolverComparisonRuns& runs, int samples
 }
 
 std::vector<OptimizerRow> optimizer_rows(const SolverComparisonRuns& runs) {
-  const std::vector<std::string> optimizers = optimizer_names();
+  const std::vector<std::string> optimizers = control::optimizer_registry().names();
   std::vector<OptimizerRow> rows;
   for (std::size_t o = 0; o < runs.optimizers.size(); ++o) {
     OptimizerRow row{optimizers[o]};

@@ -70,7 +70,8 @@ std::string other_value_text(const ConfigKey& key) {
                                                              {"control.control_phase_fit", "\"frozen\""},
                                                              {"control.environment_parameters", "\"true\""},
                                                              {"control.window_policy", "\"held\""},
-                                                             {"control.remote_antenna", "\"optimum\""}};
+                                                             {"control.remote_antenna", "\"optimum\""},
+                                                             {"control.preset", "\"paper\""}};
   if (const auto found = special.find(key.name); found != special.end())
     return found->second;
   Config config;
@@ -95,11 +96,28 @@ std::string other_value_text(const ConfigKey& key) {
 
 TEST(ConfigFile, EveryKeySetsItsOwnFieldAndNoOther) {
   for (const ConfigKey& key : config_keys()) {
+    if (key.name == "control.preset")
+      continue;  // it sets what the other [control] keys start from: the next test
     const Config config = parse_config(key.name + " = " + other_value_text(key), "one_key.toml");
     for (const ConfigKey& other : config_keys())
       EXPECT_EQ(test::same_key_value(other, Config{}, config), other.name != key.name)
           << "setting " << key.name << ", field of " << other.name;
   }
+}
+
+TEST(ConfigFile, ThePresetIsWhatTheOtherControlKeysStartFromWhereverItStands) {
+  const studies::ControlSettings paper = studies::control_preset(studies::ControlPreset::kPaper);
+  for (const char* text : {"[control]\npreset = \"paper\"\nbackend_points = 5",
+                           "[control]\nbackend_points = 5\npreset = \"paper\""}) {
+    const Config config = parse_config(text, "preset.toml");
+    EXPECT_EQ(config.control.preset, studies::ControlPreset::kPaper);
+    EXPECT_EQ(config.control.fitter, paper.fitter);
+    EXPECT_EQ(config.control.covariance_mixing, paper.covariance_mixing);
+    EXPECT_EQ(config.control.particle_filter_particles, paper.particle_filter_particles);
+    EXPECT_EQ(config.control.backend_points, 5);  // the file's own key over the preset's
+  }
+  EXPECT_EQ(parse_config("", "none.toml").control.preset, studies::ControlPreset::kRecommended);
+  EXPECT_THROW(parse_config("[control]\npreset = \"ours\"", "bad.toml"), ConfigFileError);
 }
 
 TEST(ConfigFile, PrintedDefaultsLoadBackToTheSameScenario) {

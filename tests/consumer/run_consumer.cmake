@@ -1,10 +1,11 @@
 # The library as an outside project sees it: installs this build tree into a fresh prefix, configures and builds
-# examples/consumer against it (find_package(acda), same compiler, generator and build type; the sanitizer
-# flags too when the tree was built with them) and runs it, checking what it prints.
+# examples/<EXAMPLE> against it (find_package(acda), same compiler, generator and build type; the sanitizer
+# flags too when the tree was built with them) and runs its program EXECUTABLE, checking that what it prints
+# has a line matching each line of examples/<EXAMPLE>/expected_output.txt (regular expressions).
 #
-# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DGENERATOR=... -DMAKE_PROGRAM=... -DCXX_COMPILER=...
-#       -DBUILD_TYPE=... -DCXX_FLAGS=... -P run_consumer.cmake
-foreach(variable BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR CXX_COMPILER)
+# cmake -DEXAMPLE=... -DEXECUTABLE=... -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DGENERATOR=...
+#       -DMAKE_PROGRAM=... -DCXX_COMPILER=... -DBUILD_TYPE=... -DCXX_FLAGS=... -P run_consumer.cmake
+foreach(variable EXAMPLE EXECUTABLE BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR CXX_COMPILER)
   if(NOT DEFINED ${variable} OR "${${variable}}" STREQUAL "")
     message(FATAL_ERROR "run_consumer.cmake: -D${variable}=... is required")
   endif()
@@ -27,7 +28,7 @@ if(NOT EXISTS ${prefix}/lib/cmake/acda/acdaConfig.cmake AND NOT EXISTS ${prefix}
   message(FATAL_ERROR "consumer: no acdaConfig.cmake under ${prefix}")
 endif()
 
-set(configure ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/consumer -B ${consumer_build} -G ${GENERATOR}
+set(configure ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/${EXAMPLE} -B ${consumer_build} -G ${GENERATOR}
               -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_PREFIX_PATH=${prefix})
 if(MAKE_PROGRAM)
   list(APPEND configure -DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM})
@@ -38,22 +39,16 @@ endif()
 if(CXX_FLAGS)
   list(APPEND configure "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CXX_FLAGS}")
 endif()
-run_step("configuring examples/consumer" ${configure})
-run_step("building examples/consumer" ${CMAKE_COMMAND} --build ${consumer_build})
+run_step("configuring examples/${EXAMPLE}" ${configure})
+run_step("building examples/${EXAMPLE}" ${CMAKE_COMMAND} --build ${consumer_build})
 
-find_program(consumer acda_consumer PATHS ${consumer_build} NO_DEFAULT_PATH REQUIRED)
-run_step("running acda_consumer" ${consumer})
-message(STATUS "acda_consumer printed:\n${step_output}")
+find_program(program ${EXECUTABLE} PATHS ${consumer_build} NO_DEFAULT_PATH REQUIRED)
+run_step("running ${EXECUTABLE}" ${program})
+message(STATUS "${EXECUTABLE} printed:\n${step_output}")
 
-# What the example must print: the flight's length, the exact MPCM mean (the one-step mapping is linear in the
-# speed: x = 40 + 12.5 cos 0.5, y = 12.5 sin 0.5), a filter that followed the flight, a converged fit.
-set(expected
-    "flight: 45 steps, final RSSI -[0-9.]+ dBm"
-    "mpcm: mean x 50\\.969[0-9]* m, y 5\\.992[0-9]* m from 25 evaluations"
-    "filter: final position error [0-2]\\.[0-9]+ m after 44 steps"
-    "fit: converged")
+file(STRINGS ${SOURCE_DIR}/examples/${EXAMPLE}/expected_output.txt expected)
 foreach(pattern ${expected})
   if(NOT step_output MATCHES "${pattern}")
-    message(FATAL_ERROR "consumer: the output has no line matching `${pattern}`")
+    message(FATAL_ERROR "${EXAMPLE}: the output has no line matching `${pattern}`")
   endif()
 endforeach()

@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     file.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
   try {
-    const acda::app::CompareSettings settings = acda::app::load_compare_settings(path);
+    const acda::studies::BackendComparisonSpec settings = acda::app::load_compare_settings(path);
     (void)acda::uq::parse_distribution("speed", settings.speed);
     (void)acda::uq::parse_distribution("curvature", settings.curvature);
   } catch (const acda::InvalidArgument&) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "acda/solvers/register.hpp"
 #include "acda/error.hpp"
 #include "config_file.hpp"
 
@@ -23,6 +24,7 @@ namespace {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  acda::solvers::register_solvers();  // as the acda executable does: the config names its solvers
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   acda::app::Config config;
   try {

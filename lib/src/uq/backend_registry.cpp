@@ -20,6 +20,8 @@ void register_builtin_backends(BackendRegistry& registry) {
                [](const BackendRequest& r) {
                  MpcmOptions options;
                  options.default_points = as_int(r.size);
+                 if (r.dimension > 0)
+                   options.points_per_input.assign(static_cast<std::size_t>(r.dimension), as_int(r.size));
                  return std::make_shared<MpcmBackend>(options);
                });
   registry.add("mpcm-offd", "MPCM on an orthogonal fractional factorial design; size: interaction order tau",

@@ -26,6 +26,9 @@ namespace acda::uq {
 struct BackendRequest {
   Eigen::Index size = 3;   ///< >= 1
   std::uint64_t seed = 1;  ///< ignored by deterministic backends
+  /// The number of inputs of the distributions the backend will see, when the caller knows it (0: any).
+  /// MPCM then fixes its rule per input ("mpcm 3x3"), else it takes `size` for every input ("3 per input").
+  Eigen::Index dimension = 0;
 };
 
 using BackendFactory = std::function<std::shared_ptr<const PointSetBackend>(const BackendRequest&)>;

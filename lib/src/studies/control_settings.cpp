@@ -1,45 +1,48 @@
-#include "control_arms.hpp"
+#include "acda/studies/control_settings.hpp"
 
 #include <algorithm>
 
-#include "acda/control/gps_alignment_controller.hpp"
 #include "acda/control/optimizer_registry.hpp"
 #include "acda/error.hpp"
-#include "acda/learning/fitter_registry.hpp"
 #include "acda/require.hpp"
-#include "acda/solvers/register.hpp"
 #include "acda/uq/backend_registry.hpp"
 
-namespace acda::app {
+namespace acda::studies {
 
-std::vector<std::string> fitter_names() {
-  solvers::register_solvers();
-  return learning::fitter_registry().names();
+ControlSettings control_preset(ControlPreset preset) {
+  ControlSettings settings;  // the recommended preset
+  if (preset == ControlPreset::kRecommended)
+    return settings;
+  // The paper's method as printed (Sections III-A2, III-B, IV; the corrections of its notes): Newton on the
+  // latest three samples, the model frozen after the learning phase, eq. (25) with the rate held over the
+  // window, the MPCM-UKF with eq. (24)'s mixing and prior weights, the remote antenna on its optimum; none
+  // of acda's additions (opening lobes, lobing, search, particle filter, prior on G_min).
+  settings.preset = ControlPreset::kPaper;
+  settings.fitter = "newton";
+  settings.window_policy = control::WindowPolicy::kHeld;
+  settings.opening_lobe_steps = 0;
+  settings.control_phase_fit = ControlPhaseFit::kFrozen;
+  settings.gain_min_prior_sd_db = 0.0;
+  settings.lobe_amplitude_rad = 0.0;
+  settings.search_spread_sigmas = 0.0;
+  settings.particle_filter_particles = 0;
+  settings.remote_antenna = RemoteAntennaPlacement::kOptimum;
+  settings.covariance_mixing = estimation::CovarianceMixing::kPaper;
+  settings.branch_weighting = estimation::BranchWeighting::kPrior;
+  return settings;
 }
 
-std::vector<std::string> optimizer_names() {
-  solvers::register_solvers();
-  return control::optimizer_registry().names();
-}
-
-std::unique_ptr<learning::EnvironmentFitter> make_fitter(const std::string& name,
-                                                         const learning::FitSetup& setup, int ceres_window,
-                                                         double gain_min_prior_sd_db) {
-  solvers::register_solvers();
+learning::FitterRequest fitter_request(const ControlSettings& settings, const learning::FitSetup& setup) {
   learning::FitterRequest request;
   request.setup = setup;
-  request.window_length = static_cast<std::size_t>(std::max(ceres_window, 3));
-  request.gain_min_prior_sd_db = gain_min_prior_sd_db;
-  return learning::make_fitter(name, request, "control.fitter");
+  request.window_length = static_cast<std::size_t>(std::max(settings.ceres_window, 3));
+  request.gain_min_prior_sd_db = settings.gain_min_prior_sd_db;
+  return request;
 }
 
-std::unique_ptr<control::PolicyOptimizer> make_optimizer(const std::string& name) {
-  solvers::register_solvers();
-  return control::make_optimizer(name, {}, "control.optimizer");
-}
-
-std::shared_ptr<const uq::PointSetBackend> make_backend(const std::string& name, int points) {
-  return uq::make_backend(name, {points, 1}, "control.backend", "control.backend_points");
+std::shared_ptr<const uq::PointSetBackend> maneuver_backend(const ControlSettings& settings) {
+  return uq::make_backend(settings.backend, {settings.backend_points, 1}, "control.backend",
+                          "control.backend_points");
 }
 
 void ControlSettings::validate(const sim::Scenario& scenario) const {
@@ -54,9 +57,9 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
       .validate("control.lobe_");  // names control.lobe_amplitude_rad, control.lobe_bearing_sigmas
   control::RemoteSearchOptions{.spread_sigmas = search_spread_sigmas, .floor_m = search_floor_m}.validate(
       "control.search_");  // names control.search_spread_sigmas, control.search_floor_m
-  make_fitter(fitter, learning::FitSetup{}, ceres_window, gain_min_prior_sd_db);
-  make_optimizer(optimizer);
-  make_backend(backend, backend_points);
+  learning::make_fitter(fitter, fitter_request(*this, learning::FitSetup{}), "control.fitter");
+  control::make_optimizer(optimizer, {}, "control.optimizer");
+  maneuver_backend(*this);
   if (ceres_window < 3)
     throw InvalidArgument("control.ceres_window", std::to_string(ceres_window), "must be >= 3");
   // The probing sweep's and the opening lobes' keys are checked here, under the same names.
@@ -109,7 +112,7 @@ control::LearnedControllerOptions learned_options(const ControlSettings& setting
   options.value.window.step_s = scenario.step_s;
   options.value.window_policy = settings.window_policy;
   options.value.motor_limit_radps = own.antenna_max_rate_radps;
-  options.value.backend = make_backend(settings.backend, settings.backend_points);
+  options.value.backend = maneuver_backend(settings);
   estimation::SwitchingEstimatorOptions& estimator = options.remote_estimator;
   estimator.mobility = remote.mobility;
   estimator.step_s = scenario.step_s;
@@ -131,31 +134,4 @@ control::LearnedControllerOptions learned_options(const ControlSettings& setting
   return options;
 }
 
-std::vector<sim::ExperimentArm> table2_arms(const ControlSettings& settings) {
-  const auto learned = [settings](estimation::MeasurementMode mode) {
-    return [settings, mode](const sim::Scenario& scenario,
-                            int uav) -> std::unique_ptr<control::AntennaController> {
-      return std::make_unique<control::LearnedController>(
-          learned_options(settings, scenario, uav, mode),
-          make_fitter(settings.fitter,
-                      fit_setup(scenario, uav, settings.environment_parameters == EnvironmentSource::kTrue),
-                      settings.ceres_window, settings.gain_min_prior_sd_db),
-          make_optimizer(settings.optimizer));
-    };
-  };
-  return {
-      {"oracle",
-       [](const sim::Scenario& scenario, int uav) -> std::unique_ptr<control::AntennaController> {
-         return std::make_unique<control::OracleController>(
-             scenario.uavs[static_cast<std::size_t>(uav)].antenna.environment_shift_rad);
-       }},
-      {"learned-rssi", learned(estimation::MeasurementMode::kRssi)},
-      {"learned-fused", learned(estimation::MeasurementMode::kFused)},
-      {"gps-alignment",
-       [](const sim::Scenario&, int) -> std::unique_ptr<control::AntennaController> {
-         return std::make_unique<control::GpsAlignmentController>();
-       }},
-  };
-}
-
-}  // namespace acda::app
+}  // namespace acda::studies

@@ -1,4 +1,4 @@
-// Table II on our defaults over 50 realisations, through the library with the app's solvers (Ceres fitter,
+// Table II on our defaults over 50 realisations, through the library with the registered solvers (Ceres fitter,
 // NLopt LN_BOBYQA, MPCM 3x3, the particle filter after learning): the oracle is the upper limit on every
 // seed; the learned controllers against GPS alignment.
 #include <gtest/gtest.h>
@@ -6,9 +6,10 @@
 #include <iostream>
 
 #include "acda/sim/experiment.hpp"
-#include "control_arms.hpp"
+#include "acda/studies/control_settings.hpp"
+#include "acda/studies/table2.hpp"
 
-namespace acda::app {
+namespace acda::studies {
 namespace {
 
 constexpr int kRealisations = 50;
@@ -117,4 +118,4 @@ TEST(TableTwo, LearnedRssiOnlyBeatsGpsAlignmentOnAOneKilometreLink) {
 }
 
 }  // namespace
-}  // namespace acda::app
+}  // namespace acda::studies

@@ -1,8 +1,9 @@
 #pragma once
-// The controllers of `acda control` (Table II) and the solvers of `acda compare-solvers`, made by name from
-// the config's [control] settings: the app picks the fitter (Newton, Ceres with a loss), the policy
-// optimiser (an NLopt algorithm, golden section, dense grid) and the uncertainty backend; lib receives
-// them through its interfaces.
+// The settings of the learned controllers (the [control] table of a config file), in two named presets:
+// acda's recommended settings (the defaults) and the paper's method as printed (with the corrections of
+// the paper's notes). The controller's options are built from them and the scenario (learned_options), so
+// that the step length, the motor limits and the remote's mobility are given once, by the scenario. The
+// fitter, the policy optimiser and the uncertainty backend are named, and made from their registries.
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,11 +11,11 @@
 #include "acda/choice.hpp"
 #include "acda/control/learned_controller.hpp"
 #include "acda/control/policy_optimizer.hpp"
-#include "acda/learning/environment_fitter.hpp"
-#include "acda/sim/experiment.hpp"
+#include "acda/learning/fitter_registry.hpp"
+#include "acda/sim/scenario.hpp"
 #include "acda/uq/point_set.hpp"
 
-namespace acda::app {
+namespace acda::studies {
 
 /// Whether a learned controller keeps fitting after the learning phase.
 enum class ControlPhaseFit {
@@ -32,31 +33,50 @@ enum class RemoteAntennaPlacement {
   kSentAim,  ///< along the aim the remote sends over the link each step
 };
 
-}  // namespace acda::app
+}  // namespace acda::studies
 
 template <>
-struct acda::ChoiceNames<acda::app::ControlPhaseFit> {
-  using Fit = acda::app::ControlPhaseFit;
+struct acda::ChoiceNames<acda::studies::ControlPhaseFit> {
+  using Fit = acda::studies::ControlPhaseFit;
   static constexpr std::pair<Fit, std::string_view> entries[] = {{Fit::kFrozen, "frozen"},
                                                                  {Fit::kWithGps, "with-gps"}};
 };
 template <>
-struct acda::ChoiceNames<acda::app::EnvironmentSource> {
-  using Source = acda::app::EnvironmentSource;
+struct acda::ChoiceNames<acda::studies::EnvironmentSource> {
+  using Source = acda::studies::EnvironmentSource;
   static constexpr std::pair<Source, std::string_view> entries[] = {{Source::kLearned, "learned"},
                                                                     {Source::kTrue, "true"}};
 };
 template <>
-struct acda::ChoiceNames<acda::app::RemoteAntennaPlacement> {
-  using Placement = acda::app::RemoteAntennaPlacement;
+struct acda::ChoiceNames<acda::studies::RemoteAntennaPlacement> {
+  using Placement = acda::studies::RemoteAntennaPlacement;
   static constexpr std::pair<Placement, std::string_view> entries[] = {{Placement::kOptimum, "optimum"},
                                                                        {Placement::kSentAim, "sent-aim"}};
 };
 
-namespace acda::app {
+namespace acda::studies {
 
-/// The [control] table of the config file.
+/// The named presets of ControlSettings.
+enum class ControlPreset {
+  kRecommended,  ///< acda's settings: the defaults of ControlSettings
+  kPaper,        ///< the paper's method as printed: Newton on three samples, eq. (24), prior weights, ...
+};
+
+}  // namespace acda::studies
+
+template <>
+struct acda::ChoiceNames<acda::studies::ControlPreset> {
+  using Preset = acda::studies::ControlPreset;
+  static constexpr std::pair<Preset, std::string_view> entries[] = {{Preset::kRecommended, "recommended"},
+                                                                   {Preset::kPaper, "paper"}};
+};
+
+namespace acda::studies {
+
+/// The [control] table of the config file. Default-constructed: the recommended preset.
 struct ControlSettings {
+  /// The preset the other fields started from (a config file's `control.preset`, read before its other keys).
+  ControlPreset preset = ControlPreset::kRecommended;
   /// newton, ceres, ceres-huber, ceres-cauchy. Default ceres: over 50 realisations the paper's three-sample
   /// Newton fit ends the learning phase 0.32 rad off theta_env on average (its fits jump between the bounds
   /// under 2 dB RSSI noise), Ceres on a 20-sample window 0.13 rad.
@@ -124,22 +144,19 @@ struct ControlSettings {
   estimation::BranchWeighting branch_weighting = estimation::BranchWeighting::kPosterior;
   int ceres_window = 20;      ///< samples of the Ceres sliding window
   int metrics_from_step = 0;  ///< Table II averages steps [from, K)
-  /// Throws InvalidArgument naming "control.<field>" (names checked by making each once, the controller's
-  /// options by validating them for `scenario`).
+  /// Throws InvalidArgument naming "control.<field>" (names checked by making each once from its registry,
+  /// so the solver back-ends must be registered: acda::solvers::register_solvers(); the controller's options
+  /// by validating them for `scenario`).
   void validate(const sim::Scenario& scenario) const;
 };
 
-/// The names each setting accepts: the registered fitters and optimisers, the solver back-ends of this
-/// build among them.
-std::vector<std::string> fitter_names();
-std::vector<std::string> optimizer_names();
+/// The settings of `preset`.
+ControlSettings control_preset(ControlPreset preset);
 
-/// `ceres_window` and `gain_min_prior_sd_db` (> 0: a prior on G_min) apply to the Ceres fitters only.
-std::unique_ptr<learning::EnvironmentFitter> make_fitter(const std::string& name,
-                                                         const learning::FitSetup& setup, int ceres_window,
-                                                         double gain_min_prior_sd_db);
-std::unique_ptr<control::PolicyOptimizer> make_optimizer(const std::string& name);
-std::shared_ptr<const uq::PointSetBackend> make_backend(const std::string& name, int points);
+/// What the settings' fitter is made with: `setup`, the Ceres window and the prior on G_min.
+learning::FitterRequest fitter_request(const ControlSettings& settings, const learning::FitSetup& setup);
+/// The settings' uncertainty backend of the remote's new maneuver, from the backend registry.
+std::shared_ptr<const uq::PointSetBackend> maneuver_backend(const ControlSettings& settings);
 
 /// The fitter's setup for UAV `uav` of `scenario`: its radio, its antenna's shape, the remote antenna of
 /// the same type, the paper's bounds, the datasheet pattern as the first guess (with `true_guess`: the
@@ -151,7 +168,4 @@ control::LearnedControllerOptions learned_options(const ControlSettings& setting
                                                   const sim::Scenario& scenario, int uav,
                                                   estimation::MeasurementMode mode);
 
-/// Table II's arms, in this order: oracle, learned-rssi, learned-fused, gps-alignment.
-std::vector<sim::ExperimentArm> table2_arms(const ControlSettings& settings);
-
-}  // namespace acda::app
+}  // namespace acda::studies
