@@ -53,7 +53,9 @@ const std::vector<ListedKind>& listed_kinds() {
          print_registry(out, control::optimizer_registry(), "control.optimizer; acda compare-solvers");
        }},
       {"controllers",
-       [](std::ostream& out) { print_registry(out, studies::controller_registry(), "Table II: acda control"); }},
+       [](std::ostream& out) {
+         print_registry(out, studies::controller_registry(), "Table II: acda control");
+       }},
   };
   return kinds;
 }

@@ -20,10 +20,10 @@
 
 #include "acda/error.hpp"
 #include "acda/sim/long_flight.hpp"
-#include "commands.hpp"
-#include "config_file.hpp"
 #include "acda/studies/control_settings.hpp"
 #include "acda/studies/table2.hpp"
+#include "commands.hpp"
+#include "config_file.hpp"
 #include "output_files.hpp"
 #include "output_number.hpp"
 

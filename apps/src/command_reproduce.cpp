@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "acda/error.hpp"
-#include "commands.hpp"
-#include "config_file.hpp"
 #include "acda/studies/control_settings.hpp"
 #include "acda/studies/table2.hpp"
+#include "commands.hpp"
+#include "config_file.hpp"
 #include "output_files.hpp"
 #include "processes.hpp"
 #include "reproduce_results.hpp"
@@ -56,7 +56,8 @@ class PartTimer {
 
 /// The learned arms of Table II, each renamed with `suffix`, their controllers made for `believed` (the
 /// scenario with the pdfs the controllers assume) instead of the true scenario.
-std::vector<sim::ExperimentArm> learned_arms(const studies::ControlSettings& settings, const std::string& suffix,
+std::vector<sim::ExperimentArm> learned_arms(const studies::ControlSettings& settings,
+                                             const std::string& suffix,
                                              const sim::Scenario* believed = nullptr) {
   std::vector<sim::ExperimentArm> arms;
   for (sim::ExperimentArm& arm : studies::table2_arms(settings)) {
@@ -178,7 +179,8 @@ void run_reproduce(const ReproduceOptions& reproduce) {
       arms.push_back(std::move(arm));
     for (auto& arm : learned_arms(unscented, " (unscented)"))
       arms.push_back(std::move(arm));
-    studies::ControlSettings paper = config.control;  // the paper's tracker: the MPCM-UKF, no aim over the link
+    studies::ControlSettings paper =
+        config.control;  // the paper's tracker: the MPCM-UKF, no aim over the link
     paper.particle_filter_particles = 0;
     paper.remote_antenna = studies::RemoteAntennaPlacement::kOptimum;
     for (auto& arm : learned_arms(paper, " (the paper's tracker)"))

@@ -12,9 +12,9 @@
 
 #include "acda/sim/estimation_study.hpp"
 #include "acda/sim/scenario.hpp"
-#include "config_value.hpp"
 #include "acda/studies/control_settings.hpp"
 #include "acda/studies/table2.hpp"
+#include "config_value.hpp"
 
 namespace acda::app {
 
@@ -22,7 +22,7 @@ namespace acda::app {
 struct Config {
   sim::Scenario scenario;
   sim::EstimationStudyOptions estimation;  ///< [estimation]: the estimators of `acda estimate` (Table I).
-  studies::ControlSettings control;                 ///< [control]: the controllers of `acda control` (Table II).
+  studies::ControlSettings control;        ///< [control]: the controllers of `acda control` (Table II).
 };
 
 struct ConfigKey {

@@ -10,13 +10,13 @@
 #include <boost/random/uniform_real_distribution.hpp>
 
 #include "acda/control/dense_grid_optimizer.hpp"
+#include "acda/control/optimizer_registry.hpp"
 #include "acda/control/value_function.hpp"
 #include "acda/error.hpp"
+#include "acda/learning/fitter_registry.hpp"
 #include "acda/learning/synthetic_samples.hpp"
 #include "acda/model/angles.hpp"
 #include "acda/sim/parallel.hpp"
-#include "acda/control/optimizer_registry.hpp"
-#include "acda/learning/fitter_registry.hpp"
 #include "acda/studies/control_settings.hpp"
 #include "output_number.hpp"
 
@@ -145,8 +145,8 @@ SolverComparisonRuns run_solver_comparison(const sim::Scenario& scenario,
   });
 
   const double limit = scenario.uavs[0].antenna_max_rate_radps;
-  const control::LookAheadValueFunction value(control::ValueFunctionOptions{}, studies::fit_setup(scenario, 0).model,
-                                              scenario.uavs[1].mobility);
+  const control::LookAheadValueFunction value(
+      control::ValueFunctionOptions{}, studies::fit_setup(scenario, 0).model, scenario.uavs[1].mobility);
   const ReferencedValues referenced = referenced_values(value, limit, first_repetition, count, settings.jobs);
   const std::vector<std::string> optimizers = control::optimizer_registry().names();
   runs.optimizers.assign(optimizers.size(), std::vector<OptimizerCall>(static_cast<std::size_t>(count)));

@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <cstdint>
-#include <optional>
-#include <utility>
 #include <functional>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <toml++/toml.h>
 
@@ -107,9 +107,9 @@ std::string comparison_csv(const std::vector<studies::MappingResult>& results) {
   out << "mapping,backend,evaluations,absolute_error,seconds,replicates,absolute_error_std\n";
   for (const studies::MappingResult& r : results)
     for (const uq::ComparisonRow& row : r.rows)
-      out << r.mapping << "," << row.backend << "," << row.evaluations << "," << number_text(row.absolute_error)
-          << "," << number_text(row.seconds) << "," << row.replicates << "," << number_text(row.absolute_error_std)
-          << "\n";
+      out << r.mapping << "," << row.backend << "," << row.evaluations << ","
+          << number_text(row.absolute_error) << "," << number_text(row.seconds) << "," << row.replicates
+          << "," << number_text(row.absolute_error_std) << "\n";
   return out.str();
 }
 

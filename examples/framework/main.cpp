@@ -31,7 +31,8 @@ class HaltonBackend final : public acda::uq::PointSetBackend {
   std::string name() const override { return "halton " + std::to_string(points_); }
 
  protected:
-  acda::uq::WeightedPoints build(const acda::uq::JointDistribution& joint, std::string& details) const override {
+  acda::uq::WeightedPoints build(const acda::uq::JointDistribution& joint,
+                                 std::string& details) const override {
     static constexpr int kBases[] = {2, 3, 5, 7, 11, 13, 17, 19};
     acda::uq::WeightedPoints set;
     set.points.resize(joint.dimension(), points_);
@@ -74,14 +75,12 @@ class GpsLeadController final : public acda::control::AntennaController {
 int main() {
   using namespace acda;
   solvers::register_solvers();  // Ceres, NLopt, Newton by name: the learned controllers use them
-  uq::backend_registry().add("halton", "equal-weight Halton points through the quantiles; size: points",
-                             [](const uq::BackendRequest& request) {
-                               return std::make_shared<HaltonBackend>(request.size);
-                             });
-  studies::controller_registry().add("gps-lead", "the antenna on the remote's GPS fix extrapolated a step",
-                                     [](const studies::ControllerRequest&) {
-                                       return std::make_unique<GpsLeadController>();
-                                     });
+  uq::backend_registry().add(
+      "halton", "equal-weight Halton points through the quantiles; size: points",
+      [](const uq::BackendRequest& request) { return std::make_shared<HaltonBackend>(request.size); });
+  studies::controller_registry().add(
+      "gps-lead", "the antenna on the remote's GPS fix extrapolated a step",
+      [](const studies::ControllerRequest&) { return std::make_unique<GpsLeadController>(); });
 
   // The library's backend comparison with the Halton backend added after its own sweeps.
   studies::BackendComparisonSpec spec;
@@ -96,7 +95,8 @@ int main() {
       continue;
     for (const uq::ComparisonRow& row : mapping.rows)
       std::printf("backend %s: %ld evaluations, error %.3e (%d replicates, sd %.1e)\n", row.backend.c_str(),
-                  static_cast<long>(row.evaluations), row.absolute_error, row.replicates, row.absolute_error_std);
+                  static_cast<long>(row.evaluations), row.absolute_error, row.replicates,
+                  row.absolute_error_std);
   }
 
   // Table II with the new controller beside two of the library's.

@@ -10,8 +10,8 @@
 #include <string>
 #include <string_view>
 
-#include "acda/solvers/register.hpp"
 #include "acda/error.hpp"
+#include "acda/solvers/register.hpp"
 #include "config_file.hpp"
 
 namespace {

@@ -21,8 +21,8 @@ TEST(ControlPresets, TheRecommendedPresetIsTheDefault) {
 TEST(ControlPresets, ThePapersPresetIsItsMethodAsPrinted) {
   const ControlSettings paper = control_preset(ControlPreset::kPaper);
   EXPECT_EQ(paper.preset, ControlPreset::kPaper);
-  EXPECT_EQ(paper.fitter, "newton");                                       // three samples (III-A2)
-  EXPECT_EQ(paper.window_policy, control::WindowPolicy::kHeld);            // eq. (25), u held
+  EXPECT_EQ(paper.fitter, "newton");                                         // three samples (III-A2)
+  EXPECT_EQ(paper.window_policy, control::WindowPolicy::kHeld);              // eq. (25), u held
   EXPECT_EQ(paper.covariance_mixing, estimation::CovarianceMixing::kPaper);  // eq. (24)
   EXPECT_EQ(paper.branch_weighting, estimation::BranchWeighting::kPrior);    // Theorem 1
   EXPECT_EQ(paper.control_phase_fit, ControlPhaseFit::kFrozen);

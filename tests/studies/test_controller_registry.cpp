@@ -36,16 +36,15 @@ TEST(ControllerRegistry, AnUnknownOrRepeatedNameIsRefused) {
         << error.what();
   }
   EXPECT_THROW(controller_arms({"oracle", "oracle"}, ControlSettings{}), InvalidArgument);
-  EXPECT_THROW(controller_registry().add("oracle", "again", [](const ControllerRequest&) {
-    return std::make_unique<WorldHoldController>();
-  }),
+  EXPECT_THROW(controller_registry().add(
+                   "oracle", "again",
+                   [](const ControllerRequest&) { return std::make_unique<WorldHoldController>(); }),
                InvalidArgument);
 }
 
 TEST(ControllerRegistry, AUsersControllerRunsInTableTwoBesideTheLibrarys) {
-  controller_registry().add("world-hold", "the antenna held on its world heading", [](const ControllerRequest&) {
-    return std::make_unique<WorldHoldController>();
-  });
+  controller_registry().add("world-hold", "the antenna held on its world heading",
+                            [](const ControllerRequest&) { return std::make_unique<WorldHoldController>(); });
   Table2Spec spec;
   spec.controllers = {"oracle", "world-hold", "gps-alignment"};
   spec.realizations = 3;

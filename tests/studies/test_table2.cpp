@@ -1,6 +1,6 @@
-// Table II on our defaults over 50 realisations, through the library with the registered solvers (Ceres fitter,
-// NLopt LN_BOBYQA, MPCM 3x3, the particle filter after learning): the oracle is the upper limit on every
-// seed; the learned controllers against GPS alignment.
+// Table II on our defaults over 50 realisations, through the library with the registered solvers (Ceres
+// fitter, NLopt LN_BOBYQA, MPCM 3x3, the particle filter after learning): the oracle is the upper limit on
+// every seed; the learned controllers against GPS alignment.
 #include <gtest/gtest.h>
 
 #include <iostream>

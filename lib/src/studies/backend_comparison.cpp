@@ -79,8 +79,9 @@ bool depends_on_seed(const BackendChoice& choice, const uq::JointDistribution& j
 /// The row of one backend: one run, or for a backend that depends on its seed the mean error, time and
 /// evaluations over s.replicates runs with seeds s.seed, s.seed + 1, ..., and the errors' sample deviation.
 template <class Mapping>
-uq::ComparisonRow compare_choice(const Mapping& g, const uq::JointDistribution& joint, const BackendChoice& choice,
-                                 const Eigen::VectorXd& reference, const BackendComparisonSpec& s) {
+uq::ComparisonRow compare_choice(const Mapping& g, const uq::JointDistribution& joint,
+                                 const BackendChoice& choice, const Eigen::VectorXd& reference,
+                                 const BackendComparisonSpec& s) {
   const auto run = [&](std::uint64_t seed) {
     const auto backend = uq::make_backend(choice.name, {choice.size, seed, joint.dimension()});
     return uq::compare_backend(g, joint, *backend, reference);

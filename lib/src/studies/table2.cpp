@@ -98,8 +98,8 @@ sim::ExperimentOptions experiment_options(const Table2Spec& spec) {
 sim::ExperimentResult run_table2(const sim::Scenario& scenario, const Table2Spec& spec,
                                  const sim::ExperimentProgress& progress) {
   spec.validate(scenario);
-  return sim::run_experiment(scenario, controller_arms(spec.controllers, spec.control), experiment_options(spec),
-                             progress);
+  return sim::run_experiment(scenario, controller_arms(spec.controllers, spec.control),
+                             experiment_options(spec), progress);
 }
 
 }  // namespace acda::studies

@@ -46,8 +46,7 @@ void check_backend_output(const PointSetBackend& backend, const JointDistributio
   // Rounding in a sum of n weights of either sign is at most about n eps sum |w| (and sum |w| >= 1).
   const double count = static_cast<double>(set.size());
   const double deviation = std::abs(sum - 1.0);
-  if (!(deviation <= 1e-12 * count) &&
-      !(deviation <= 1e-12 * count * set.weights.cwiseAbs().sum()))
+  if (!(deviation <= 1e-12 * count) && !(deviation <= 1e-12 * count * set.weights.cwiseAbs().sum()))
     refuse("weights summing to " + to_text(sum), "must return weights that sum to 1");
 }
 

@@ -23,15 +23,15 @@ struct BackendChoice {
 };
 
 struct BackendComparisonSpec {
-  std::string speed = "uniform:10,15";      ///< v of Table III (a uq::parse_distribution spec)
-  std::string curvature = "normal:0,0.01";  ///< kappa of Table III
-  int steps = 5;                            ///< N of the N-step prediction and of the look-ahead window
-  int mpcm_max_points = 10;                 ///< MPCM 1x1 .. nxn, [1, 40]
-  int monte_carlo_max_exponent = 6;         ///< Monte Carlo 10 .. 10^k, [1, 8]
-  int sobol_max_exponent = 16;              ///< Sobol 2^4 .. 2^k, [4, 24]
-  int smolyak_max_level = 8;                ///< [1, 20]
-  std::uint64_t seed = 1;                   ///< of the random backends' first replicate
-  int replicates = 1;                       ///< runs of each random backend, [1, 1000]
+  std::string speed = "uniform:10,15";        ///< v of Table III (a uq::parse_distribution spec)
+  std::string curvature = "normal:0,0.01";    ///< kappa of Table III
+  int steps = 5;                              ///< N of the N-step prediction and of the look-ahead window
+  int mpcm_max_points = 10;                   ///< MPCM 1x1 .. nxn, [1, 40]
+  int monte_carlo_max_exponent = 6;           ///< Monte Carlo 10 .. 10^k, [1, 8]
+  int sobol_max_exponent = 16;                ///< Sobol 2^4 .. 2^k, [4, 24]
+  int smolyak_max_level = 8;                  ///< [1, 20]
+  std::uint64_t seed = 1;                     ///< of the random backends' first replicate
+  int replicates = 1;                         ///< runs of each random backend, [1, 1000]
   std::vector<BackendChoice> extra_backends;  ///< after the library's sweeps, in this order
   /// Throws InvalidArgument naming the field (an unknown backend: "extra_backends[i].name").
   void validate() const;

@@ -68,7 +68,7 @@ template <>
 struct acda::ChoiceNames<acda::studies::ControlPreset> {
   using Preset = acda::studies::ControlPreset;
   static constexpr std::pair<Preset, std::string_view> entries[] = {{Preset::kRecommended, "recommended"},
-                                                                   {Preset::kPaper, "paper"}};
+                                                                    {Preset::kPaper, "paper"}};
 };
 
 namespace acda::studies {

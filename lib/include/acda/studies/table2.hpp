@@ -26,7 +26,8 @@ struct ControllerRequest {
   const ControlSettings& settings;
 };
 
-using ControllerFactory = std::function<std::unique_ptr<control::AntennaController>(const ControllerRequest&)>;
+using ControllerFactory =
+    std::function<std::unique_ptr<control::AntennaController>(const ControllerRequest&)>;
 using ControllerRegistry = Registry<ControllerFactory>;
 
 /// The one registry of antenna controllers, with the library's own registered. A learned controller needs
@@ -37,7 +38,7 @@ ControllerRegistry& controller_registry();
 const std::vector<std::string>& table2_controllers();
 
 struct Table2Spec {
-  ControlSettings control;                              ///< the learned controllers' settings
+  ControlSettings control;                                      ///< the learned controllers' settings
   std::vector<std::string> controllers = table2_controllers();  ///< registered names, one row each, in order
   std::uint64_t first_seed = 1;
   int realizations = 10;  ///< R, >= 1 (the paper: 10)

@@ -15,9 +15,9 @@ namespace acda::uq {
 struct ComparisonRow {
   std::string backend;
   Eigen::Index evaluations = 0;
-  double absolute_error = 0.0;  ///< max over outputs of |mean - reference| (over replicates: their mean)
-  double seconds = 0.0;         ///< generate + evaluate, averaged over repetitions
-  int replicates = 1;           ///< independent runs of a random backend (different seeds)
+  double absolute_error = 0.0;      ///< max over outputs of |mean - reference| (over replicates: their mean)
+  double seconds = 0.0;             ///< generate + evaluate, averaged over repetitions
+  int replicates = 1;               ///< independent runs of a random backend (different seeds)
   double absolute_error_std = 0.0;  ///< the sample deviation of the replicates' errors (0 for one)
 };
 
