@@ -45,8 +45,10 @@ foreach(dir ${ACDA_TEST_DIRS})
   if(folder STREQUAL "hardening" AND TARGET acda_solvers_newton)
     target_link_libraries(test_${folder} PRIVATE acda_solvers_newton)  # a real fitter behind the controller
   endif()
-  if(folder STREQUAL "studies")
-    target_link_libraries(test_${folder} PRIVATE acda_solvers)  # the studies name their solvers
+  if(folder STREQUAL "studies" OR folder STREQUAL "apps")
+    # The studies name their solvers: every test sees the back-ends registered, as the acda executable does.
+    target_sources(test_${folder} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/registered_solvers.cpp)
+    target_link_libraries(test_${folder} PRIVATE acda_solvers)
   endif()
   if(folder STREQUAL "apps")
     target_compile_definitions(test_${folder} PRIVATE ACDA_EXECUTABLE="$<TARGET_FILE:acda>"

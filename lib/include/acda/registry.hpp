@@ -8,6 +8,7 @@
 // Thread-safe: registrations and look-ups may come from any thread. A factory is copied out under the lock
 // and called outside it.
 #include <algorithm>
+#include <functional>
 #include <mutex>
 #include <shared_mutex>
 #include <string>
@@ -29,8 +30,13 @@ class Registry {
     bool available() const { return unavailable_reason.empty(); }
   };
 
-  /// `kind`: what the registry holds, as a user reads it ("uncertainty backend").
-  explicit Registry(std::string kind) : kind_(std::move(kind)) {}
+  /// `kind`: what the registry holds, as a user reads it ("uncertainty backend"); `fill`, when given, adds
+  /// the library's own components.
+  explicit Registry(std::string kind, const std::function<void(Registry&)>& fill = {})
+      : kind_(std::move(kind)) {
+    if (fill)
+      fill(*this);
+  }
   Registry(const Registry&) = delete;
   Registry& operator=(const Registry&) = delete;
 

@@ -20,9 +20,7 @@ void register_baselines(OptimizerRegistry& registry) {
 }  // namespace
 
 OptimizerRegistry& optimizer_registry() {
-  static OptimizerRegistry registry("policy optimizer");
-  static const bool filled = (register_baselines(registry), true);
-  (void)filled;
+  static OptimizerRegistry registry("policy optimizer", register_baselines);
   return registry;
 }
 

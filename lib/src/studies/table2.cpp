@@ -46,9 +46,7 @@ void register_builtin_controllers(ControllerRegistry& registry) {
 }  // namespace
 
 ControllerRegistry& controller_registry() {
-  static ControllerRegistry registry("antenna controller");
-  static const bool filled = (register_builtin_controllers(registry), true);
-  (void)filled;
+  static ControllerRegistry registry("antenna controller", register_builtin_controllers);
   return registry;
 }
 

@@ -53,9 +53,7 @@ void register_builtin_backends(BackendRegistry& registry) {
 }  // namespace
 
 BackendRegistry& backend_registry() {
-  static BackendRegistry registry("uncertainty backend");
-  static const bool filled = (register_builtin_backends(registry), true);
-  (void)filled;
+  static BackendRegistry registry("uncertainty backend", register_builtin_backends);
   return registry;
 }
 
