@@ -52,9 +52,17 @@ void run_remote(benchmark::State& state, RemoteEstimator& estimator, bool gps, b
   }
 }
 
+/// The paper's MPCM-UKF (eq. 24, prior weights), as these benchmarks have always measured it.
+SwitchingEstimatorOptions paper_switching_options() {
+  SwitchingEstimatorOptions options;
+  options.covariance_mixing = acda::estimation::CovarianceMixing::kPaper;
+  options.branch_weighting = acda::estimation::BranchWeighting::kPrior;
+  return options;
+}
+
 /// range(0) as above.
 void BM_SwitchingStepMpcm3x3Gps(benchmark::State& state) {
-  SwitchingEstimatorOptions options;
+  SwitchingEstimatorOptions options = paper_switching_options();
   options.ukf.angle_mean = state.range(0) == 0 ? AngleMean::kCircular : AngleMean::kTangent;
   RandomSwitchingEstimator estimator(options);
   run_remote(state, estimator, true, false);
@@ -62,7 +70,7 @@ void BM_SwitchingStepMpcm3x3Gps(benchmark::State& state) {
 BENCHMARK(BM_SwitchingStepMpcm3x3Gps)->Arg(0)->Arg(1);
 
 void BM_SwitchingStepMpcm3x3Fused(benchmark::State& state) {
-  RandomSwitchingEstimator estimator;
+  RandomSwitchingEstimator estimator(paper_switching_options());
   run_remote(state, estimator, true, true);
 }
 BENCHMARK(BM_SwitchingStepMpcm3x3Fused);

@@ -4,9 +4,10 @@
 # Each module is its own library (acda_<module>), linked only to the modules below it, so the one-way
 # arrows of ARCHITECTURE.md (studies -> sim -> control -> {estimation, learning} -> {uq, model}) are enforced by the
 # linker: a module that calls upwards does not link. acda::core is all of them together.
-set(ACDA_MODULES model uq estimation learning control sim studies)
-set(ACDA_DEPS_model)
+set(ACDA_MODULES uq model estimation learning control sim studies)
+# model builds its maneuver pdfs on uq's distributions; uq is generic and knows nothing of model.
 set(ACDA_DEPS_uq)
+set(ACDA_DEPS_model acda_uq)
 set(ACDA_DEPS_estimation acda_model acda_uq)
 set(ACDA_DEPS_learning acda_model acda_uq)
 set(ACDA_DEPS_control acda_estimation acda_learning acda_model acda_uq)

@@ -34,7 +34,7 @@ std::optional<double> paper_error_m(const sim::EstimationRowKey& key) {
                                                           : "fusion");
   if (key.estimator == "raw gps")
     return published("I", "raw", "gps");
-  if (key.estimator == "local ukf" && key.mode == MeasurementMode::kGps)
+  if (key.estimator == sim::kLocalFilterLabel && key.mode == MeasurementMode::kGps)
     return published("I", "e1", "local");
   return std::nullopt;
 }
@@ -52,7 +52,7 @@ std::string estimates_csv(const sim::EstimationStudyResult& result) {
   out << "seed,step,time_s,estimator,mode,x_m,y_m,heading_rad,true_x_m,true_y_m,true_heading_rad,error_m\n";
   const auto& rows = sim::estimation_rows();
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const int uav = rows[i].estimator == "local ukf" ? 0 : 1;
+    const int uav = rows[i].estimator == sim::kLocalFilterLabel ? 0 : 1;
     for (std::size_t k = 0; k < result.traced.steps.size(); ++k) {
       const model::UavState& estimate = result.traced_estimates[i][k];
       const model::UavState& truth = result.traced.steps[k].true_state[static_cast<std::size_t>(uav)];

@@ -9,6 +9,7 @@
 
 #include "acda/control/optimizer_registry.hpp"
 #include "acda/learning/fitter_registry.hpp"
+#include "acda/sim/estimation_study.hpp"
 #include "acda/studies/table2.hpp"
 #include "acda/uq/backend_registry.hpp"
 #include "commands.hpp"
@@ -52,6 +53,10 @@ const std::vector<ListedKind>& listed_kinds() {
        [](std::ostream& out) {
          print_registry(out, control::optimizer_registry(), "control.optimizer; acda compare-solvers");
        }},
+      {"estimators",
+       [](std::ostream& out) {
+         print_registry(out, sim::remote_estimator_registry(), "Table I: acda estimate");
+       }},
       {"controllers",
        [](std::ostream& out) {
          print_registry(out, studies::controller_registry(), "Table II: acda control");
@@ -67,7 +72,7 @@ void add_list_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "list",
       "List every registered component by kind (uncertainty backends, environment fitters, policy "
-      "optimizers, antenna controllers), one line each: the names a config file or a study can use");
+      "optimizers, remote estimators, antenna controllers), one line each: the names a config file or a study can use");
   std::vector<std::string> names;
   for (const ListedKind& listed : listed_kinds())
     names.push_back(listed.name);

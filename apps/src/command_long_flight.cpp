@@ -148,7 +148,7 @@ void run_long_flight(const LongFlightCommandOptions& options) {
 std::vector<std::string> remote_estimator_labels() {
   std::vector<std::string> labels;
   for (const sim::EstimationRowKey& key : sim::estimation_rows())
-    if (key.estimator != "local ukf" &&
+    if (key.estimator != sim::kLocalFilterLabel &&
         std::find(labels.begin(), labels.end(), key.estimator) == labels.end())
       labels.push_back(key.estimator);
   return labels;

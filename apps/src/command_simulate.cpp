@@ -7,6 +7,7 @@
 #include <string>
 
 #include "acda/control/antenna_controller.hpp"
+#include "acda/studies/table2.hpp"
 #include "acda/sim/simulator.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
@@ -24,19 +25,13 @@ struct SimulateOptions {
   std::string out_dir = "out/simulate";
 };
 
-std::unique_ptr<control::AntennaController> make_controller(const std::string& name,
-                                                            const sim::UavConfig& uav) {
-  if (name == "hold")
-    return std::make_unique<control::HoldHeadingController>();
-  return std::make_unique<control::OracleController>(uav.antenna.environment_shift_rad);
-}
-
 void run_simulate(const SimulateOptions& options) {
   const Config config = load_config_or_defaults(options.config_file);
+  const studies::ControllerFactory make = studies::controller_registry().factory("--controller", options.controller);
   std::array<std::unique_ptr<control::AntennaController>, sim::kUavCount> controllers;
   std::array<control::AntennaController*, sim::kUavCount> driving{};
   for (std::size_t uav = 0; uav < sim::kUavCount; ++uav) {
-    controllers[uav] = make_controller(options.controller, config.scenario.uavs[uav]);
+    controllers[uav] = make({config.scenario, static_cast<int>(uav), config.control});
     driving[uav] = controllers[uav].get();
   }
   const sim::Realization realization = sim::simulate(config.scenario, options.seed, driving);
@@ -64,9 +59,9 @@ void add_simulate_command(CLI::App& app) {
   command
       ->add_option(
           "--controller", options->controller,
-          "Antenna controller of both UAVs: oracle (points at the true optimal heading gamma) or hold "
-          "(motor at rest, the antenna turns with its UAV)")
-      ->check(CLI::IsMember({"oracle", "hold"}))
+          "Antenna controller of both UAVs, by its registered name (`acda list controllers`): oracle (points "
+          "at the true optimal heading gamma), hold (motor at rest, the antenna turns with its UAV), "
+          "gps-alignment, learned-rssi, learned-fused (with the config's [control] settings)")
       ->capture_default_str();
   command->add_option("--out", options->out_dir, "Output directory (created if missing)")
       ->type_name("DIR")

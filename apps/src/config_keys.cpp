@@ -30,6 +30,14 @@ void add_uav_keys(std::vector<ConfigKey>& keys, int uav) {
       [](sim::UavConfig& u) { return &u.mobility.curvature_mean_per_m; });
   add("mobility.curvature_std_per_m", "1/m: standard deviation of the Gaussian curvature pdf (eq. 3)",
       [](sim::UavConfig& u) { return &u.mobility.curvature_std_per_m; });
+  add("mobility.speed_pdf",
+      "any other pdf of a new maneuver's speed (m/s): uniform:LO,HI, beta:A,B,LO,HI, truncated_normal:MU,SIGMA,LO,HI, "
+      "...; \"\": U[speed_min_mps, speed_max_mps]",
+      [](sim::UavConfig& u) { return &u.mobility.speed_pdf; });
+  add("mobility.curvature_pdf",
+      "any other pdf of a new maneuver's curvature (1/m), as speed_pdf; \"\": N(curvature_mean_per_m, "
+      "curvature_std_per_m^2)",
+      [](sim::UavConfig& u) { return &u.mobility.curvature_pdf; });
   add("mobility.switch_rate_per_s",
       "1/s: maneuver switching rate lambda (eq. 1); mean maneuver duration 1/lambda",
       [](sim::UavConfig& u) { return &u.mobility.switch_rate_per_s; });

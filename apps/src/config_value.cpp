@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "acda/error.hpp"
+#include "acda/uq/distributions.hpp"
 #include "output_number.hpp"
 
 namespace acda::app {
@@ -80,6 +81,17 @@ void read_into(const toml::node& node, const std::string& key, const ChoiceField
   if (!value)
     throw InvalidArgument(key, toml_text(node), "must be a string, one of " + joined_names(field.names()));
   field.set(key, *value);
+}
+
+void read_into(const toml::node& node, const std::string& key, DistributionPointer* field) {
+  const std::optional<std::string> value = node.value_exact<std::string>();
+  if (!value)
+    throw InvalidArgument(key, toml_text(node), "must be a string: a distribution such as \"beta:2,5,10,15\", or \"\"");
+  *field = value->empty() ? nullptr : uq::parse_distribution(key, *value);
+}
+
+void write_from(toml::table& table, const std::string& leaf, const DistributionPointer* field) {
+  table.insert_or_assign(leaf, *field ? (*field)->describe() : std::string());
 }
 
 void write_from(toml::table& table, const std::string& leaf, const ChoiceField& field) {

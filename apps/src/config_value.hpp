@@ -2,6 +2,7 @@
 // The kinds of value a config key can hold, and how each is read from TOML and written back.
 // A new kind of value: add an alternative to ConfigField and its branch in config_value.cpp.
 #include <functional>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -42,8 +43,10 @@ class ChoiceField {
 ///   std::vector<TimeWindow>*   [[begin_s, end_s], ...]
 ///   std::string*               a TOML string (the name of a registered component: a solver, a backend)
 ///   ChoiceField                a TOML string, one of a typed choice's names (a form, a policy)
-using ConfigField =
-    std::variant<double*, int*, model::UavState*, std::vector<model::TimeWindow>*, std::string*, ChoiceField>;
+///   DistributionPointer*       a TOML string, a uq::parse_distribution spec ("beta:2,5,10,15"); "": none
+using DistributionPointer = std::shared_ptr<const uq::Distribution>;
+using ConfigField = std::variant<double*, int*, model::UavState*, std::vector<model::TimeWindow>*, std::string*,
+                                 ChoiceField, DistributionPointer*>;
 
 /// Reads `node` into `field`. Throws acda::InvalidArgument(key, the node as TOML text, the expected kind)
 /// when the node has the wrong type or shape; ranges are checked later, by the structs' validate().

@@ -2,9 +2,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <vector>
 #include <sstream>
 
+#include "acda/control/antenna_controller.hpp"
+#include "acda/sim/simulator.hpp"
 #include "acda_process.hpp"
 #include "config_equality.hpp"
 #include "config_error.hpp"
@@ -71,7 +75,11 @@ std::string other_value_text(const ConfigKey& key) {
                                                              {"control.environment_parameters", "\"true\""},
                                                              {"control.window_policy", "\"held\""},
                                                              {"control.remote_antenna", "\"optimum\""},
-                                                             {"control.preset", "\"paper\""}};
+                                                             {"control.preset", "\"paper\""},
+                                                             {"uav1.mobility.speed_pdf", "\"beta:2,5,10,15\""},
+                                                             {"uav2.mobility.speed_pdf", "\"beta:2,5,10,15\""},
+                                                             {"uav1.mobility.curvature_pdf", "\"normal:0,0.02\""},
+                                                             {"uav2.mobility.curvature_pdf", "\"normal:0,0.02\""}};
   if (const auto found = special.find(key.name); found != special.end())
     return found->second;
   Config config;
@@ -118,6 +126,29 @@ TEST(ConfigFile, ThePresetIsWhatTheOtherControlKeysStartFromWhereverItStands) {
   }
   EXPECT_EQ(parse_config("", "none.toml").control.preset, studies::ControlPreset::kRecommended);
   EXPECT_THROW(parse_config("[control]\npreset = \"ours\"", "bad.toml"), ConfigFileError);
+}
+
+TEST(ConfigFile, ABetaSpeedPdfOfTheRemoteFlowsToTheSimulatorsDraws) {
+  const Config config = parse_config("[uav2.mobility]\nspeed_pdf = \"beta:2,5,10,15\"", "beta.toml");
+  ASSERT_NE(config.scenario.uavs[1].mobility.speed_pdf, nullptr);
+  EXPECT_EQ(config.scenario.uavs[1].mobility.speed_pdf->describe(), "beta:2,5,10,15");
+  EXPECT_EQ(config.scenario.uavs[0].mobility.speed_pdf, nullptr);  // UAV 1 keeps U[10, 15]
+  // The remote's maneuvers over many flights (each flight's first maneuver and every change): their speeds'
+  // mean is the beta's, 10 + 5 * 2/7 m/s, within 5 standard errors (sd 0.80 m/s), not U[10, 15]'s 12.5.
+  control::HoldHeadingController hold[2];
+  std::vector<double> speeds;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const sim::Realization flight = sim::simulate(config.scenario, seed, {&hold[0], &hold[1]});
+    for (std::size_t k = 0; k < flight.steps.size(); ++k)
+      if (k == 0 || flight.steps[k].maneuver[1].speed_mps != flight.steps[k - 1].maneuver[1].speed_mps)
+        speeds.push_back(flight.steps[k].maneuver[1].speed_mps);
+  }
+  double mean = 0.0;
+  for (const double v : speeds)
+    mean += v / static_cast<double>(speeds.size());
+  const double sd = std::sqrt(25.0 * 10.0 / (49.0 * 8.0));
+  EXPECT_NEAR(mean, 10.0 + 10.0 / 7.0, 5.0 * sd / std::sqrt(static_cast<double>(speeds.size())));
+  EXPECT_GT(speeds.size(), 500u);
 }
 
 TEST(ConfigFile, PrintedDefaultsLoadBackToTheSameScenario) {

@@ -1,4 +1,6 @@
 // `acda simulate` end to end: the built binary, run in a temporary directory.
+#include <filesystem>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -133,6 +135,17 @@ TEST(SimulateCommand, GpsCellsAreEmptyInsideADeniedWindow) {
   EXPECT_EQ(summary["gps_available_steps"]["uav1"], 35);
   EXPECT_EQ(summary["config_file"], "denied.toml");
   EXPECT_EQ(summary["parameters"]["uav1"]["gps"]["denied_windows"], nlohmann::json::parse("[[10.0, 20.0]]"));
+}
+
+TEST(SimulateCommand, AnyRegisteredControllerFliesAndAnUnknownOneIsRefusedWithTheNames) {
+  AcdaSandbox sandbox;
+  const AcdaResult aligned = sandbox.run("simulate --controller gps-alignment");
+  ASSERT_EQ(aligned.exit_status, 0) << aligned.err;
+  EXPECT_THAT(aligned.out, HasSubstr("controller gps-alignment"));
+  const AcdaResult unknown = sandbox.run("simulate --controller pursuit --out bad");
+  EXPECT_EQ(unknown.exit_status, 2);
+  EXPECT_THAT(unknown.err, HasSubstr("--controller = \"pursuit\": must be one of oracle, learned-rssi"));
+  EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "bad"));
 }
 
 TEST(SimulateCommand, HelpExplainsEveryOption) {

@@ -80,7 +80,9 @@ const Table& table_one() {
     Table t;
     auto& errors = t.errors;
     auto& relative = t.relative;
-    SwitchingEstimatorOptions paper;
+    SwitchingEstimatorOptions paper;  // eq. (24) and prior weights, as printed
+    paper.covariance_mixing = CovarianceMixing::kPaper;
+    paper.branch_weighting = BranchWeighting::kPrior;
     paper.rssi = testing::default_rssi_model();
     SwitchingEstimatorOptions matched = paper;
     matched.covariance_mixing = CovarianceMixing::kMomentMatched;

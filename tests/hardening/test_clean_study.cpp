@@ -28,7 +28,7 @@ TEST(CleanStudy, NoConsistentEstimatorGatesACorrectMeasurement) {
   for (int r = 0; r < defaults.realizations; ++r) {
     const Flight flight = make_flight(defaults.first_seed + static_cast<std::uint64_t>(r), duration_s);
     for (const sim::EstimationRowKey& row : sim::estimation_rows()) {
-      if (row.estimator == "local ukf")
+      if (row.estimator == sim::kLocalFilterLabel)
         continue;  // the local filter sees its own GPS only: no remote measurement to gate
       const EstimatorRun clean = run_estimator(flight, row.estimator, row.mode);
       const std::string name = row.estimator + " " + sim::mode_label(row);

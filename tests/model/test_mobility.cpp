@@ -1,12 +1,15 @@
 #include "acda/model/mobility.hpp"
 
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "../support/rejected_field.hpp"
 #include "acda/error.hpp"
 #include "acda/model/angles.hpp"
+#include "acda/uq/distributions.hpp"
 
 namespace acda::model {
 namespace {
@@ -171,6 +174,76 @@ TEST(MobilityModel, RejectsBadValuesNamingTheField) {
   model = MobilityModel{};
   model.switch_rate_per_s = -0.1;
   EXPECT_THROW(model.validate(""), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace acda::model
+
+namespace acda::model {
+namespace {
+
+// A beta speed pdf on [10, 15] m/s (a = 2, b = 5: mean 10 + 5 * 2/7, variance 25 * 10 / (49 * 8)).
+std::shared_ptr<const uq::Distribution> beta_speed() {
+  return std::make_shared<uq::Beta>(2.0, 5.0, 10.0, 15.0);
+}
+
+TEST(MobilitySeam, WithoutItsOwnPdfsAModelIsTheUniformAndNormalOfItsFields) {
+  const MobilityModel model;
+  const uq::JointDistribution pdf = model.maneuver_distribution();
+  EXPECT_EQ(pdf.marginal(0).describe(), "uniform:10,15");
+  EXPECT_EQ(pdf.marginal(1).describe(), "normal:0,0.01");
+  EXPECT_EQ(model.mean_speed_mps(), 12.5);
+  EXPECT_DOUBLE_EQ(model.speed_variance(), 25.0 / 12.0);
+  EXPECT_EQ(model.curvature_spread_per_m(), 0.01);
+}
+
+TEST(MobilitySeam, ABetaSpeedPdfIsWhatEveryDrawComesFrom) {
+  MobilityModel model;
+  model.speed_pdf = beta_speed();
+  const double mean = 10.0 + 5.0 * 2.0 / 7.0, variance = 25.0 * 10.0 / (49.0 * 8.0);
+  EXPECT_DOUBLE_EQ(model.mean_speed_mps(), mean);
+  EXPECT_NEAR(model.speed_variance(), variance, 1e-12);
+  EXPECT_EQ(model.maneuver_distribution().marginal(0).describe(), "beta:2,5,10,15");
+  // Sample moments of the speeds of many drawn maneuvers, within 5 standard errors (the variance's from the
+  // sample's fourth central moment): the draws come from the beta, not from U[10, 15] (mean 12.5).
+  Rng rng = make_stream(7, 0);
+  const int n = 40000;
+  std::vector<double> speeds;
+  for (int i = 0; i < n; ++i) {
+    const Maneuver m = draw_maneuver(model, rng);
+    ASSERT_GE(m.speed_mps, 10.0);
+    ASSERT_LE(m.speed_mps, 15.0);
+    speeds.push_back(m.speed_mps);
+  }
+  double sample_mean = 0.0;
+  for (const double v : speeds)
+    sample_mean += v / n;
+  double m2 = 0.0, m4 = 0.0;
+  for (const double v : speeds) {
+    m2 += (v - sample_mean) * (v - sample_mean) / n;
+    m4 += std::pow(v - sample_mean, 4) / n;
+  }
+  EXPECT_NEAR(sample_mean, mean, 5.0 * std::sqrt(variance / n));
+  EXPECT_NEAR(m2, variance, 5.0 * std::sqrt((m4 - m2 * m2) / n));
+}
+
+TEST(MobilitySeam, AScheduleDrawsItsManeuversFromTheModelsPdfs) {
+  MobilityModel model;
+  model.speed_pdf = std::make_shared<uq::Uniform>(20.0, 20.5);
+  Rng rng = make_stream(3, 0);
+  const ManeuverSchedule schedule = sample_maneuver_schedule(model, 200, 1.0, rng);
+  for (const Maneuver& m : schedule.maneuvers) {
+    EXPECT_GE(m.speed_mps, 20.0);
+    EXPECT_LE(m.speed_mps, 20.5);
+  }
+}
+
+TEST(MobilitySeam, ASpeedPdfReachingBelowZeroIsRefused) {
+  MobilityModel model;
+  model.speed_pdf = std::make_shared<uq::Normal>(12.0, 2.0);
+  EXPECT_THROW(model.validate("uav2.mobility."), InvalidArgument);
+  model.speed_pdf = beta_speed();
+  EXPECT_NO_THROW(model.validate("uav2.mobility."));
 }
 
 }  // namespace

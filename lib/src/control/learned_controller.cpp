@@ -40,13 +40,6 @@ estimation::RssiModel estimator_rssi_model(const learning::RssiModel& model,
 
 }  // namespace
 
-estimation::SwitchingEstimatorOptions LearnedControllerOptions::default_remote_estimator() {
-  estimation::SwitchingEstimatorOptions options;
-  options.covariance_mixing = estimation::CovarianceMixing::kMomentMatched;
-  options.branch_weighting = estimation::BranchWeighting::kPosterior;
-  return options;
-}
-
 void LearnedControllerOptions::validate(const std::string& prefix) const {
   require_non_negative(prefix + "learning_duration_s", learning_duration_s);
   if (!(probe_amplitude_rad >= 0.0 && probe_amplitude_rad < 0.5 * model::kPi))
@@ -140,8 +133,7 @@ bool LearnedController::initialize(const std::optional<Eigen::Vector2d>& own_gps
       model::UavState(own_gps->x(), own_gps->y(), own_heading),
       Eigen::Vector3d(gps_var, gps_var, heading_variance(first_fix_->own_m, *own_gps)).asDiagonal());
   const model::MobilityModel& remote = options_.remote_estimator.mobility;
-  const double turn_std =
-      0.5 * (remote.speed_min_mps + remote.speed_max_mps) * remote.curvature_std_per_m * dt;
+  const double turn_std = remote.mean_speed_mps() * remote.curvature_spread_per_m() * dt;
   remote_->initialize(
       model::UavState(remote_gps->x(), remote_gps->y(),
                       model::optimal_antenna_heading(first_fix_->remote_m, *remote_gps, 0.0)),
@@ -352,7 +344,7 @@ double LearnedController::search_command(const ControllerInput& input) {
   const double spread =
       std::sqrt(std::max(covariance.selfadjointView<Eigen::Lower>().eigenvalues().maxCoeff(), 0.0));
   const SearchCommand search = search_.step(input.step, tracking_estimator().state().head<2>(), spread,
-                                            options_.remote_estimator.mobility.speed_max_mps, input.step_s,
+                                            options_.remote_estimator.mobility.speed_support().upper, input.step_s,
                                             input.antenna_heading_rad, input.rssi_measured_dbm);
   if (search.strongest_heading_rad) {
     ++totals_.searches;

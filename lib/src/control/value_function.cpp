@@ -32,7 +32,7 @@ LookAheadValueFunction::LookAheadValueFunction(ValueFunctionOptions options, lea
   options_.validate("value_function.", remote_mobility_);
   model_.validate("value_function.model.");
   const auto backend = estimation::maneuver_backend_or_default(options_.backend);
-  new_maneuvers_ = backend->generate(estimation::new_maneuver_distribution(remote_mobility_));
+  new_maneuvers_ = backend->generate(remote_mobility_.maneuver_distribution());
   point_set_name_ = backend->name();
   switch_probability_ =
       remote_mobility_.switch_probability(options_.window.step_s, options_.switch_probability);

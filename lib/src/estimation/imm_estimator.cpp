@@ -106,10 +106,10 @@ ImmEstimator::ImmEstimator(const ImmOptions& options)
 
 void ImmEstimator::initialize(const model::UavState& mean, const Eigen::Matrix3d& covariance) {
   const model::MobilityModel& m = options_.mobility;
-  const double speed = 0.5 * (m.speed_min_mps + m.speed_max_mps);
-  const double speed_variance = std::pow(m.speed_max_mps - m.speed_min_mps, 2) / 12.0;
-  const double turn_rate = speed * m.curvature_mean_per_m;
-  const double turn_rate_variance = std::pow(speed * m.curvature_std_per_m, 2) + 1e-6;
+  const double speed = m.mean_speed_mps();
+  const double speed_variance = m.speed_variance();
+  const double turn_rate = speed * m.mean_curvature_per_m();
+  const double turn_rate_variance = std::pow(speed * m.curvature_spread_per_m(), 2) + 1e-6;
   Gaussian<5> start;
   start.mean << add<3>(mean, Vector<3>::Zero(), AngleComponents<3>::only(model::kStateHeading)), speed,
       turn_rate;

@@ -1,17 +1,9 @@
 #include "acda/estimation/maneuver_uncertainty.hpp"
 
 #include "acda/require.hpp"
-#include "acda/uq/distributions.hpp"
 #include "acda/uq/mpcm.hpp"
 
 namespace acda::estimation {
-
-uq::JointDistribution new_maneuver_distribution(const model::MobilityModel& mobility) {
-  return uq::JointDistribution(
-      {std::make_shared<uq::Uniform>(mobility.speed_min_mps, mobility.speed_max_mps),
-       std::make_shared<uq::Normal>(mobility.curvature_mean_per_m, mobility.curvature_std_per_m)},
-      {"speed_mps", "curvature_per_m"});
-}
 
 std::shared_ptr<const uq::PointSetBackend> maneuver_backend_or_default(
     const std::shared_ptr<const uq::PointSetBackend>& backend) {
@@ -25,11 +17,12 @@ std::shared_ptr<const uq::PointSetBackend> maneuver_backend_or_default(
 void validate_switching_model(const std::string& prefix, const model::MobilityModel& mobility, double step_s,
                               model::SwitchProbabilityForm form) {
   mobility.validate(prefix + "mobility.");
-  if (!(mobility.speed_min_mps < mobility.speed_max_mps))
+  if (!mobility.speed_pdf && !(mobility.speed_min_mps < mobility.speed_max_mps))
     throw InvalidArgument(
         prefix + "mobility.speed_min_mps", to_text(mobility.speed_min_mps),
         "must be < speed_max_mps (" + to_text(mobility.speed_max_mps) + ") for the new-maneuver pdf");
-  require_positive(prefix + "mobility.curvature_std_per_m", mobility.curvature_std_per_m);
+  if (!mobility.curvature_pdf)
+    require_positive(prefix + "mobility.curvature_std_per_m", mobility.curvature_std_per_m);
   require_positive(prefix + "step_s", step_s);
   if (mobility.switch_probability(step_s, form) > 1.0)
     throw InvalidArgument(prefix + "mobility.switch_rate_per_s", to_text(mobility.switch_rate_per_s),

@@ -52,7 +52,7 @@ RandomSwitchingEstimator::RandomSwitchingEstimator(const SwitchingEstimatorOptio
       ukf_(options.ukf, uav_state_angles()),
       process_noise_(options.process_noise.covariance()) {
   const auto backend = maneuver_backend_or_default(options_.backend);
-  new_maneuvers_ = backend->generate(new_maneuver_distribution(options_.mobility));  // Step 2, once
+  new_maneuvers_ = backend->generate(options_.mobility.maneuver_distribution());  // Step 2, once
   point_set_name_ = backend->name();
   switched_branches_.resize(static_cast<std::size_t>(new_maneuvers_.size()));
   switched_log_likelihood_ = Eigen::VectorXd::Zero(new_maneuvers_.size());
@@ -78,8 +78,7 @@ void RandomSwitchingEstimator::set_rssi_model(const RssiModel& rssi) {
 
 model::Maneuver RandomSwitchingEstimator::remark1_maneuver() const {
   if (!earlier_mean_) {  // no two estimates yet: the mean maneuver of the pdfs
-    const model::MobilityModel& m = options_.mobility;
-    return {0.5 * (m.speed_min_mps + m.speed_max_mps), m.curvature_mean_per_m};
+    return {options_.mobility.mean_speed_mps(), options_.mobility.mean_curvature_per_m()};
   }
   const Vector<3>& earlier = *earlier_mean_;
   const double speed = (estimate_.mean.head<2>() - earlier.head<2>()).norm() / options_.step_s;
@@ -89,10 +88,11 @@ model::Maneuver RandomSwitchingEstimator::remark1_maneuver() const {
   model::Maneuver maneuver{speed, speed > 0.0 ? turn_rate / speed : 0.0};
   if (options_.clamp_estimated_maneuver) {
     const model::MobilityModel& m = options_.mobility;
-    maneuver.speed_mps = std::clamp(maneuver.speed_mps, m.speed_min_mps, m.speed_max_mps);
+    const uq::Support speed = m.speed_support();
+    maneuver.speed_mps = std::clamp(maneuver.speed_mps, speed.lower, speed.upper);
     maneuver.curvature_per_m =
-        std::clamp(maneuver.curvature_per_m, m.curvature_mean_per_m - 4.0 * m.curvature_std_per_m,
-                   m.curvature_mean_per_m + 4.0 * m.curvature_std_per_m);
+        std::clamp(maneuver.curvature_per_m, m.mean_curvature_per_m() - 4.0 * m.curvature_spread_per_m(),
+                   m.mean_curvature_per_m() + 4.0 * m.curvature_spread_per_m());
   }
   return maneuver;
 }

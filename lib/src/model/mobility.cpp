@@ -8,6 +8,7 @@
 
 #include "acda/model/angles.hpp"
 #include "acda/require.hpp"
+#include "acda/uq/distributions.hpp"
 
 namespace acda::model {
 
@@ -51,15 +52,70 @@ void MobilityModel::validate(const std::string& prefix) const {
   require_finite(prefix + "curvature_mean_per_m", curvature_mean_per_m);
   require_non_negative(prefix + "curvature_std_per_m", curvature_std_per_m);
   require_non_negative(prefix + "switch_rate_per_s", switch_rate_per_s);
+  if (speed_pdf && !(speed_pdf->support().lower >= 0.0))
+    throw InvalidArgument(prefix + "speed_pdf", speed_pdf->describe(),
+                          "must have its support in [0, inf): a speed is not negative");
 }
 
+uq::JointDistribution MobilityModel::maneuver_distribution() const {
+  std::shared_ptr<const uq::Distribution> speed = speed_pdf, curvature = curvature_pdf;
+  if (!speed)
+    speed = std::make_shared<uq::Uniform>(speed_min_mps, speed_max_mps);
+  if (!curvature)
+    curvature = std::make_shared<uq::Normal>(curvature_mean_per_m, curvature_std_per_m);
+  return uq::JointDistribution({speed, curvature}, {"speed_mps", "curvature_per_m"});
+}
+
+double MobilityModel::mean_speed_mps() const {
+  return speed_pdf ? speed_pdf->mean() : 0.5 * (speed_min_mps + speed_max_mps);
+}
+
+double MobilityModel::speed_variance() const {
+  return speed_pdf ? speed_pdf->variance() : std::pow(speed_max_mps - speed_min_mps, 2) / 12.0;
+}
+
+uq::Support MobilityModel::speed_support() const {
+  return speed_pdf ? speed_pdf->support() : uq::Support{speed_min_mps, speed_max_mps};
+}
+
+double MobilityModel::mean_curvature_per_m() const {
+  return curvature_pdf ? curvature_pdf->mean() : curvature_mean_per_m;
+}
+
+double MobilityModel::curvature_spread_per_m() const {
+  return curvature_pdf ? std::sqrt(curvature_pdf->variance()) : curvature_std_per_m;
+}
+
+double MobilityModel::curvature_variance() const {
+  return curvature_pdf ? curvature_pdf->variance() : curvature_std_per_m * curvature_std_per_m;
+}
+
+namespace {
+
+double draw_one(const uq::Distribution& pdf, Rng& rng) {
+  double value = 0.0;
+  Eigen::Map<Eigen::RowVectorXd> row(&value, 1);
+  pdf.sample(rng, row);
+  return value;
+}
+
+}  // namespace
+
 Maneuver draw_maneuver(const MobilityModel& model, Rng& rng) {
-  boost::random::uniform_real_distribution<double> speed(model.speed_min_mps, model.speed_max_mps);
-  boost::random::normal_distribution<double> curvature(model.curvature_mean_per_m, model.curvature_std_per_m);
   Maneuver maneuver;
-  // Boost's draw on [a, b) never returns when a == b: a fixed speed is taken as it is.
-  maneuver.speed_mps = model.speed_min_mps < model.speed_max_mps ? speed(rng) : model.speed_min_mps;
-  maneuver.curvature_per_m = model.curvature_std_per_m > 0.0 ? curvature(rng) : model.curvature_mean_per_m;
+  if (model.speed_pdf) {
+    maneuver.speed_mps = draw_one(*model.speed_pdf, rng);
+  } else {
+    // Boost's draw on [a, b) never returns when a == b: a fixed speed is taken as it is.
+    boost::random::uniform_real_distribution<double> speed(model.speed_min_mps, model.speed_max_mps);
+    maneuver.speed_mps = model.speed_min_mps < model.speed_max_mps ? speed(rng) : model.speed_min_mps;
+  }
+  if (model.curvature_pdf) {
+    maneuver.curvature_per_m = draw_one(*model.curvature_pdf, rng);
+  } else {
+    boost::random::normal_distribution<double> curvature(model.curvature_mean_per_m, model.curvature_std_per_m);
+    maneuver.curvature_per_m = model.curvature_std_per_m > 0.0 ? curvature(rng) : model.curvature_mean_per_m;
+  }
   return maneuver;
 }
 

@@ -24,28 +24,9 @@ using estimation::MeasurementMode;
 
 namespace {
 
-constexpr const char* kLocalFilter = "local ukf";
+constexpr const char* kLocalFilter = kLocalFilterLabel;
 constexpr int kLocalUav = 0;
 constexpr int kRemoteUav = 1;
-const std::vector<const char*> kRemoteEstimators = {"mpcm-ukf paper",
-                                                    "mpcm-ukf moment-matched",
-                                                    "mpcm-ukf moment-matched monte carlo",
-                                                    "mpcm-ukf moment-matched unscented",
-                                                    "imm",
-                                                    "particle filter",
-                                                    "raw gps"};
-constexpr MeasurementMode kModes[] = {MeasurementMode::kGps, MeasurementMode::kRssi, MeasurementMode::kFused};
-
-std::vector<EstimationRowKey> make_rows() {
-  std::vector<EstimationRowKey> rows;
-  for (const char* estimator : kRemoteEstimators)
-    for (MeasurementMode mode : kModes)
-      if (std::string(estimator) != "raw gps" || mode == MeasurementMode::kGps)
-        rows.push_back({estimator, mode});
-  rows.push_back({kLocalFilter, MeasurementMode::kGps});
-  rows.push_back({kLocalFilter, MeasurementMode::kRssi});
-  return rows;
-}
 
 /// The RSSI model the estimators assume: the scenario's, with the true environment parameters ("given").
 estimation::RssiModel scenario_rssi(const Scenario& scenario) {
@@ -133,6 +114,70 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// The MPCM-UKF: the paper's form (eq. 24, prior weights), or the working form (moment-matched mixture,
+/// posterior weights) with MPCM 3x3 (default), Monte Carlo or unscented points.
+RemoteEstimatorFactory switching_estimator(bool paper_form, const std::string& backend) {
+  return {[paper_form, backend](const RemoteEstimatorRequest& r) -> std::unique_ptr<estimation::RemoteEstimator> {
+    const UavConfig& remote = r.scenario.uavs[kRemoteUav];
+    estimation::SwitchingEstimatorOptions mpcm;
+    mpcm.mobility = r.believed_mobility;
+    mpcm.step_s = r.scenario.step_s;
+    mpcm.gps_noise_std_m = remote.gps.noise_std_m;
+    mpcm.rssi = scenario_rssi(r.scenario);
+    mpcm.covariance_mixing =
+        paper_form ? estimation::CovarianceMixing::kPaper : estimation::CovarianceMixing::kMomentMatched;
+    mpcm.branch_weighting =
+        paper_form ? estimation::BranchWeighting::kPrior : estimation::BranchWeighting::kPosterior;
+    if (backend == "monte-carlo")
+      mpcm.backend =
+          std::make_shared<uq::MonteCarloBackend>(uq::MonteCarloOptions{r.options.monte_carlo_points, 1});
+    if (backend == "unscented")
+      mpcm.backend = std::make_shared<uq::UnscentedBackend>();
+    return std::make_unique<estimation::RandomSwitchingEstimator>(mpcm);
+  }};
+}
+
+void register_builtin_estimators(RemoteEstimatorRegistry& registry) {
+  const std::vector<std::string>& names = table1_estimators();
+  registry.add(names[0], "the MPCM-UKF as printed: MPCM 3x3, eq. (24)'s mixing, prior weights",
+               switching_estimator(true, "mpcm"));
+  registry.add(names[1], "the MPCM-UKF, moment-matched mixture, posterior weights, MPCM 3x3",
+               switching_estimator(false, "mpcm"));
+  registry.add(names[2], "the moment-matched MPCM-UKF on Monte Carlo points (estimation.monte_carlo_points)",
+               switching_estimator(false, "monte-carlo"));
+  registry.add(names[3], "the moment-matched MPCM-UKF on the unscented transform's points",
+               switching_estimator(false, "unscented"));
+  registry.add(names[4], "reference: IMM of constant-velocity and coordinated-turn UKFs",
+               {[](const RemoteEstimatorRequest& r) -> std::unique_ptr<estimation::RemoteEstimator> {
+                 estimation::ImmOptions imm;
+                 imm.step_s = r.scenario.step_s;
+                 imm.mobility = r.believed_mobility;
+                 imm.gps_noise_std_m = r.scenario.uavs[kRemoteUav].gps.noise_std_m;
+                 imm.rssi = scenario_rssi(r.scenario);
+                 return std::make_unique<estimation::ImmEstimator>(imm);
+               }});
+  registry.add(names[5], "reference: bootstrap particle filter (estimation.particle_count particles)",
+               {[](const RemoteEstimatorRequest& r) -> std::unique_ptr<estimation::RemoteEstimator> {
+                 estimation::ParticleFilterOptions pf;
+                 pf.mobility = r.believed_mobility;
+                 pf.step_s = r.scenario.step_s;
+                 pf.particle_count = r.options.particle_count;
+                 pf.resample_threshold = r.options.particle_resample_threshold;
+                 pf.gps_noise_std_m = r.scenario.uavs[kRemoteUav].gps.noise_std_m;
+                 pf.rssi = scenario_rssi(r.scenario);
+                 pf.seed = make_stream(r.seed, static_cast<std::uint64_t>(EstimationStream::kParticleFilter))();
+                 return std::make_unique<estimation::ParticleFilter>(pf);
+               }});
+  // Refuses fixes beyond the airframe's speed, not a belief's.
+  registry.add(names[6], "reference: the raw GPS fix (gps mode only)",
+               {[](const RemoteEstimatorRequest& r) -> std::unique_ptr<estimation::RemoteEstimator> {
+                  const UavConfig& remote = r.scenario.uavs[kRemoteUav];
+                  return std::make_unique<estimation::RawGpsReference>(
+                      remote.gps.noise_std_m, remote.mobility.speed_support().upper, r.scenario.step_s);
+                },
+                {MeasurementMode::kGps}});
+}
+
 }  // namespace
 
 void EstimationStudyOptions::validate(const std::string& prefix) const {
@@ -151,6 +196,13 @@ void EstimationStudyOptions::validate(const std::string& prefix) const {
   resolve_jobs(jobs, prefix + "jobs");
   if (remote_mobility_belief)
     remote_mobility_belief->validate(prefix + "remote_mobility_belief.");
+  for (std::size_t i = 0; i < remote_estimators.size(); ++i) {
+    const std::string field = prefix + "remote_estimators[" + std::to_string(i) + "]";
+    remote_estimator_registry().factory(field, remote_estimators[i]);
+    for (std::size_t j = 0; j < i; ++j)
+      if (remote_estimators[j] == remote_estimators[i])
+        throw InvalidArgument(field, "\"" + remote_estimators[i] + "\"", "must name each estimator once");
+  }
 }
 
 std::string mode_label(const EstimationRowKey& key) {
@@ -159,56 +211,46 @@ std::string mode_label(const EstimationRowKey& key) {
   return estimation::to_string(key.mode);
 }
 
-const std::vector<EstimationRowKey>& estimation_rows() {
-  static const std::vector<EstimationRowKey> rows = make_rows();
+std::vector<EstimationRowKey> estimation_rows(const EstimationStudyOptions& options) {
+  std::vector<EstimationRowKey> rows;
+  for (const std::string& estimator : options.remote_estimators)
+    for (const MeasurementMode mode : remote_estimator_registry().factory("estimation.remote_estimators", estimator).modes)
+      rows.push_back({estimator, mode});
+  rows.push_back({kLocalFilter, MeasurementMode::kGps});
+  rows.push_back({kLocalFilter, MeasurementMode::kRssi});
   return rows;
+}
+
+const std::vector<EstimationRowKey>& estimation_rows() {
+  static const std::vector<EstimationRowKey> rows = estimation_rows(EstimationStudyOptions{});
+  return rows;
+}
+
+const std::vector<std::string>& table1_estimators() {
+  static const std::vector<std::string> names = {"mpcm-ukf paper",
+                                                 "mpcm-ukf moment-matched",
+                                                 "mpcm-ukf moment-matched monte carlo",
+                                                 "mpcm-ukf moment-matched unscented",
+                                                 "imm",
+                                                 "particle filter",
+                                                 "raw gps"};
+  return names;
+}
+
+RemoteEstimatorRegistry& remote_estimator_registry() {
+  static RemoteEstimatorRegistry registry("remote estimator", register_builtin_estimators);
+  return registry;
 }
 
 std::unique_ptr<estimation::RemoteEstimator> make_study_estimator(const std::string& label,
                                                                   const Scenario& scenario,
                                                                   const EstimationStudyOptions& options,
                                                                   std::uint64_t seed) {
-  const UavConfig& remote = scenario.uavs[kRemoteUav];
-  const model::MobilityModel& believed = options.remote_mobility_belief.value_or(remote.mobility);
-  if (label == "raw gps")  // refuses fixes beyond the airframe's speed, not a belief's
-    return std::make_unique<estimation::RawGpsReference>(remote.gps.noise_std_m,
-                                                         remote.mobility.speed_max_mps, scenario.step_s);
-  if (label == "imm") {
-    estimation::ImmOptions imm;
-    imm.step_s = scenario.step_s;
-    imm.mobility = believed;
-    imm.gps_noise_std_m = remote.gps.noise_std_m;
-    imm.rssi = scenario_rssi(scenario);
-    return std::make_unique<estimation::ImmEstimator>(imm);
-  }
-  if (label == "particle filter") {
-    estimation::ParticleFilterOptions pf;
-    pf.mobility = believed;
-    pf.step_s = scenario.step_s;
-    pf.particle_count = options.particle_count;
-    pf.resample_threshold = options.particle_resample_threshold;
-    pf.gps_noise_std_m = remote.gps.noise_std_m;
-    pf.rssi = scenario_rssi(scenario);
-    pf.seed = make_stream(seed, static_cast<std::uint64_t>(EstimationStream::kParticleFilter))();
-    return std::make_unique<estimation::ParticleFilter>(pf);
-  }
-  // The MPCM-UKF: the paper's form (eq. 24, prior weights), or the working form (moment-matched mixture,
-  // posterior weights) with MPCM 3x3 (default), Monte Carlo or unscented points.
-  estimation::SwitchingEstimatorOptions mpcm;
-  mpcm.mobility = believed;
-  mpcm.step_s = scenario.step_s;
-  mpcm.gps_noise_std_m = remote.gps.noise_std_m;
-  mpcm.rssi = scenario_rssi(scenario);
-  if (label != "mpcm-ukf paper") {
-    mpcm.covariance_mixing = estimation::CovarianceMixing::kMomentMatched;
-    mpcm.branch_weighting = estimation::BranchWeighting::kPosterior;
-  }
-  if (label == "mpcm-ukf moment-matched monte carlo")
-    mpcm.backend =
-        std::make_shared<uq::MonteCarloBackend>(uq::MonteCarloOptions{options.monte_carlo_points, 1});
-  if (label == "mpcm-ukf moment-matched unscented")
-    mpcm.backend = std::make_shared<uq::UnscentedBackend>();
-  return std::make_unique<estimation::RandomSwitchingEstimator>(mpcm);
+  const model::MobilityModel& believed =
+      options.remote_mobility_belief.value_or(scenario.uavs[kRemoteUav].mobility);
+  return remote_estimator_registry()
+      .factory("estimation.remote_estimators", label)
+      .make(RemoteEstimatorRequest{scenario, options, seed, believed});
 }
 
 EstimationInputs make_estimation_inputs(const Scenario& scenario, const EstimationStudyOptions& options,
@@ -251,7 +293,7 @@ RealizationEstimates run_estimation_realization(const Scenario& scenario,
   RealizationEstimates result;
   result.seed = seed;
   result.steps = static_cast<int>(inputs.realization.steps.size());
-  for (const EstimationRowKey& key : estimation_rows()) {
+  for (const EstimationRowKey& key : estimation_rows(options)) {
     const std::size_t with_gps = key.mode != MeasurementMode::kRssi ? 1 : 0;
     if (key.estimator == kLocalFilter) {
       result.rows.push_back(
@@ -298,7 +340,7 @@ EstimationStudyResult run_estimation_study(const Scenario& scenario, const Estim
   scenario.validate();
   options.validate();
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<EstimationRowKey>& keys = estimation_rows();
+  const std::vector<EstimationRowKey> keys = estimation_rows(options);
   EstimationStudyResult result;
   // Each realisation keeps only what the tables need -- per row its error, relative error and wall time --
   // written into its own slot (the estimators' descriptions from realisation 0, the estimates from the

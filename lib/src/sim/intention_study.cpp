@@ -60,10 +60,6 @@ IntentionRealization run_one(const Scenario& flight, const IntentionStudyOptions
 using estimation::IntentionEstimate;
 using model::MobilityModel;
 
-double squared(double x) {
-  return x * x;
-}
-
 /// A row of Table III: its names, its true value in the scenario's pdfs, its value in an estimate (NaN
 /// when undefined).
 struct RowSpec {
@@ -76,15 +72,15 @@ struct RowSpec {
 
 const RowSpec kRows[] = {
     {"speed mean", "mu_v", "m/s",  // U[a, b]: mean (a + b) / 2
-     [](const MobilityModel& m) { return 0.5 * (m.speed_min_mps + m.speed_max_mps); },
+     [](const MobilityModel& m) { return m.mean_speed_mps(); },
      [](const IntentionEstimate& e) { return e.speed_mean_mps; }},
     {"speed variance", "sigma_v^2", "m^2/s^2",  // U[a, b]: variance (b - a)^2 / 12
-     [](const MobilityModel& m) { return squared(m.speed_max_mps - m.speed_min_mps) / 12.0; },
+     [](const MobilityModel& m) { return m.speed_variance(); },
      [](const IntentionEstimate& e) { return e.speed_variance; }},
-    {"curvature mean", "mu_2", "1/m", [](const MobilityModel& m) { return m.curvature_mean_per_m; },
+    {"curvature mean", "mu_2", "1/m", [](const MobilityModel& m) { return m.mean_curvature_per_m(); },
      [](const IntentionEstimate& e) { return e.curvature_mean_per_m; }},
     {"curvature variance", "sigma_2^2", "1/m^2",
-     [](const MobilityModel& m) { return squared(m.curvature_std_per_m); },
+     [](const MobilityModel& m) { return m.curvature_variance(); },
      [](const IntentionEstimate& e) { return e.curvature_variance; }},
     {"switch rate (eq. 34)", "lambda_2", "1/s", [](const MobilityModel& m) { return m.switch_rate_per_s; },
      [](const IntentionEstimate& e) { return e.switch_rate_per_s; }},

@@ -27,7 +27,7 @@ std::vector<std::string> LongFlightOptions::default_long_flight_estimators() {
 
 namespace {
 
-constexpr const char* kLocalFilter = "local ukf";
+constexpr const char* kLocalFilter = kLocalFilterLabel;
 
 bool is_remote_estimator(const std::string& label) {
   for (const EstimationRowKey& key : estimation_rows())

@@ -8,7 +8,9 @@
 namespace acda::uq {
 
 namespace {
-constexpr const char* kAllowed = "must be uniform:LO,HI | normal:MU,SIGMA | exponential:RATE | beta:A,B";
+constexpr const char* kAllowed =
+    "must be uniform:LO,HI | normal:MU,SIGMA | exponential:RATE | beta:A,B | beta:A,B,LO,HI | "
+    "truncated_normal:MU,SIGMA,LO,HI";
 
 std::vector<double> parse_numbers(const std::string& field, const std::string& whole,
                                   const std::string& list) {
@@ -40,6 +42,10 @@ std::shared_ptr<const Distribution> parse_distribution(const std::string& field,
     return std::make_shared<Exponential>(p[0]);
   if (family == "beta" && p.size() == 2)
     return std::make_shared<Beta>(p[0], p[1]);
+  if (family == "beta" && p.size() == 4)
+    return std::make_shared<Beta>(p[0], p[1], p[2], p[3]);
+  if (family == "truncated_normal" && p.size() == 4)
+    return std::make_shared<TruncatedNormal>(p[0], p[1], p[2], p[3]);
   throw InvalidArgument(field, text, kAllowed);
 }
 

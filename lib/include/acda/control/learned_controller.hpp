@@ -83,10 +83,7 @@ struct LearnedControllerOptions {
   ValueFunctionOptions value;
   PolicyIterationOptions policy_iteration;
   /// The remote estimator (its `mobility` holds the remote's pdfs; `rssi` is replaced by the learned model).
-  /// Default: moment-matched covariance and posterior branch weights, the configuration that reproduces
-  /// Table I's ordering (tests/estimation/test_table1.cpp); the paper's eq. (24) + prior weights is
-  /// selectable.
-  estimation::SwitchingEstimatorOptions remote_estimator = default_remote_estimator();
+  estimation::SwitchingEstimatorOptions remote_estimator;
   /// Beyond the paper: > 0 runs a bootstrap particle filter of this many particles beside the MPCM-UKF from
   /// the first fix on (estimation/particle_filter.hpp: the remote's true random-switching model from
   /// `remote_estimator.mobility`, the same GPS model, the learned RSSI model from the control phase on, its
@@ -102,7 +99,6 @@ struct LearnedControllerOptions {
   estimation::LocalFilterOptions local_filter;
   /// Throws InvalidArgument naming the field and its range.
   void validate(const std::string& prefix = "controller.") const;
-  static estimation::SwitchingEstimatorOptions default_remote_estimator();
 };
 
 /// One step of a learned controller, for Figs. 5, 6 and 8.

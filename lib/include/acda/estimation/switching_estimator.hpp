@@ -50,9 +50,11 @@ struct SwitchingEstimatorOptions {
   model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;
   /// The point set of the new maneuver; null: MPCM with 3 points per input (the paper's 3x3).
   std::shared_ptr<const uq::PointSetBackend> backend;
-  CovarianceMixing covariance_mixing = CovarianceMixing::kPaper;
+  /// The library's default is the moment-matched mixture; eq. (24) as printed (kPaper) is what the paper's
+  /// estimator does (studies::ControlPreset::kPaper, Table I's "mpcm-ukf paper" row).
+  CovarianceMixing covariance_mixing = CovarianceMixing::kMomentMatched;
   model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kPaper;
-  BranchWeighting branch_weighting = BranchWeighting::kPrior;
+  BranchWeighting branch_weighting = BranchWeighting::kPosterior;  ///< the paper: kPrior
   /// Remark 1's estimated maneuver is clamped to the pdfs' support: speed to [speed_min, speed_max],
   /// curvature to mean +- 4 std (our addition: without it an RSSI-only track feeds its own jumps back as
   /// speed).

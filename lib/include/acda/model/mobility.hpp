@@ -1,8 +1,11 @@
 #pragma once
-// Smooth-turn random mobility (paper Section II-A1, eqs. 1-7, with PAPER-NOTES' corrections):
-// a maneuver is (speed, curvature); speed ~ U[speed_min, speed_max], curvature kappa = 1/r ~ N(mean, std^2),
-// the duration of a maneuver ~ Exp(switch_rate). Turn rate omega = speed * curvature (eq. 5, corrected).
+// Smooth-turn random mobility (paper Section II-A1, eqs. 1-7, with the corrections of the paper's notes):
+// a maneuver is (speed, curvature); speed ~ U[speed_min, speed_max], curvature kappa = 1/r ~ N(mean, std^2)
+// (or any other pdf of each, a uq distribution), the duration of a maneuver ~ Exp(switch_rate). Turn rate
+// omega = speed * curvature (eq. 5, corrected). The maneuver pdf is a uq joint distribution: model builds on
+// uq's distributions (uq knows nothing of model).
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,6 +13,8 @@
 
 #include "acda/model/angles.hpp"
 #include "acda/random.hpp"
+#include "acda/uq/distribution.hpp"
+#include "acda/uq/joint_distribution.hpp"
 
 namespace acda::model {
 
@@ -74,13 +79,28 @@ enum class SwitchProbabilityForm {
 /// "paper", "exact".
 const char* to_string(SwitchProbabilityForm form);
 
-/// The pdfs of one UAV's maneuvers (eqs. 1-3). Defaults: Table III's real values (PAPER-NOTES).
+/// The pdfs of one UAV's maneuvers (eqs. 1-3). Defaults: Table III's real values (the paper's notes).
 struct MobilityModel {
-  double speed_min_mps = 10.0;
+  double speed_min_mps = 10.0;  ///< of the uniform speed pdf (eq. 2), when speed_pdf is not given
   double speed_max_mps = 15.0;
-  double curvature_mean_per_m = 0.0;
+  double curvature_mean_per_m = 0.0;  ///< of the normal curvature pdf (eq. 3), when curvature_pdf is not given
   double curvature_std_per_m = 0.01;
   double switch_rate_per_s = 0.5;  ///< lambda of eq. (1); the mean maneuver duration is 1 / lambda.
+  /// Any other pdf of a new maneuver's speed (m/s, support in [0, inf)) or curvature (1/m), e.g. a beta on
+  /// an interval or a truncated normal; null: the uniform and normal above. Every draw and every expectation
+  /// over a new maneuver (the simulator, the estimators, the value function) takes these.
+  std::shared_ptr<const uq::Distribution> speed_pdf;
+  std::shared_ptr<const uq::Distribution> curvature_pdf;
+
+  /// The new maneuver's pdf: speed then curvature ("speed_mps", "curvature_per_m").
+  uq::JointDistribution maneuver_distribution() const;
+  /// Moments and support of the new maneuver's speed and curvature (those of maneuver_distribution()).
+  double mean_speed_mps() const;
+  double speed_variance() const;  ///< (m/s)^2
+  uq::Support speed_support() const;
+  double mean_curvature_per_m() const;
+  double curvature_variance() const;  ///< (1/m)^2
+  double curvature_spread_per_m() const;  ///< its standard deviation
 
   double mean_duration_s() const { return 1.0 / switch_rate_per_s; }
   /// P = lambda * delta of eq. (21), the paper's first-order form; requires lambda * delta <= 1 (validated by
@@ -98,7 +118,7 @@ struct MobilityModel {
   void validate(const std::string& prefix) const;
 };
 
-/// Draws a new maneuver from the pdfs of eqs. (2)-(3).
+/// Draws a new maneuver from the model's pdfs: eqs. (2)-(3), or its own speed and curvature pdfs.
 Maneuver draw_maneuver(const MobilityModel& model, Rng& rng);
 
 /// The maneuver in force at each step k = 0..steps-1 of the sampling grid t = k * step_s. Switching times

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "acda/estimation/remote_estimator.hpp"
+#include "acda/registry.hpp"
 #include "acda/sim/experiment.hpp"
 #include "acda/sim/parallel.hpp"
 #include "acda/sim/scenario.hpp"
@@ -31,6 +32,13 @@ enum class EstimationStream : std::uint64_t {
   kInitialEstimate = 100,  ///< the remote estimators' initial error
   kParticleFilter = 101,   ///< the particle filter's seed
 };
+
+/// The row label of the local UAV's own filter (e1 of Table I), with and without its GPS.
+inline constexpr const char* kLocalFilterLabel = "local ukf";
+
+/// The remote estimators of Table I, its rows in this order: mpcm-ukf paper, mpcm-ukf moment-matched,
+/// mpcm-ukf moment-matched monte carlo, mpcm-ukf moment-matched unscented, imm, particle filter, raw gps.
+const std::vector<std::string>& table1_estimators();
 
 struct EstimationStudyOptions {
   std::uint64_t first_seed = 1;
@@ -45,6 +53,9 @@ struct EstimationStudyOptions {
   /// The remote UAV's maneuver pdfs the estimators assume; empty: the scenario's true ones. The paper's
   /// Fig. 3 loop takes them from the intention estimator (estimated_mobility of intention_study.hpp).
   std::optional<model::MobilityModel> remote_mobility_belief;
+  /// The remote estimators, by their names in remote_estimator_registry(): a row for each in each of its
+  /// modes, in this order, then the local filter's two rows.
+  std::vector<std::string> remote_estimators = table1_estimators();
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix = "estimation.") const;
 };
@@ -94,8 +105,10 @@ struct EstimationStudyResult {
   std::string report() const;                                   ///< one line per row
 };
 
-/// The rows, in the order of every result: each remote estimator in each mode (raw GPS in gps mode only),
-/// then the local filter with and without GPS.
+/// The rows of `options`, in the order of every result: each remote estimator in each of its modes (raw GPS
+/// in gps mode only), then the local filter with and without GPS.
+std::vector<EstimationRowKey> estimation_rows(const EstimationStudyOptions& options);
+/// The rows of Table I: estimation_rows of the default options.
 const std::vector<EstimationRowKey>& estimation_rows();
 
 /// The data every row of one realisation runs on.
@@ -115,8 +128,30 @@ struct EstimationInputs {
 EstimationInputs make_estimation_inputs(const Scenario& scenario, const EstimationStudyOptions& options,
                                         std::uint64_t seed);
 
-/// The remote estimator of the row label `estimator` (estimation_rows()), as the study builds it for the
-/// realisation of `seed` (its models from the scenario's remote UAV, the particle filter seeded from `seed`).
+/// What a remote estimator of the study is made with, once per row per realisation: its models come from
+/// the scenario's remote UAV (UAV 2) and `believed_mobility`, its random draws from `seed`.
+struct RemoteEstimatorRequest {
+  const Scenario& scenario;
+  const EstimationStudyOptions& options;
+  std::uint64_t seed = 0;                       ///< the realisation's
+  const model::MobilityModel& believed_mobility;  ///< the remote's pdfs the estimator assumes
+};
+
+/// A registered remote estimator: how it is made and the measurement modes it runs in (its rows).
+struct RemoteEstimatorFactory {
+  std::function<std::unique_ptr<estimation::RemoteEstimator>(const RemoteEstimatorRequest&)> make;
+  std::vector<estimation::MeasurementMode> modes = {estimation::MeasurementMode::kGps,
+                                                    estimation::MeasurementMode::kRssi,
+                                                    estimation::MeasurementMode::kFused};
+  explicit operator bool() const { return static_cast<bool>(make); }
+};
+using RemoteEstimatorRegistry = Registry<RemoteEstimatorFactory>;
+
+/// The one registry of remote estimators, with the library's own (table1_estimators()) registered.
+RemoteEstimatorRegistry& remote_estimator_registry();
+
+/// The remote estimator registered as `estimator`, as the study builds it for the realisation of `seed`.
+/// Throws InvalidArgument for an unknown name.
 std::unique_ptr<estimation::RemoteEstimator> make_study_estimator(const std::string& estimator,
                                                                   const Scenario& scenario,
                                                                   const EstimationStudyOptions& options,

@@ -129,7 +129,8 @@ class PdfOnInterval final : public Distribution {
   double mass_ = 0.0, mean_ = 0.0, variance_ = 0.0;
 };
 
-/// Parses the command line's "uniform:LO,HI", "normal:MU,SIGMA", "exponential:RATE", "beta:A,B";
+/// Parses the command line's "uniform:LO,HI", "normal:MU,SIGMA", "exponential:RATE", "beta:A,B" (on [0, 1]),
+/// "beta:A,B,LO,HI" (on [LO, HI]), "truncated_normal:MU,SIGMA,LO,HI" (describe() writes these back);
 /// throws acda::InvalidArgument naming `field` when the text is not one of them.
 std::shared_ptr<const Distribution> parse_distribution(const std::string& field, const std::string& text);
 
