@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "acda/studies/solver_comparison.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
 #include "output_files.hpp"
 #include "output_number.hpp"
 #include "processes.hpp"
-#include "solver_comparison.hpp"
 #include "study_runs.hpp"
 #include "study_serialization.hpp"
 
@@ -24,15 +24,15 @@ namespace {
 struct CompareSolversOptions {
   std::string config_file;
   std::string out_dir = "out/compare-solvers";
-  SolverComparisonSettings settings;
+  studies::SolverComparisonSettings settings;
 };
 
-std::string fitters_csv(const std::vector<FitterRow>& rows) {
+std::string fitters_csv(const std::vector<studies::FitterRow>& rows) {
   std::ostringstream csv;
   csv << "fitter,data,gain_max_error_dbi,gain_min_error_dbi,environment_shift_error_rad,iterations_per_"
          "update,"
          "time_per_update_us,updates,failures,ill_conditioned_steps\n";
-  for (const FitterRow& r : rows)
+  for (const studies::FitterRow& r : rows)
     csv << r.fitter << ',' << r.data << ',' << number_text(r.gain_max_error_dbi) << ','
         << number_text(r.gain_min_error_dbi) << ',' << number_text(r.shift_error_rad) << ','
         << number_text(r.iterations_per_update) << ',' << number_text(r.time_per_update_us) << ','
@@ -40,12 +40,12 @@ std::string fitters_csv(const std::vector<FitterRow>& rows) {
   return csv.str();
 }
 
-std::string optimizers_csv(const std::vector<OptimizerRow>& rows) {
+std::string optimizers_csv(const std::vector<studies::OptimizerRow>& rows) {
   std::ostringstream csv;
   csv << "optimizer,calls,mean_rate_error_radps,max_rate_error_radps,mean_value_shortfall,evaluations_per_"
          "call,"
          "time_per_call_us,failures\n";
-  for (const OptimizerRow& r : rows)
+  for (const studies::OptimizerRow& r : rows)
     csv << r.optimizer << ',' << r.calls << ',' << number_text(r.mean_rate_error_radps) << ','
         << number_text(r.max_rate_error_radps) << ',' << number_text(r.mean_value_shortfall) << ','
         << number_text(r.evaluations_per_call) << ',' << number_text(r.time_per_call_us) << ',' << r.failures
@@ -53,8 +53,9 @@ std::string optimizers_csv(const std::vector<OptimizerRow>& rows) {
   return csv.str();
 }
 
-std::string markdown(const std::vector<FitterRow>& fitters, const std::vector<OptimizerRow>& optimizers,
-                     const SolverComparisonSettings& settings) {
+std::string markdown(const std::vector<studies::FitterRow>& fitters,
+                     const std::vector<studies::OptimizerRow>& optimizers,
+                     const studies::SolverComparisonSettings& settings) {
   std::ostringstream md;
   char line[256];
   md << "# Solver comparison\n\n## Environment fitters\n\n"
@@ -64,7 +65,7 @@ std::string markdown(const std::vector<FitterRow>& fitters, const std::vector<Op
         "|final estimate - truth|.\n\n| fitter | data | G_max (dB) | G_min (dB) | theta_env (rad) | "
         "iterations / "
         "update | us / update | failures |\n|---|---|---|---|---|---|---|---|\n";
-  for (const FitterRow& r : fitters) {
+  for (const studies::FitterRow& r : fitters) {
     std::snprintf(line, sizeof line, "| %s | %s | %.3g | %.3g | %.3g | %.2f | %.1f | %ld |\n",
                   r.fitter.c_str(), r.data.c_str(), r.gain_max_error_dbi, r.gain_min_error_dbi,
                   r.shift_error_rad, r.iterations_per_update, r.time_per_update_us, r.failures);
@@ -76,7 +77,7 @@ std::string markdown(const std::vector<FitterRow>& fitters, const std::vector<Op
         "refined "
         "by golden section.\n\n| optimiser | mean rate error (rad/s) | max rate error (rad/s) | mean value "
         "shortfall | evaluations / call | us / call | failures |\n|---|---|---|---|---|---|---|\n";
-  for (const OptimizerRow& r : optimizers) {
+  for (const studies::OptimizerRow& r : optimizers) {
     std::snprintf(line, sizeof line, "| %s | %.2e | %.2e | %.2e | %.1f | %.1f | %d |\n", r.optimizer.c_str(),
                   r.mean_rate_error_radps, r.max_rate_error_radps, r.mean_value_shortfall,
                   r.evaluations_per_call, r.time_per_call_us, r.failures);
@@ -86,22 +87,23 @@ std::string markdown(const std::vector<FitterRow>& fitters, const std::vector<Op
 }
 
 void run_compare_solvers(CompareSolversOptions options) {
-  options.settings.validate();
+  options.settings.validate("--");
   const Config config = load_config_or_defaults(options.config_file);
   options.settings.ceres_window = config.control.ceres_window;
-  const SolverComparisonSettings& settings = options.settings;
+  const studies::SolverComparisonSettings& settings = options.settings;
   // Repetition r is "seed" r + 1 of the blocks spread over the processes.
-  const SolverComparisonRuns runs = spread_over_processes<SolverComparisonRuns>(
+  const studies::SolverComparisonRuns runs = spread_over_processes<studies::SolverComparisonRuns>(
       1, settings.repetitions,
       [&](std::uint64_t first_seed, int count) {
-        return run_solver_comparison(config.scenario, settings, static_cast<int>(first_seed - 1), count);
+        return studies::run_solver_comparison(config.scenario, settings, static_cast<int>(first_seed - 1),
+                                              count);
       },
-      [](const SolverComparisonRuns& r) { return to_text(r); }, solver_comparison_from_text,
-      merge_solver_comparison_runs);
+      [](const studies::SolverComparisonRuns& r) { return to_text(r); }, solver_comparison_from_text,
+      studies::merge_solver_comparison_runs);
   if (!is_root_process())
     return;
-  const std::vector<FitterRow> fitters = fitter_rows(runs, settings.samples);
-  const std::vector<OptimizerRow> optimizers = optimizer_rows(runs);
+  const std::vector<studies::FitterRow> fitters = studies::fitter_rows(runs, settings.samples);
+  const std::vector<studies::OptimizerRow> optimizers = studies::optimizer_rows(runs);
   const std::string md = markdown(fitters, optimizers, settings);
   write_output_files(options.out_dir, "--out",
                      {{"fitters.csv", fitters_csv(fitters)},

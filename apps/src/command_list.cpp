@@ -72,7 +72,8 @@ void add_list_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "list",
       "List every registered component by kind (uncertainty backends, environment fitters, policy "
-      "optimizers, remote estimators, antenna controllers), one line each: the names a config file or a study can use");
+      "optimizers, remote estimators, antenna controllers), one line each: the names a config file or a "
+      "study can use");
   std::vector<std::string> names;
   for (const ListedKind& listed : listed_kinds())
     names.push_back(listed.name);

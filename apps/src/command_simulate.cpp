@@ -7,8 +7,8 @@
 #include <string>
 
 #include "acda/control/antenna_controller.hpp"
-#include "acda/studies/table2.hpp"
 #include "acda/sim/simulator.hpp"
+#include "acda/studies/table2.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
 #include "output_files.hpp"
@@ -27,7 +27,8 @@ struct SimulateOptions {
 
 void run_simulate(const SimulateOptions& options) {
   const Config config = load_config_or_defaults(options.config_file);
-  const studies::ControllerFactory make = studies::controller_registry().factory("--controller", options.controller);
+  const studies::ControllerFactory make =
+      studies::controller_registry().factory("--controller", options.controller);
   std::array<std::unique_ptr<control::AntennaController>, sim::kUavCount> controllers;
   std::array<control::AntennaController*, sim::kUavCount> driving{};
   for (std::size_t uav = 0; uav < sim::kUavCount; ++uav) {

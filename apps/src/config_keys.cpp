@@ -31,7 +31,8 @@ void add_uav_keys(std::vector<ConfigKey>& keys, int uav) {
   add("mobility.curvature_std_per_m", "1/m: standard deviation of the Gaussian curvature pdf (eq. 3)",
       [](sim::UavConfig& u) { return &u.mobility.curvature_std_per_m; });
   add("mobility.speed_pdf",
-      "any other pdf of a new maneuver's speed (m/s): uniform:LO,HI, beta:A,B,LO,HI, truncated_normal:MU,SIGMA,LO,HI, "
+      "any other pdf of a new maneuver's speed (m/s): uniform:LO,HI, beta:A,B,LO,HI, "
+      "truncated_normal:MU,SIGMA,LO,HI, "
       "...; \"\": U[speed_min_mps, speed_max_mps]",
       [](sim::UavConfig& u) { return &u.mobility.speed_pdf; });
   add("mobility.curvature_pdf",

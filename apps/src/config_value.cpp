@@ -86,7 +86,8 @@ void read_into(const toml::node& node, const std::string& key, const ChoiceField
 void read_into(const toml::node& node, const std::string& key, DistributionPointer* field) {
   const std::optional<std::string> value = node.value_exact<std::string>();
   if (!value)
-    throw InvalidArgument(key, toml_text(node), "must be a string: a distribution such as \"beta:2,5,10,15\", or \"\"");
+    throw InvalidArgument(key, toml_text(node),
+                          "must be a string: a distribution such as \"beta:2,5,10,15\", or \"\"");
   *field = value->empty() ? nullptr : uq::parse_distribution(key, *value);
 }
 

@@ -45,8 +45,8 @@ class ChoiceField {
 ///   ChoiceField                a TOML string, one of a typed choice's names (a form, a policy)
 ///   DistributionPointer*       a TOML string, a uq::parse_distribution spec ("beta:2,5,10,15"); "": none
 using DistributionPointer = std::shared_ptr<const uq::Distribution>;
-using ConfigField = std::variant<double*, int*, model::UavState*, std::vector<model::TimeWindow>*, std::string*,
-                                 ChoiceField, DistributionPointer*>;
+using ConfigField = std::variant<double*, int*, model::UavState*, std::vector<model::TimeWindow>*,
+                                 std::string*, ChoiceField, DistributionPointer*>;
 
 /// Reads `node` into `field`. Throws acda::InvalidArgument(key, the node as TOML text, the expected kind)
 /// when the node has the wrong type or shape; ranges are checked later, by the structs' validate().

@@ -88,8 +88,9 @@ void table1_section(std::ostringstream& md, const ReproduceResults& r) {
   line("particle filter (the accuracy ceiling)", "particle filter", false);
   md << "| raw GPS | " << with_error(t.row({"raw gps", MeasurementMode::kGps}).error_m) << " | | | "
      << paper_cell(published("I", "raw", "gps")) << " | | |\n"
-     << "| local UAV's own filter, e1 | " << with_error(t.row({sim::kLocalFilterLabel, MeasurementMode::kGps}).error_m)
-     << " | | | " << paper_cell(published("I", "e1", "local")) << " | | |\n\n";
+     << "| local UAV's own filter, e1 | "
+     << with_error(t.row({sim::kLocalFilterLabel, MeasurementMode::kGps}).error_m) << " | | | "
+     << paper_cell(published("I", "e1", "local")) << " | | |\n\n";
   const char* best = "mpcm-ukf moment-matched";
   const double fused = error_m(t, best, MeasurementMode::kFused),
                gps = error_m(t, best, MeasurementMode::kGps), rssi = error_m(t, best, MeasurementMode::kRssi),

@@ -77,7 +77,7 @@ void visit_counts(Estimate& e, Visit&& visit) {
   visit(e.missing_steps);
 }
 
-json fitter_run_json(const FitterRun& r) {
+json fitter_run_json(const studies::FitterRun& r) {
   return {bits(r.gain_max_error_dbi),
           bits(r.gain_min_error_dbi),
           bits(r.shift_error_rad),
@@ -88,16 +88,16 @@ json fitter_run_json(const FitterRun& r) {
           r.ill_conditioned_steps};
 }
 
-FitterRun fitter_run_from(const json& j) {
+studies::FitterRun fitter_run_from(const json& j) {
   return {from_bits(j[0]),  from_bits(j[1]),  from_bits(j[2]),  from_bits(j[3]),
           j[4].get<long>(), j[5].get<long>(), j[6].get<long>(), j[7].get<long>()};
 }
 
-json optimizer_call_json(const OptimizerCall& c) {
+json optimizer_call_json(const studies::OptimizerCall& c) {
   return {bits(c.rate_error_radps), bits(c.value_shortfall), bits(c.seconds), c.evaluations, c.failed};
 }
 
-OptimizerCall optimizer_call_from(const json& j) {
+studies::OptimizerCall optimizer_call_from(const json& j) {
   return {from_bits(j[0]), from_bits(j[1]), from_bits(j[2]), j[3].get<long>(), j[4].get<bool>()};
 }
 
@@ -226,16 +226,16 @@ sim::IntentionStudyResult intention_from_text(const std::string& text) {
   return result;
 }
 
-std::string to_text(const SolverComparisonRuns& runs) {
+std::string to_text(const studies::SolverComparisonRuns& runs) {
   return json{{"fitters", runs_json(runs.fitters, fitter_run_json)},
               {"optimizers", runs_json(runs.optimizers, optimizer_call_json)}}
       .dump();
 }
 
-SolverComparisonRuns solver_comparison_from_text(const std::string& text) {
+studies::SolverComparisonRuns solver_comparison_from_text(const std::string& text) {
   const json j = json::parse(text);
-  return {runs_from<FitterRun>(j["fitters"], fitter_run_from),
-          runs_from<OptimizerCall>(j["optimizers"], optimizer_call_from)};
+  return {runs_from<studies::FitterRun>(j["fitters"], fitter_run_from),
+          runs_from<studies::OptimizerCall>(j["optimizers"], optimizer_call_from)};
 }
 
 }  // namespace acda::app

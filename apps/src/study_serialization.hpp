@@ -8,7 +8,7 @@
 #include "acda/sim/estimation_study.hpp"
 #include "acda/sim/experiment.hpp"
 #include "acda/sim/intention_study.hpp"
-#include "solver_comparison.hpp"
+#include "acda/studies/solver_comparison.hpp"
 
 namespace acda::app {
 
@@ -21,7 +21,7 @@ sim::ExperimentResult experiment_from_text(const std::string& text);
 std::string to_text(const sim::IntentionStudyResult& result);
 sim::IntentionStudyResult intention_from_text(const std::string& text);
 
-std::string to_text(const SolverComparisonRuns& runs);
-SolverComparisonRuns solver_comparison_from_text(const std::string& text);
+std::string to_text(const studies::SolverComparisonRuns& runs);
+studies::SolverComparisonRuns solver_comparison_from_text(const std::string& text);
 
 }  // namespace acda::app

@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <map>
-#include <vector>
 #include <sstream>
+#include <vector>
 
 #include "acda/control/antenna_controller.hpp"
 #include "acda/sim/simulator.hpp"
@@ -65,21 +65,22 @@ element_count = 6
 // A valid value other than the default, written as TOML, for the field of `key`.
 std::string other_value_text(const ConfigKey& key) {
   // Names (strings) and the values whose "+ 0.25" would leave their range.
-  static const std::map<std::string, std::string> special = {{"control.fitter", "\"newton\""},
-                                                             {"control.optimizer", "\"golden_section\""},
-                                                             {"control.backend", "\"unscented\""},
-                                                             {"control.covariance_mixing", "\"paper\""},
-                                                             {"control.branch_weighting", "\"prior\""},
-                                                             {"control.discount", "0.8"},
-                                                             {"control.control_phase_fit", "\"frozen\""},
-                                                             {"control.environment_parameters", "\"true\""},
-                                                             {"control.window_policy", "\"held\""},
-                                                             {"control.remote_antenna", "\"optimum\""},
-                                                             {"control.preset", "\"paper\""},
-                                                             {"uav1.mobility.speed_pdf", "\"beta:2,5,10,15\""},
-                                                             {"uav2.mobility.speed_pdf", "\"beta:2,5,10,15\""},
-                                                             {"uav1.mobility.curvature_pdf", "\"normal:0,0.02\""},
-                                                             {"uav2.mobility.curvature_pdf", "\"normal:0,0.02\""}};
+  static const std::map<std::string, std::string> special = {
+      {"control.fitter", "\"newton\""},
+      {"control.optimizer", "\"golden_section\""},
+      {"control.backend", "\"unscented\""},
+      {"control.covariance_mixing", "\"paper\""},
+      {"control.branch_weighting", "\"prior\""},
+      {"control.discount", "0.8"},
+      {"control.control_phase_fit", "\"frozen\""},
+      {"control.environment_parameters", "\"true\""},
+      {"control.window_policy", "\"held\""},
+      {"control.remote_antenna", "\"optimum\""},
+      {"control.preset", "\"paper\""},
+      {"uav1.mobility.speed_pdf", "\"beta:2,5,10,15\""},
+      {"uav2.mobility.speed_pdf", "\"beta:2,5,10,15\""},
+      {"uav1.mobility.curvature_pdf", "\"normal:0,0.02\""},
+      {"uav2.mobility.curvature_pdf", "\"normal:0,0.02\""}};
   if (const auto found = special.find(key.name); found != special.end())
     return found->second;
   Config config;

@@ -53,10 +53,10 @@ TEST(RemoteEstimatorRegistry, AnUnknownOrRepeatedEstimatorIsRefusedByItsPlace) {
 }
 
 TEST(RemoteEstimatorRegistry, AUsersEstimatorRunsInTableOneBesideTheLibrarys) {
-  remote_estimator_registry().add("frozen", "the first estimate, held", {[](const RemoteEstimatorRequest&) {
-                                    return std::make_unique<FrozenEstimator>();
-                                  },
-                                  {MeasurementMode::kGps}});
+  remote_estimator_registry().add(
+      "frozen", "the first estimate, held",
+      {[](const RemoteEstimatorRequest&) { return std::make_unique<FrozenEstimator>(); },
+       {MeasurementMode::kGps}});
   EstimationStudyOptions options;
   options.realizations = 2;
   options.jobs = 1;

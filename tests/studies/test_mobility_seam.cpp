@@ -25,7 +25,7 @@ TEST(MobilitySeam, ABetaSpeedOfTheRemoteGivesTheEstimatorAndTheValueFunctionTheB
   const auto beta = std::make_shared<uq::Beta>(2.0, 5.0, 20.0, 30.0);
   sim::Scenario scenario;
   scenario.uavs[1].mobility.speed_pdf = beta;  // UAV 1's remote
-  ControlSettings settings;                     // MPCM 3 x 3
+  ControlSettings settings;                    // MPCM 3 x 3
   const control::LearnedControllerOptions options =
       learned_options(settings, scenario, 0, estimation::MeasurementMode::kFused);
   const uq::GaussRule rule = uq::gauss_rule(*beta, 3);

@@ -344,8 +344,8 @@ double LearnedController::search_command(const ControllerInput& input) {
   const double spread =
       std::sqrt(std::max(covariance.selfadjointView<Eigen::Lower>().eigenvalues().maxCoeff(), 0.0));
   const SearchCommand search = search_.step(input.step, tracking_estimator().state().head<2>(), spread,
-                                            options_.remote_estimator.mobility.speed_support().upper, input.step_s,
-                                            input.antenna_heading_rad, input.rssi_measured_dbm);
+                                            options_.remote_estimator.mobility.speed_support().upper,
+                                            input.step_s, input.antenna_heading_rad, input.rssi_measured_dbm);
   if (search.strongest_heading_rad) {
     ++totals_.searches;
     put_estimate_on(*search.strongest_heading_rad, search.strongest_rssi_dbm);

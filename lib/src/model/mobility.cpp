@@ -113,7 +113,8 @@ Maneuver draw_maneuver(const MobilityModel& model, Rng& rng) {
   if (model.curvature_pdf) {
     maneuver.curvature_per_m = draw_one(*model.curvature_pdf, rng);
   } else {
-    boost::random::normal_distribution<double> curvature(model.curvature_mean_per_m, model.curvature_std_per_m);
+    boost::random::normal_distribution<double> curvature(model.curvature_mean_per_m,
+                                                         model.curvature_std_per_m);
     maneuver.curvature_per_m = model.curvature_std_per_m > 0.0 ? curvature(rng) : model.curvature_mean_per_m;
   }
   return maneuver;

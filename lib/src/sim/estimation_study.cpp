@@ -117,24 +117,25 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 /// The MPCM-UKF: the paper's form (eq. 24, prior weights), or the working form (moment-matched mixture,
 /// posterior weights) with MPCM 3x3 (default), Monte Carlo or unscented points.
 RemoteEstimatorFactory switching_estimator(bool paper_form, const std::string& backend) {
-  return {[paper_form, backend](const RemoteEstimatorRequest& r) -> std::unique_ptr<estimation::RemoteEstimator> {
-    const UavConfig& remote = r.scenario.uavs[kRemoteUav];
-    estimation::SwitchingEstimatorOptions mpcm;
-    mpcm.mobility = r.believed_mobility;
-    mpcm.step_s = r.scenario.step_s;
-    mpcm.gps_noise_std_m = remote.gps.noise_std_m;
-    mpcm.rssi = scenario_rssi(r.scenario);
-    mpcm.covariance_mixing =
-        paper_form ? estimation::CovarianceMixing::kPaper : estimation::CovarianceMixing::kMomentMatched;
-    mpcm.branch_weighting =
-        paper_form ? estimation::BranchWeighting::kPrior : estimation::BranchWeighting::kPosterior;
-    if (backend == "monte-carlo")
-      mpcm.backend =
-          std::make_shared<uq::MonteCarloBackend>(uq::MonteCarloOptions{r.options.monte_carlo_points, 1});
-    if (backend == "unscented")
-      mpcm.backend = std::make_shared<uq::UnscentedBackend>();
-    return std::make_unique<estimation::RandomSwitchingEstimator>(mpcm);
-  }};
+  return {
+      [paper_form, backend](const RemoteEstimatorRequest& r) -> std::unique_ptr<estimation::RemoteEstimator> {
+        const UavConfig& remote = r.scenario.uavs[kRemoteUav];
+        estimation::SwitchingEstimatorOptions mpcm;
+        mpcm.mobility = r.believed_mobility;
+        mpcm.step_s = r.scenario.step_s;
+        mpcm.gps_noise_std_m = remote.gps.noise_std_m;
+        mpcm.rssi = scenario_rssi(r.scenario);
+        mpcm.covariance_mixing =
+            paper_form ? estimation::CovarianceMixing::kPaper : estimation::CovarianceMixing::kMomentMatched;
+        mpcm.branch_weighting =
+            paper_form ? estimation::BranchWeighting::kPrior : estimation::BranchWeighting::kPosterior;
+        if (backend == "monte-carlo")
+          mpcm.backend =
+              std::make_shared<uq::MonteCarloBackend>(uq::MonteCarloOptions{r.options.monte_carlo_points, 1});
+        if (backend == "unscented")
+          mpcm.backend = std::make_shared<uq::UnscentedBackend>();
+        return std::make_unique<estimation::RandomSwitchingEstimator>(mpcm);
+      }};
 }
 
 void register_builtin_estimators(RemoteEstimatorRegistry& registry) {
@@ -165,7 +166,8 @@ void register_builtin_estimators(RemoteEstimatorRegistry& registry) {
                  pf.resample_threshold = r.options.particle_resample_threshold;
                  pf.gps_noise_std_m = r.scenario.uavs[kRemoteUav].gps.noise_std_m;
                  pf.rssi = scenario_rssi(r.scenario);
-                 pf.seed = make_stream(r.seed, static_cast<std::uint64_t>(EstimationStream::kParticleFilter))();
+                 pf.seed =
+                     make_stream(r.seed, static_cast<std::uint64_t>(EstimationStream::kParticleFilter))();
                  return std::make_unique<estimation::ParticleFilter>(pf);
                }});
   // Refuses fixes beyond the airframe's speed, not a belief's.
@@ -214,7 +216,8 @@ std::string mode_label(const EstimationRowKey& key) {
 std::vector<EstimationRowKey> estimation_rows(const EstimationStudyOptions& options) {
   std::vector<EstimationRowKey> rows;
   for (const std::string& estimator : options.remote_estimators)
-    for (const MeasurementMode mode : remote_estimator_registry().factory("estimation.remote_estimators", estimator).modes)
+    for (const MeasurementMode mode :
+         remote_estimator_registry().factory("estimation.remote_estimators", estimator).modes)
       rows.push_back({estimator, mode});
   rows.push_back({kLocalFilter, MeasurementMode::kGps});
   rows.push_back({kLocalFilter, MeasurementMode::kRssi});

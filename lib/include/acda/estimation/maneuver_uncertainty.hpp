@@ -16,8 +16,8 @@ std::shared_ptr<const uq::PointSetBackend> maneuver_backend_or_default(
     const std::shared_ptr<const uq::PointSetBackend>& backend);
 
 /// What a switching model needs beyond MobilityModel::validate: a proper new-maneuver pdf (for the uniform
-/// and normal of eqs. 2-3, speed_min < speed_max and curvature std > 0), and P <= 1 for `form` at `step_s`. Throws acda::InvalidArgument naming
-/// `prefix` + the field.
+/// and normal of eqs. 2-3, speed_min < speed_max and curvature std > 0), and P <= 1 for `form` at `step_s`.
+/// Throws acda::InvalidArgument naming `prefix` + the field.
 void validate_switching_model(const std::string& prefix, const model::MobilityModel& mobility, double step_s,
                               model::SwitchProbabilityForm form);
 

@@ -83,7 +83,8 @@ const char* to_string(SwitchProbabilityForm form);
 struct MobilityModel {
   double speed_min_mps = 10.0;  ///< of the uniform speed pdf (eq. 2), when speed_pdf is not given
   double speed_max_mps = 15.0;
-  double curvature_mean_per_m = 0.0;  ///< of the normal curvature pdf (eq. 3), when curvature_pdf is not given
+  double curvature_mean_per_m =
+      0.0;  ///< of the normal curvature pdf (eq. 3), when curvature_pdf is not given
   double curvature_std_per_m = 0.01;
   double switch_rate_per_s = 0.5;  ///< lambda of eq. (1); the mean maneuver duration is 1 / lambda.
   /// Any other pdf of a new maneuver's speed (m/s, support in [0, inf)) or curvature (1/m), e.g. a beta on
@@ -99,7 +100,7 @@ struct MobilityModel {
   double speed_variance() const;  ///< (m/s)^2
   uq::Support speed_support() const;
   double mean_curvature_per_m() const;
-  double curvature_variance() const;  ///< (1/m)^2
+  double curvature_variance() const;      ///< (1/m)^2
   double curvature_spread_per_m() const;  ///< its standard deviation
 
   double mean_duration_s() const { return 1.0 / switch_rate_per_s; }

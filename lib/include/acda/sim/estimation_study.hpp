@@ -133,7 +133,7 @@ EstimationInputs make_estimation_inputs(const Scenario& scenario, const Estimati
 struct RemoteEstimatorRequest {
   const Scenario& scenario;
   const EstimationStudyOptions& options;
-  std::uint64_t seed = 0;                       ///< the realisation's
+  std::uint64_t seed = 0;                         ///< the realisation's
   const model::MobilityModel& believed_mobility;  ///< the remote's pdfs the estimator assumes
 };
 

@@ -1,4 +1,4 @@
-#include "solver_comparison.hpp"
+#include "acda/studies/solver_comparison.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -18,22 +18,21 @@
 #include "acda/model/angles.hpp"
 #include "acda/sim/parallel.hpp"
 #include "acda/studies/control_settings.hpp"
-#include "output_number.hpp"
 
-namespace acda::app {
+namespace acda::studies {
 
-void SolverComparisonSettings::validate() const {
+void SolverComparisonSettings::validate(const std::string& prefix) const {
   if (samples < 3)
-    throw InvalidArgument("--samples", std::to_string(samples), "must be >= 3");
+    throw InvalidArgument(prefix + "samples", std::to_string(samples), "must be >= 3");
   if (repetitions < 1)
-    throw InvalidArgument("--repetitions", std::to_string(repetitions), "must be >= 1");
-  sim::resolve_jobs(jobs, "--jobs");
+    throw InvalidArgument(prefix + "repetitions", std::to_string(repetitions), "must be >= 1");
+  sim::resolve_jobs(jobs, prefix + "jobs");
 }
 
 std::vector<DataSetting> data_settings() {
   std::vector<DataSetting> settings;
   for (double noise : {0.0, 1.0, 2.0, 3.0, 4.0})
-    settings.push_back({"noise " + number_text(noise) + " dB", noise, 0.0});
+    settings.push_back({"noise " + std::to_string(static_cast<int>(noise)) + " dB", noise, 0.0});
   settings.push_back({"noise 2 dB + 10% outliers", 2.0, 0.1});
   return settings;
 }
@@ -146,7 +145,7 @@ SolverComparisonRuns run_solver_comparison(const sim::Scenario& scenario,
 
   const double limit = scenario.uavs[0].antenna_max_rate_radps;
   const control::LookAheadValueFunction value(
-      control::ValueFunctionOptions{}, studies::fit_setup(scenario, 0).model, scenario.uavs[1].mobility);
+      control::ValueFunctionOptions{}, fit_setup(scenario, 0).model, scenario.uavs[1].mobility);
   const ReferencedValues referenced = referenced_values(value, limit, first_repetition, count, settings.jobs);
   const std::vector<std::string> optimizers = control::optimizer_registry().names();
   runs.optimizers.assign(optimizers.size(), std::vector<OptimizerCall>(static_cast<std::size_t>(count)));
@@ -234,4 +233,4 @@ std::vector<OptimizerRow> optimizer_rows(const SolverComparisonRuns& runs) {
   return rows;
 }
 
-}  // namespace acda::app
+}  // namespace acda::studies

@@ -1,8 +1,9 @@
 #pragma once
-// The runs of `acda compare-solvers`, repetition by repetition, so that the repetitions can run on threads
+// The solver comparison (`acda compare-solvers`): the runs, repetition by repetition, so that the repetitions can run on threads
 // and on MPI ranks: repetition r (seed r + 1) of every environment fitter on every data setting, and value
 // function r of every policy optimiser. The tables' rows come from the runs of all repetitions merged in
 // repetition order: the same, bit for bit, whatever the threads and ranks (wall times aside).
+// The fitters and optimisers are those registered (the solver back-ends: acda::solvers::register_solvers()).
 // - Fitters (Newton; Ceres with each loss): a stream of synthetic samples of UAV 1's link (its antenna in
 //   the config is the truth; the own antenna sweeps +-0.5 rad across its beam,
 //   learning/synthetic_samples.hpp) at RSSI noise 0..4 dB and at 2 dB with 10 % outliers of +-15 dB; per
@@ -16,15 +17,15 @@
 
 #include "acda/sim/scenario.hpp"
 
-namespace acda::app {
+namespace acda::studies {
 
 struct SolverComparisonSettings {
   int samples = 60;      ///< per fitter run, >= 3
   int repetitions = 20;  ///< seeds per data setting (fitters) and value functions (optimisers), >= 1
   int ceres_window = 20;
   int jobs = 0;  ///< threads (0: every core); the tables do not depend on it
-  /// Throws acda::InvalidArgument naming the option (--samples, --repetitions, --jobs).
-  void validate() const;
+  /// Throws acda::InvalidArgument naming `prefix` + the field (the command line's "--": --samples, ...).
+  void validate(const std::string& prefix = "solver_comparison.") const;
 };
 
 struct DataSetting {
@@ -82,4 +83,4 @@ struct OptimizerRow {
 std::vector<FitterRow> fitter_rows(const SolverComparisonRuns& runs, int samples);
 std::vector<OptimizerRow> optimizer_rows(const SolverComparisonRuns& runs);
 
-}  // namespace acda::app
+}  // namespace acda::studies
