@@ -9,6 +9,7 @@
 #include "acda/control/golden_section_optimizer.hpp"
 #include "acda/control/gps_alignment_controller.hpp"
 #include "acda/control/learned_controller.hpp"
+#include "acda/model/angles.hpp"
 #include "acda/require.hpp"
 
 namespace acda::control {
@@ -30,11 +31,8 @@ class KeepGuessFitter final : public learning::EnvironmentFitter {
 };
 
 ControllerInput input_at(int k) {
-  ControllerInput in = testing_support::straight_flight_input(k, -40.0);
-  // Truth fields deliberately absurd: a decentralised controller must not read them.
-  in.own_true_state = model::UavState::Constant(kNaN);
-  in.remote_true_state = model::UavState::Constant(kNaN);
-  return in;
+  // No truth: a decentralised controller's input has none (only a TruthfulController is handed it).
+  return testing_support::straight_flight_input(k, -40.0);
 }
 
 std::unique_ptr<LearnedController> learned(estimation::MeasurementMode mode,
@@ -83,6 +81,17 @@ TEST(Controllers, NeverCommandNaNUnderNaNOrMissingMeasurements) {
   }
   EXPECT_GT(fused->totals().held_steps, 0);
   EXPECT_EQ(fused->trace().size(), 20u);
+}
+
+TEST(Controllers, TheOracleAimsAtTheTrueOptimumOneStepOnAndWithoutTheTruthHoldsItsWorldHeading) {
+  OracleController oracle(0.3);
+  const ControllerInput in = testing_support::straight_flight_input(2, -40.0);
+  const TruthView truth = testing_support::straight_flight_truth(2);
+  // Both fly +x at 12 m/s: one step on the remote is (76, 5) from (36, 0); gamma = atan2(5, 40) + 0.3.
+  const double gamma_next = std::atan2(5.0, 40.0) + 0.3;
+  const double rate = oracle.command_with_truth(in, truth);
+  EXPECT_NEAR(model::wrap_angle(in.antenna_heading_rad + rate * in.step_s), gamma_next, 1e-12);
+  EXPECT_EQ(oracle.command(in), hold_world_heading_rate(in));  // no truth: nothing to aim with
 }
 
 TEST(Controllers, LearnedHoldsUntilItHasTwoConsecutiveFixes) {

@@ -21,13 +21,9 @@ namespace {
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// A clean input of two UAVs flying +x, 40 m apart (truth filled in for the oracle).
+/// A clean input of two UAVs flying +x, 40 m apart.
 ControllerInput input_at(int k) {
-  ControllerInput in = testing_support::straight_flight_input(k, -45.0);
-  in.own_true_state = model::UavState(12.0 * k, 0.0, 0.0);
-  in.remote_true_state = model::UavState(40.0 + 12.0 * k, 5.0, 0.0);
-  in.remote_true_maneuver = {12.0, 0.0};
-  return in;
+  return testing_support::straight_flight_input(k, -45.0);
 }
 
 /// The bad inputs, one per step from step 8 on: each case once.
@@ -56,13 +52,25 @@ ControllerInput bad_input_at(int k) {
     case 28:
       in.antenna_heading_rad = kNan;
       break;
-    case 29:
-      in.own_true_state[0] = kNan;
-      break;  // the oracle's input
     default:
       break;
   }
   return in;
+}
+
+/// The truth of step k, for the oracle; NaN at step 29.
+TruthView bad_truth_at(int k) {
+  TruthView truth = testing_support::straight_flight_truth(k);
+  if (k == 29)
+    truth.own_state[0] = kNan;
+  return truth;
+}
+
+/// The command of `controller` at step k of the bad stream, with the truth for a reference controller.
+double bad_command(AntennaController& controller, int k) {
+  if (auto* truthful = dynamic_cast<TruthfulController*>(&controller))
+    return truthful->command_with_truth(bad_input_at(k), bad_truth_at(k));
+  return controller.command(bad_input_at(k));
 }
 
 std::unique_ptr<LearnedController> learned(estimation::MeasurementMode mode) {
@@ -82,7 +90,7 @@ TEST(ControllerStreams, NoControllerCommandsANonFiniteRate) {
        std::vector<AntennaController*>{&gps, &oracle, fused.get(), rssi.get()}) {
     controller->reset();
     for (int k = 0; k < 30; ++k)
-      EXPECT_TRUE(std::isfinite(controller->command(bad_input_at(k)))) << controller->name() << " step " << k;
+      EXPECT_TRUE(std::isfinite(bad_command(*controller, k))) << controller->name() << " step " << k;
   }
   EXPECT_EQ(oracle.non_finite_inputs(), 2);  // the NaN antenna heading and the NaN truth
   for (const LearnedController* c : {fused.get(), rssi.get()})

@@ -21,11 +21,14 @@ double hold_world_heading_rate(const ControllerInput& input) {
   return std::isfinite(turn_rate) ? -turn_rate : 0.0;
 }
 
-double OracleController::command(const ControllerInput& input) {
-  const model::UavState own_next =
-      model::step_smooth_turn(input.own_true_state, input.own_maneuver, input.step_s);
+double TruthfulController::command(const ControllerInput& input) {
+  return hold_world_heading_rate(input);
+}
+
+double OracleController::command_with_truth(const ControllerInput& input, const TruthView& truth) {
+  const model::UavState own_next = model::step_smooth_turn(truth.own_state, input.own_maneuver, input.step_s);
   const model::UavState remote_next =
-      model::step_smooth_turn(input.remote_true_state, input.remote_true_maneuver, input.step_s);
+      model::step_smooth_turn(truth.remote_state, truth.remote_maneuver, input.step_s);
   const double gamma_next =
       model::optimal_antenna_heading(own_next.head<2>(), remote_next.head<2>(), environment_shift_rad_);
   const double rate =

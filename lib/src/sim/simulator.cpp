@@ -43,6 +43,11 @@ Realization simulate(const Scenario& scenario, std::uint64_t seed,
       controllers[static_cast<std::size_t>(i)]->reset();
   }
 
+  // The reference controllers (the oracle) are given the truth of each step; no other controller sees it.
+  std::array<control::TruthfulController*, kUavCount> truthful{};
+  for (std::size_t i = 0; i < kUavCount; ++i)
+    truthful[i] = dynamic_cast<control::TruthfulController*>(controllers[i]);
+
   Realization realization;
   realization.seed = seed;
   realization.steps.resize(static_cast<std::size_t>(steps));
@@ -87,10 +92,10 @@ Realization simulate(const Scenario& scenario, std::uint64_t seed,
         input.own_maneuver = record.maneuver[i];
         input.antenna_heading_rad = antenna_heading[i];
         input.remote_antenna_aim_rad = aim_rad[other];
-        input.own_true_state = state[i];
-        input.remote_true_state = state[other];
-        input.remote_true_maneuver = record.maneuver[other];
-        command = controllers[i]->command(input);
+        if (truthful[i] != nullptr)
+          command = truthful[i]->command_with_truth(input, {state[i], state[other], record.maneuver[other]});
+        else
+          command = controllers[i]->command(input);
       }
       record.control_rate_radps[i] =
           model::clamp_control_rate(command, scenario.uavs[i].antenna_max_rate_radps);

@@ -1,6 +1,8 @@
 #pragma once
 // The interface through which a UAV drives its antenna, and the two trivial controllers (hold, oracle).
-// Decentralised: each UAV has its own controller and sees only its own observation.
+// Decentralised: each UAV has its own controller and sees only its own observation. The truth (the UAVs'
+// true states, the remote's true maneuver) is not part of that observation: the simulator hands it to
+// reference controllers only, those derived from TruthfulController (the oracle).
 #include <limits>
 #include <memory>
 #include <optional>
@@ -28,10 +30,13 @@ struct ControllerInput {
   /// The remote UAV's antenna aim at this step, sent over the link as the remote's controller gives it
   /// (AntennaController::antenna_aim_rad; NaN: none sent).
   double remote_antenna_aim_rad = std::numeric_limits<double>::quiet_NaN();
-  // Truth, for the oracle and for evaluation only: a learned controller must not read it.
-  model::UavState own_true_state = model::UavState::Zero();
-  model::UavState remote_true_state = model::UavState::Zero();
-  model::Maneuver remote_true_maneuver;
+};
+
+/// The truth of one step as a reference controller sees it.
+struct TruthView {
+  model::UavState own_state = model::UavState::Zero();
+  model::UavState remote_state = model::UavState::Zero();
+  model::Maneuver remote_maneuver;
 };
 
 class AntennaController {
@@ -46,6 +51,14 @@ class AntennaController {
   /// heading less the environment shift it believes in, i.e. the line of sight it aims along. NaN (the
   /// default): nothing.
   virtual double antenna_aim_rad(double antenna_heading_rad) const;
+};
+
+/// A reference controller, which is given the truth of each step beside the UAV's observation (the
+/// simulator calls command_with_truth). Called without the truth (command), it holds its world heading.
+class TruthfulController : public AntennaController {
+ public:
+  virtual double command_with_truth(const ControllerInput& input, const TruthView& truth) = 0;
+  double command(const ControllerInput& input) final;
 };
 
 /// The motor rate that brings an antenna at `heading_rad` onto `target_heading_rad` one step later while its
@@ -66,11 +79,11 @@ class HoldHeadingController final : public AntennaController {
 /// (eq. 4) and commands the rate that brings the antenna onto the true optimal heading gamma[k+1]
 /// (eqs. 12-13, with the true environment shift of its own antenna). A non-finite input (a NaN truth or
 /// heading) holds the world heading instead, counted.
-class OracleController final : public AntennaController {
+class OracleController final : public TruthfulController {
  public:
   explicit OracleController(double environment_shift_rad) : environment_shift_rad_(environment_shift_rad) {}
   std::string name() const override { return "oracle"; }
-  double command(const ControllerInput& input) override;
+  double command_with_truth(const ControllerInput& input, const TruthView& truth) override;
   long non_finite_inputs() const { return non_finite_inputs_; }
 
  private:
