@@ -133,7 +133,8 @@ void run_reproduce(const ReproduceOptions& reproduce) {
     results.table3 = run_intention(config, options, 0.0, true);
     for (double threshold : {0.05, 0.1, 0.2, 0.4}) {
       const sim::IntentionStudyResult sweep = run_intention(config, options, threshold, false);
-      results.threshold_sweep.push_back({threshold, sweep.rows[4], sweep.rows[6]});
+      results.threshold_sweep.push_back({threshold, sweep.row(sim::IntentionQuantity::kSwitchRate),
+                                         sweep.row(sim::IntentionQuantity::kMeanDuration)});
     }
     if (root)
       write_output_files(out, "--out",

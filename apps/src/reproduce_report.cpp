@@ -161,14 +161,17 @@ void table3_section(std::ostringstream& md, const ReproduceResults& r) {
      << "GPS positions (1 m noise) through a moving average into the estimator of Section IV. `table3.csv`; "
         "the first flight in `intention_trajectory.csv` (Fig. 10).\n\n"
      << table3_markdown(r.table3) << "\n";
-  const auto& rows = r.table3.rows;
+  using Quantity = sim::IntentionQuantity;
   const auto within = [](const sim::IntentionRow& row, double scale) {
     return std::abs(row.estimated.mean - row.true_value) <= 0.05 * scale;
   };
-  md << "- Means within 5 %: speed " << holds(within(rows[0], rows[0].true_value))
+  const sim::IntentionRow& speed = r.table3.row(Quantity::kSpeedMean);
+  const sim::IntentionRow& duration = r.table3.row(Quantity::kMeanDuration);
+  md << "- Means within 5 %: speed " << holds(within(speed, speed.true_value))
      << "; curvature (within 5 % of its standard deviation, the mean being 0) "
-     << holds(within(rows[2], std::sqrt(rows[3].true_value))) << "; mean maneuver duration by eq. (34) "
-     << holds(within(rows[6], rows[6].true_value)) << ".\n"
+     << holds(within(r.table3.row(Quantity::kCurvatureMean),
+                     std::sqrt(r.table3.row(Quantity::kCurvatureVariance).true_value)))
+     << "; mean maneuver duration by eq. (34) " << holds(within(duration, duration.true_value)) << ".\n"
      << "- The paper reads its lambda_2 of 2 as a rate and as a mean duration at once; it is a mean duration "
         "of "
         "2 s (PAPER-NOTES). Eq. (34) counts detected switches on the 1 s grid, where several switches of the "

@@ -1,23 +1,37 @@
 #include "acda/sim/intention_study.hpp"
 
 #include <cmath>
+#include <memory>
 
 #include <gtest/gtest.h>
 
 #include "acda/error.hpp"
+#include "acda/uq/distributions.hpp"
 
 namespace acda::sim {
 namespace {
 
 TEST(IntentionStudy, RowsCarryTheScenarioTruth) {
-  const auto rows = intention_rows(model::MobilityModel{});  // v ~ U[10, 15], kappa ~ N(0, 0.01^2), 0.5/s
-  ASSERT_EQ(rows.size(), 7u);
-  EXPECT_DOUBLE_EQ(rows[0].true_value, 12.5);
-  EXPECT_DOUBLE_EQ(rows[1].true_value, 25.0 / 12.0);
-  EXPECT_DOUBLE_EQ(rows[2].true_value, 0.0);
-  EXPECT_DOUBLE_EQ(rows[3].true_value, 1e-4);
-  EXPECT_DOUBLE_EQ(rows[4].true_value, 0.5);
-  EXPECT_DOUBLE_EQ(rows[6].true_value, 2.0);
+  IntentionStudyResult result;  // v ~ U[10, 15], kappa ~ N(0, 0.01^2), 0.5/s
+  result.rows = intention_rows(model::MobilityModel{});
+  ASSERT_EQ(result.rows.size(), kIntentionQuantities);
+  EXPECT_DOUBLE_EQ(result.row(IntentionQuantity::kSpeedMean).true_value, 12.5);
+  EXPECT_DOUBLE_EQ(result.row(IntentionQuantity::kSpeedVariance).true_value, 25.0 / 12.0);
+  EXPECT_DOUBLE_EQ(result.row(IntentionQuantity::kCurvatureMean).true_value, 0.0);
+  EXPECT_DOUBLE_EQ(result.row(IntentionQuantity::kCurvatureVariance).true_value, 1e-4);
+  EXPECT_DOUBLE_EQ(result.row(IntentionQuantity::kSwitchRate).true_value, 0.5);
+  EXPECT_DOUBLE_EQ(result.row(IntentionQuantity::kMeanDuration).true_value, 2.0);
+  EXPECT_EQ(result.row(IntentionQuantity::kSpeedMean).quantity, "speed mean");
+  EXPECT_EQ(result.row(IntentionQuantity::kMeanDuration).quantity, "mean maneuver duration");
+}
+
+TEST(IntentionStudy, RowsOfABetaSpeedCarryItsMoments) {
+  model::MobilityModel beta;
+  beta.speed_pdf = std::make_shared<uq::Beta>(2.0, 5.0, 10.0, 15.0);
+  IntentionStudyResult result;
+  result.rows = intention_rows(beta);
+  EXPECT_DOUBLE_EQ(result.row(IntentionQuantity::kSpeedMean).true_value, 10.0 + 10.0 / 7.0);
+  EXPECT_NEAR(result.row(IntentionQuantity::kSpeedVariance).true_value, 250.0 / 392.0, 1e-12);
 }
 
 TEST(IntentionStudy, IsTheSameBitForBitWhateverTheJobs) {
@@ -52,9 +66,10 @@ TEST(IntentionStudy, RecoversTheMeansFromGps) {
   IntentionStudyOptions options;
   options.jobs = 0;
   const IntentionStudyResult result = run_intention_study(Scenario{}, options);
-  const IntentionRow& speed = result.rows[0];
+  const IntentionRow& speed = result.row(IntentionQuantity::kSpeedMean);
   EXPECT_NEAR(speed.estimated.mean, 12.5, 4.0 * speed.estimated.standard_error + 0.05);
-  EXPECT_NEAR(result.rows[2].estimated.mean, 0.0, 4.0 * result.rows[2].estimated.standard_error);
+  EXPECT_NEAR(result.row(IntentionQuantity::kCurvatureMean).estimated.mean, 0.0,
+              4.0 * result.row(IntentionQuantity::kCurvatureMean).estimated.standard_error);
   for (const auto& e : result.estimates)
     EXPECT_EQ(e.missing_steps, 0);
 }
@@ -67,7 +82,7 @@ TEST(IntentionStudy, UnsmoothedGpsBiasesTheSpeedVarianceUpByTwiceTheGpsVariance)
   options.jobs = 0;
   options.intention.smoothing_window = 1;
   const IntentionStudyResult result = run_intention_study(Scenario{}, options);
-  const IntentionRow& variance = result.rows[1];
+  const IntentionRow& variance = result.row(IntentionQuantity::kSpeedVariance);
   EXPECT_NEAR(variance.estimated.mean, 25.0 / 12.0 + 2.0, 4.0 * variance.estimated.standard_error + 0.02);
 }
 
@@ -84,7 +99,8 @@ TEST(IntentionStudy, EstimatedMobilityOfTheTrueMomentsIsTheTrueModel) {
   EXPECT_NEAR(m.speed_max_mps, 15.0, 1e-12);
   EXPECT_NEAR(m.curvature_std_per_m, 0.01, 1e-15);
   EXPECT_DOUBLE_EQ(m.switch_rate_per_s, 0.5);
-  result.rows[1].estimated.mean = std::nan("");  // an undefined speed variance
+  result.rows[static_cast<std::size_t>(IntentionQuantity::kSpeedVariance)].estimated.mean =
+      std::nan("");  // an undefined speed variance
   EXPECT_THROW(estimated_mobility(result), InvalidArgument);
 }
 

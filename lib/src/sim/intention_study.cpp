@@ -70,7 +70,8 @@ struct RowSpec {
   double (*estimate)(const IntentionEstimate&);
 };
 
-const RowSpec kRows[] = {
+// In the order of IntentionQuantity.
+const RowSpec kRows[kIntentionQuantities] = {
     {"speed mean", "mu_v", "m/s",  // U[a, b]: mean (a + b) / 2
      [](const MobilityModel& m) { return m.mean_speed_mps(); },
      [](const IntentionEstimate& e) { return e.speed_mean_mps; }},
@@ -124,14 +125,15 @@ std::vector<IntentionRow> intention_rows(const model::MobilityModel& truth) {
 }
 
 model::MobilityModel estimated_mobility(const IntentionStudyResult& result) {
-  const auto mean = [&](std::size_t row) { return result.rows.at(row).estimated.mean; };
+  const auto mean = [&](IntentionQuantity quantity) { return result.row(quantity).estimated.mean; };
   model::MobilityModel mobility;
-  const double spread = std::sqrt(3.0 * mean(1));  // eqs. (30)-(31) as corrected in PAPER-NOTES
-  mobility.speed_min_mps = mean(0) - spread;
-  mobility.speed_max_mps = mean(0) + spread;
-  mobility.curvature_mean_per_m = mean(2);
-  mobility.curvature_std_per_m = std::sqrt(mean(3));
-  mobility.switch_rate_per_s = mean(4);
+  // eqs. (30)-(31) as corrected in the paper's notes
+  const double spread = std::sqrt(3.0 * mean(IntentionQuantity::kSpeedVariance));
+  mobility.speed_min_mps = mean(IntentionQuantity::kSpeedMean) - spread;
+  mobility.speed_max_mps = mean(IntentionQuantity::kSpeedMean) + spread;
+  mobility.curvature_mean_per_m = mean(IntentionQuantity::kCurvatureMean);
+  mobility.curvature_std_per_m = std::sqrt(mean(IntentionQuantity::kCurvatureVariance));
+  mobility.switch_rate_per_s = mean(IntentionQuantity::kSwitchRate);
   mobility.validate("estimated mobility.");
   return mobility;
 }

@@ -33,6 +33,18 @@ struct IntentionStudyOptions {
   void validate(const std::string& prefix = "intention.") const;
 };
 
+/// The rows of Table III, in their order.
+enum class IntentionQuantity : std::size_t {
+  kSpeedMean,
+  kSpeedVariance,
+  kCurvatureMean,
+  kCurvatureVariance,
+  kSwitchRate,               ///< eq. (34)
+  kSwitchRateGridCorrected,  ///< -ln(1 - 1/g) / delta
+  kMeanDuration,
+};
+inline constexpr std::size_t kIntentionQuantities = 7;
+
 /// One row of Table III: a pdf parameter of the remote UAV.
 struct IntentionRow {
   std::string quantity;  ///< e.g. "speed mean"
@@ -54,10 +66,12 @@ struct IntentionTrace {
 struct IntentionStudyResult {
   std::vector<std::uint64_t> seeds;
   std::vector<estimation::IntentionEstimate> estimates;  ///< the remote UAV's, [realisation]
-  std::vector<IntentionRow> rows;  ///< speed mean and variance, curvature mean and variance, switch rate,
-                                   ///< grid-corrected switch rate, mean duration
+  std::vector<IntentionRow> rows;                        ///< one per IntentionQuantity, in its order
   IntentionTrace traced;
   double time_s = 0.0;
+  const IntentionRow& row(IntentionQuantity quantity) const {
+    return rows.at(static_cast<std::size_t>(quantity));
+  }
 };
 
 /// The rows' true values from the scenario's remote mobility model (uniform speed: mean (a+b)/2, variance
