@@ -1,6 +1,6 @@
 // An outside project on acda as a framework: a Halton-sequence uncertainty backend and a GPS-extrapolating
 // antenna controller of its own, registered by name, then the library's backend comparison and Table II
-// run with them beside the built-ins.
+// run with them beside the built-ins, the remote flying a beta speed pdf of its own.
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -13,6 +13,7 @@
 #include "acda/studies/backend_comparison.hpp"
 #include "acda/studies/table2.hpp"
 #include "acda/uq/backend_registry.hpp"
+#include "acda/uq/distributions.hpp"
 
 namespace {
 
@@ -99,11 +100,16 @@ int main() {
                   row.absolute_error_std);
   }
 
-  // Table II with the new controller beside two of the library's.
+  // Table II with the new controller beside two of the library's, both UAVs flying a beta speed pdf on
+  // [10, 15] m/s (mean 11.4 m/s): drawn by the simulator, integrated over by the learned controllers.
+  sim::Scenario scenario;
+  for (sim::UavConfig& uav : scenario.uavs)
+    uav.mobility.speed_pdf = std::make_shared<uq::Beta>(2.0, 5.0, 10.0, 15.0);
+  std::printf("speed pdf %s\n", scenario.uavs[1].mobility.speed_pdf->describe().c_str());
   studies::Table2Spec table;
-  table.controllers = {"oracle", "gps-lead", "gps-alignment"};
+  table.controllers = {"oracle", "gps-lead", "learned-fused", "gps-alignment"};
   table.realizations = 4;
-  const sim::ExperimentResult result = studies::run_table2(sim::Scenario{}, table);
+  const sim::ExperimentResult result = studies::run_table2(scenario, table);
   for (const sim::ArmSummary& arm : result.summaries)
     std::printf("controller %s: mean RSSI %.2f dBm, angle error %.3f rad\n", arm.name.c_str(),
                 arm.rssi_true_dbm.mean, arm.antenna_error_both_rad.mean);
