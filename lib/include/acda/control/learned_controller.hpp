@@ -1,7 +1,7 @@
 #pragma once
 // The paper's controller (Section III): RSSI-model learning, remote-state estimation and policy iteration on
-// the value function of eq. (25), all on one UAV's own observations (decentralised; the truth fields of
-// ControllerInput are never read). The paper's sequence within one realisation:
+// the value function of eq. (25), all on one UAV's own observations (decentralised: its input holds no
+// truth). The paper's sequence within one realisation:
 //   learning phase (t < learning_duration_s, Section III-A): GPS is used; the own state comes from the local
 //     UKF (own GPS + known maneuver), the remote's from the MPCM-UKF on its GPS; every step feeds the fitter
 //     a sample (estimated positions, own antenna heading, measured RSSI) and the policy uses the model
@@ -13,7 +13,9 @@
 //     `fused`, not `rssi`): the policy then uses the model refitted on the sliding window, while the remote
 //     estimator's RSSI measurement keeps the model frozen at the end of the learning phase.
 // GPS-denied windows of the scenario remove GPS from the observations whatever the phase.
-// Beyond the paper, both off by default here (on in the app's defaults): `particle_filter_particles` > 0
+// Default-constructed options are the paper's controller, every addition of acda off; acda's recommended
+// settings, for a scenario and a UAV, are studies::learned_options of studies::ControlSettings (their one
+// home). Beyond the paper: `particle_filter_particles` > 0
 // runs a particle filter beside the MPCM-UKF whose estimate drives the control phase, and
 // `use_remote_antenna_aim` puts the remote antenna, in the RSSI update, along the aim the remote sends over
 // the link (antenna_aim_rad: its heading less its learned theta_env) instead of on its optimum. With the
