@@ -1,6 +1,8 @@
 // A maneuver pdf other than the paper's flows from the scenario to everything that integrates over a new
 // maneuver: the learned controller's remote estimator and value function take the beta's Gauss nodes.
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -15,7 +17,9 @@ namespace {
 
 /// The distinct values of row `row` of `points`, increasing.
 std::vector<double> distinct(const Eigen::MatrixXd& points, Eigen::Index row) {
-  std::vector<double> values(points.row(row).data(), points.row(row).data() + points.cols());
+  std::vector<double> values;
+  for (Eigen::Index j = 0; j < points.cols(); ++j)
+    values.push_back(points(row, j));
   std::sort(values.begin(), values.end());
   values.erase(std::unique(values.begin(), values.end()), values.end());
   return values;
