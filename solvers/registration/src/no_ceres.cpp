@@ -10,7 +10,7 @@ void register_ceres_fitters() {
   static std::once_flag once;
   std::call_once(once, [] {
     for (const RobustLoss loss : {RobustLoss::none, RobustLoss::huber, RobustLoss::cauchy})
-      learning::fitter_registry().add_unavailable(ceres_fitter_name(loss), kCeresDescription,
+      learning::fitter_registry().add_unavailable(ceres_fitter_name(loss), ceres_fitter_description(loss),
                                                   "acda was built without Ceres (ACDA_WITH_CERES=OFF)");
   });
 }
