@@ -13,6 +13,7 @@
 
 #include "acda/error.hpp"
 #include "acda/studies/control_settings.hpp"
+#include "acda/studies/reproduce_protocol.hpp"
 #include "acda/studies/table2.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
@@ -54,25 +55,6 @@ class PartTimer {
   std::chrono::steady_clock::time_point start_;
 };
 
-/// The learned arms of Table II, each renamed with `suffix`, their controllers made for `believed` (the
-/// scenario with the pdfs the controllers assume) instead of the true scenario.
-std::vector<sim::ExperimentArm> learned_arms(const studies::ControlSettings& settings,
-                                             const std::string& suffix,
-                                             const sim::Scenario* believed = nullptr) {
-  std::vector<sim::ExperimentArm> arms;
-  for (sim::ExperimentArm& arm : studies::table2_arms(settings)) {
-    if (arm.name.rfind("learned", 0) != 0)
-      continue;
-    arm.name += suffix;
-    if (believed != nullptr)
-      arm.make = [make = arm.make, scenario = *believed](const sim::Scenario&, int uav) {
-        return make(scenario, uav);
-      };
-    arms.push_back(std::move(arm));
-  }
-  return arms;
-}
-
 /// Table II's arms (or `arms`) on `scenario` with the run's seeds and the config's metrics window.
 sim::ExperimentResult run_arms(const Config& config, const sim::Scenario& scenario,
                                const StudyRunOptions& options, const std::vector<sim::ExperimentArm>& arms,
@@ -86,17 +68,6 @@ sim::ExperimentResult run_arms(const Config& config, const sim::Scenario& scenar
 sim::ExperimentResult run_arms(const Config& config, const StudyRunOptions& options,
                                const std::vector<sim::ExperimentArm>& arms, const std::string& label) {
   return run_arms(config, config.scenario, options, arms, label);
-}
-
-/// `scenario` with UAV 2 starting `metres` from UAV 1, on the line between their starts.
-sim::Scenario with_separation(const sim::Scenario& scenario, double metres) {
-  sim::Scenario moved = scenario;
-  const Eigen::Vector2d from = scenario.uavs[0].initial_state.head<2>();
-  Eigen::Vector2d line = scenario.uavs[1].initial_state.head<2>() - from;
-  if (!(line.norm() > 0.0))
-    line = Eigen::Vector2d::UnitX();
-  moved.uavs[1].initial_state.head<2>() = from + metres * line.normalized();
-  return moved;
 }
 
 sim::IntentionStudyResult run_intention(const Config& config, const StudyRunOptions& options,
@@ -158,40 +129,23 @@ void run_reproduce(const ReproduceOptions& reproduce) {
     study.remote_mobility_belief = results.estimated_mobility;
     results.table1_estimated_pdfs =
         spread_estimation_study(config.scenario, study, options, "acda reproduce: Table I, estimated pdfs");
-    sim::Scenario believed = config.scenario;
-    for (sim::UavConfig& uav : believed.uavs)  // each UAV's belief of the other: Table III's estimate
-      uav.mobility = results.estimated_mobility;
+    const sim::Scenario believed =
+        studies::with_believed_mobility(config.scenario, results.estimated_mobility);
     results.table2_estimated_pdfs =
-        run_arms(config, options, learned_arms(config.control, " (estimated pdfs)", &believed),
+        run_arms(config, options, studies::learned_arms(config.control, " (estimated pdfs)", &believed),
                  "acda reproduce: Table II, estimated pdfs");
   }
   {
     PartTimer timer(results.parts,
                     "Table II with Monte Carlo and unscented new-maneuver points, and the paper's tracker",
                     options.quiet);
-    std::vector<sim::ExperimentArm> arms;
-    studies::ControlSettings monte_carlo = config.control;
-    monte_carlo.backend = "monte-carlo";  // as many samples as the MPCM rule has points
-    monte_carlo.backend_points = config.control.backend_points * config.control.backend_points;
-    studies::ControlSettings unscented = config.control;
-    unscented.backend = "unscented";
-    for (auto& arm :
-         learned_arms(monte_carlo, " (monte carlo " + std::to_string(monte_carlo.backend_points) + ")"))
-      arms.push_back(std::move(arm));
-    for (auto& arm : learned_arms(unscented, " (unscented)"))
-      arms.push_back(std::move(arm));
-    studies::ControlSettings paper =
-        config.control;  // the paper's tracker: the MPCM-UKF, no aim over the link
-    paper.particle_filter_particles = 0;
-    paper.remote_antenna = studies::RemoteAntennaPlacement::kOptimum;
-    for (auto& arm : learned_arms(paper, " (the paper's tracker)"))
-      arms.push_back(std::move(arm));
-    results.table2_backends = run_arms(config, options, arms, "acda reproduce: Table II, backends");
+    results.table2_backends = run_arms(config, options, studies::backend_arms(config.control),
+                                       "acda reproduce: Table II, backends");
   }
   {
     PartTimer timer(results.parts, "Table II on a 1-km link", options.quiet);
     results.table2_long_link =
-        run_arms(config, with_separation(config.scenario, results.long_link_m), options,
+        run_arms(config, studies::with_separation(config.scenario, results.long_link_m), options,
                  studies::table2_arms(config.control), "acda reproduce: Table II, long link");
   }
   if (!root)
