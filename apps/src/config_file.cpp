@@ -104,9 +104,7 @@ Config load_config_file(const std::string& path) {
 Config load_config_or_defaults(const std::string& path) {
   if (!path.empty())
     return load_config_file(path);
-  Config defaults;
-  defaults.scenario.validate();
-  return defaults;
+  return parse_config("", "the embedded defaults");  // validated as a file is: a back-end left out is named
 }
 
 CLI::Option* add_config_option(CLI::App& command, std::string& path) {
