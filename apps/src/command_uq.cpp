@@ -64,11 +64,12 @@ void add_uq_command(CLI::App& app) {
       "compare",
       "Every backend on the paper's mappings against a 12-digit reference; write compare.csv, compare.md");
   compare
-      ->add_option("--config", *config_file,
-                   "TOML file of study settings: speed, curvature (distributions as in `uq rule`), steps, "
-                   "mpcm_max_points, monte_carlo_max_exponent, sobol_max_exponent, smolyak_max_level, seed, "
-                   "replicates (runs of each random backend: its row's mean error and spread), extra_backends "
-                   "([\"name:size\", ...] of `acda list backends`, rows after the library's sweeps)")
+      ->add_option(
+          "--config", *config_file,
+          "TOML file of study settings: speed, curvature (distributions as in `uq rule`), steps, "
+          "mpcm_max_points, monte_carlo_max_exponent, sobol_max_exponent, smolyak_max_level, seed, "
+          "replicates (runs of each random backend: its row's mean error and spread), extra_backends "
+          "([\"name:size\", ...] of `acda list backends`, rows after the library's sweeps)")
       ->type_name("FILE");
   compare->add_option("--out", *out_dir, "Output directory (created if missing)")
       ->type_name("DIR")

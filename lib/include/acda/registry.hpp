@@ -1,6 +1,6 @@
 #pragma once
 // A registry of one kind of component (uncertainty backends, environment fitters, policy optimisers, remote
-// estimators, antenna controllers, mobility models): names mapped to factories. The library fills each
+// estimators, antenna controllers): names mapped to factories. The library fills each
 // registry with its own components when it is first used; the optional solver back-ends add theirs
 // (acda/solvers/register.hpp), or, when left out of the build, entries that answer "not available in this
 // build"; a user's code adds its own with add(), after which every study and command can name them.

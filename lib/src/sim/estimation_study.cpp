@@ -15,8 +15,7 @@
 #include "acda/estimation/raw_gps.hpp"
 #include "acda/estimation/switching_estimator.hpp"
 #include "acda/require.hpp"
-#include "acda/uq/monte_carlo.hpp"
-#include "acda/uq/unscented.hpp"
+#include "acda/uq/backend_registry.hpp"
 
 namespace acda::sim {
 
@@ -115,7 +114,9 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 /// The MPCM-UKF: the paper's form (eq. 24, prior weights), or the working form (moment-matched mixture,
-/// posterior weights) with MPCM 3x3 (default), Monte Carlo or unscented points.
+/// posterior weights). Its new-maneuver points: the estimator's default MPCM 3x3 when `backend` is empty,
+/// else the registered backend of that name at estimation.monte_carlo_points (a size the unscented
+/// transform ignores).
 RemoteEstimatorFactory switching_estimator(bool paper_form, const std::string& backend) {
   return {
       [paper_form, backend](const RemoteEstimatorRequest& r) -> std::unique_ptr<estimation::RemoteEstimator> {
@@ -129,11 +130,9 @@ RemoteEstimatorFactory switching_estimator(bool paper_form, const std::string& b
             paper_form ? estimation::CovarianceMixing::kPaper : estimation::CovarianceMixing::kMomentMatched;
         mpcm.branch_weighting =
             paper_form ? estimation::BranchWeighting::kPrior : estimation::BranchWeighting::kPosterior;
-        if (backend == "monte-carlo")
-          mpcm.backend =
-              std::make_shared<uq::MonteCarloBackend>(uq::MonteCarloOptions{r.options.monte_carlo_points, 1});
-        if (backend == "unscented")
-          mpcm.backend = std::make_shared<uq::UnscentedBackend>();
+        if (!backend.empty())
+          mpcm.backend = uq::make_backend(backend, {r.options.monte_carlo_points, 1}, "estimation.backend",
+                                          "estimation.monte_carlo_points");
         return std::make_unique<estimation::RandomSwitchingEstimator>(mpcm);
       }};
 }
@@ -141,9 +140,9 @@ RemoteEstimatorFactory switching_estimator(bool paper_form, const std::string& b
 void register_builtin_estimators(RemoteEstimatorRegistry& registry) {
   const std::vector<std::string>& names = table1_estimators();
   registry.add(names[0], "the MPCM-UKF as printed: MPCM 3x3, eq. (24)'s mixing, prior weights",
-               switching_estimator(true, "mpcm"));
+               switching_estimator(true, ""));
   registry.add(names[1], "the MPCM-UKF, moment-matched mixture, posterior weights, MPCM 3x3",
-               switching_estimator(false, "mpcm"));
+               switching_estimator(false, ""));
   registry.add(names[2], "the moment-matched MPCM-UKF on Monte Carlo points (estimation.monte_carlo_points)",
                switching_estimator(false, "monte-carlo"));
   registry.add(names[3], "the moment-matched MPCM-UKF on the unscented transform's points",

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "acda/error.hpp"
+#include "acda/estimation/running_moments.hpp"
 #include "acda/model/paper_mappings.hpp"
 #include "acda/uq/backend_registry.hpp"
 #include "acda/uq/distributions.hpp"
@@ -76,8 +77,8 @@ bool depends_on_seed(const BackendChoice& choice, const uq::JointDistribution& j
   return set_of(seed) != set_of(seed + 1);
 }
 
-/// The row of one backend: one run, or for a backend that depends on its seed the mean error, time and
-/// evaluations over s.replicates runs with seeds s.seed, s.seed + 1, ..., and the errors' sample deviation.
+/// The row of one backend: one run, or for a backend that depends on its seed the mean error and time over
+/// s.replicates runs with seeds s.seed, s.seed + 1, ..., and the errors' sample deviation.
 template <class Mapping>
 uq::ComparisonRow compare_choice(const Mapping& g, const uq::JointDistribution& joint,
                                  const BackendChoice& choice, const Eigen::VectorXd& reference,
@@ -89,21 +90,17 @@ uq::ComparisonRow compare_choice(const Mapping& g, const uq::JointDistribution& 
   uq::ComparisonRow row = run(s.seed);
   if (s.replicates == 1 || !depends_on_seed(choice, joint, s.seed))
     return row;
-  std::vector<double> errors{row.absolute_error};
+  estimation::RunningMoments errors, seconds;
+  errors.add(row.absolute_error);
+  seconds.add(row.seconds);
   for (int r = 1; r < s.replicates; ++r) {
     const uq::ComparisonRow replicate = run(s.seed + static_cast<std::uint64_t>(r));
-    errors.push_back(replicate.absolute_error);
-    row.seconds += replicate.seconds;
+    errors.add(replicate.absolute_error);
+    seconds.add(replicate.seconds);
   }
-  const double count = static_cast<double>(errors.size());
-  double mean = 0.0, squares = 0.0;
-  for (const double e : errors)
-    mean += e / count;
-  for (const double e : errors)
-    squares += (e - mean) * (e - mean);
-  row.absolute_error = mean;
-  row.absolute_error_std = std::sqrt(squares / (count - 1.0));
-  row.seconds /= count;
+  row.absolute_error = errors.mean();
+  row.absolute_error_std = std::sqrt(errors.variance());
+  row.seconds = seconds.mean();
   row.replicates = s.replicates;
   return row;
 }

@@ -144,8 +144,8 @@ SolverComparisonRuns run_solver_comparison(const sim::Scenario& scenario,
   });
 
   const double limit = scenario.uavs[0].antenna_max_rate_radps;
-  const control::LookAheadValueFunction value(
-      control::ValueFunctionOptions{}, fit_setup(scenario, 0).model, scenario.uavs[1].mobility);
+  const control::LookAheadValueFunction value(control::ValueFunctionOptions{}, fit_setup(scenario, 0).model,
+                                              scenario.uavs[1].mobility);
   const ReferencedValues referenced = referenced_values(value, limit, first_repetition, count, settings.jobs);
   const std::vector<std::string> optimizers = control::optimizer_registry().names();
   runs.optimizers.assign(optimizers.size(), std::vector<OptimizerCall>(static_cast<std::size_t>(count)));

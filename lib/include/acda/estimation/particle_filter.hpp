@@ -1,6 +1,6 @@
 #pragma once
 // Reference: a bootstrap particle filter (Gordon, Salmond, Smith 1993) of the remote UAV on the true
-// random-switching model, the accuracy ceiling the MPCM-UKF is measured against (issue 4). Each particle is
+// random-switching model, the accuracy ceiling the MPCM-UKF is measured against. Each particle is
 // [x, y, heading, speed, curvature]. From step k-1 to k every particle
 //   - keeps its maneuver or, with the per-step switch probability (eq. 21's lambda delta, or the exact
 //     1 - exp(-lambda delta) of the simulator's Exp(lambda) durations), draws a new one from the pdfs
@@ -41,9 +41,7 @@ struct ParticleFilterOptions {
   /// Roughening (Gordon, Salmond, Smith 1993): Gaussian noise of these stds (>= 0) added to every particle
   /// each step, a random walk of each component; all 0 is the exact model, whose flight is noise-free. A
   /// little keeps copies made by resampling apart, and lets the survivors of a rare maneuver (a 3-sigma
-  /// turn) adapt instead of losing the track. Defaults measured on the Table I study (100 realisations,
-  /// GPS): without roughening, 4000-16000 particles still lose a 3-sigma turn now and then (mean error
-  /// 1.22-1.29 m, worst 4-8 m); with these, the error flattens at 1.11 m (8000) / 1.10 m (32000).
+  /// turn) adapt instead of losing the track (the defaults' measurements: papers/liu2020/FINDINGS.md).
   struct Roughening {
     double position_std_m = 0.05;
     double heading_std_rad = 0.005;
@@ -53,10 +51,9 @@ struct ParticleFilterOptions {
   /// Regeneration: after an admitted GPS fix, when the fix is more than `distance_sigmas` GPS standard
   /// deviations from the updated estimate, or no particle explains it, every particle is drawn again:
   /// position ~ N(fix, gps_noise_std_m^2 I), heading uniform, maneuver from the pdfs (the filter's
-  /// initialisation around the fix, with the heading unknown). Without it, 10 minutes without fixes spread
-  /// 10^4 particles over kilometres and the few near the returning fixes, copied by resampling, kept one
-  /// speed and curvature: 26.7 m error in the minute after (tests/hardening's 12-minute flight); with it 1.02
-  /// m against 1.03 m clean from 20 s after the gap. 0: off.
+  /// initialisation around the fix, with the heading unknown): after a long gap the cloud has spread too
+  /// far for the few particles near the returning fixes to carry the track (papers/liu2020/FINDINGS.md).
+  /// 0: off.
   double regeneration_distance_sigmas = 6.0;
   double gps_noise_std_m = 1.0;  ///< > 0
   RssiModel rssi;                ///< used when observations carry RSSI

@@ -44,7 +44,7 @@ struct acda::ChoiceNames<acda::estimation::BranchWeighting> {
 namespace acda::estimation {
 
 struct SwitchingEstimatorOptions {
-  /// The remote UAV's maneuver pdfs (speed U[min, max], curvature N(mean, std^2), std > 0) and switch rate.
+  /// The remote UAV's maneuver pdfs (a proper pdf of each: validate_switching_model) and switch rate.
   model::MobilityModel mobility;
   double step_s = 1.0;  ///< delta, > 0; switch_rate * delta <= 1 with the paper's form
   model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;
@@ -55,9 +55,9 @@ struct SwitchingEstimatorOptions {
   CovarianceMixing covariance_mixing = CovarianceMixing::kMomentMatched;
   model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kPaper;
   BranchWeighting branch_weighting = BranchWeighting::kPosterior;  ///< the paper: kPrior
-  /// Remark 1's estimated maneuver is clamped to the pdfs' support: speed to [speed_min, speed_max],
-  /// curvature to mean +- 4 std (our addition: without it an RSSI-only track feeds its own jumps back as
-  /// speed).
+  /// Remark 1's estimated maneuver is clamped to the pdfs' support: speed to the speed pdf's support,
+  /// curvature to its mean +- 4 standard deviations (our addition: without it an RSSI-only track feeds its
+  /// own jumps back as speed).
   bool clamp_estimated_maneuver = true;
   /// Q of every branch (our choice: covers the error of Remark 1's maneuver estimate).
   ProcessNoise process_noise{0.3, 0.03};

@@ -81,10 +81,11 @@ const char* to_string(SwitchProbabilityForm form);
 
 /// The pdfs of one UAV's maneuvers (eqs. 1-3). Defaults: Table III's real values (the paper's notes).
 struct MobilityModel {
-  double speed_min_mps = 10.0;  ///< of the uniform speed pdf (eq. 2), when speed_pdf is not given
+  /// The uniform speed pdf (eq. 2) and the normal curvature pdf (eq. 3), where speed_pdf and curvature_pdf
+  /// are not given.
+  double speed_min_mps = 10.0;
   double speed_max_mps = 15.0;
-  double curvature_mean_per_m =
-      0.0;  ///< of the normal curvature pdf (eq. 3), when curvature_pdf is not given
+  double curvature_mean_per_m = 0.0;
   double curvature_std_per_m = 0.01;
   double switch_rate_per_s = 0.5;  ///< lambda of eq. (1); the mean maneuver duration is 1 / lambda.
   /// Any other pdf of a new maneuver's speed (m/s, support in [0, inf)) or curvature (1/m), e.g. a beta on

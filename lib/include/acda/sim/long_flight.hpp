@@ -1,5 +1,5 @@
 #pragma once
-// One long flight checked for numerical health (issue 7: a 24-hour flight, 86,400 steps at 1 s): every
+// One long flight checked for numerical health (by default 24 hours, 86,400 steps at 1 s): every
 // closed-loop arm flies the flight of one seed, and the study's remote estimators (estimation_study.hpp)
 // run on its oracle-driven observations. At every step the states, antenna headings, RSSI, commands and the
 // learned controllers' estimates must be finite, and every estimator's covariance positive definite: the

@@ -77,62 +77,48 @@ namespace acda::studies {
 struct ControlSettings {
   /// The preset the other fields started from (a config file's `control.preset`, read before its other keys).
   ControlPreset preset = ControlPreset::kRecommended;
-  /// newton, ceres, ceres-huber, ceres-cauchy. Default ceres: over 50 realisations the paper's three-sample
-  /// Newton fit ends the learning phase 0.32 rad off theta_env on average (its fits jump between the bounds
-  /// under 2 dB RSSI noise), Ceres on a 20-sample window 0.13 rad.
-  std::string fitter = "ceres";
-  std::string optimizer = "LN_BOBYQA";  ///< an NLopt algorithm name, golden_section, dense_grid
-  std::string backend = "mpcm";         ///< mpcm, monte-carlo, unscented: the remote's new maneuver
-  int backend_points = 3;               ///< mpcm: points per input; monte-carlo: samples
-  int look_ahead_steps = 5;             ///< N of eq. (25)
-  double discount = 0.9;                ///< alpha of eq. (25)
+  /// The defaults are acda's recommended settings; what was measured to choose them is in
+  /// papers/liu2020/FINDINGS.md.
+  std::string fitter = "ceres";         ///< a registered fitter (acda list fitters)
+  std::string optimizer = "LN_BOBYQA";  ///< a registered policy optimiser (acda list optimizers)
+  std::string backend = "mpcm";         ///< a registered uncertainty backend: the remote's new maneuver
+  int backend_points = 3;               ///< the backend's size: mpcm points per input, monte-carlo samples
+  int look_ahead_steps = 5;             ///< N of eq. (25), [0, 10000]
+  double discount = 0.9;                ///< alpha of eq. (25), (0, 1]
   /// The own antenna over the window after the first step: held (eq. 25 as written, u held) or track (a
-  /// rollout: then towards the predicted optimum at the motor limit; control::WindowPolicy). Default
-  /// track: over 200 paired realisations learned-fused - oracle -1.05 +- 0.05 dB against -1.47 +- 0.12
-  /// held (a held rate is stuck on the back lobe after some close passes: -16 dB on such a seed).
+  /// rollout: then towards the predicted optimum at the motor limit; control::WindowPolicy).
   control::WindowPolicy window_policy = control::WindowPolicy::kTrackOptimum;
-  double learning_duration_s = 15.0;  ///< the learning phase (GPS available, Section III-A)
+  double learning_duration_s = 15.0;  ///< the learning phase (GPS available, Section III-A), >= 0
   double probe_amplitude_rad = 0.0;   ///< probing sweep of the learning phase (0: off)
   double probe_period_s = 7.0;
   /// Opening lobes (beyond the paper): the first opening_lobe_steps commands of the learning phase point
   /// the antenna opening_lobe_amplitude_rad (in [0, pi/2)) either side of the derived optimum, UAV 1 + - + -,
-  /// UAV 2 + + - -, so that the first samples tell the fitter theta_env's sign (0 steps: off). Default 4 x
-  /// 0.2 rad: over 200 paired realisations learned-fused - oracle -0.67 +- 0.02 dB against -1.05 +- 0.05.
+  /// UAV 2 + + - -, so that the first samples tell the fitter theta_env's sign (0 steps: off).
   int opening_lobe_steps = 4;
   double opening_lobe_amplitude_rad = 0.2;
   /// frozen (the paper: the model is fixed after the learning phase) or with-gps (refit on the sliding
-  /// window on every control-phase step with GPS: learned-fused). Default with-gps: over 200 paired
-  /// realisations learned-fused gains 0.21 +- 0.04 dB (learned-rssi, GPS-denied, is unchanged).
+  /// window on every control-phase step with GPS).
   ControlPhaseFit control_phase_fit = ControlPhaseFit::kWithGps;
   /// learned (the paper: fitted online) or true (an ablation: each learned controller is given its own
   /// antenna's true G_max, G_min and theta_env and fits nothing, so Table II shows what learning costs).
-  /// Over 200 paired realisations learned-fused - oracle is -0.79 +- 0.03 dB learned, -0.12 +- 0.01 true.
   EnvironmentSource environment_parameters = EnvironmentSource::kLearned;
-  /// ceres: sd (dB) of a prior on G_min at the datasheet's -10 dBi (0: none). Default 3: G_min stays near
-  /// -10 instead of on its -40 bound, theta_env ends less biased; +0.16 +- 0.05 dB for learned-fused over
-  /// 200 paired realisations (on top of with-gps); sd 1 or 6 dB does the same.
+  /// Fitters that take a prior (Ceres): sd (dB, >= 0) of a prior on G_min at the datasheet's -10 dBi (0:
+  /// none).
   double gain_min_prior_sd_db = 3.0;
   /// Sequential lobing (control/lobing.hpp) on control steps without GPS, rad in [0, pi/2): UAV 1 + - + -,
-  /// UAV 2 + + - - (0: the paper's policy). Default 0.2, scaled down to 3 standard deviations of the
-  /// estimate's bearing (lobe_bearing_sigmas). Over 200 paired realisations with the held window policy,
-  /// learned-rssi - GPS alignment (dB) with no lobing / fixed 0.2 rad / these defaults: 40 m apart -3.79 /
-  /// -2.04 / -2.03, 200 m -2.12 / -0.37 / -0.25, 1 km +0.74 / +0.13 / +0.65. One code on both UAVs loses most
-  /// of the gain.
+  /// UAV 2 + + - - (0: the paper's policy), scaled down to lobe_bearing_sigmas standard deviations of the
+  /// estimate's bearing.
   double lobe_amplitude_rad = 0.2;
   double lobe_bearing_sigmas = 3.0;  ///< >= 0 (0: always lobe_amplitude_rad)
   /// The search for a lost remote on control steps without GPS (control/remote_search.hpp): it starts when
   /// the estimate moves further in a step than the remote can fly by more than max(search_floor_m,
-  /// search_spread_sigmas x its position spread); 0: no search. Default 4 and 60 m: over 20 day-long
-  /// flights learned-rssi - GPS alignment -2.71 dB on average against -8.60 without (3 flights of 20 end
-  /// far below GPS alignment against 5); Table II unchanged (-0.01 +- 0.07 dB, 200 paired).
+  /// search_spread_sigmas x its position spread); 0: no search.
   double search_spread_sigmas = 4.0;
   double search_floor_m = 60.0;  ///< > 0
-  /// Both beyond the paper, and won together: learned-rssi - GPS alignment over 1000 fresh paired
-  /// realisations (seeds 5001-6000) +0.72 +- 0.04 dB with these defaults, -0.65 +- 0.12 with 0 and optimum;
-  /// the particle filter alone (10^4) -0.03 +- 0.10, sent-aim alone (UKF, seeds 1-200) -0.49 +- 0.25.
-  /// > 0: a particle filter of this many particles tracks the remote beside the MPCM-UKF and its estimate
-  /// drives the control phase (0: the MPCM-UKF, the paper's), for the controllers that may lack GPS after
-  /// learning: learned-rssi, and learned-fused when the scenario has GPS-denied windows.
+  /// > 0 (beyond the paper): a particle filter of this many particles tracks the remote beside the
+  /// MPCM-UKF and its estimate drives the control phase (0: the MPCM-UKF, the paper's), for the controllers
+  /// that may lack GPS after learning: learned-rssi, and learned-fused when the scenario has GPS-denied
+  /// windows.
   int particle_filter_particles = 2000;
   /// The remote's antenna in the remote estimators' RSSI update: optimum (the paper: on its optimum) or
   /// sent-aim (along the aim the remote sends over the link each step, its heading less its learned
@@ -142,7 +128,7 @@ struct ControlSettings {
   estimation::CovarianceMixing covariance_mixing = estimation::CovarianceMixing::kMomentMatched;
   /// prior (the paper) or posterior
   estimation::BranchWeighting branch_weighting = estimation::BranchWeighting::kPosterior;
-  int ceres_window = 20;      ///< samples of the Ceres sliding window
+  int ceres_window = 20;      ///< samples of a sliding-window fitter (Ceres), >= 3
   int metrics_from_step = 0;  ///< Table II averages steps [from, K)
   /// Throws InvalidArgument naming "control.<field>" (names checked by making each once from its registry,
   /// so the solver back-ends must be registered: acda::solvers::register_solvers(); the controller's options

@@ -1,9 +1,10 @@
 #pragma once
-// The solver comparison (`acda compare-solvers`): the runs, repetition by repetition, so that the repetitions can run on threads
-// and on MPI ranks: repetition r (seed r + 1) of every environment fitter on every data setting, and value
-// function r of every policy optimiser. The tables' rows come from the runs of all repetitions merged in
-// repetition order: the same, bit for bit, whatever the threads and ranks (wall times aside).
-// The fitters and optimisers are those registered (the solver back-ends: acda::solvers::register_solvers()).
+// The solver comparison (`acda compare-solvers`): the runs, repetition by repetition, so that the repetitions
+// can run on threads and on MPI ranks: repetition r (seed r + 1) of every environment fitter on every data
+// setting, and value function r of every policy optimiser. The tables' rows come from the runs of all
+// repetitions merged in repetition order: the same, bit for bit, whatever the threads and ranks (wall times
+// aside). The fitters and optimisers are those registered (the solver back-ends:
+// acda::solvers::register_solvers()).
 // - Fitters (Newton; Ceres with each loss): a stream of synthetic samples of UAV 1's link (its antenna in
 //   the config is the truth; the own antenna sweeps +-0.5 rad across its beam,
 //   learning/synthetic_samples.hpp) at RSSI noise 0..4 dB and at 2 dB with 10 % outliers of +-15 dB; per
