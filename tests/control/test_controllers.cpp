@@ -3,12 +3,15 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "../support/straight_flight_input.hpp"
 #include "acda/control/golden_section_optimizer.hpp"
 #include "acda/control/gps_alignment_controller.hpp"
 #include "acda/control/learned_controller.hpp"
+#include "acda/estimation/raw_gps.hpp"
 #include "acda/model/angles.hpp"
 #include "acda/require.hpp"
 
@@ -241,7 +244,7 @@ TEST(Controllers, ParticleFilterTracksTheRemoteFromTheControlPhaseOn) {
     ControllerInput in = input_at(k);
     in.rssi_measured_dbm = NAN;  // GPS only: the path is the truth to check against
     EXPECT_TRUE(std::isfinite(controller.command(in))) << k;
-    const bool on_ukf = &controller.tracking_estimator() == &controller.remote_estimator();
+    const bool on_ukf = &controller.tracking_estimator() == &controller.tracker().learning_phase_estimator();
     EXPECT_EQ(on_ukf, k < 5) << k;
     const model::UavState estimate = controller.tracking_estimator().state();
     EXPECT_EQ(controller.trace().back().remote_estimate, estimate) << k;
@@ -251,10 +254,29 @@ TEST(Controllers, ParticleFilterTracksTheRemoteFromTheControlPhaseOn) {
     }
   }
   controller.reset();
-  EXPECT_EQ(&controller.tracking_estimator(), &controller.remote_estimator());
+  EXPECT_EQ(&controller.tracking_estimator(), &controller.tracker().learning_phase_estimator());
 
   options.particle_filter_particles = -1;
   EXPECT_THROW(options.validate(), InvalidArgument);
+}
+
+// A tracker of the user's own: the raw GPS fix, which estimates no maneuver, so the value function is given
+// the remote's mean maneuver. The controller reads it from the first fix on and commands finite rates.
+TEST(Controllers, LearnedControllerRunsOnATrackerOfTheUsersOwn) {
+  LearnedControllerOptions options;
+  options.learning_duration_s = 5.0;
+  RemoteTracker tracker([] { return std::make_unique<estimation::RawGpsReference>(); }, {},
+                        model::Maneuver{12.0, 0.0});
+  LearnedController controller(options, std::make_unique<KeepGuessFitter>(),
+                               std::make_unique<GoldenSectionOptimizer>(), std::move(tracker));
+  for (int k = 0; k < 10; ++k) {
+    const ControllerInput in = input_at(k);
+    EXPECT_TRUE(std::isfinite(controller.command(in))) << k;
+    EXPECT_EQ(controller.tracking_estimator().name(), "raw gps");
+    if (k >= 2) {  // initialised on the second fix; from then on the estimate is the fix itself
+      EXPECT_EQ(controller.trace().back().remote_estimate.head<2>(), in.remote_gps_m.value()) << k;
+    }
+  }
 }
 
 // The aim a learned controller sends: its antenna heading less the theta_env it has learned (here the

@@ -101,13 +101,19 @@ TEST(ControllerStreams, NoControllerCommandsANonFiniteRate) {
     }
 }
 
+/// The default tracker's MPCM-UKF.
+const estimation::RandomSwitchingEstimator& ukf_of(const LearnedController& controller) {
+  return dynamic_cast<const estimation::RandomSwitchingEstimator&>(
+      controller.tracker().learning_phase_estimator());
+}
+
 TEST(ControllerStreams, LearnedControllerGatesTheGpsJumpOfItsRemoteEstimate) {
   auto fused = learned(estimation::MeasurementMode::kFused);
   fused->reset();
   for (int k = 0; k < 30; ++k)
     fused->command(bad_input_at(k));
   // Step 10's remote fix 5 km off: gated in the learning phase's GPS update, never the estimate.
-  EXPECT_GE(fused->remote_estimator().summary().ukf.gated_measurements, 1);
+  EXPECT_GE(ukf_of(*fused).summary().ukf.gated_measurements, 1);
   for (const LearnedControlStep& step : fused->trace()) {
     if (step.initialized && step.step < 28) {
       EXPECT_LT((step.remote_estimate.head<2>() - input_at(step.step).remote_gps_m.value()).norm(), 20.0)
@@ -124,7 +130,7 @@ TEST(ControllerStreams, DuplicatedAndOutOfOrderTimesAreHeldAndCounted) {
     EXPECT_TRUE(std::isfinite(fused->command(input_at(t))));
   EXPECT_EQ(fused->totals().stale_inputs, 3);
   // The filters advanced once per accepted time: 9 accepted inputs, the first two initialise them.
-  EXPECT_EQ(fused->remote_estimator().summary().steps, 9 - 2);
+  EXPECT_EQ(ukf_of(*fused).summary().steps, 9 - 2);
 }
 
 }  // namespace

@@ -3,42 +3,43 @@
 // the value function of eq. (25), all on one UAV's own observations (decentralised: its input holds no
 // truth). The paper's sequence within one realisation:
 //   learning phase (t < learning_duration_s, Section III-A): GPS is used; the own state comes from the local
-//     UKF (own GPS + known maneuver), the remote's from the MPCM-UKF on its GPS; every step feeds the fitter
-//     a sample (estimated positions, own antenna heading, measured RSSI) and the policy uses the model
-//     learned so far (eq. 26's z_{j,R});
-//   control phase (Section III-B): the learned model is frozen and also drives the remote estimator's RSSI
+//     UKF (own GPS + known maneuver), the remote's from the remote tracker on its GPS; every step feeds the
+//     environment learner a sample (estimated positions, own antenna heading, measured RSSI) and the policy
+//     uses the model learned so far (eq. 26's z_{j,R});
+//   control phase (Section III-B): the learned model is frozen and also drives the remote tracker's RSSI
 //     measurement: `fused` uses GPS and RSSI, `rssi` is GPS-denied (own GPS and the remote's ignored: the own
 //     state is dead-reckoned from the known maneuver, the remote's tracked from RSSI alone).
 //     `keep_learning_with_gps` keeps feeding the fitter on every control step with both GPS fixes (so
 //     `fused`, not `rssi`): the policy then uses the model refitted on the sliding window, while the remote
-//     estimator's RSSI measurement keeps the model frozen at the end of the learning phase.
+//     tracker's RSSI measurement keeps the model frozen at the end of the learning phase.
 // GPS-denied windows of the scenario remove GPS from the observations whatever the phase.
+//
+// One step (command) is a composition of parts with their own interfaces: the local filter and the remote
+// tracker (remote_tracker.hpp: the MPCM-UKF, or any estimator, and the hand-over to another from the
+// control phase on), the environment learner (environment_learner.hpp: the fitter and when it is fed), the
+// search for a lost remote (remote_search.hpp), the excitation (excitation.hpp: probing sweep, opening
+// lobes, sequential lobing) and the policy improver (policy_improver.hpp).
+//
 // Default-constructed options are the paper's controller, every addition of acda off; acda's recommended
 // settings, for a scenario and a UAV, are studies::learned_options of studies::ControlSettings (their one
-// home). Beyond the paper: `particle_filter_particles` > 0
-// runs a particle filter beside the MPCM-UKF whose estimate drives the control phase, and
-// `use_remote_antenna_aim` puts the remote antenna, in the RSSI update, along the aim the remote sends over
-// the link (antenna_aim_rad: its heading less its learned theta_env) instead of on its optimum. With the
-// paper's tracker a GPS-denied pair loses each other together: one estimate drifts, its antenna swings off,
-// the RSSI falls at both ends, and the other estimator reads the fall as distance; the aim explains the fall,
-// the particle filter carries the multimodal belief a close pass leaves (README, Table II).
-// `lobing` (control/lobing.hpp, beyond the paper): on control-phase steps without both GPS fixes (all of
-// them for `rssi`), the command points the antenna at the derived optimum plus the lobe's offset instead of
-// the policy's maximiser, so that the RSSI carries the bearing. The optimum is the one predicted for the
-// next step, when the antenna gets there and the next RSSI is measured (PreparedValue::
-// optimal_heading_next_rad; centred on the current one, the lobes lag a bearing that turns: over 200
-// paired realisations learned-rssi - GPS alignment -1.68 +- 0.41 dB against -1.07 +- 0.31).
-// Identifiability (learning/rssi_model.hpp): an antenna held at its estimated optimum excites theta_env and
-// G_min little. `probe_amplitude_rad` > 0 adds a probing sweep during the learning phase: the policy
-// maximises the value of pointing amplitude * sin(2 pi t / period) off the predicted optimum (off by
-// default). `opening_lobe_steps` > 0 (beyond the paper) lobes the first commands of the learning phase
-// instead, with the lobing's code: AF is even, so samples from an antenna on the line of sight fit
-// +theta_env and -theta_env alike, and the fit's first sign, warm-started from then on, was wrong for a
-// quarter of the antennas; lobes in the two UAVs' orthogonal codes tell the sign from the first samples.
-// A probing sweep with one phase for both UAVs does not (README, Table II).
+// home). Beyond the paper:
+//   `particle_filter_particles` > 0: the default tracker hands over to a particle filter from the control
+//     phase on (estimation/particle_filter.hpp);
+//   `use_remote_antenna_aim`: the RSSI update takes the remote antenna along the aim the remote sends over
+//     the link (antenna_aim_rad: its heading less its learned theta_env) instead of on its optimum;
+//   `lobing` (lobing.hpp): on control-phase steps without both GPS fixes (all of them for `rssi`), the
+//     antenna points at the optimum predicted for the next step (PreparedValue::optimal_heading_next_rad)
+//     plus the lobe's offset instead of the policy's maximiser, so that the RSSI carries the bearing;
+//   `probe_amplitude_rad` > 0: during the learning phase the policy maximises the value of pointing
+//     amplitude * sin(2 pi t / period) off the predicted optimum, to excite theta_env and G_min
+//     (learning/rssi_model.hpp: an antenna held on its optimum excites them little);
+//   `opening_lobe_steps` > 0: the first commands of the learning phase are lobes in `lobing.code` (AF is
+//     even, so samples from an antenna on the line of sight fit +theta_env and -theta_env alike; lobes in
+//     the two UAVs' orthogonal codes tell the sign).
+// What each of these measures to is in papers/liu2020/FINDINGS.md.
 //
-// The fitter and the policy optimiser are handed in (solvers/ implement them); each controller owns its
-// own, so controllers of different realisations share no mutable state.
+// The fitter and the policy optimiser are handed in (solvers/ implement them), and the remote tracker may
+// be; each controller owns its own, so controllers of different realisations share no mutable state.
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -47,18 +48,16 @@
 #include <vector>
 
 #include "acda/control/antenna_controller.hpp"
+#include "acda/control/environment_learner.hpp"
+#include "acda/control/excitation.hpp"
 #include "acda/control/lobing.hpp"
-#include "acda/control/policy_iteration.hpp"
+#include "acda/control/policy_improver.hpp"
 #include "acda/control/remote_search.hpp"
+#include "acda/control/remote_tracker.hpp"
 #include "acda/control/value_function.hpp"
 #include "acda/estimation/local_filter.hpp"
-#include "acda/estimation/remote_estimator.hpp"
 #include "acda/estimation/switching_estimator.hpp"
 #include "acda/learning/environment_fitter.hpp"
-
-namespace acda::estimation {
-class ParticleFilter;
-}
 
 namespace acda::control {
 
@@ -86,12 +85,9 @@ struct LearnedControllerOptions {
   PolicyIterationOptions policy_iteration;
   /// The remote estimator (its `mobility` holds the remote's pdfs; `rssi` is replaced by the learned model).
   estimation::SwitchingEstimatorOptions remote_estimator;
-  /// Beyond the paper: > 0 runs a bootstrap particle filter of this many particles beside the MPCM-UKF from
-  /// the first fix on (estimation/particle_filter.hpp: the remote's true random-switching model from
-  /// `remote_estimator.mobility`, the same GPS model, the learned RSSI model from the control phase on, its
-  /// generator seeded with `particle_filter_seed` at every initialisation); from the control phase on its
-  /// estimate, not the UKF's, is what the controller uses (and the UKF is no longer stepped). 0: the
-  /// MPCM-UKF alone (the paper).
+  /// Beyond the paper: > 0: the default tracker's particle filter of this many particles, fed beside the
+  /// MPCM-UKF from the first fix on and tracking from the control phase on (default_remote_tracker). 0:
+  /// the MPCM-UKF alone (the paper).
   int particle_filter_particles = 0;
   std::uint64_t particle_filter_seed = 1;
   /// Beyond the paper: the remote estimators' RSSI update takes the remote antenna along the aim the remote
@@ -101,6 +97,8 @@ struct LearnedControllerOptions {
   estimation::LocalFilterOptions local_filter;
   /// Throws InvalidArgument naming the field and its range.
   void validate(const std::string& prefix = "controller.") const;
+  /// The probing, opening-lobe and lobing fields.
+  ExcitationOptions excitation() const;
 };
 
 /// One step of a learned controller, for Figs. 5, 6 and 8.
@@ -137,12 +135,24 @@ struct LearnedControllerTotals {
   long searches = 0;  ///< its scans, each ending with the estimate put on the strongest heading.
 };
 
+/// The tracker the options describe: the MPCM-UKF of `remote_estimator`, handing over to a particle
+/// filter of `particle_filter_particles` from the control phase on when that is > 0 (the remote's true
+/// random-switching model from `remote_estimator.mobility`, the same GPS model, the learned RSSI model, its
+/// generator seeded with `particle_filter_seed` at every initialisation). Throws acda::InvalidArgument
+/// naming the field when the options are out of range.
+RemoteTracker default_remote_tracker(const LearnedControllerOptions& options);
+
 class LearnedController final : public AntennaController {
  public:
   /// Validates `options`; `fitter` and `optimizer` must not be null. The value function's RSSI model is the
-  /// fitter's (`fitter->setup().model`), its remote mobility `options.remote_estimator.mobility`.
+  /// fitter's (`fitter->setup().model`), its remote mobility `options.remote_estimator.mobility`; the remote
+  /// tracker default_remote_tracker(options).
   LearnedController(LearnedControllerOptions options, std::unique_ptr<learning::EnvironmentFitter> fitter,
                     std::unique_ptr<PolicyOptimizer> optimizer);
+  /// As above with `tracker` for the remote (its estimators' own options, not `options.remote_estimator`,
+  /// say how they estimate; the value function still takes the remote's mobility from the options).
+  LearnedController(LearnedControllerOptions options, std::unique_ptr<learning::EnvironmentFitter> fitter,
+                    std::unique_ptr<PolicyOptimizer> optimizer, RemoteTracker tracker);
   ~LearnedController() override;
 
   std::string name() const override;  ///< "learned-fused", "learned-rssi", "learned-gps".
@@ -153,14 +163,11 @@ class LearnedController final : public AntennaController {
 
   const std::vector<LearnedControlStep>& trace() const { return trace_; }
   const LearnedControllerTotals& totals() const { return totals_; }
-  const learning::EnvironmentFitter& fitter() const { return *fitter_; }
+  const learning::EnvironmentFitter& fitter() const { return learner_.fitter(); }
   const estimation::LocalUavFilter& local_filter() const { return local_; }
-  /// The MPCM-UKF of the remote (the same one through both phases; it stops where the particle filter
-  /// takes over).
-  const estimation::RandomSwitchingEstimator& remote_estimator() const { return *remote_; }
-  /// The estimator whose estimate the controller uses now: the particle filter from the control phase on
-  /// when `particle_filter_particles` > 0, else the MPCM-UKF.
-  const estimation::RemoteEstimator& tracking_estimator() const;
+  const RemoteTracker& tracker() const { return tracker_; }
+  /// The estimator whose estimate the controller uses now (tracker().tracking()).
+  const estimation::RemoteEstimator& tracking_estimator() const { return tracker_.tracking(); }
   const LookAheadValueFunction& value_function() const { return value_; }
 
  private:
@@ -168,40 +175,40 @@ class LearnedController final : public AntennaController {
     Eigen::Vector2d own_m, remote_m;
     model::Maneuver own_maneuver;
   };
+  /// Steps the local filter and the remote tracker (initialises them on the second of two consecutive
+  /// fixes); false while they are not initialised.
+  bool track(const std::optional<Eigen::Vector2d>& own_gps, const std::optional<Eigen::Vector2d>& remote_gps,
+             const ControllerInput& input, LearnedControlStep& record);
   bool initialize(const std::optional<Eigen::Vector2d>& own_gps,
                   const std::optional<Eigen::Vector2d>& remote_gps, const ControllerInput& input);
   void start_control_phase();
-  estimation::RemoteEstimator& mutable_tracking_estimator();
-  /// The remote's maneuver by the tracking estimator: Remark 1's, or the particles' mean.
-  model::Maneuver tracked_maneuver() const;
   /// This step's observation for an estimator whose last estimate is `remote` moving by `maneuver`.
   estimation::RemoteObservation observation(const std::optional<Eigen::Vector2d>& remote_gps,
                                             const ControllerInput& input, const model::UavState& remote,
                                             const model::Maneuver& maneuver) const;
+  /// The search's command on a GPS-denied control step (nullopt: none this step); a finished scan moves
+  /// the tracker's estimate.
+  std::optional<double> search_command(const ControllerInput& input, LearnedControlStep& record);
+  /// The command that turns the antenna to the lobe's offset off the optimum predicted for the next step,
+  /// or held if it is not finite.
+  double lobed_command(const ControllerInput& input, const PreparedValue& value, const Lobe& lobe,
+                       LearnedControlStep& record);
+  double policy_command(const ControllerInput& input, const PreparedValue& value, LearnedControlStep& record);
+  /// Sends `rate_radps` out: recorded, traced, the policy's next warm start.
+  double issue(double rate_radps, LearnedControlStep& record);
   double hold(const ControllerInput& input, LearnedControlStep& record);
-  /// The search's command on a GPS-denied control step (NaN: none); a finished scan moves the estimate.
-  double search_command(const ControllerInput& input);
-  /// The command that turns the antenna to `offset_rad` off the optimum predicted for the next step;
-  /// counted in `commands`, or held if it is not finite.
-  double lobed_command(const ControllerInput& input, const PreparedValue& value, double offset_rad,
-                       long& commands, LearnedControlStep& record);
-  /// The remote estimate put on `antenna_heading_rad` (less the learned shift) at the range the RSSI
-  /// `rssi_dbm` implies with both antennas on their optimum, with a wide spread.
-  void put_estimate_on(double antenna_heading_rad, double rssi_dbm);
 
   LearnedControllerOptions options_;
-  std::unique_ptr<learning::EnvironmentFitter> fitter_;
-  std::unique_ptr<PolicyOptimizer> optimizer_;
+  EnvironmentLearner learner_;
+  PolicyImprover improver_;
   LookAheadValueFunction value_;
   estimation::LocalUavFilter local_;
-  std::unique_ptr<estimation::RandomSwitchingEstimator> remote_;
-  std::unique_ptr<estimation::ParticleFilter> particle_filter_;  // null when the option is 0
+  RemoteTracker tracker_;
+  Excitation excitation_;
+  RemoteSearch search_;
   std::optional<Fix> first_fix_;
   bool initialized_ = false, control_phase_ = false;
-  long lobed_commands_ = 0;
-  RemoteSearch search_;
   model::Maneuver previous_own_maneuver_;
-  double previous_rate_radps_ = 0.0;
   std::optional<double> last_time_s_;  // of the last input accepted
   std::vector<LearnedControlStep> trace_;
   LearnedControllerTotals totals_;

@@ -108,10 +108,12 @@ class ParticleFilter final : public RemoteEstimator {
   const Eigen::VectorXd& weights() const { return weights_; }  ///< normalised
   /// The weighted mean maneuver (speed, curvature) of the particles.
   model::Maneuver mean_maneuver() const;
+  /// mean_maneuver().
+  std::optional<model::Maneuver> maneuver_estimate() const override { return mean_maneuver(); }
   /// Replaces the RSSI model (e.g. by a learned one) from the next step on; the particles, the weights and
   /// the outlier screen (values and options) are kept. Throws acda::InvalidArgument naming the field when
   /// `rssi` is out of range.
-  void set_rssi_model(const RssiModel& rssi);
+  void set_rssi_model(const RssiModel& rssi) override;
   ParticleFilterSummary summary() const;
 
  private:

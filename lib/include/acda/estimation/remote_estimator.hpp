@@ -43,6 +43,13 @@ class RemoteEstimator {
   virtual Eigen::Matrix3d covariance() const = 0;
   /// What the estimator did, one "name: value" per line.
   virtual std::string report() const = 0;
+  /// The remote's maneuver the estimator takes to be in force over the coming step (a controller's
+  /// look-ahead input); nullopt (the default) when it tracks no maneuver.
+  virtual std::optional<model::Maneuver> maneuver_estimate() const { return std::nullopt; }
+  /// Replaces the RSSI model of the updates from the next step on (a learned model in place of the
+  /// first), keeping the estimate. The default ignores it: for an estimator that uses no RSSI. Throws
+  /// acda::InvalidArgument naming the field when `rssi` is out of range.
+  virtual void set_rssi_model(const RssiModel& rssi) { static_cast<void>(rssi); }
 };
 
 /// Runs `estimator` from `initial` over `observations` (steps 1..K; step 0 is the initial estimate), each

@@ -97,9 +97,11 @@ class RandomSwitchingEstimator final : public RemoteEstimator {
   /// The RSSI model of the updates from now on (a learned model in place of the first); the estimate, the
   /// history Remark 1 reads and the counts are kept, and the outlier screen keeps its values and options.
   /// Throws acda::InvalidArgument naming the field when `rssi` is out of range.
-  void set_rssi_model(const RssiModel& rssi);
+  void set_rssi_model(const RssiModel& rssi) override;
   /// The maneuver Step 3 used at the last step.
   const model::Maneuver& last_previous_maneuver() const { return previous_maneuver_; }
+  /// last_previous_maneuver(): Remark 1's estimate (or the given maneuver) of the last step.
+  std::optional<model::Maneuver> maneuver_estimate() const override { return previous_maneuver_; }
   const uq::WeightedPoints& new_maneuver_points() const { return new_maneuvers_; }
   SwitchingEstimatorSummary summary() const;
 
