@@ -6,7 +6,7 @@ include(GoogleTest)
 
 # Suites whose tests all read one study computed once per process (a function-local static): ctest runs
 # each of them as one test, one process, instead of one process per test computing the study again.
-set(ACDA_SHARED_STUDY_SUITES EstimationStudy TableOne TableTwo)
+set(ACDA_SHARED_STUDY_SUITES EstimationStudy TableOne TableTwo ReproduceRun)
 list(TRANSFORM ACDA_SHARED_STUDY_SUITES APPEND ".*" OUTPUT_VARIABLE shared_study_patterns)
 list(JOIN shared_study_patterns ":" shared_study_filter)
 file(GLOB ACDA_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)

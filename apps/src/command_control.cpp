@@ -179,20 +179,9 @@ std::string steps_csv(const sim::Scenario& scenario, const std::vector<sim::Expe
 
 }  // namespace
 
-sim::ExperimentResult run_table2(const Config& config, const StudyRunOptions& options,
-                                 int traced_realizations) {
-  if (traced_realizations < 0 || traced_realizations > options.realizations)
-    throw InvalidArgument("--traces", std::to_string(traced_realizations),
-                          "must be in [0, --realizations = " + std::to_string(options.realizations) + "]");
+void write_table2_files(const Config& config, const StudyRunOptions& options,
+                        const sim::ExperimentResult& result, int traced_realizations) {
   const std::vector<sim::ExperimentArm> arms = studies::table2_arms(config.control);
-  sim::ExperimentOptions experiment;
-  experiment.first_seed = options.seed;
-  experiment.realizations = options.realizations;
-  experiment.metrics_from_step = config.control.metrics_from_step;
-  const sim::ExperimentResult result =
-      spread_experiment(config.scenario, arms, experiment, options, "acda control");
-  if (!is_root_process())
-    return result;
   std::vector<OutputFile> files{{"table2.csv", table2_csv(result)},
                                 {"table2.md", table2_markdown(result, options, config.control)},
                                 {"realizations.csv", realizations_csv(result)},
@@ -201,17 +190,25 @@ sim::ExperimentResult run_table2(const Config& config, const StudyRunOptions& op
     files.push_back(
         {"traces.csv", steps_csv(config.scenario, arms, options.seed, traced_realizations, true)});
   write_output_files(options.out_dir, "--out", files);
-  return result;
 }
 
 namespace {
 
 void run_control(const StudyRunOptions& options, int traced_realizations) {
   options.validate();
-  const sim::ExperimentResult result =
-      run_table2(load_config_or_defaults(options.config_file), options, traced_realizations);
+  const Config config = load_config_or_defaults(options.config_file);
+  if (traced_realizations < 0 || traced_realizations > options.realizations)
+    throw InvalidArgument("--traces", std::to_string(traced_realizations),
+                          "must be in [0, --realizations = " + std::to_string(options.realizations) + "]");
+  sim::ExperimentOptions experiment;
+  experiment.first_seed = options.seed;
+  experiment.realizations = options.realizations;
+  experiment.metrics_from_step = config.control.metrics_from_step;
+  const sim::ExperimentResult result = spread_experiment(
+      config.scenario, studies::table2_arms(config.control), experiment, options, "acda control");
   if (!is_root_process())
     return;
+  write_table2_files(config, options, result, traced_realizations);
   std::cout << result.report() << "-> " << options.out_dir
             << "/{table2.csv,table2.md,realizations.csv,steps.csv"
             << (traced_realizations > 0 ? ",traces.csv" : "") << "}\n";

@@ -118,28 +118,27 @@ std::string table_markdown(const sim::EstimationStudyResult& result) {
 
 }  // namespace
 
-sim::EstimationStudyResult run_table1(const Config& config, const StudyRunOptions& options) {
-  sim::EstimationStudyOptions study = config.estimation;
-  study.first_seed = options.seed;
-  study.realizations = options.realizations;
-  study.traced_realization = 0;
-  const sim::EstimationStudyResult result =
-      spread_estimation_study(config.scenario, study, options, "acda estimate");
-  if (is_root_process())
-    write_output_files(options.out_dir, "--out",
-                       {{"estimates.csv", estimates_csv(result)},
-                        {"table1.csv", table_csv(result)},
-                        {"table1.md", table_markdown(result)}});
-  return result;
+void write_table1_files(const StudyRunOptions& options, const sim::EstimationStudyResult& result) {
+  write_output_files(options.out_dir, "--out",
+                     {{"estimates.csv", estimates_csv(result)},
+                      {"table1.csv", table_csv(result)},
+                      {"table1.md", table_markdown(result)}});
 }
 
 namespace {
 
 void run_estimate(const StudyRunOptions& options) {
   options.validate();
-  const sim::EstimationStudyResult result = run_table1(load_config_or_defaults(options.config_file), options);
+  const Config config = load_config_or_defaults(options.config_file);
+  sim::EstimationStudyOptions study = config.estimation;
+  study.first_seed = options.seed;
+  study.realizations = options.realizations;
+  study.traced_realization = 0;
+  const sim::EstimationStudyResult result =
+      spread_estimation_study(config.scenario, study, options, "acda estimate");
   if (!is_root_process())
     return;
+  write_table1_files(options, result);
   const auto error = [&](const char* estimator, MeasurementMode mode) {
     return result.row({estimator, mode}).error_m.mean;
   };

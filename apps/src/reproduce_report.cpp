@@ -7,6 +7,7 @@
 #include "output_number.hpp"
 #include "published_values.hpp"
 #include "reproduce_results.hpp"
+#include "table3_output.hpp"
 
 namespace acda::app {
 
@@ -63,7 +64,7 @@ void parameters_section(std::ostringstream& md, const ReproduceResults& r) {
 }
 
 void table1_section(std::ostringstream& md, const ReproduceResults& r) {
-  const sim::EstimationStudyResult& t = r.table1;
+  const sim::EstimationStudyResult& t = r.tables.table1;
   md << "## Table I: state estimation (mean distance error, m)\n\n"
      << "Both antennas on the oracle controller, as the paper's Table I assumes a well-aligned link. Ours: "
         "mean "
@@ -121,7 +122,7 @@ void table1_section(std::ostringstream& md, const ReproduceResults& r) {
 }
 
 void table2_section(std::ostringstream& md, const ReproduceResults& r) {
-  const sim::ExperimentResult& t = r.table2;
+  const sim::ExperimentResult& t = r.tables.table2;
   md << "## Table II: antenna control (mean noise-free RSSI, dBm; mean |antenna - optimal heading|, rad)\n\n"
      << "Every controller on the same seeds; learning phase with GPS, then (RSSI only) GPS denied. Per-step "
         "traces of the first seed in `steps.csv` (Figs. 5, 6, 8), every realisation in "
@@ -160,17 +161,17 @@ void table3_section(std::ostringstream& md, const ReproduceResults& r) {
      << " flights of 10 min)\n\n"
      << "GPS positions (1 m noise) through a moving average into the estimator of Section IV. `table3.csv`; "
         "the first flight in `intention_trajectory.csv` (Fig. 10).\n\n"
-     << table3_markdown(r.table3) << "\n";
+     << table3_markdown(r.tables.table3) << "\n";
   using Quantity = sim::IntentionQuantity;
   const auto within = [](const sim::IntentionRow& row, double scale) {
     return std::abs(row.estimated.mean - row.true_value) <= 0.05 * scale;
   };
-  const sim::IntentionRow& speed = r.table3.row(Quantity::kSpeedMean);
-  const sim::IntentionRow& duration = r.table3.row(Quantity::kMeanDuration);
+  const sim::IntentionRow& speed = r.tables.table3.row(Quantity::kSpeedMean);
+  const sim::IntentionRow& duration = r.tables.table3.row(Quantity::kMeanDuration);
   md << "- Means within 5 %: speed " << holds(within(speed, speed.true_value))
      << "; curvature (within 5 % of its standard deviation, the mean being 0) "
-     << holds(within(r.table3.row(Quantity::kCurvatureMean),
-                     std::sqrt(r.table3.row(Quantity::kCurvatureVariance).true_value)))
+     << holds(within(r.tables.table3.row(Quantity::kCurvatureMean),
+                     std::sqrt(r.tables.table3.row(Quantity::kCurvatureVariance).true_value)))
      << "; mean maneuver duration by eq. (34) " << holds(within(duration, duration.true_value)) << ".\n"
      << "- The paper reads its lambda_2 of 2 as a rate and as a mean duration at once; it is a mean duration "
         "of "
@@ -180,7 +181,7 @@ void table3_section(std::ostringstream& md, const ReproduceResults& r) {
         "gap in steps) is the estimator of the continuous rate, eq. (34) the per-step switch frequency.\n"
      << "- Both depend on the turn-rate threshold, which the paper does not give. The sweep (same "
         "flights):\n\n"
-     << threshold_sweep_markdown(r.threshold_sweep) << "\n"
+     << threshold_sweep_markdown(r.tables.threshold_sweep) << "\n"
      << "- The paper's variances are biased up by GPS noise (6.3 against 2.1 for the speed): unsmoothed "
         "speeds "
         "carry twice the GPS variance (tests/sim check this in closed form). Our moving average over 2 fixes "
@@ -197,7 +198,7 @@ void uq_section(std::ostringstream& md, const ReproduceResults& r) {
         "Evaluations for the same error (Monte Carlo's from its standard error, M = (s/e)^2):\n\n"
      << "| mapping | MPCM (1e-3) | Monte Carlo (1e-3) | ratio | MPCM (1e-6) | Monte Carlo (1e-6) | ratio |\n"
      << "|---|---:|---:|---:|---:|---:|---:|\n";
-  for (const studies::MappingResult& m : r.uq) {
+  for (const studies::MappingResult& m : r.tables.backends) {
     md << "| " << m.mapping;
     for (int t = 0; t < 2; ++t) {
       const double monte_carlo = std::ceil(std::pow(m.largest_std / studies::kTargets[t], 2));
@@ -217,11 +218,11 @@ void uq_section(std::ostringstream& md, const ReproduceResults& r) {
         "II's "
         "GPS alignment on the same seeds:\n\n"
      << "| controller | mean RSSI | angle error |\n|---|---:|---:|\n";
-  for (const sim::ArmSummary& s : r.table2.summaries)
+  for (const sim::ArmSummary& s : r.tables.table2.summaries)
     if (s.name.rfind("learned", 0) == 0)
       md << "| " << s.name << " (mpcm) | " << with_error(s.rssi_true_dbm, "%.2f") << " | "
          << with_error(s.antenna_error_both_rad) << " |\n";
-  for (const sim::ArmSummary& s : r.table2_backends.summaries)
+  for (const sim::ArmSummary& s : r.tables.table2_backends.summaries)
     md << "| " << s.name << " | " << with_error(s.rssi_true_dbm, "%.2f") << " | "
        << with_error(s.antenna_error_both_rad) << " |\n";
   md << "\nTheir effect on Table I is in its rows above (moment-matched MPCM-UKF with Monte Carlo and "
@@ -230,7 +231,7 @@ void uq_section(std::ostringstream& md, const ReproduceResults& r) {
 }
 
 void loop_section(std::ostringstream& md, const ReproduceResults& r) {
-  const model::MobilityModel& m = r.estimated_mobility;
+  const model::MobilityModel& m = r.tables.estimated_mobility;
   md << "## The loop of Fig. 3 closed: estimated remote pdfs\n\n"
      << format(
             "The estimators and controllers assume Table III's estimate instead of the true pdfs: speed "
@@ -241,20 +242,20 @@ void loop_section(std::ostringstream& md, const ReproduceResults& r) {
      << "| row | true pdfs | estimated pdfs |\n|---|---:|---:|\n";
   for (MeasurementMode mode : {MeasurementMode::kGps, MeasurementMode::kRssi, MeasurementMode::kFused})
     md << "| Table I, moment-matched MPCM-UKF, " << estimation::to_string(mode) << " (m) | "
-       << with_error(r.table1.row({"mpcm-ukf moment-matched", mode}).error_m) << " | "
-       << with_error(r.table1_estimated_pdfs.row({"mpcm-ukf moment-matched", mode}).error_m) << " |\n";
-  for (const sim::ArmSummary& s : r.table2_estimated_pdfs.summaries) {
+       << with_error(r.tables.table1.row({"mpcm-ukf moment-matched", mode}).error_m) << " | "
+       << with_error(r.tables.table1_estimated_pdfs.row({"mpcm-ukf moment-matched", mode}).error_m) << " |\n";
+  for (const sim::ArmSummary& s : r.tables.table2_estimated_pdfs.summaries) {
     const std::string name = s.name.substr(0, s.name.find(' '));
     md << "| Table II, " << name << ", mean RSSI (dBm) | "
-       << with_error(arm(r.table2, name).rssi_true_dbm, "%.2f") << " | "
+       << with_error(arm(r.tables.table2, name).rssi_true_dbm, "%.2f") << " | "
        << with_error(s.rssi_true_dbm, "%.2f") << " |\n";
   }
   md << "\n";
 }
 
 void long_link_section(std::ostringstream& md, const ReproduceResults& r) {
-  const sim::ExperimentResult& t = r.table2_long_link;
-  md << format("## Table II on a %.0f-m link (ours)\n\n", r.long_link_m)
+  const sim::ExperimentResult& t = r.tables.table2_long_link;
+  md << format("## Table II on a %.0f-m link (ours)\n\n", r.spec.long_link_m)
      << "The same controllers and seeds with UAV 2 starting this far from UAV 1 instead of the default's "
         "distance: the long links of the paper's title, where the remote's bearing moves slowly. "
         "`long_link.csv`.\n\n"
@@ -312,15 +313,16 @@ std::string loop_csv(const ReproduceResults& results) {
   std::ostringstream csv;
   csv << "table,row,metric,true_pdfs,true_pdfs_se,estimated_pdfs,estimated_pdfs_se\n";
   for (MeasurementMode mode : {MeasurementMode::kGps, MeasurementMode::kRssi, MeasurementMode::kFused}) {
-    const sim::MeanWithError a = results.table1.row({"mpcm-ukf moment-matched", mode}).error_m;
-    const sim::MeanWithError b = results.table1_estimated_pdfs.row({"mpcm-ukf moment-matched", mode}).error_m;
+    const sim::MeanWithError a = results.tables.table1.row({"mpcm-ukf moment-matched", mode}).error_m;
+    const sim::MeanWithError b =
+        results.tables.table1_estimated_pdfs.row({"mpcm-ukf moment-matched", mode}).error_m;
     csv << "I,mpcm-ukf moment-matched " << estimation::to_string(mode) << ",mean_error_m,"
         << number_text(a.mean) << ',' << number_text(a.standard_error) << ',' << number_text(b.mean) << ','
         << number_text(b.standard_error) << '\n';
   }
-  for (const sim::ArmSummary& s : results.table2_estimated_pdfs.summaries) {
+  for (const sim::ArmSummary& s : results.tables.table2_estimated_pdfs.summaries) {
     const std::string name = s.name.substr(0, s.name.find(' '));
-    const sim::ArmSummary& truth = arm(results.table2, name);
+    const sim::ArmSummary& truth = arm(results.tables.table2, name);
     csv << "II," << name << ",rssi_mean_dbm," << number_text(truth.rssi_true_dbm.mean) << ','
         << number_text(truth.rssi_true_dbm.standard_error) << ',' << number_text(s.rssi_true_dbm.mean) << ','
         << number_text(s.rssi_true_dbm.standard_error) << '\n'
@@ -348,10 +350,10 @@ void arm_row(std::ostringstream& csv, const std::string& name, const sim::ArmSum
 std::string backends_csv(const ReproduceResults& results) {
   std::ostringstream csv;
   csv << kArmRowsHeader;
-  for (const sim::ArmSummary& s : results.table2.summaries)
+  for (const sim::ArmSummary& s : results.tables.table2.summaries)
     if (s.name.rfind("learned", 0) == 0)
       arm_row(csv, s.name + " (mpcm)", s);
-  for (const sim::ArmSummary& s : results.table2_backends.summaries)
+  for (const sim::ArmSummary& s : results.tables.table2_backends.summaries)
     arm_row(csv, s.name, s);
   return csv.str();
 }
@@ -359,7 +361,7 @@ std::string backends_csv(const ReproduceResults& results) {
 std::string long_link_csv(const ReproduceResults& results) {
   std::ostringstream csv;
   csv << kArmRowsHeader;
-  for (const sim::ArmSummary& s : results.table2_long_link.summaries)
+  for (const sim::ArmSummary& s : results.tables.table2_long_link.summaries)
     arm_row(csv, s.name, s);
   return csv.str();
 }

@@ -89,4 +89,36 @@ sim::IntentionStudyResult spread_intention_study(const sim::Scenario& scenario,
       sim::merge_intention_results);
 }
 
+ProcessRunner::ProcessRunner(StudyRunOptions options, std::string label_prefix)
+    : options_(std::move(options)), label_prefix_(std::move(label_prefix)) {}
+
+StudyRunOptions ProcessRunner::options_for(const std::string& label) const {
+  StudyRunOptions options = options_;
+  options.quiet = options.quiet || label.empty();
+  return options;
+}
+
+sim::ExperimentResult ProcessRunner::run_experiment(const sim::Scenario& scenario,
+                                                    const std::vector<sim::ExperimentArm>& arms,
+                                                    const sim::ExperimentOptions& options,
+                                                    const std::string& label) {
+  return spread_experiment(scenario, arms, options, options_for(label), label_prefix_ + label);
+}
+
+sim::EstimationStudyResult ProcessRunner::run_estimation_study(const sim::Scenario& scenario,
+                                                               const sim::EstimationStudyOptions& options,
+                                                               const std::string& label) {
+  return spread_estimation_study(scenario, options, options_for(label), label_prefix_ + label);
+}
+
+sim::IntentionStudyResult ProcessRunner::run_intention_study(const sim::Scenario& scenario,
+                                                             const sim::IntentionStudyOptions& options,
+                                                             const std::string& label) {
+  return spread_intention_study(scenario, options, options_for(label), label_prefix_ + label);
+}
+
+bool ProcessRunner::runs_unspread_parts() const {
+  return is_root_process();
+}
+
 }  // namespace acda::app

@@ -1,15 +1,17 @@
 #pragma once
-// The studies behind `acda estimate`, `acda control` and `acda reproduce`: each runs on the config's
-// scenario, writes its files into a directory and returns its result, so that `reproduce` runs the same
-// code as the single commands.
+// The studies behind `acda estimate`, `acda control` and `acda reproduce`: their command-line options, the
+// studies spread over the processes of the run, and the files of Tables I and II, which `reproduce` writes
+// as the single commands do.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "acda/sim/estimation_study.hpp"
 #include "acda/sim/experiment.hpp"
 #include "acda/sim/intention_study.hpp"
+#include "acda/studies/study_runner.hpp"
 #include "config_keys.hpp"
 
 namespace acda::app {
@@ -46,13 +48,38 @@ sim::IntentionStudyResult spread_intention_study(const sim::Scenario& scenario,
                                                  sim::IntentionStudyOptions study,
                                                  const StudyRunOptions& options, const std::string& label);
 
-/// Table I: writes estimates.csv, table1.csv, table1.md into options.out_dir (on rank 0).
-sim::EstimationStudyResult run_table1(const Config& config, const StudyRunOptions& options);
+/// The studies of a library protocol (studies::run_reproduce) spread over the processes: the spread_*
+/// above with `options`' jobs, each progress line labelled `label_prefix` + the study's label (none for an
+/// empty label, or when options.quiet). Only rank 0 runs the unspread parts.
+class ProcessRunner final : public studies::StudyRunner {
+ public:
+  ProcessRunner(StudyRunOptions options, std::string label_prefix);
+  sim::ExperimentResult run_experiment(const sim::Scenario& scenario,
+                                       const std::vector<sim::ExperimentArm>& arms,
+                                       const sim::ExperimentOptions& options,
+                                       const std::string& label) override;
+  sim::EstimationStudyResult run_estimation_study(const sim::Scenario& scenario,
+                                                  const sim::EstimationStudyOptions& options,
+                                                  const std::string& label) override;
+  sim::IntentionStudyResult run_intention_study(const sim::Scenario& scenario,
+                                                const sim::IntentionStudyOptions& options,
+                                                const std::string& label) override;
+  bool runs_unspread_parts() const override;
 
-/// Table II: writes table2.csv, table2.md, realizations.csv, steps.csv into options.out_dir (on rank 0).
-/// `traced_realizations` > 0 also writes traces.csv: steps.csv's rows, with a leading seed column, for that
-/// many of the first realisations (at most options.realizations).
-sim::ExperimentResult run_table2(const Config& config, const StudyRunOptions& options,
-                                 int traced_realizations = 0);
+ private:
+  StudyRunOptions options_for(const std::string& label) const;
+  StudyRunOptions options_;
+  std::string label_prefix_;
+};
+
+/// Table I's files: estimates.csv, table1.csv, table1.md into options.out_dir.
+void write_table1_files(const StudyRunOptions& options, const sim::EstimationStudyResult& result);
+
+/// Table II's files: table2.csv, table2.md, realizations.csv and steps.csv (the first seed's run of every
+/// arm of `config`'s Table II again, step by step) into options.out_dir. `traced_realizations` > 0 also
+/// writes traces.csv: steps.csv's rows, with a leading seed column, for that many of the first
+/// realisations (at most options.realizations).
+void write_table2_files(const Config& config, const StudyRunOptions& options,
+                        const sim::ExperimentResult& result, int traced_realizations = 0);
 
 }  // namespace acda::app

@@ -98,10 +98,10 @@ std::string intention_trajectory_csv(const sim::IntentionTrace& trace) {
   return csv.str();
 }
 
-std::string threshold_sweep_markdown(const std::vector<ThresholdSweepRow>& rows) {
+std::string threshold_sweep_markdown(const std::vector<studies::ThresholdSweepRow>& rows) {
   std::ostringstream md;
   md << "| threshold (rad/s) | switch rate, eq. 34 (1/s) | mean duration (s) |\n|---:|---:|---:|\n";
-  for (const ThresholdSweepRow& row : rows)
+  for (const studies::ThresholdSweepRow& row : rows)
     md << "| " << significant(row.threshold_radps) << " | " << significant(row.rate.estimated.mean) << " +- "
        << significant(row.rate.estimated.standard_error) << " | " << significant(row.duration.estimated.mean)
        << " +- " << significant(row.duration.estimated.standard_error) << " |\n";

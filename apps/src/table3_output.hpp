@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "acda/sim/intention_study.hpp"
+#include "acda/studies/reproduce.hpp"
 
 namespace acda::app {
 
@@ -23,11 +24,7 @@ std::string table3_markdown(const sim::IntentionStudyResult& result);
 /// step,time_s,uav,true_x_m,true_y_m,gps_x_m,gps_y_m,estimated_x_m,estimated_y_m (NaN cells empty)
 std::string intention_trajectory_csv(const sim::IntentionTrace& trace);
 
-/// One threshold of a sweep of omega^thrd and its detected switch rate (eq. 34) and mean duration.
-struct ThresholdSweepRow {
-  double threshold_radps = 0.0;
-  sim::IntentionRow rate, duration;
-};
-std::string threshold_sweep_markdown(const std::vector<ThresholdSweepRow>& rows);
+/// The sweep of omega^thrd as a Markdown table, the truth last.
+std::string threshold_sweep_markdown(const std::vector<studies::ThresholdSweepRow>& rows);
 
 }  // namespace acda::app

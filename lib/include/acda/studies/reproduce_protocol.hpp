@@ -1,6 +1,6 @@
 #pragma once
 // The parts of the reproduction protocol (`acda reproduce`) beyond Tables I-III as they stand: the arms and
-// scenarios of its extra Table II runs. The command runs them and writes their files; these say what is run.
+// scenarios of its extra Table II runs. run_reproduce (reproduce.hpp) runs them; these say what is run.
 #include <string>
 #include <vector>
 

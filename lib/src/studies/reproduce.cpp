@@ -1,0 +1,151 @@
+#include "acda/studies/reproduce.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include "acda/error.hpp"
+#include "acda/studies/reproduce_protocol.hpp"
+#include "acda/studies/table2.hpp"
+
+namespace acda::studies {
+
+namespace {
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+/// The options every experiment of the protocol runs with: the spec's seeds, realisations, jobs and
+/// Table II's metrics window.
+sim::ExperimentOptions experiment_options_of(const ReproduceSpec& spec) {
+  Table2Spec table2;
+  table2.control = spec.control;
+  table2.first_seed = spec.first_seed;
+  table2.realizations = spec.realizations;
+  table2.jobs = spec.jobs;
+  return experiment_options(table2);
+}
+
+sim::EstimationStudyOptions estimation_options_of(const ReproduceSpec& spec) {
+  sim::EstimationStudyOptions study = spec.estimation;
+  study.first_seed = spec.first_seed;
+  study.realizations = spec.realizations;
+  study.traced_realization = 0;
+  study.jobs = spec.jobs;
+  return study;
+}
+
+sim::IntentionStudyOptions intention_options_of(const ReproduceSpec& spec) {
+  sim::IntentionStudyOptions study = spec.intention;
+  study.first_seed = spec.first_seed;
+  study.realizations = spec.realizations;
+  study.traced_realization = 0;
+  study.jobs = spec.jobs;
+  return study;
+}
+
+/// Runs `part` between the observer's two calls, timing `run` alone.
+void run_part(ReproducePart part, const ReproduceSpec& spec, const ReproduceResult& result,
+              ReproduceObserver& observer, const std::function<void()>& run) {
+  const std::string title = part_title(part, spec);
+  observer.part_started(part, title);
+  const auto start = std::chrono::steady_clock::now();
+  run();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  observer.part_finished(part, title, seconds, result);
+}
+
+}  // namespace
+
+void ReproduceSpec::validate() const {
+  control.validate(scenario);
+  experiment_options_of(*this).validate("reproduce.");  // realizations, jobs
+  if (!(long_link_m > 0.0) || !std::isfinite(long_link_m))
+    throw InvalidArgument("reproduce.long_link_m", number(long_link_m), "must be finite and > 0");
+  for (std::size_t i = 0; i < threshold_sweep_radps.size(); ++i)
+    if (!(threshold_sweep_radps[i] > 0.0) || !std::isfinite(threshold_sweep_radps[i]))
+      throw InvalidArgument("reproduce.threshold_sweep_radps[" + std::to_string(i) + "]",
+                            number(threshold_sweep_radps[i]), "must be finite and > 0");
+  estimation_options_of(*this).validate();
+  intention_options_of(*this).validate();
+  backends.validate();
+}
+
+std::string part_title(ReproducePart part, const ReproduceSpec& spec) {
+  switch (part) {
+    case ReproducePart::kTable1:
+      return "Table I (estimation)";
+    case ReproducePart::kTable2:
+      return "Table II (control)";
+    case ReproducePart::kTable3:
+      return "Table III (intention estimation, " + number(spec.intention.duration_s / 60.0) + "-min flights)";
+    case ReproducePart::kBackendComparison:
+      return "uncertainty backends (error against evaluations)";
+    case ReproducePart::kEstimatedPdfs:
+      return "Tables I and II with the estimated remote pdfs (Fig. 3 loop)";
+    case ReproducePart::kTable2Backends:
+      return "Table II with Monte Carlo and unscented new-maneuver points, and the paper's tracker";
+    case ReproducePart::kTable2LongLink:
+      return "Table II on a " +
+             (spec.long_link_m >= 1000.0 ? number(spec.long_link_m / 1000.0) + "-km"
+                                         : number(spec.long_link_m) + "-m") +
+             " link";
+  }
+  return {};
+}
+
+void ReproduceObserver::part_started(ReproducePart, const std::string&) {}
+void ReproduceObserver::part_finished(ReproducePart, const std::string&, double, const ReproduceResult&) {}
+
+ReproduceResult run_reproduce(const ReproduceSpec& spec, StudyRunner& runner, ReproduceObserver& observer) {
+  spec.validate();
+  const sim::ExperimentOptions experiment = experiment_options_of(spec);
+  ReproduceResult r;
+  const auto part = [&](ReproducePart which, const std::function<void()>& run) {
+    run_part(which, spec, r, observer, run);
+  };
+  part(ReproducePart::kTable1, [&] {
+    r.table1 = runner.run_estimation_study(spec.scenario, estimation_options_of(spec), "Table I");
+  });
+  part(ReproducePart::kTable2, [&] {
+    r.table2 = runner.run_experiment(spec.scenario, table2_arms(spec.control), experiment, "Table II");
+  });
+  part(ReproducePart::kTable3, [&] {
+    const sim::IntentionStudyOptions study = intention_options_of(spec);
+    r.table3 = runner.run_intention_study(spec.scenario, study, "Table III");
+    for (double threshold : spec.threshold_sweep_radps) {
+      sim::IntentionStudyOptions sweep = study;
+      sweep.intention.turn_rate_threshold_radps = threshold;
+      const sim::IntentionStudyResult swept = runner.run_intention_study(spec.scenario, sweep, "");
+      r.threshold_sweep.push_back({threshold, swept.row(sim::IntentionQuantity::kSwitchRate),
+                                   swept.row(sim::IntentionQuantity::kMeanDuration)});
+    }
+  });
+  if (runner.runs_unspread_parts())
+    part(ReproducePart::kBackendComparison, [&] { r.backends = compare_backends(spec.backends); });
+  part(ReproducePart::kEstimatedPdfs, [&] {
+    r.estimated_mobility = sim::estimated_mobility(r.table3);
+    sim::EstimationStudyOptions study = estimation_options_of(spec);
+    study.remote_mobility_belief = r.estimated_mobility;
+    r.table1_estimated_pdfs = runner.run_estimation_study(spec.scenario, study, "Table I, estimated pdfs");
+    const sim::Scenario believed = with_believed_mobility(spec.scenario, r.estimated_mobility);
+    r.table2_estimated_pdfs =
+        runner.run_experiment(spec.scenario, learned_arms(spec.control, " (estimated pdfs)", &believed),
+                              experiment, "Table II, estimated pdfs");
+  });
+  part(ReproducePart::kTable2Backends, [&] {
+    r.table2_backends =
+        runner.run_experiment(spec.scenario, backend_arms(spec.control), experiment, "Table II, backends");
+  });
+  part(ReproducePart::kTable2LongLink, [&] {
+    r.table2_long_link = runner.run_experiment(with_separation(spec.scenario, spec.long_link_m),
+                                               table2_arms(spec.control), experiment, "Table II, long link");
+  });
+  return r;
+}
+
+}  // namespace acda::studies
