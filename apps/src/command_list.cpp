@@ -9,6 +9,7 @@
 
 #include "acda/control/optimizer_registry.hpp"
 #include "acda/learning/fitter_registry.hpp"
+#include "acda/model/maneuver_process.hpp"
 #include "acda/sim/estimation_study.hpp"
 #include "acda/studies/table2.hpp"
 #include "acda/uq/backend_registry.hpp"
@@ -24,7 +25,8 @@ void print_registry(std::ostream& out, const Registry& registry, const std::stri
   std::size_t width = 0;
   for (const auto& entry : entries)
     width = std::max(width, entry.name.size());
-  out << registry.kind() << "s (" << used_by << "):\n";
+  const std::string& kind = registry.kind();
+  out << kind << (kind.ends_with('s') ? "es (" : "s (") << used_by << "):\n";
   for (const auto& entry : entries) {
     out << "  " << entry.name << std::string(width - entry.name.size() + 2, ' ') << entry.description;
     if (!entry.available())
@@ -61,6 +63,10 @@ const std::vector<ListedKind>& listed_kinds() {
        [](std::ostream& out) {
          print_registry(out, studies::controller_registry(), "Table II: acda control");
        }},
+      {"processes",
+       [](std::ostream& out) {
+         print_registry(out, model::maneuver_process_registry(), "uavN.mobility.process");
+       }},
   };
   return kinds;
 }
@@ -72,7 +78,8 @@ void add_list_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "list",
       "List every registered component by kind (uncertainty backends, environment fitters, policy "
-      "optimizers, remote estimators, antenna controllers), one line each: the names a config file or a "
+      "optimizers, remote estimators, antenna controllers, maneuver processes), one line each: the names a "
+      "config file or a "
       "study can use");
   std::vector<std::string> names;
   for (const ListedKind& listed : listed_kinds())

@@ -39,6 +39,11 @@ void add_uav_keys(std::vector<ConfigKey>& keys, int uav) {
       "any other pdf of a new maneuver's curvature (1/m), as speed_pdf; \"\": N(curvature_mean_per_m, "
       "curvature_std_per_m^2)",
       [](sim::UavConfig& u) { return &u.mobility.curvature_pdf; });
+  add("mobility.process",
+      "how the UAV's maneuvers unfold in the simulated flight (acda list processes): \"smooth-turn\" (the "
+      "paper's random switching) or \"gauss-markov\" (speed and curvature drift every step); the estimators "
+      "assume random switching whatever flies",
+      [](sim::UavConfig& u) { return &u.maneuver_process; });
   add("mobility.switch_rate_per_s",
       "1/s: maneuver switching rate lambda (eq. 1); mean maneuver duration 1/lambda",
       [](sim::UavConfig& u) { return &u.mobility.switch_rate_per_s; });

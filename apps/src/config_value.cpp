@@ -91,6 +91,19 @@ void read_into(const toml::node& node, const std::string& key, DistributionPoint
   *field = value->empty() ? nullptr : uq::parse_distribution(key, *value);
 }
 
+void read_into(const toml::node& node, const std::string& key, ManeuverProcessPointer* field) {
+  const std::optional<std::string> value = node.value_exact<std::string>();
+  if (!value)
+    throw InvalidArgument(
+        key, toml_text(node),
+        "must be a string, one of " + joined_names(model::maneuver_process_registry().names()));
+  *field = model::make_maneuver_process(key, *value);
+}
+
+void write_from(toml::table& table, const std::string& leaf, const ManeuverProcessPointer* field) {
+  table.insert_or_assign(leaf, *field ? (*field)->name() : std::string());
+}
+
 void write_from(toml::table& table, const std::string& leaf, const DistributionPointer* field) {
   table.insert_or_assign(leaf, *field ? (*field)->describe() : std::string());
 }

@@ -11,6 +11,7 @@
 
 #include "acda/choice.hpp"
 #include "acda/model/gps.hpp"
+#include "acda/model/maneuver_process.hpp"
 #include "acda/model/mobility.hpp"
 
 namespace acda::app {
@@ -44,9 +45,11 @@ class ChoiceField {
 ///   std::string*               a TOML string (the name of a registered component: a solver, a backend)
 ///   ChoiceField                a TOML string, one of a typed choice's names (a form, a policy)
 ///   DistributionPointer*       a TOML string, a uq::parse_distribution spec ("beta:2,5,10,15"); "": none
+///   ManeuverProcessPointer*    a TOML string, the name of a registered maneuver process ("smooth-turn")
 using DistributionPointer = std::shared_ptr<const uq::Distribution>;
+using ManeuverProcessPointer = std::shared_ptr<const model::ManeuverProcess>;
 using ConfigField = std::variant<double*, int*, model::UavState*, std::vector<model::TimeWindow>*,
-                                 std::string*, ChoiceField, DistributionPointer*>;
+                                 std::string*, ChoiceField, DistributionPointer*, ManeuverProcessPointer*>;
 
 /// Reads `node` into `field`. Throws acda::InvalidArgument(key, the node as TOML text, the expected kind)
 /// when the node has the wrong type or shape; ranges are checked later, by the structs' validate().

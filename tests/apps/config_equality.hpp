@@ -28,6 +28,9 @@ inline bool same_value(const std::string& a, const std::string& b) {
 inline bool same_value(const app::DistributionPointer& a, const app::DistributionPointer& b) {
   return (a == nullptr) == (b == nullptr) && (a == nullptr || a->describe() == b->describe());
 }
+inline bool same_value(const app::ManeuverProcessPointer& a, const app::ManeuverProcessPointer& b) {
+  return (a == nullptr) == (b == nullptr) && (a == nullptr || a->name() == b->name());
+}
 inline bool same_value(const std::vector<model::TimeWindow>& a, const std::vector<model::TimeWindow>& b) {
   if (a.size() != b.size())
     return false;

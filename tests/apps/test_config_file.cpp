@@ -79,6 +79,8 @@ std::string other_value_text(const ConfigKey& key) {
       {"control.preset", "\"paper\""},
       {"uav1.mobility.speed_pdf", "\"beta:2,5,10,15\""},
       {"uav2.mobility.speed_pdf", "\"beta:2,5,10,15\""},
+      {"uav1.mobility.process", "\"gauss-markov\""},
+      {"uav2.mobility.process", "\"gauss-markov\""},
       {"uav1.mobility.curvature_pdf", "\"normal:0,0.02\""},
       {"uav2.mobility.curvature_pdf", "\"normal:0,0.02\""}};
   if (const auto found = special.find(key.name); found != special.end())
@@ -111,6 +113,21 @@ TEST(ConfigFile, EveryKeySetsItsOwnFieldAndNoOther) {
     for (const ConfigKey& other : config_keys())
       EXPECT_EQ(test::same_key_value(other, Config{}, config), other.name != key.name)
           << "setting " << key.name << ", field of " << other.name;
+  }
+}
+
+TEST(ConfigFile, AManeuverProcessIsNamedFromItsRegistryAndWrittenBack) {
+  const Config config = parse_config("[uav2.mobility]\nprocess = \"gauss-markov\"", "process.toml");
+  EXPECT_EQ(config.scenario.uavs[1].maneuver_process->name(), "gauss-markov");
+  EXPECT_EQ(config.scenario.uavs[0].maneuver_process->name(), "smooth-turn");  // the default
+  EXPECT_THAT(format_config(config), ::testing::HasSubstr("process = 'gauss-markov'"));
+  try {
+    parse_config("[uav1.mobility]\nprocess = \"levy-flight\"", "bad.toml");
+    FAIL() << "an unknown process was accepted";
+  } catch (const ConfigFileError& error) {
+    EXPECT_THAT(error.what(), ::testing::HasSubstr("uav1.mobility.process"));
+    EXPECT_THAT(error.what(), ::testing::HasSubstr("smooth-turn"));
+    EXPECT_THAT(error.what(), ::testing::HasSubstr("gauss-markov"));
   }
 }
 

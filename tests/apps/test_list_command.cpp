@@ -13,10 +13,11 @@ TEST(ListCommand, PrintsEveryKindWithTheLibrarysAndTheBackEndsComponents) {
   AcdaSandbox sandbox;
   const AcdaResult result = sandbox.run("list");
   ASSERT_EQ(result.exit_status, 0) << result.err;
-  for (const char* text : {"uncertainty backends (", "environment fitters (", "policy optimizers (",
-                           "remote estimators (", "antenna controllers (", "\n  mpcm ", "\n  monte-carlo ",
-                           "\n  newton ", "\n  ceres-huber ", "\n  LN_BOBYQA ", "\n  golden_section ",
-                           "\n  mpcm-ukf paper ", "\n  particle filter ", "\n  gps-alignment ", "\n  hold "})
+  for (const char* text :
+       {"uncertainty backends (", "environment fitters (", "policy optimizers (", "remote estimators (",
+        "antenna controllers (", "\n  mpcm ", "\n  monte-carlo ", "\n  newton ", "\n  ceres-huber ",
+        "\n  LN_BOBYQA ", "\n  golden_section ", "\n  mpcm-ukf paper ", "\n  particle filter ",
+        "\n  gps-alignment ", "\n  hold ", "maneuver processes (", "\n  smooth-turn ", "\n  gauss-markov "})
     EXPECT_THAT(result.out, HasSubstr(text));
   EXPECT_THAT(result.out, ::testing::Not(HasSubstr("not available")));  // this build has every back-end
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,35 @@ TEST(Simulator, SameSeedGivesTheSameRealisationBitForBit) {
   }
   const Realization other = run(scenario, 43, a, b);
   EXPECT_NE(first.steps.back().true_state[0], other.steps.back().true_state[0]);
+}
+
+/// A process of the user's own: straight flight at 20 m/s throughout.
+class StraightAt20 final : public model::ManeuverProcess {
+ public:
+  std::string name() const override { return "straight-20"; }
+  model::ManeuverSchedule sample(const model::MobilityModel&, int steps, double, Rng&) const override {
+    model::ManeuverSchedule schedule;
+    schedule.maneuvers.assign(static_cast<std::size_t>(steps), model::Maneuver{20.0, 0.0});
+    schedule.switched.assign(static_cast<std::size_t>(steps), 0);
+    return schedule;
+  }
+};
+
+TEST(Simulator, EachUavFliesItsOwnManeuverProcess) {
+  Scenario scenario;
+  scenario.uavs[1].maneuver_process = std::make_shared<const StraightAt20>();
+  control::OracleController a(0.3), b(-0.2);
+  const Realization flight = run(scenario, 42, a, b);
+  for (std::size_t k = 0; k < flight.steps.size(); ++k) {
+    // UAV 2 from (40, 0) heading +x, 20 m a step; UAV 1 keeps the paper's random switching.
+    EXPECT_DOUBLE_EQ(flight.steps[k].true_state[1].x(), 40.0 + 20.0 * static_cast<double>(k)) << k;
+    EXPECT_EQ(flight.steps[k].true_state[1].y(), 0.0) << k;
+    EXPECT_EQ(flight.steps[k].maneuver[1].speed_mps, 20.0) << k;
+  }
+  Scenario paper;
+  const Realization reference = run(paper, 42, a, b);
+  for (std::size_t k = 0; k < flight.steps.size(); ++k)
+    EXPECT_EQ(flight.steps[k].true_state[0], reference.steps[k].true_state[0]) << k;  // its own stream
 }
 
 TEST(Simulator, ControllersOnTheSameSeedSeeTheSameFlightAndNoise) {
@@ -162,6 +192,7 @@ TEST(Scenario, RejectsOutOfRangeValuesNamingTheField) {
       {[](Scenario& s) { s.rssi_noise_std_db = 0.0; }, "rssi_noise_std_db"},
       {[](Scenario& s) { s.uavs[0].gps.noise_std_m = -1.0; }, "uav1.gps.noise_std_m"},
       {[](Scenario& s) { s.uavs[0].initial_state[2] = std::nan(""); }, "uav1.initial_state[2]"},
+      {[](Scenario& s) { s.uavs[1].maneuver_process = nullptr; }, "uav2.mobility.process"},
   };
   for (const Case& c : cases) {
     Scenario scenario;

@@ -13,6 +13,8 @@ std::string uav_key(int uav_index) {
 
 void UavConfig::validate(const std::string& prefix) const {
   mobility.validate(prefix + "mobility.");
+  if (!maneuver_process)
+    throw InvalidArgument(prefix + "mobility.process", "none", "must be a registered maneuver process");
   for (int i = 0; i < 3; ++i)
     require_finite(prefix + "initial_state[" + std::to_string(i) + "]", initial_state[i]);
   antenna.validate(prefix + "antenna.");

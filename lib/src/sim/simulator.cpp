@@ -34,7 +34,7 @@ Realization simulate(const Scenario& scenario, std::uint64_t seed,
   for (int i = 0; i < kUavCount; ++i) {
     const UavConfig& uav = scenario.uavs[static_cast<std::size_t>(i)];
     schedules[static_cast<std::size_t>(i)] =
-        model::sample_maneuver_schedule(uav.mobility, steps, dt, maneuver_rng[i]);
+        uav.maneuver_process->sample(uav.mobility, steps, dt, maneuver_rng[i]);
     state[static_cast<std::size_t>(i)] = uav.initial_state;
     state[static_cast<std::size_t>(i)][model::kStateHeading] =
         model::wrap_angle(uav.initial_state[model::kStateHeading]);

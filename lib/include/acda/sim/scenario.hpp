@@ -2,11 +2,13 @@
 // Every parameter of one study, with its documented default (PAPER-NOTES' tables). The default-constructed
 // Scenario is the paper's study of Section V: T = 45 s, delta = 1 s, two UAVs 40 m apart.
 #include <array>
+#include <memory>
 #include <string>
 
 #include "acda/model/antenna.hpp"
 #include "acda/model/gps.hpp"
 #include "acda/model/link.hpp"
+#include "acda/model/maneuver_process.hpp"
 #include "acda/model/mobility.hpp"
 
 namespace acda::sim {
@@ -16,6 +18,9 @@ inline constexpr int kUavCount = 2;
 /// One UAV: how it flies, where it starts, its antenna and its GPS.
 struct UavConfig {
   model::MobilityModel mobility;
+  /// How its maneuvers unfold in the simulated flight, from `mobility`'s pdfs; not null.
+  std::shared_ptr<const model::ManeuverProcess> maneuver_process =
+      std::make_shared<const model::SmoothTurnProcess>();
   model::UavState initial_state = model::UavState::Zero();  ///< x (m), y (m), heading (rad).
   model::AntennaInEnvironment antenna;
   double antenna_initial_heading_rad = 0.0;
