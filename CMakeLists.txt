@@ -14,6 +14,7 @@ option(ACDA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ACDA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ACDA_WITH_CERES "Build the Ceres solver back-end" ON)
 option(ACDA_WITH_NLOPT "Build the NLopt solver back-end" ON)
+option(ACDA_BUILD_PYTHON "Build the Python module acda (pybind11, a Python 3 with numpy; never with ACDA_SANITIZE)" ON)
 option(ACDA_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (any report aborts)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -46,6 +47,12 @@ if(ACDA_BUILD_TESTS)
 endif()
 if(ACDA_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+# Not under the sanitizers: their runtime cannot be loaded into an interpreter that was not built with it
+# (tests/CMakeLists.txt then runs the Python suite on a plain build of the module).
+if(ACDA_BUILD_PYTHON AND NOT ACDA_SANITIZE)
+  enable_testing()
+  add_subdirectory(python)
 endif()
 
 # The CMake package: find_package(acda) gives acda::core (and acda::<module>, acda::solvers_<name>).

@@ -18,45 +18,38 @@ std::string GenerationSummary::report() const {
   return out.str();
 }
 
-namespace {
-
-/// Refuses a set that a backend should not have made, naming the backend: the set must fit `joint` (one row
-/// per input), hold at least one point with one weight each, be finite, and have weights that sum to one.
-void check_backend_output(const PointSetBackend& backend, const JointDistribution& joint,
-                          const WeightedPoints& set) {
-  const auto refuse = [&backend](const std::string& value, const std::string& allowed) {
-    throw InvalidArgument("backend \"" + backend.name() + "\"", value, allowed);
+void validate_points(const WeightedPoints& set, Eigen::Index dimension, const std::string& source) {
+  const auto refuse = [&source](const std::string& value, const std::string& allowed) {
+    throw InvalidArgument(source, value, allowed);
   };
-  if (set.dimension() != joint.dimension())
+  if (set.dimension() != dimension)
     refuse(std::to_string(set.dimension()) + " rows",
-           "must return one row per input of the distribution (" + std::to_string(joint.dimension()) + ")");
+           "must have one row per input of the distribution (" + std::to_string(dimension) + ")");
   if (set.size() < 1 || set.weights.size() != set.size())
     refuse(std::to_string(set.size()) + " points, " + std::to_string(set.weights.size()) + " weights",
-           "must return at least one point and one weight per point");
+           "must have at least one point and one weight per point");
   if (set.covariance_weights.size() != 0 && set.covariance_weights.size() != set.size())
     refuse(std::to_string(set.covariance_weights.size()) + " covariance weights",
-           "must return none or one per point (" + std::to_string(set.size()) + ")");
+           "must have none or one per point (" + std::to_string(set.size()) + ")");
   // One pass over each array: a sum is finite when every term is (a NaN or an infinity carries through);
   // only a sum that is not is looked at term by term (finite terms can overflow it).
   if (!std::isfinite(set.points.sum()) && !set.points.allFinite())
-    refuse("a non-finite point", "must return finite points");
+    refuse("a non-finite point", "must have finite points");
   const double sum = set.weights.sum();
   if ((!std::isfinite(sum) && !set.weights.allFinite()) || !set.covariance_weights.allFinite())
-    refuse("a non-finite weight", "must return finite weights");
+    refuse("a non-finite weight", "must have finite weights");
   // Rounding in a sum of n weights of either sign is at most about n eps sum |w| (and sum |w| >= 1).
   const double count = static_cast<double>(set.size());
   const double deviation = std::abs(sum - 1.0);
   if (!(deviation <= 1e-12 * count) && !(deviation <= 1e-12 * count * set.weights.cwiseAbs().sum()))
-    refuse("weights summing to " + to_text(sum), "must return weights that sum to 1");
+    refuse("weights summing to " + to_text(sum), "must have weights that sum to 1");
 }
-
-}  // namespace
 
 WeightedPoints PointSetBackend::generate(const JointDistribution& joint, GenerationSummary* summary) const {
   const auto start = std::chrono::steady_clock::now();
   std::string details;
   WeightedPoints set = build(joint, details);
-  check_backend_output(*this, joint, set);
+  validate_points(set, joint.dimension(), "backend \"" + name() + "\"");
   if (summary) {
     summary->backend = name();
     summary->points = set.size();

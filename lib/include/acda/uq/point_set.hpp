@@ -26,6 +26,12 @@ struct WeightedPoints {
   }
 };
 
+/// Refuses, as acda::InvalidArgument naming `source`, a set that is not a valid point set of a distribution
+/// of `dimension` inputs: a row count other than `dimension`, no point, a weight count other than the
+/// points', a covariance-weight count other than none or the points', a non-finite point or weight, or
+/// weights whose sum is not 1 (to rounding: n eps of the sum of their magnitudes).
+void validate_points(const WeightedPoints& set, Eigen::Index dimension, const std::string& source);
+
 /// What a backend did to build its point set.
 struct GenerationSummary {
   std::string backend;      ///< e.g. "mpcm 5x5"
@@ -43,9 +49,7 @@ class PointSetBackend {
   virtual std::string name() const = 0;
   /// The weighted point set of `joint`; fills `summary` when given. Throws acda::InvalidArgument when the
   /// backend's options do not fit the joint (e.g. a size per input for a different number of inputs), and,
-  /// naming the backend, when what build() made is not a valid set: a row count other than the joint's
-  /// inputs, no point, a weight count other than the points', a non-finite point or weight, or weights
-  /// whose sum is not 1 (to rounding).
+  /// naming the backend, when what build() made is not a valid set of the joint (validate_points).
   WeightedPoints generate(const JointDistribution& joint, GenerationSummary* summary = nullptr) const;
 
  protected:

@@ -1,0 +1,66 @@
+# The Python module `acda` (pybind11, from Debian's pybind11-dev), for an interpreter that has numpy: the
+# first of $ACDA_PYTHON, /usr/bin/python3 and python3 on PATH that imports pybind11 and numpy. Without one
+# the module is skipped, and said so. The package is built into <build>/python/acda (import it with
+# PYTHONPATH=<build>/python) and installed into the interpreter's purelib layout under the prefix.
+set(candidates)
+if(DEFINED ENV{ACDA_PYTHON})
+  list(APPEND candidates $ENV{ACDA_PYTHON})
+endif()
+list(APPEND candidates /usr/bin/python3 python3)
+set(ACDA_PYTHON_INTERPRETER "")
+foreach(candidate IN LISTS candidates)
+  find_program(found_${candidate} NAMES ${candidate} NO_CACHE)
+  if(found_${candidate})
+    execute_process(COMMAND ${found_${candidate}} -c "import pybind11, numpy" RESULT_VARIABLE missing
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(missing EQUAL 0)
+      set(ACDA_PYTHON_INTERPRETER ${found_${candidate}})
+      break()
+    endif()
+  endif()
+endforeach()
+set(ACDA_PYTHON_MODULE OFF CACHE INTERNAL "whether the Python module is built")
+if(NOT ACDA_PYTHON_INTERPRETER)
+  message(STATUS "acda: no Python 3 with pybind11 and numpy (scripts/setup installs Debian's): the Python module is not built")
+  return()
+endif()
+set(Python_EXECUTABLE ${ACDA_PYTHON_INTERPRETER})
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(STATUS "acda: pybind11's CMake package not found (Debian: pybind11-dev): the Python module is not built")
+  return()
+endif()
+message(STATUS "acda: the Python module for ${ACDA_PYTHON_INTERPRETER}")
+set(ACDA_PYTHON_MODULE ON CACHE INTERNAL "whether the Python module is built")
+
+# The module links the static libraries of the modules it binds: they are built position-independent.
+set(bound_modules acda_uq)
+set_target_properties(${bound_modules} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/acda)
+pybind11_add_module(acda_python MODULE src/module.cpp src/bind_uq.cpp)
+set_target_properties(acda_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+target_link_libraries(acda_python PRIVATE ${bound_modules} acda_warnings)
+target_compile_definitions(acda_python PRIVATE ACDA_VERSION="${PROJECT_VERSION}")
+add_custom_command(TARGET acda_python POST_BUILD
+                   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/acda/__init__.py
+                           ${package_dir}/__init__.py)
+
+execute_process(COMMAND ${ACDA_PYTHON_INTERPRETER} -c
+                        "import sysconfig; print(sysconfig.get_path('purelib', vars={'base': '', 'platbase': ''}).lstrip('/'))"
+                OUTPUT_VARIABLE python_site OUTPUT_STRIP_TRAILING_WHITESPACE)
+install(TARGETS acda_python LIBRARY DESTINATION ${python_site}/acda)
+install(FILES acda/__init__.py DESTINATION ${python_site}/acda)
+
+# The pytest suite, label "python": against the built package, with the same interpreter.
+execute_process(COMMAND ${ACDA_PYTHON_INTERPRETER} -c "import pytest" RESULT_VARIABLE no_pytest OUTPUT_QUIET
+                ERROR_QUIET)
+if(no_pytest EQUAL 0)
+  add_test(NAME python_suite
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1
+                   ${ACDA_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_suite PROPERTIES LABELS python)
+else()
+  message(STATUS "acda: ${ACDA_PYTHON_INTERPRETER} has no pytest (Debian: python3-pytest): no Python tests")
+endif()

@@ -1,0 +1,16 @@
+// The Python module acda._core: acda's errors as Python exceptions, and the submodules.
+#include <pybind11/pybind11.h>
+
+#include "acda/error.hpp"
+#include "acda/uq/gauss_rule.hpp"
+#include "bindings.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "acda's C++ library (import acda, not this)";
+  m.attr("__version__") = ACDA_VERSION;
+  // acda::InvalidArgument (bad user input) is a ValueError; a numeric routine's failure a RuntimeError.
+  pybind11::register_exception<acda::InvalidArgument>(m, "InvalidArgument", PyExc_ValueError);
+  pybind11::register_exception<acda::uq::NumericalFailure>(m, "NumericalFailure", PyExc_RuntimeError);
+  acda::python::bind_uq(
+      m.def_submodule("uq", "Distributions, Gauss rules, uncertainty backends, expectations"));
+}
