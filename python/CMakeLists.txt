@@ -2,6 +2,9 @@
 # first of $ACDA_PYTHON, /usr/bin/python3 and python3 on PATH that imports pybind11 and numpy. Without one
 # the module is skipped, and said so. The package is built into <build>/python/acda (import it with
 # PYTHONPATH=<build>/python) and installed into the interpreter's purelib layout under the prefix.
+# Under ACDA_SANITIZE the module links the sanitizers' shared runtime, and the suite runs the interpreter with
+# that runtime preloaded (an interpreter not built with it cannot load it later), leak detection off (the
+# interpreter's own allocations at exit are not ours).
 set(candidates)
 if(DEFINED ENV{ACDA_PYTHON})
   list(APPEND candidates $ENV{ACDA_PYTHON})
@@ -19,7 +22,6 @@ foreach(candidate IN LISTS candidates)
     endif()
   endif()
 endforeach()
-set(ACDA_PYTHON_MODULE OFF CACHE INTERNAL "whether the Python module is built")
 if(NOT ACDA_PYTHON_INTERPRETER)
   message(STATUS "acda: no Python 3 with pybind11 and numpy (scripts/setup installs Debian's): the Python module is not built")
   return()
@@ -32,7 +34,6 @@ if(NOT pybind11_FOUND)
   return()
 endif()
 message(STATUS "acda: the Python module for ${ACDA_PYTHON_INTERPRETER}")
-set(ACDA_PYTHON_MODULE ON CACHE INTERNAL "whether the Python module is built")
 
 # The module links the static libraries of the modules it binds: they are built position-independent.
 set(bound_modules acda_uq)
@@ -40,6 +41,18 @@ set_target_properties(${bound_modules} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/acda)
 pybind11_add_module(acda_python MODULE src/module.cpp src/bind_uq.cpp)
+set(suite_environment PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1)
+if(ACDA_SANITIZE)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    target_link_options(acda_python PRIVATE -shared-libasan)
+    set(runtime_name libclang_rt.asan-${CMAKE_SYSTEM_PROCESSOR}.so)
+  else()
+    set(runtime_name libasan.so)
+  endif()
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${runtime_name} OUTPUT_VARIABLE sanitizer_runtime
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND suite_environment LD_PRELOAD=${sanitizer_runtime} ASAN_OPTIONS=detect_leaks=0)
+endif()
 set_target_properties(acda_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(acda_python PRIVATE ${bound_modules} acda_warnings)
 target_compile_definitions(acda_python PRIVATE ACDA_VERSION="${PROJECT_VERSION}")
@@ -58,8 +71,7 @@ execute_process(COMMAND ${ACDA_PYTHON_INTERPRETER} -c "import pytest" RESULT_VAR
                 ERROR_QUIET)
 if(no_pytest EQUAL 0)
   add_test(NAME python_suite
-           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1
-                   ${ACDA_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+           COMMAND ${CMAKE_COMMAND} -E env ${suite_environment} ${ACDA_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_suite PROPERTIES LABELS python)
 else()
   message(STATUS "acda: ${ACDA_PYTHON_INTERPRETER} has no pytest (Debian: python3-pytest): no Python tests")

@@ -118,13 +118,3 @@ if(TARGET acda_solvers_ceres)
   endforeach()
 endif()
 
-# The Python module's pytest suite. In a sanitized build the module is not built (the sanitizers' runtime
-# cannot be loaded into the interpreter), so this test configures and builds a plain Release tree of the module
-# alone (python/run_plain_build.cmake) and runs the suite there; elsewhere python/CMakeLists.txt has it.
-if(ACDA_SANITIZE AND ACDA_BUILD_PYTHON)
-  add_test(NAME python_suite_plain_build
-           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}/python-plain
-                   "-DGENERATOR=${CMAKE_GENERATOR}" -P ${PROJECT_SOURCE_DIR}/python/run_plain_build.cmake)
-  set_tests_properties(python_suite_plain_build PROPERTIES LABELS python TIMEOUT 1200 COST 400
-                                                     SKIP_REGULAR_EXPRESSION "the Python suite is skipped")
-endif()
