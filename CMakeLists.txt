@@ -19,6 +19,11 @@ option(ACDA_SANITIZE "Build everything with AddressSanitizer + UndefinedBehavior
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
+# The Python module (python/) links the static libraries into a shared object.
+if(ACDA_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 include(GNUInstallDirs)
 
 # ASan + UBSan for every target of this build (scripts/build test turns it on, so the whole suite runs under

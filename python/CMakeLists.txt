@@ -35,13 +35,16 @@ if(NOT pybind11_FOUND)
 endif()
 message(STATUS "acda: the Python module for ${ACDA_PYTHON_INTERPRETER}")
 
-# The module links the static libraries of the modules it binds: they are built position-independent.
-set(bound_modules acda_uq)
-set_target_properties(${bound_modules} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/acda)
-pybind11_add_module(acda_python MODULE src/module.cpp src/bind_uq.cpp)
-set(suite_environment PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1)
+if(NOT TARGET acda_app)
+  message(STATUS "acda: the Python module needs the command line's library (ACDA_BUILD_APPS): not built")
+  return()
+endif()
+pybind11_add_module(acda_python MODULE src/module.cpp src/bind_uq.cpp src/bind_config_sim.cpp)
+# The suite compares simulate() with `acda simulate` when it is told where the command is.
+set(suite_environment PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1
+                      ACDA_EXECUTABLE=$<TARGET_FILE:acda>)
 if(ACDA_SANITIZE)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     target_link_options(acda_python PRIVATE -shared-libasan)
@@ -54,7 +57,9 @@ if(ACDA_SANITIZE)
   list(APPEND suite_environment LD_PRELOAD=${sanitizer_runtime} ASAN_OPTIONS=detect_leaks=0)
 endif()
 set_target_properties(acda_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-target_link_libraries(acda_python PRIVATE ${bound_modules} acda_warnings)
+# The config file's keys and messages are the command line's (acda_app); the libraries are built
+# position-independent for it (CMakeLists.txt).
+target_link_libraries(acda_python PRIVATE acda_app acda_warnings)
 target_compile_definitions(acda_python PRIVATE ACDA_VERSION="${PROJECT_VERSION}")
 add_custom_command(TARGET acda_python POST_BUILD
                    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/acda/__init__.py

@@ -9,10 +9,7 @@
 namespace acda::app {
 namespace {
 
-struct Column {
-  std::string name;
-  std::function<std::optional<double>(const sim::StepRecord&)> value;  ///< nothing: an empty cell.
-};
+using Column = TrajectoryColumn;
 
 // A quantity of one UAV: its column name without the "uavN_" prefix, and its value at a step.
 struct UavQuantity {
@@ -29,7 +26,7 @@ void add_per_uav(std::vector<Column>& columns, const std::vector<UavQuantity>& q
            [value = quantity.value, uav](const sim::StepRecord& step) { return value(step, uav); }});
 }
 
-std::vector<Column> trajectory_columns() {
+std::vector<Column> make_trajectory_columns() {
   using sim::StepRecord;
   std::vector<Column> columns = {{"time_s", [](const StepRecord& s) { return s.time_s; }}};
   const auto state = [](int component) {
@@ -64,8 +61,13 @@ std::vector<Column> trajectory_columns() {
 
 }  // namespace
 
+const std::vector<TrajectoryColumn>& trajectory_columns() {
+  static const std::vector<TrajectoryColumn> columns = make_trajectory_columns();
+  return columns;
+}
+
 std::string trajectory_csv(const sim::Realization& realization) {
-  const std::vector<Column> columns = trajectory_columns();
+  const std::vector<Column>& columns = trajectory_columns();
   std::string out;
   for (std::size_t c = 0; c < columns.size(); ++c)
     out += (c == 0 ? "" : ",") + columns[c].name;

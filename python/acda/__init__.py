@@ -1,15 +1,22 @@
 """acda: directional antenna control for UAV-to-UAV links, learned online under uncertain mobility.
 
+Configuration: Config() (the defaults, the paper's study), parse_config(text), load_config(path),
+config_from_dict(keys): the keys, defaults and messages of acda's config file (acda config prints them).
+
 Submodules:
     acda.uq   distributions, Gauss rules, the registered uncertainty backends, expectations of Python callables
+    acda.sim  simulate(config, seed, controller): trajectory.csv's columns as numpy arrays
 
 Invalid input raises acda.InvalidArgument (a ValueError) with the library's message: the field, the value,
 what is allowed.
 """
 import sys as _sys
 
-from ._core import InvalidArgument, NumericalFailure, __version__, uq
+from ._core import (Config, InvalidArgument, NumericalFailure, __version__, config_from_dict, load_config,
+                    parse_config, sim, uq)
 
 _sys.modules[__name__ + ".uq"] = uq
+_sys.modules[__name__ + ".sim"] = sim
 
-__all__ = ["InvalidArgument", "NumericalFailure", "uq", "__version__"]
+__all__ = ["Config", "InvalidArgument", "NumericalFailure", "config_from_dict", "load_config", "parse_config",
+           "sim", "uq", "__version__"]

@@ -8,4 +8,10 @@ namespace acda::python {
 /// point sets as numpy arrays, and the expectation of a vectorised Python callable over a point set.
 void bind_uq(pybind11::module_ uq);
 
+/// acda: Config and its loaders (the command line's keys, defaults and messages).
+void bind_config(pybind11::module_ acda);
+
+/// acda.sim: simulate() returning trajectory.csv's columns as numpy arrays, the registered controllers.
+void bind_sim(pybind11::module_ sim);
+
 }  // namespace acda::python

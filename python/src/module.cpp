@@ -2,6 +2,7 @@
 #include <pybind11/pybind11.h>
 
 #include "acda/error.hpp"
+#include "acda/solvers/register.hpp"
 #include "acda/uq/gauss_rule.hpp"
 #include "bindings.hpp"
 
@@ -11,6 +12,9 @@ PYBIND11_MODULE(_core, m) {
   // acda::InvalidArgument (bad user input) is a ValueError; a numeric routine's failure a RuntimeError.
   pybind11::register_exception<acda::InvalidArgument>(m, "InvalidArgument", PyExc_ValueError);
   pybind11::register_exception<acda::uq::NumericalFailure>(m, "NumericalFailure", PyExc_RuntimeError);
+  acda::solvers::register_solvers();  // the Newton, Ceres and NLopt back-ends of this build, by name
   acda::python::bind_uq(
       m.def_submodule("uq", "Distributions, Gauss rules, uncertainty backends, expectations"));
+  acda::python::bind_config(m);
+  acda::python::bind_sim(m.def_submodule("sim", "One simulated realisation of the two UAVs"));
 }

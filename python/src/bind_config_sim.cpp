@@ -1,0 +1,146 @@
+// acda's configuration (the command line's config file: the same keys, defaults and messages) and one
+// simulated realisation, from Python: a Config from TOML text, a file or a nested dict, and simulate()
+// returning the columns of trajectory.csv as numpy arrays.
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <toml++/toml.h>
+
+#include "acda/error.hpp"
+#include "acda/sim/simulator.hpp"
+#include "acda/studies/table2.hpp"
+#include "bindings.hpp"
+#include "config_file.hpp"
+#include "output_trajectory.hpp"
+
+namespace py = pybind11;
+
+namespace acda::python {
+namespace {
+
+/// A TOML node of a Python value: bool, int, float, str, a list of them, or a dict (a table).
+toml::table toml_table(const py::dict& dict, const std::string& prefix);
+
+void insert_value(toml::table& table, const std::string& key, const py::handle& value,
+                  const std::string& where);
+
+toml::array toml_array(const py::list& list, const std::string& where) {
+  toml::table holder;
+  toml::array array;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    insert_value(holder, "item", list[i], where + "[" + std::to_string(i) + "]");
+    array.push_back(std::move(*holder.get("item")));
+    holder.clear();
+  }
+  return array;
+}
+
+void insert_value(toml::table& table, const std::string& key, const py::handle& value,
+                  const std::string& where) {
+  if (py::isinstance<py::bool_>(value))
+    table.insert_or_assign(key, value.cast<bool>());
+  else if (py::isinstance<py::int_>(value))
+    table.insert_or_assign(key, value.cast<std::int64_t>());
+  else if (py::isinstance<py::float_>(value))
+    table.insert_or_assign(key, value.cast<double>());
+  else if (py::isinstance<py::str>(value))
+    table.insert_or_assign(key, value.cast<std::string>());
+  else if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value))
+    table.insert_or_assign(key, toml_array(py::list(py::reinterpret_borrow<py::object>(value)), where));
+  else if (py::isinstance<py::dict>(value))
+    table.insert_or_assign(key, toml_table(value.cast<py::dict>(), where + "."));
+  else
+    throw InvalidArgument(where, py::str(py::repr(value)).cast<std::string>(),
+                          "must be a bool, int, float, str, list or dict");
+}
+
+toml::table toml_table(const py::dict& dict, const std::string& prefix) {
+  toml::table table;
+  for (const auto& [key, value] : dict) {
+    if (!py::isinstance<py::str>(key))
+      throw InvalidArgument(prefix + "<key>", py::str(py::repr(key)).cast<std::string>(), "must be a str");
+    const std::string name = key.cast<std::string>();
+    insert_value(table, name, value, prefix + name);
+  }
+  return table;
+}
+
+app::Config config_from_dict(const py::dict& dict, const std::string& source) {
+  std::ostringstream text;
+  text << toml_table(dict, "");
+  return app::parse_config(text.str(), source);
+}
+
+/// Every column of trajectory.csv over the realisation's steps (NaN where the CSV has an empty cell).
+py::dict trajectory_arrays(const sim::Realization& realization) {
+  py::dict columns;
+  const auto steps = static_cast<py::ssize_t>(realization.steps.size());
+  for (const app::TrajectoryColumn& column : app::trajectory_columns()) {
+    py::array_t<double> values(steps);
+    double* out = values.mutable_data();
+    for (py::ssize_t k = 0; k < steps; ++k)
+      out[k] = column.value(realization.steps[static_cast<std::size_t>(k)]).value_or(std::nan(""));
+    columns[py::str(column.name)] = values;
+  }
+  return columns;
+}
+
+sim::Realization simulate(const app::Config& config, std::uint64_t seed, const std::string& controller) {
+  const studies::ControllerFactory make = studies::controller_registry().factory("controller", controller);
+  std::array<std::unique_ptr<control::AntennaController>, sim::kUavCount> controllers;
+  std::array<control::AntennaController*, sim::kUavCount> driving{};
+  for (std::size_t uav = 0; uav < sim::kUavCount; ++uav) {
+    controllers[uav] = make({config.scenario, static_cast<int>(uav), config.control});
+    driving[uav] = controllers[uav].get();
+  }
+  return sim::simulate(config.scenario, seed, driving);
+}
+
+}  // namespace
+
+void bind_config(py::module_ acda) {
+  py::class_<app::Config>(acda, "Config",
+                          "A configuration: every key of acda's config file (acda config prints them all).")
+      .def(py::init<>(), "The embedded defaults: the paper's study (validated).")
+      .def("to_toml", &app::format_config, "The complete config file, every key with its doc line.")
+      .def_property_readonly("duration_s", [](const app::Config& c) { return c.scenario.duration_s; })
+      .def_property_readonly("step_s", [](const app::Config& c) { return c.scenario.step_s; })
+      .def_property_readonly("step_count", [](const app::Config& c) { return c.scenario.step_count(); });
+  acda.def(
+      "parse_config", &app::parse_config, py::arg("text"), py::arg("source") = "<string>",
+      "The defaults overlaid with a TOML document's keys, validated; InvalidArgument names the source, line, "
+      "key, value and what is allowed.");
+  acda.def("load_config", &app::load_config_file, py::arg("path"), "parse_config of a file.");
+  acda.def("config_from_dict", &config_from_dict, py::arg("keys"), py::arg("source") = "<dict>",
+           "The defaults overlaid with a nested dict of the config file's tables and keys, e.g. "
+           "{'uav2': {'mobility': {'speed_min_mps': 20.0}}}; validated as a file is (lines in messages are "
+           "those of the dict written as TOML).");
+}
+
+void bind_sim(py::module_ sim) {
+  sim.def(
+      "simulate",
+      [](const app::Config& config, std::uint64_t seed, const std::string& controller) {
+        sim::Realization realization;
+        {
+          py::gil_scoped_release release;
+          realization = simulate(config, seed, controller);
+        }
+        return trajectory_arrays(realization);
+      },
+      py::arg("config"), py::arg("seed") = 1, py::arg("controller") = "oracle",
+      "One realisation (acda simulate): both UAVs' antennas driven by the registered controller (acda list "
+      "controllers). Returns trajectory.csv's columns as numpy arrays, NaN where GPS is denied.");
+  sim.def(
+      "controllers", [] { return studies::controller_registry().names(); },
+      "The registered antenna controllers' names.");
+}
+
+}  // namespace acda::python
