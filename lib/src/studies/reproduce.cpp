@@ -30,8 +30,10 @@ sim::ExperimentOptions experiment_options_of(const ReproduceSpec& spec) {
   return experiment_options(table2);
 }
 
-sim::EstimationStudyOptions estimation_options_of(const ReproduceSpec& spec) {
-  sim::EstimationStudyOptions study = spec.estimation;
+/// `study` (Table I's or Table III's options) on the spec's seeds, realisations and jobs, its first
+/// realisation traced.
+template <class StudyOptions>
+StudyOptions on_protocol_seeds(StudyOptions study, const ReproduceSpec& spec) {
   study.first_seed = spec.first_seed;
   study.realizations = spec.realizations;
   study.traced_realization = 0;
@@ -39,13 +41,12 @@ sim::EstimationStudyOptions estimation_options_of(const ReproduceSpec& spec) {
   return study;
 }
 
+sim::EstimationStudyOptions estimation_options_of(const ReproduceSpec& spec) {
+  return on_protocol_seeds(spec.estimation, spec);
+}
+
 sim::IntentionStudyOptions intention_options_of(const ReproduceSpec& spec) {
-  sim::IntentionStudyOptions study = spec.intention;
-  study.first_seed = spec.first_seed;
-  study.realizations = spec.realizations;
-  study.traced_realization = 0;
-  study.jobs = spec.jobs;
-  return study;
+  return on_protocol_seeds(spec.intention, spec);
 }
 
 /// Runs `part` between the observer's two calls, timing `run` alone.
