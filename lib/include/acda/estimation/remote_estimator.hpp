@@ -1,6 +1,6 @@
 #pragma once
-// The interface of every estimator of the remote UAV's state [x, y, heading] (the paper's MPCM-UKF, the IMM
-// and raw GPS references, a particle filter to come), so that all run on the same data.
+// The interface of every estimator of the remote UAV's state [x, y, heading] (the paper's MPCM-UKF, the
+// particle filter, the IMM and raw GPS references, a user's own), so that all run on the same data.
 //
 // At each step the local UAV has the remote GPS fix (over the link, absent when denied) and its RSSI. The
 // measurement mode says which of the two an estimator may use (Table I's columns); an estimator uses what
