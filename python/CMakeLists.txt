@@ -65,9 +65,14 @@ add_custom_command(TARGET acda_python POST_BUILD
                    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/acda/__init__.py
                            ${package_dir}/__init__.py)
 
-execute_process(COMMAND ${ACDA_PYTHON_INTERPRETER} -c
-                        "import sysconfig; print(sysconfig.get_path('purelib', vars={'base': '', 'platbase': ''}).lstrip('/'))"
-                OUTPUT_VARIABLE python_site OUTPUT_STRIP_TRAILING_WHITESPACE)
+# The interpreter's purelib directory under a prefix: lib/python3.X/site-packages, or on Debian, whose default
+# scheme adds local/ (for pip), lib/python3.X/dist-packages, which is on sys.path for the prefix /usr/local.
+execute_process(COMMAND ${ACDA_PYTHON_INTERPRETER} -c [=[
+import sysconfig
+scheme = sysconfig.get_default_scheme()
+path = sysconfig.get_path("purelib", scheme, vars={"base": "", "platbase": ""}).lstrip("/")
+print(path[len("local/"):] if scheme == "posix_local" and path.startswith("local/") else path)
+]=] OUTPUT_VARIABLE python_site OUTPUT_STRIP_TRAILING_WHITESPACE)
 install(TARGETS acda_python LIBRARY DESTINATION ${python_site}/acda)
 install(FILES acda/__init__.py DESTINATION ${python_site}/acda)
 
