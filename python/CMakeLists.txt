@@ -41,7 +41,7 @@ if(NOT TARGET acda_app)
   message(STATUS "acda: the Python module needs the command line's library (ACDA_BUILD_APPS): not built")
   return()
 endif()
-pybind11_add_module(acda_python MODULE src/module.cpp src/bind_uq.cpp src/bind_config_sim.cpp)
+pybind11_add_module(acda_python MODULE src/module.cpp src/bind_uq.cpp src/bind_config_sim.cpp src/bind_control_studies.cpp)
 # The suite compares simulate() with `acda simulate` when it is told where the command is.
 set(suite_environment PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1
                       ACDA_EXECUTABLE=$<TARGET_FILE:acda>)

@@ -4,8 +4,10 @@ Configuration: Config() (the defaults, the paper's study), parse_config(text), l
 config_from_dict(keys): the keys, defaults and messages of acda's config file (acda config prints them).
 
 Submodules:
-    acda.uq   distributions, Gauss rules, the registered uncertainty backends, expectations of Python callables
-    acda.sim  simulate(config, seed, controller): trajectory.csv's columns as numpy arrays
+    acda.uq       distributions, Gauss rules, the registered uncertainty backends, expectations of Python callables
+    acda.sim      simulate(config, seed, controller): trajectory.csv's columns as numpy arrays
+    acda.control  ControllerInput; register_controller(name, description, factory): a controller of yours
+    acda.studies  table2(config, realizations, seed, controllers): Table II per realisation
 
 Invalid input raises acda.InvalidArgument (a ValueError) with the library's message: the field, the value,
 what is allowed.
@@ -13,10 +15,12 @@ what is allowed.
 import sys as _sys
 
 from ._core import (Config, InvalidArgument, NumericalFailure, __version__, config_from_dict, load_config,
-                    parse_config, sim, uq)
+                    parse_config, control, sim, studies, uq)
 
 _sys.modules[__name__ + ".uq"] = uq
 _sys.modules[__name__ + ".sim"] = sim
+_sys.modules[__name__ + ".control"] = control
+_sys.modules[__name__ + ".studies"] = studies
 
 __all__ = ["Config", "InvalidArgument", "NumericalFailure", "config_from_dict", "load_config", "parse_config",
-           "sim", "uq", "__version__"]
+           "control", "sim", "studies", "uq", "__version__"]

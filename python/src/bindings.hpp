@@ -14,4 +14,10 @@ void bind_config(pybind11::module_ acda);
 /// acda.sim: simulate() returning trajectory.csv's columns as numpy arrays, the registered controllers.
 void bind_sim(pybind11::module_ sim);
 
+/// acda.control: ControllerInput, and controllers written in Python registered by name.
+void bind_control(pybind11::module_ control);
+
+/// acda.studies: Table II with per-realisation metrics as numpy arrays.
+void bind_studies(pybind11::module_ studies);
+
 }  // namespace acda::python

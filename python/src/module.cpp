@@ -17,4 +17,7 @@ PYBIND11_MODULE(_core, m) {
       m.def_submodule("uq", "Distributions, Gauss rules, uncertainty backends, expectations"));
   acda::python::bind_config(m);
   acda::python::bind_sim(m.def_submodule("sim", "One simulated realisation of the two UAVs"));
+  acda::python::bind_control(
+      m.def_submodule("control", "Antenna controllers: their input, your own by name"));
+  acda::python::bind_studies(m.def_submodule("studies", "The paper's studies, with your components"));
 }
