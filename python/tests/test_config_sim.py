@@ -2,8 +2,6 @@
 number for number, to `acda simulate`'s trajectory.csv (the command is the other path to the same flight)."""
 import csv
 import math
-import os
-import subprocess
 import tomllib
 
 import numpy as np
@@ -58,12 +56,8 @@ def test_simulate_gives_every_column_as_numpy_arrays_from_the_seed():
 
 
 @pytest.mark.parametrize("controller,seed", [("oracle", 3), ("gps-alignment", 5), ("learned-fused", 2)])
-def test_simulate_equals_the_command_lines_trajectory(tmp_path, controller, seed):
-    executable = os.environ.get("ACDA_EXECUTABLE")
-    if not executable:
-        pytest.skip("ACDA_EXECUTABLE (the acda command) not given")
-    subprocess.run([executable, "simulate", "--seed", str(seed), "--controller", controller, "--out", str(tmp_path)],
-                   check=True, capture_output=True)
+def test_simulate_equals_the_command_lines_trajectory(tmp_path, run_acda, controller, seed):
+    run_acda("simulate", "--seed", str(seed), "--controller", controller, "--out", str(tmp_path))
     with open(tmp_path / "trajectory.csv", newline="") as file:
         rows = list(csv.reader(file))
     header, body = rows[0], rows[1:]

@@ -3,8 +3,6 @@ controller that commands what the library's hold does gives its metrics bit for 
 `acda control`'s realizations.csv; errors in Python controllers come back as themselves."""
 import csv
 import math
-import os
-import subprocess
 
 import numpy as np
 import pytest
@@ -96,12 +94,8 @@ def test_errors_of_python_controllers_come_back():
         acda.studies.table2(acda.Config(), realizations=1, controllers=["nobody"])
 
 
-def test_table2_equals_the_command_lines_realizations(tmp_path):
-    executable = os.environ.get("ACDA_EXECUTABLE")
-    if not executable:
-        pytest.skip("ACDA_EXECUTABLE (the acda command) not given")
-    subprocess.run([executable, "control", "--realizations", "3", "--seed", "4", "--quiet", "--out", str(tmp_path)],
-                   check=True, capture_output=True)
+def test_table2_equals_the_command_lines_realizations(tmp_path, run_acda):
+    run_acda("control", "--realizations", "3", "--seed", "4", "--quiet", "--out", str(tmp_path))
     with open(tmp_path / "realizations.csv", newline="") as file:
         rows = list(csv.DictReader(file))
     table = acda.studies.table2(acda.Config(), realizations=3, seed=4)
