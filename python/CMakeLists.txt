@@ -83,6 +83,16 @@ if(no_pytest EQUAL 0)
   add_test(NAME python_suite
            COMMAND ${CMAKE_COMMAND} -E env ${suite_environment} ${ACDA_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_suite PROPERTIES LABELS python)
+  # examples/python, as a user runs it (fewer realisations), where the interpreter has matplotlib.
+  execute_process(COMMAND ${ACDA_PYTHON_INTERPRETER} -c "import matplotlib" RESULT_VARIABLE no_matplotlib
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(no_matplotlib EQUAL 0)
+    add_test(NAME python_example
+             COMMAND ${CMAKE_COMMAND} -E env ${suite_environment} ${ACDA_PYTHON_INTERPRETER}
+                     ${PROJECT_SOURCE_DIR}/examples/python/first_study.py --realizations 8
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/example)
+    set_tests_properties(python_example PROPERTIES LABELS python)
+  endif()
 else()
   message(STATUS "acda: ${ACDA_PYTHON_INTERPRETER} has no pytest (Debian: python3-pytest): no Python tests")
 endif()
