@@ -76,6 +76,20 @@ print(path[len("local/"):] if scheme == "posix_local" and path.startswith("local
 install(TARGETS acda_python LIBRARY DESTINATION ${python_site}/acda)
 install(FILES acda/__init__.py DESTINATION ${python_site}/acda)
 
+# The type stubs (.pyi), written from the built module by mypy's stubgen (Debian: mypy) after each link.
+execute_process(COMMAND ${ACDA_PYTHON_INTERPRETER} -c "import mypy.stubgen" RESULT_VARIABLE no_stubgen OUTPUT_QUIET
+                ERROR_QUIET)
+if(no_stubgen EQUAL 0)
+  add_custom_command(TARGET acda_python POST_BUILD
+                     COMMAND ${CMAKE_COMMAND} -E env ${suite_environment} ${ACDA_PYTHON_INTERPRETER}
+                             ${CMAKE_CURRENT_SOURCE_DIR}/make_stubs.py ${CMAKE_CURRENT_BINARY_DIR}
+                     COMMENT "Type stubs of the Python module")
+  install(DIRECTORY ${package_dir}/ DESTINATION ${python_site}/acda FILES_MATCHING PATTERN "*.pyi")
+else()
+  message(STATUS "acda: ${ACDA_PYTHON_INTERPRETER} has no mypy (Debian: mypy): the module gets no type stubs")
+endif()
+
+
 # The pytest suite, label "python": against the built package, with the same interpreter.
 execute_process(COMMAND ${ACDA_PYTHON_INTERPRETER} -c "import pytest" RESULT_VARIABLE no_pytest OUTPUT_QUIET
                 ERROR_QUIET)
