@@ -4,7 +4,8 @@ Configuration: Config() (the defaults, the paper's study), parse_config(text), l
 config_from_dict(keys): the keys, defaults and messages of acda's config file (acda config prints them).
 
 Submodules:
-    acda.uq       distributions, Gauss rules, the registered uncertainty backends, expectations of Python callables
+    acda.uq       distributions, Gauss rules, the registered uncertainty backends (register_backend: one of
+                  yours), expectations of Python callables
     acda.sim      simulate(config, seed, controller): trajectory.csv's columns as numpy arrays
     acda.control  ControllerInput; register_controller(name, description, factory): a controller of yours
     acda.studies  table2(config, realizations, seed, controllers): Table II per realisation

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <pybind11/eigen.h>
@@ -129,6 +130,15 @@ void bind_distributions(py::module_& uq) {
                                  names.push_back(joint.name(i));
                                return names;
                              })
+      .def(
+          "marginal",
+          [](const uq::JointDistribution& joint, Eigen::Index input) -> const Distribution& {
+            if (input < 0 || input >= joint.dimension())
+              throw InvalidArgument("input", std::to_string(input),
+                                    "must be in [0, " + std::to_string(joint.dimension()) + ")");
+            return joint.marginal(input);
+          },
+          py::arg("input"), py::return_value_policy::reference_internal, "The distribution of one input.")
       .def("mean", &uq::JointDistribution::mean)
       .def("covariance", &uq::JointDistribution::covariance);
 
@@ -142,6 +152,52 @@ void bind_distributions(py::module_& uq) {
       },
       py::arg("distribution"), py::arg("points"),
       "The points-point Gauss rule of the distribution: (nodes increasing, weights summing to 1).");
+}
+
+/// A backend written in Python: its object's build(joint) returns (points (n, d), weights (n,)), checked as
+/// every backend's output is. Studies call it from their worker threads: each call takes the interpreter's
+/// lock.
+class PythonBackend final : public uq::PointSetBackend {
+ public:
+  PythonBackend(std::string name, py::object object) : name_(std::move(name)), object_(std::move(object)) {}
+  ~PythonBackend() override {
+    py::gil_scoped_acquire gil;
+    object_ = py::object();
+  }
+  std::string name() const override { return name_; }
+
+ protected:
+  uq::WeightedPoints build(const uq::JointDistribution& joint, std::string& details) const override {
+    py::gil_scoped_acquire gil;
+    const py::tuple result = object_.attr("build")(py::cast(&joint, py::return_value_policy::reference));
+    if (result.size() != 2)
+      throw InvalidArgument("backend \"" + name_ + "\"", "build()'s result", "must be (points, weights)");
+    uq::WeightedPoints set;
+    set.points = result[0].cast<Eigen::MatrixXd>().transpose();
+    set.weights = result[1].cast<Eigen::VectorXd>();
+    details = "written in Python";
+    return set;
+  }
+
+ private:
+  std::string name_;
+  py::object object_;
+};
+
+void register_backend(const std::string& name, const std::string& description, const py::function& factory) {
+  // The factory is kept for the life of the process and never released: the registry is destroyed at exit,
+  // after the interpreter, when no reference may be dropped any more.
+  uq::backend_registry().add(
+      name, description,
+      [name, factory = new py::function(factory)](
+          const uq::BackendRequest& request) -> std::shared_ptr<const uq::PointSetBackend> {
+        py::gil_scoped_acquire gil;
+        py::object backend = (*factory)(request.size, request.seed, request.dimension);
+        if (!py::hasattr(backend, "build"))
+          throw InvalidArgument("backend " + name, py::str(py::repr(backend)).cast<std::string>(),
+                                "its factory must return an object with build(joint)");
+        return std::make_shared<const PythonBackend>(name, std::move(backend));
+      });
 }
 
 void bind_point_sets(py::module_& uq) {
@@ -187,6 +243,11 @@ void bind_point_sets(py::module_& uq) {
         return rows;
       },
       "Every registered backend: (name, description, available).");
+  uq.def(
+      "register_backend", &register_backend, py::arg("name"), py::arg("description"), py::arg("factory"),
+      "Registers a backend written in Python: factory(size, seed, dimension) returns an object with "
+      "build(joint) -> (points (n, d), weights (n,)). Every study and config can then name it (the learned "
+      "controllers' control.backend, uq.backend).");
   uq.def("expectation", &expectation, py::arg("points"), py::arg("f"),
          "sum_j w_j f(x_j), calling f once with the (n, d) array of every point; f returns (n,) or (n, m) "
          "values, and the result is a float or an (m,) array.");

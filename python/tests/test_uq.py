@@ -50,7 +50,8 @@ def test_samples_are_seeded_and_have_the_moments():
 def test_every_registered_backend_generates_a_checked_set_as_numpy_arrays():
     joint = uq.JointDistribution([uq.Uniform(10.0, 15.0), uq.Normal(0.0, 0.01)], ["speed_mps", "curvature_per_m"])
     assert joint.dimension == 2 and joint.names == ["speed_mps", "curvature_per_m"]
-    names = [name for name, _, available in uq.backends() if available]
+    # The library's own: the suite registers backends written in Python too ("py-..."), tested on their own.
+    names = [name for name, _, available in uq.backends() if available and not name.startswith("py-")]
     assert {"mpcm", "unscented", "monte-carlo"} <= set(names)
     sampled = {"sobol", "monte-carlo"}  # random points: their mean is checked statistically
     for name in names:
