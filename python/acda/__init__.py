@@ -8,7 +8,8 @@ Submodules:
                   yours), expectations of Python callables
     acda.sim      simulate(config, seed, controller): trajectory.csv's columns as numpy arrays
     acda.control  ControllerInput; register_controller(name, description, factory): a controller of yours
-    acda.studies  table2(config, realizations, seed, controllers): Table II per realisation
+    acda.studies  table1(config, realizations, seed), table2(config, realizations, seed, controllers): Tables I
+                  and II per realisation
 
 Invalid input raises acda.InvalidArgument (a ValueError) with the library's message: the field, the value,
 what is allowed.

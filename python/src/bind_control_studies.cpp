@@ -13,6 +13,7 @@
 #include <pybind11/stl.h>
 
 #include "acda/control/antenna_controller.hpp"
+#include "acda/sim/estimation_study.hpp"
 #include "acda/studies/table2.hpp"
 #include "bindings.hpp"
 #include "config_keys.hpp"
@@ -91,6 +92,31 @@ py::dict table2_arrays(const sim::ExperimentResult& result) {
   return table;
 }
 
+/// Per row (estimator and mode): table1.csv's columns, and the per-realisation mean errors (paired across
+/// rows on the seeds).
+py::dict table1_arrays(const sim::EstimationStudyResult& result) {
+  py::list rows;
+  for (std::size_t r = 0; r < result.rows.size(); ++r) {
+    const sim::EstimationRow& row = result.rows[r];
+    py::dict columns;
+    columns["estimator"] = row.key.estimator;
+    columns["mode"] = sim::mode_label(row.key);
+    columns["description"] = row.description;
+    columns["mean_error_m"] = row.error_m.mean;
+    columns["standard_error_m"] = row.error_m.standard_error;
+    columns["worst_error_over_separation"] = row.worst_relative_error;
+    columns["diverged_realizations"] = row.diverged_realizations;
+    columns["errors_m"] =
+        py::array_t<double>(static_cast<py::ssize_t>(result.errors_m[r].size()), result.errors_m[r].data());
+    rows.append(columns);
+  }
+  py::dict table;
+  table["seeds"] =
+      py::array_t<std::uint64_t>(static_cast<py::ssize_t>(result.seeds.size()), result.seeds.data());
+  table["rows"] = rows;
+  return table;
+}
+
 }  // namespace
 
 void bind_control(py::module_ control) {
@@ -118,6 +144,26 @@ void bind_control(py::module_ control) {
 }
 
 void bind_studies(py::module_ studies) {
+  studies.def(
+      "table1",
+      [](const app::Config& config, int realizations, std::uint64_t seed, int jobs) {
+        sim::EstimationStudyOptions study = config.estimation;
+        study.first_seed = seed;
+        study.realizations = realizations;
+        study.jobs = jobs;
+        sim::EstimationStudyResult result;
+        {
+          py::gil_scoped_release release;
+          result = sim::run_estimation_study(config.scenario, study);
+        }
+        return table1_arrays(result);
+      },
+      py::arg("config"), py::arg("realizations") = 10, py::arg("seed") = 1, py::arg("jobs") = 1,
+      "Table I (acda estimate): every remote estimator in each of its modes, and the local filter, on the "
+      "same "
+      "seeds. Returns {'seeds': (R,), 'rows': [{'estimator', 'mode', 'description', 'mean_error_m', "
+      "'standard_error_m', 'worst_error_over_separation', 'diverged_realizations', 'errors_m': (R,)}]} "
+      "(table1.csv's columns, and the per-realisation errors).");
   studies.def(
       "table2",
       [](const app::Config& config, int realizations, std::uint64_t seed,

@@ -1,6 +1,6 @@
 """Controllers written in Python, registered by name and run in Table II beside the library's: a Python
-controller that commands what the library's hold does gives its metrics bit for bit; Table II equals
-`acda control`'s realizations.csv; errors in Python controllers come back as themselves."""
+controller that commands what the library's hold does gives its metrics bit for bit; Tables I and II equal
+`acda estimate`'s and `acda control`'s files; errors in Python controllers come back as themselves."""
 import csv
 import math
 
@@ -106,3 +106,18 @@ def test_table2_equals_the_command_lines_realizations(tmp_path, run_acda):
         assert arm["rssi_true_mean_dbm"][r] == float(row["rssi_true_mean_dbm"])
         assert arm["rssi_measured_mean_dbm"][r, 1] == float(row["uav2_rssi_measured_mean_dbm"])
         assert arm["angle_error_rad"][r, 0] == float(row["uav1_angle_error_rad"])
+
+
+def test_table1_equals_the_command_lines_table(tmp_path, run_acda):
+    run_acda("estimate", "--realizations", "3", "--seed", "2", "--quiet", "--out", str(tmp_path))
+    with open(tmp_path / "table1.csv", newline="") as file:
+        rows = list(csv.DictReader(file))
+    table = acda.studies.table1(acda.Config(), realizations=3, seed=2, jobs=2)
+    np.testing.assert_array_equal(table["seeds"], [2, 3, 4])
+    assert [(row["estimator"], row["mode"]) for row in table["rows"]] == [(r["estimator"], r["mode"]) for r in rows]
+    for python, command in zip(table["rows"], rows):
+        assert python["mean_error_m"] == float(command["mean_error_m"])
+        assert python["standard_error_m"] == float(command["standard_error_m"])
+        assert python["diverged_realizations"] == int(command["diverged_realizations"])
+        assert python["errors_m"].shape == (3,)
+        assert python["errors_m"].mean() == pytest.approx(python["mean_error_m"], rel=1e-12)
