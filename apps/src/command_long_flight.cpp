@@ -26,6 +26,7 @@
 #include "config_file.hpp"
 #include "output_files.hpp"
 #include "output_number.hpp"
+#include "seed_option.hpp"
 
 namespace acda::app {
 namespace {
@@ -164,7 +165,7 @@ void add_long_flight_command(CLI::App& app) {
       "loop, Table I's estimators run on its observations; summary.json counts the non-finite steps and the "
       "covariances that are not positive definite (exit status 1 if any)");
   add_config_option(*command, options->config_file);
-  command->add_option("--seed", options->seed, "Seed of the flight")->capture_default_str();
+  add_seed_option(*command, options->seed, "Seed of the flight");
   command
       ->add_option("--hours", options->hours,
                    "Length of the flight in hours (replaces the config's duration_s; 24 h at step_s = 1 s is "

@@ -14,6 +14,7 @@
 #include "output_files.hpp"
 #include "output_summary.hpp"
 #include "output_trajectory.hpp"
+#include "seed_option.hpp"
 
 namespace acda::app {
 namespace {
@@ -55,8 +56,7 @@ void add_simulate_command(CLI::App& app) {
       "Simulate one realisation of both UAVs, antennas and measurements; write trajectory.csv and "
       "summary.json");
   add_config_option(*command, options->config_file);
-  command->add_option("--seed", options->seed, "Seed of the realisation; the same seed gives the same files")
-      ->capture_default_str();
+  add_seed_option(*command, options->seed, "Seed of the realisation; the same seed gives the same files");
   command
       ->add_option(
           "--controller", options->controller,

@@ -5,6 +5,7 @@
 #include "config_file.hpp"
 #include "processes.hpp"
 #include "progress_line.hpp"
+#include "seed_option.hpp"
 #include "study_serialization.hpp"
 
 namespace acda::app {
@@ -24,8 +25,7 @@ void add_jobs_option(CLI::App& command, int& jobs) {
 
 void add_study_options(CLI::App& command, StudyRunOptions& options, const std::string& default_out) {
   add_config_option(command, options.config_file);
-  command.add_option("--seed", options.seed, "Seed of the first realisation (realisation r has seed + r)")
-      ->capture_default_str();
+  add_seed_option(command, options.seed, "Seed of the first realisation (realisation r has seed + r)");
   command.add_option("--realizations", options.realizations, "R, the number of realisations (>= 1)")
       ->capture_default_str();
   add_jobs_option(command, options.jobs);

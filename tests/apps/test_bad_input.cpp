@@ -67,6 +67,26 @@ TEST(BadInput, MissingConfigFileIsNamed) {
   EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
 }
 
+// A seed is a decimal integer in [0, 2^64 - 1] on every command: a sign, another base, a fraction, an
+// exponent or a value past the range is refused before anything runs (a wrapped or saturated seed ran another
+// flight).
+TEST(BadInput, SeedsOutsideTheirRangeOrNotDecimalAreRefusedOnEveryCommand) {
+  AcdaSandbox sandbox;
+  for (const char* command : {"simulate", "control", "estimate", "reproduce", "long-flight"})
+    for (const char* seed :
+         {"-1", "18446744073709551616", "99999999999999999999999", "0x10", "1e3", "+5", "1.5"}) {
+      const AcdaResult result = sandbox.run(std::string(command) + " --seed " + seed + " --out out");
+      EXPECT_EQ(result.exit_status, 2) << command << " --seed " << seed;
+      EXPECT_THAT(result.err, HasSubstr(std::string("--seed: ") + seed +
+                                        " is not a decimal integer in [0, 18446744073709551615]"))
+          << command;
+      EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out")) << command << " --seed " << seed;
+    }
+  const AcdaResult largest = sandbox.run("simulate --seed 18446744073709551615 --out out");
+  ASSERT_EQ(largest.exit_status, 0) << largest.err;
+  EXPECT_THAT(largest.out, HasSubstr("seed 18446744073709551615,"));
+}
+
 TEST(BadInput, FailedRunLeavesEarlierOutputUntouched) {
   AcdaSandbox sandbox;
   ASSERT_EQ(sandbox.run("simulate --out out").exit_status, 0);
