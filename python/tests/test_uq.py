@@ -63,8 +63,8 @@ def test_every_registered_backend_generates_a_checked_set_as_numpy_arrays():
         # The library's contract: weights sum to 1 within n eps of their magnitudes (generate checks it).
         assert abs(points.weights.sum() - 1.0) <= 1e-12 * n * magnitude
         mean = points.weights @ points.points
-        if name in sampled:  # within 5 standard errors of a Monte Carlo mean (QMC does better)
-            np.testing.assert_allclose(mean, [12.5, 0.0], atol=5 * math.sqrt(25.0 / 12.0 / n))
+        if name in sampled:  # each input within 5 of its Monte Carlo standard errors (QMC does better)
+            assert (np.abs(mean - [12.5, 0.0]) <= 5 * np.sqrt(np.array([25.0 / 12.0, 1e-4]) / n)).all(), (name, mean)
         else:  # every rule integrates the inputs themselves exactly, to rounding in its weights
             np.testing.assert_allclose(mean, [12.5, 0.0], atol=1e-12 * 15.0 * magnitude)
 

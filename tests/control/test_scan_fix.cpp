@@ -24,17 +24,17 @@ TEST(ScanFix, PutsTheRemoteAtTheFreeSpaceRangeOnTheShiftedHeading) {
     const double measured = estimation::predicted_rssi_dbm(
         rssi, {own, heading, model::optimal_antenna_heading(remote, own, 0.0)}, remote);
     const ScanFix fix = scan_fix(own, heading, measured, shift, rssi, 4, previous);
-    EXPECT_NEAR(fix.range_m, range, 1e-6 * range);
-    EXPECT_NEAR((fix.state.head<2>() - remote).norm(), 0.0, 1e-6 * range);
+    EXPECT_NEAR(fix.range_m, range, 1e-9 * range);
+    EXPECT_NEAR((fix.state.head<2>() - remote).norm(), 0.0, 1e-9 * range);
     EXPECT_EQ(fix.state.z(), previous.z());
     // Along the line a quarter of range^2; across it (range pi / 4)^2 / 3; the heading unknown.
     EXPECT_NEAR(along.dot(fix.covariance.topLeftCorner<2, 2>() * along), 0.25 * range * range,
-                1e-6 * range * range);
+                1e-9 * range * range);
     const Eigen::Vector2d across(-along.y(), along.x());
     const double across_std = range * model::kPi / 4.0;
     EXPECT_NEAR(across.dot(fix.covariance.topLeftCorner<2, 2>() * across), across_std * across_std / 3.0,
-                1e-6 * range * range);
-    EXPECT_NEAR(along.dot(fix.covariance.topLeftCorner<2, 2>() * across), 0.0, 1e-6 * range * range);
+                1e-9 * range * range);
+    EXPECT_NEAR(along.dot(fix.covariance.topLeftCorner<2, 2>() * across), 0.0, 1e-9 * range * range);
     EXPECT_EQ(fix.covariance(2, 2), 1.0);
   }
 }

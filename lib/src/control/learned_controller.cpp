@@ -252,6 +252,12 @@ double LearnedController::command(const ControllerInput& input) {
   return policy_command(input, value, record);
 }
 
+LearnedControllerTotals LearnedController::totals() const {
+  LearnedControllerTotals totals = totals_;
+  totals.opening_lobed_commands = excitation_.opening_commands();
+  return totals;
+}
+
 double LearnedController::antenna_aim_rad(double antenna_heading_rad) const {
   return model::wrap_angle(antenna_heading_rad - learner_.parameters().environment_shift_rad);
 }
@@ -296,7 +302,8 @@ double LearnedController::lobed_command(const ControllerInput& input, const Prep
     return hold(input, record);
   }
   excitation_.commanded(lobe.kind);
-  ++(lobe.kind == LobeKind::kOpening ? totals_.opening_lobed_commands : totals_.lobed_commands);
+  if (lobe.kind == LobeKind::kSequential)
+    ++totals_.lobed_commands;
   return issue(rate, record);
 }
 

@@ -44,6 +44,8 @@ class Excitation {
                            const std::function<double()>& bearing_std_rad);
   /// A lobe's command went out (finite): the opening lobes count only those.
   void commanded(LobeKind kind);
+  /// The opening lobes gone out since reset().
+  long opening_commands() const { return opening_commands_; }
 
  private:
   ExcitationOptions options_;

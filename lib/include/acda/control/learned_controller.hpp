@@ -162,7 +162,8 @@ class LearnedController final : public AntennaController {
   double antenna_aim_rad(double antenna_heading_rad) const override;
 
   const std::vector<LearnedControlStep>& trace() const { return trace_; }
-  const LearnedControllerTotals& totals() const { return totals_; }
+  /// The counts since reset() (the opening lobes' from the excitation, which keeps them).
+  LearnedControllerTotals totals() const;
   const learning::EnvironmentFitter& fitter() const { return learner_.fitter(); }
   const estimation::LocalUavFilter& local_filter() const { return local_; }
   const RemoteTracker& tracker() const { return tracker_; }
