@@ -17,6 +17,7 @@
 #include "acda/studies/table2.hpp"
 #include "bindings.hpp"
 #include "config_keys.hpp"
+#include "python_component.hpp"
 
 namespace py = pybind11;
 
@@ -29,40 +30,29 @@ class PythonController final : public control::AntennaController {
  public:
   PythonController(std::string name, py::object object)
       : name_(std::move(name)), object_(std::move(object)) {}
-  ~PythonController() override {
-    py::gil_scoped_acquire gil;
-    object_ = py::object();
-  }
   std::string name() const override { return name_; }
   void reset() override {
     py::gil_scoped_acquire gil;
-    if (py::hasattr(object_, "reset"))
-      object_.attr("reset")();
+    if (py::hasattr(object_.get(), "reset"))
+      object_.get().attr("reset")();
   }
   double command(const control::ControllerInput& input) override {
     py::gil_scoped_acquire gil;
-    return object_.attr("command")(input).cast<double>();
+    return object_.get().attr("command")(input).cast<double>();
   }
 
  private:
   std::string name_;
-  py::object object_;
+  HeldObject object_;
 };
 
 void register_controller(const std::string& name, const std::string& description,
                          const py::function& factory) {
-  // The factory is kept for the life of the process and never released: the registry is destroyed at exit,
-  // after the interpreter, when no reference may be dropped any more.
   studies::controller_registry().add(
       name, description,
-      [name, factory = new py::function(factory)](
+      [name, make = python_factory("controller", name, factory, "command")](
           const studies::ControllerRequest& request) -> std::unique_ptr<control::AntennaController> {
-        py::gil_scoped_acquire gil;
-        py::object controller = (*factory)(request.uav);
-        if (!py::hasattr(controller, "command"))
-          throw InvalidArgument("controller " + name, py::str(py::repr(controller)).cast<std::string>(),
-                                "its factory must return an object with command(input)");
-        return std::make_unique<PythonController>(name, std::move(controller));
+        return std::make_unique<PythonController>(name, make(request.uav));
       });
 }
 

@@ -19,6 +19,7 @@
 #include "acda/uq/joint_distribution.hpp"
 #include "acda/uq/point_set.hpp"
 #include "bindings.hpp"
+#include "python_component.hpp"
 
 namespace py = pybind11;
 
@@ -160,16 +161,13 @@ void bind_distributions(py::module_& uq) {
 class PythonBackend final : public uq::PointSetBackend {
  public:
   PythonBackend(std::string name, py::object object) : name_(std::move(name)), object_(std::move(object)) {}
-  ~PythonBackend() override {
-    py::gil_scoped_acquire gil;
-    object_ = py::object();
-  }
   std::string name() const override { return name_; }
 
  protected:
   uq::WeightedPoints build(const uq::JointDistribution& joint, std::string& details) const override {
     py::gil_scoped_acquire gil;
-    const py::tuple result = object_.attr("build")(py::cast(&joint, py::return_value_policy::reference));
+    const py::tuple result =
+        object_.get().attr("build")(py::cast(&joint, py::return_value_policy::reference));
     if (result.size() != 2)
       throw InvalidArgument("backend \"" + name_ + "\"", "build()'s result", "must be (points, weights)");
     uq::WeightedPoints set;
@@ -181,22 +179,16 @@ class PythonBackend final : public uq::PointSetBackend {
 
  private:
   std::string name_;
-  py::object object_;
+  HeldObject object_;
 };
 
 void register_backend(const std::string& name, const std::string& description, const py::function& factory) {
-  // The factory is kept for the life of the process and never released: the registry is destroyed at exit,
-  // after the interpreter, when no reference may be dropped any more.
   uq::backend_registry().add(
       name, description,
-      [name, factory = new py::function(factory)](
+      [name, make = python_factory("backend", name, factory, "build")](
           const uq::BackendRequest& request) -> std::shared_ptr<const uq::PointSetBackend> {
-        py::gil_scoped_acquire gil;
-        py::object backend = (*factory)(request.size, request.seed, request.dimension);
-        if (!py::hasattr(backend, "build"))
-          throw InvalidArgument("backend " + name, py::str(py::repr(backend)).cast<std::string>(),
-                                "its factory must return an object with build(joint)");
-        return std::make_shared<const PythonBackend>(name, std::move(backend));
+        return std::make_shared<const PythonBackend>(name,
+                                                     make(request.size, request.seed, request.dimension));
       });
 }
 
