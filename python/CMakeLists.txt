@@ -41,7 +41,9 @@ if(NOT TARGET acda_app)
   message(STATUS "acda: the Python module needs the command line's library (ACDA_BUILD_APPS): not built")
   return()
 endif()
-pybind11_add_module(acda_python MODULE src/module.cpp src/bind_uq.cpp src/bind_config_sim.cpp src/bind_control_studies.cpp)
+pybind11_add_module(acda_python MODULE src/module.cpp src/bind_uq.cpp src/bind_config_sim.cpp src/bind_control.cpp
+                    src/bind_model.cpp src/bind_estimation.cpp src/bind_studies.cpp src/study_tables.cpp
+                    src/bind_maneuver_process.cpp src/bind_uq_compare.cpp src/python_expectation.cpp)
 # The suite compares simulate() with `acda simulate` when it is told where the command is.
 set(suite_environment PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1
                       ACDA_EXECUTABLE=$<TARGET_FILE:acda>)
@@ -61,9 +63,11 @@ set_target_properties(acda_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DI
 # position-independent for it (CMakeLists.txt).
 target_link_libraries(acda_python PRIVATE acda_app acda_warnings)
 target_compile_definitions(acda_python PRIVATE ACDA_VERSION="${PROJECT_VERSION}")
-add_custom_command(TARGET acda_python POST_BUILD
-                   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/acda/__init__.py
-                           ${package_dir}/__init__.py)
+# The package: the module, its __init__.py and its stubs (acda_python_package, what scripts/build builds).
+add_custom_command(OUTPUT ${package_dir}/__init__.py
+                   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/acda/__init__.py ${package_dir}/__init__.py
+                   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/acda/__init__.py)
+set(package_outputs ${package_dir}/__init__.py)
 
 # The interpreter's purelib directory under a prefix: lib/python3.X/site-packages, or on Debian, whose default
 # scheme adds local/ (for pip), lib/python3.X/dist-packages, which is on sys.path for the prefix /usr/local.
@@ -76,18 +80,22 @@ print(path[len("local/"):] if scheme == "posix_local" and path.startswith("local
 install(TARGETS acda_python LIBRARY DESTINATION ${python_site}/acda)
 install(FILES acda/__init__.py DESTINATION ${python_site}/acda)
 
-# The type stubs (.pyi), written from the built module by mypy's stubgen (Debian: mypy) after each link.
+# The type stubs (.pyi), written from the built package by mypy's stubgen (Debian: mypy) whenever it changes.
 execute_process(COMMAND ${ACDA_PYTHON_INTERPRETER} -c "import mypy.stubgen" RESULT_VARIABLE no_stubgen OUTPUT_QUIET
                 ERROR_QUIET)
 if(no_stubgen EQUAL 0)
-  add_custom_command(TARGET acda_python POST_BUILD
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/stubs.stamp
                      COMMAND ${CMAKE_COMMAND} -E env ${suite_environment} ${ACDA_PYTHON_INTERPRETER}
                              ${CMAKE_CURRENT_SOURCE_DIR}/make_stubs.py ${CMAKE_CURRENT_BINARY_DIR}
+                     COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_CURRENT_BINARY_DIR}/stubs.stamp
+                     DEPENDS acda_python ${package_dir}/__init__.py ${CMAKE_CURRENT_SOURCE_DIR}/make_stubs.py
                      COMMENT "Type stubs of the Python module")
+  list(APPEND package_outputs ${CMAKE_CURRENT_BINARY_DIR}/stubs.stamp)
   install(DIRECTORY ${package_dir}/ DESTINATION ${python_site}/acda FILES_MATCHING PATTERN "*.pyi")
 else()
   message(STATUS "acda: ${ACDA_PYTHON_INTERPRETER} has no mypy (Debian: mypy): the module gets no type stubs")
 endif()
+add_custom_target(acda_python_package ALL DEPENDS acda_python ${package_outputs})
 
 
 # The pytest suite, label "python": against the built package, with the same interpreter.

@@ -4,15 +4,18 @@ numpy.ndarray, pybind11's `function` made typing.Callable, and the package's sub
 acda._core, stubbed as acda.uq, ...) imported from their own stubs. Run by the build after the module is linked:
     python3 make_stubs.py PACKAGE_PARENT_DIR
 """
+import importlib
 import pathlib
 import re
 import sys
+import types
 
 from mypy import stubgen
 
 parent = pathlib.Path(sys.argv[1])
 sys.path.insert(0, str(parent))
-submodules = ["uq", "sim", "control", "studies"]
+package = importlib.import_module("acda")
+submodules = [name for name in package.__all__ if isinstance(getattr(package, name), types.ModuleType)]
 modules = ["acda", "acda._core", *["acda." + name for name in submodules]]
 options = stubgen.parse_options(["-q", "-o", str(parent), *[arg for module in modules for arg in ("-m", module)]])
 stubgen.generate_stubs(options)

@@ -34,11 +34,6 @@ std::string cell(const std::optional<double>& value) {
   return value ? number_text(*value) : "";
 }
 
-double relative_error(const sim::IntentionRow& row) {
-  const double difference = row.estimated.mean - row.true_value;
-  return row.true_value != 0.0 ? difference / std::abs(row.true_value) : std::nan("");
-}
-
 std::string significant(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", value);
@@ -46,6 +41,11 @@ std::string significant(double value) {
 }
 
 }  // namespace
+
+double relative_error(const sim::IntentionRow& row) {
+  const double difference = row.estimated.mean - row.true_value;
+  return row.true_value != 0.0 ? difference / std::abs(row.true_value) : std::nan("");
+}
 
 PaperTable3Cell paper_table3(const sim::IntentionRow& row) {
   const char* column = published_column(row.symbol);

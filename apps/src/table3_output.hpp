@@ -16,6 +16,8 @@ struct PaperTable3Cell {
   std::optional<double> estimated, real;
 };
 PaperTable3Cell paper_table3(const sim::IntentionRow& row);
+/// (estimated - true) / |true|; NaN for a true value of 0.
+double relative_error(const sim::IntentionRow& row);
 
 /// quantity,symbol,unit,true_value,estimated_value,standard_error,relative_error,paper_estimated,paper_real
 std::string table3_csv(const sim::IntentionStudyResult& result);

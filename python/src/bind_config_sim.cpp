@@ -3,6 +3,7 @@
 // returning the columns of trajectory.csv as numpy arrays.
 #include <array>
 #include <cstdint>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -78,6 +79,42 @@ app::Config config_from_dict(const py::dict& dict, const std::string& source) {
   return app::parse_config(text.str(), source);
 }
 
+/// A Python value of a TOML node (the inverse of insert_value).
+py::object python_value(const toml::node& node) {
+  if (const auto* table = node.as_table()) {
+    py::dict dict;
+    for (const auto& [key, value] : *table)
+      dict[py::str(std::string(key.str()))] = python_value(value);
+    return dict;
+  }
+  if (const auto* array = node.as_array()) {
+    py::list list;
+    for (const toml::node& item : *array)
+      list.append(python_value(item));
+    return list;
+  }
+  if (const auto* b = node.as_boolean())
+    return py::bool_(b->get());
+  if (const auto* i = node.as_integer())
+    return py::int_(i->get());
+  if (const auto* f = node.as_floating_point())
+    return py::float_(f->get());
+  return py::str(node.value_or(std::string()));
+}
+
+/// Every key of the config as a nested dict of its tables (what config_from_dict reads back).
+py::dict config_to_dict(const app::Config& config) {
+  return python_value(toml::parse(app::format_config(config))).cast<py::dict>();
+}
+
+void save_config(const app::Config& config, const std::string& path) {
+  std::ofstream file(path);
+  file << app::format_config(config);
+  file.close();
+  if (!file)
+    throw InvalidArgument("path", path, "must be a file that can be written");
+}
+
 /// Every column of trajectory.csv over the realisation's steps (NaN where the CSV has an empty cell).
 py::dict trajectory_arrays(const sim::Realization& realization) {
   py::dict columns;
@@ -110,6 +147,9 @@ void bind_config(py::module_ acda) {
                           "A configuration: every key of acda's config file (acda config prints them all).")
       .def(py::init<>(), "The embedded defaults: the paper's study (validated).")
       .def("to_toml", &app::format_config, "The complete config file, every key with its doc line.")
+      .def("to_dict", &config_to_dict,
+           "Every key as a nested dict of the config file's tables (config_from_dict reads it back).")
+      .def("save", &save_config, py::arg("path"), "Writes to_toml() to a file (load_config reads it back).")
       .def_property_readonly("duration_s", [](const app::Config& c) { return c.scenario.duration_s; })
       .def_property_readonly("step_s", [](const app::Config& c) { return c.scenario.step_s; })
       .def_property_readonly("step_count", [](const app::Config& c) { return c.scenario.step_count(); });

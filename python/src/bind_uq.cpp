@@ -20,6 +20,7 @@
 #include "acda/uq/point_set.hpp"
 #include "bindings.hpp"
 #include "python_component.hpp"
+#include "python_expectation.hpp"
 
 namespace py = pybind11;
 
@@ -42,29 +43,6 @@ uq::WeightedPoints points_from_arrays(const Eigen::MatrixXd& points, const Eigen
   set.weights = weights;
   uq::validate_points(set, set.points.rows(), "WeightedPoints");
   return set;
-}
-
-/// sum_j w_j f(x_j) with f called once on the (n, d) array of every point; f returns (n,) or (n, m).
-py::object expectation(const uq::WeightedPoints& set, const py::function& f) {
-  const Eigen::Index n = set.size();
-  const Eigen::MatrixXd points = set.points.transpose();
-  const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(f(points));
-  if (!values || values.ndim() < 1 || values.ndim() > 2 || values.shape(0) != n)
-    throw InvalidArgument("expectation", "the callable's result",
-                          "must be an array of shape (n,) or (n, m) for the n = " + std::to_string(n) +
-                              " rows of points it was given");
-  const Eigen::Index m = values.ndim() == 2 ? values.shape(1) : 1;
-  const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> v(
-      values.data(), n, m);
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = 0; i < m; ++i)
-      if (!std::isfinite(v(j, i)))
-        throw InvalidArgument("expectation", std::to_string(v(j, i)),
-                              "the callable's value at point " + std::to_string(j) + " must be finite");
-  const Eigen::VectorXd mean = v.transpose() * set.weights;
-  if (values.ndim() == 1)
-    return py::float_(mean[0]);
-  return py::cast(mean);
 }
 
 void bind_distributions(py::module_& uq) {
@@ -240,7 +218,7 @@ void bind_point_sets(py::module_& uq) {
       "Registers a backend written in Python: factory(size, seed, dimension) returns an object with "
       "build(joint) -> (points (n, d), weights (n,)). Every study and config can then name it (the learned "
       "controllers' control.backend, uq.backend).");
-  uq.def("expectation", &expectation, py::arg("points"), py::arg("f"),
+  uq.def("expectation", &python_expectation, py::arg("points"), py::arg("f"),
          "sum_j w_j f(x_j), calling f once with the (n, d) array of every point; f returns (n,) or (n, m) "
          "values, and the result is a float or an (m,) array.");
 }

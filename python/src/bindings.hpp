@@ -8,16 +8,32 @@ namespace acda::python {
 /// point sets as numpy arrays, and the expectation of a vectorised Python callable over a point set.
 void bind_uq(pybind11::module_ uq);
 
+/// acda.uq.compare: the backend comparison on a vectorised Python callable.
+void bind_uq_compare(pybind11::module_ uq);
+
+/// acda.model: MobilityModel, and maneuver processes written in Python registered by name.
+void bind_maneuver_process(pybind11::module_ model);
+
+/// acda.model: the gain pattern, the link budget and the RSSI vectorised over numpy arrays; the paper's
+/// maneuver mappings as built-in callables, with their overloads of acda.uq.expectation.
+void bind_model(pybind11::module_ model, pybind11::module_ uq);
+
+/// acda.estimation: the local UKF, every registered remote estimator and the intention estimator, stepped
+/// with numpy inputs.
+void bind_estimation(pybind11::module_ estimation);
+
 /// acda: Config and its loaders (the command line's keys, defaults and messages).
 void bind_config(pybind11::module_ acda);
 
 /// acda.sim: simulate() returning trajectory.csv's columns as numpy arrays, the registered controllers.
 void bind_sim(pybind11::module_ sim);
 
-/// acda.control: ControllerInput, and controllers written in Python registered by name.
+/// acda.control: ControllerInput, controllers written in Python registered by name, the learned
+/// controller's trace.
 void bind_control(pybind11::module_ control);
 
-/// acda.studies: Table II with per-realisation metrics as numpy arrays.
+/// acda.studies: Tables I-III, the solver and backend comparisons, the reproduction protocol, their tables
+/// as dicts of numpy columns.
 void bind_studies(pybind11::module_ studies);
 
 }  // namespace acda::python

@@ -13,9 +13,17 @@ PYBIND11_MODULE(_core, m) {
   pybind11::register_exception<acda::InvalidArgument>(m, "InvalidArgument", PyExc_ValueError);
   pybind11::register_exception<acda::uq::NumericalFailure>(m, "NumericalFailure", PyExc_RuntimeError);
   acda::solvers::register_solvers();  // the Newton, Ceres and NLopt back-ends of this build, by name
-  acda::python::bind_uq(
-      m.def_submodule("uq", "Distributions, Gauss rules, uncertainty backends, expectations"));
+  pybind11::module_ uq =
+      m.def_submodule("uq", "Distributions, Gauss rules, uncertainty backends, expectations");
+  acda::python::bind_uq(uq);
+  acda::python::bind_uq_compare(uq);
+  pybind11::module_ model =
+      m.def_submodule("model", "The radio, the maneuver mappings, the mobility and its maneuver processes");
+  acda::python::bind_model(model, uq);
+  acda::python::bind_maneuver_process(model);
   acda::python::bind_config(m);
+  acda::python::bind_estimation(
+      m.def_submodule("estimation", "The local UKF, the remote estimators, the intention estimator"));
   acda::python::bind_sim(m.def_submodule("sim", "One simulated realisation of the two UAVs"));
   acda::python::bind_control(
       m.def_submodule("control", "Antenna controllers: their input, your own by name"));

@@ -1,6 +1,7 @@
 """Controllers written in Python, registered by name and run in Table II beside the library's: a Python
 controller that commands what the library's hold does gives its metrics bit for bit; Tables I and II equal
-`acda estimate`'s and `acda control`'s files; errors in Python controllers come back as themselves."""
+`acda estimate`'s and `acda control`'s files, the learned controller's trace its steps.csv; errors in Python
+controllers come back as themselves."""
 import csv
 import math
 
@@ -121,3 +122,25 @@ def test_table1_equals_the_command_lines_table(tmp_path, run_acda):
         assert python["diverged_realizations"] == int(command["diverged_realizations"])
         assert python["errors_m"].shape == (3,)
         assert python["errors_m"].mean() == pytest.approx(python["mean_error_m"], rel=1e-12)
+
+
+def test_the_learned_trace_is_the_command_lines_steps(tmp_path, run_acda):
+    run_acda("control", "--realizations", "1", "--seed", "5", "--quiet", "--out", str(tmp_path))
+    with open(tmp_path / "steps.csv", newline="") as file:
+        rows = [r for r in csv.DictReader(file) if r["controller"] == "learned-rssi"]
+    config = acda.Config()
+    traces = acda.control.learned_trace(config, seed=5, controller="learned-rssi")
+    assert len(traces) == 2
+    for uav, trace in enumerate(traces):
+        command = [r for r in rows if r["uav"] == f"uav{uav + 1}"]
+        assert len(trace["step"]) == len(command) == config.step_count
+        np.testing.assert_array_equal(trace["learned_gain_max_dbi"], [float(r["learned_gain_max_dbi"]) for r in command])
+        np.testing.assert_array_equal(trace["policy_iterations"], [int(r["policy_iterations"]) for r in command])
+        np.testing.assert_array_equal(trace["learning"], [r["learning"] == "1" for r in command])
+        assert trace["learning"].dtype == np.bool_ and trace["fit"][0] == "waiting_for_samples"
+    # The commands are those the flight of the same seed applied, within the motor limit.
+    flight = acda.sim.simulate(config, seed=5, controller="learned-rssi")
+    applied = np.clip(traces[0]["commanded_rate_radps"], -np.pi / 2, np.pi / 2)
+    np.testing.assert_array_equal(applied, flight["uav1_control_rate_radps"])
+    with pytest.raises(ValueError, match="learned"):
+        acda.control.learned_trace(config, controller="oracle")

@@ -5,6 +5,7 @@ import importlib
 import pathlib
 import subprocess
 import sys
+import types
 
 import pytest
 
@@ -15,7 +16,10 @@ if not (package / "uq.pyi").exists():
     pytest.skip("no type stubs in this build (mypy's stubgen was not found)", allow_module_level=True)
 
 
-@pytest.mark.parametrize("module", ["acda", "acda.uq", "acda.sim", "acda.control", "acda.studies"])
+submodules = ["acda." + name for name in acda.__all__ if isinstance(getattr(acda, name), types.ModuleType)]
+
+
+@pytest.mark.parametrize("module", ["acda", *submodules])
 def test_every_public_name_has_its_stub(module):
     stub = package / ("__init__.pyi" if module == "acda" else module.split(".")[1] + ".pyi")
     tree = ast.parse(stub.read_text())

@@ -66,8 +66,6 @@ Eigen::VectorXd as_vector(const Value& value) {
     return value;
 }
 
-/// Every backend on one mapping. The reference is the 60 x 60 Gauss rule, accepted only when the 40 x 40
-/// rule agrees with it to 12 significant digits.
 /// Whether the backend's points depend on its seed (Monte Carlo, a shifted Sobol set, a user's random
 /// design): its sets for two seeds differ.
 bool depends_on_seed(const BackendChoice& choice, const uq::JointDistribution& joint, std::uint64_t seed) {
@@ -77,8 +75,6 @@ bool depends_on_seed(const BackendChoice& choice, const uq::JointDistribution& j
   return set_of(seed) != set_of(seed + 1);
 }
 
-/// The row of one backend: one run, or for a backend that depends on its seed the mean error and time over
-/// s.replicates runs with seeds s.seed, s.seed + 1, ..., and the errors' sample deviation.
 template <class Mapping>
 uq::ComparisonRow compare_choice(const Mapping& g, const uq::JointDistribution& joint,
                                  const BackendChoice& choice, const Eigen::VectorXd& reference,
@@ -87,24 +83,11 @@ uq::ComparisonRow compare_choice(const Mapping& g, const uq::JointDistribution& 
     const auto backend = uq::make_backend(choice.name, {choice.size, seed, joint.dimension()});
     return uq::compare_backend(g, joint, *backend, reference);
   };
-  uq::ComparisonRow row = run(s.seed);
-  if (s.replicates == 1 || !depends_on_seed(choice, joint, s.seed))
-    return row;
-  estimation::RunningMoments errors, seconds;
-  errors.add(row.absolute_error);
-  seconds.add(row.seconds);
-  for (int r = 1; r < s.replicates; ++r) {
-    const uq::ComparisonRow replicate = run(s.seed + static_cast<std::uint64_t>(r));
-    errors.add(replicate.absolute_error);
-    seconds.add(replicate.seconds);
-  }
-  row.absolute_error = errors.mean();
-  row.absolute_error_std = std::sqrt(errors.variance());
-  row.seconds = seconds.mean();
-  row.replicates = s.replicates;
-  return row;
+  return replicated_row(run, choice, joint, s);
 }
 
+/// Every backend on one mapping. The reference is the 60 x 60 Gauss rule, accepted only when the 40 x 40
+/// rule agrees with it to 12 significant digits.
 template <class Mapping>
 MappingResult compare_mapping(const std::string& name, const Mapping& g, const uq::JointDistribution& joint,
                               const BackendComparisonSpec& s) {
@@ -148,6 +131,27 @@ model::LinkLookAhead paper_link(int steps) {
 }
 
 }  // namespace
+
+uq::ComparisonRow replicated_row(const std::function<uq::ComparisonRow(std::uint64_t seed)>& run,
+                                 const BackendChoice& choice, const uq::JointDistribution& joint,
+                                 const BackendComparisonSpec& s) {
+  uq::ComparisonRow row = run(s.seed);
+  if (s.replicates == 1 || !depends_on_seed(choice, joint, s.seed))
+    return row;
+  estimation::RunningMoments errors, seconds;
+  errors.add(row.absolute_error);
+  seconds.add(row.seconds);
+  for (int r = 1; r < s.replicates; ++r) {
+    const uq::ComparisonRow replicate = run(s.seed + static_cast<std::uint64_t>(r));
+    errors.add(replicate.absolute_error);
+    seconds.add(replicate.seconds);
+  }
+  row.absolute_error = errors.mean();
+  row.absolute_error_std = std::sqrt(errors.variance());
+  row.seconds = seconds.mean();
+  row.replicates = s.replicates;
+  return row;
+}
 
 std::vector<MappingResult> compare_backends(const BackendComparisonSpec& s) {
   s.validate();

@@ -7,6 +7,7 @@
 // among them. A backend whose points depend on its seed is run `replicates` times, with seeds seed,
 // seed + 1, ..., so that its row carries the mean error and its spread.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,14 @@ struct MappingResult {
 
 /// The backends a spec runs, in the order of the rows: the library's sweeps, then the spec's own.
 std::vector<BackendChoice> compared_backends(const BackendComparisonSpec& spec);
+
+/// The row of one backend, from run(seed), the comparison of the backend made with that seed: one run, or
+/// for a backend whose points depend on its seed (its sets for seeds s.seed and s.seed + 1 differ), the mean
+/// error and time over s.replicates runs with seeds s.seed, s.seed + 1, ..., and the errors' sample
+/// deviation.
+uq::ComparisonRow replicated_row(const std::function<uq::ComparisonRow(std::uint64_t seed)>& run,
+                                 const BackendChoice& choice, const uq::JointDistribution& joint,
+                                 const BackendComparisonSpec& s);
 
 /// Every backend on every mapping. Validates the spec.
 std::vector<MappingResult> compare_backends(const BackendComparisonSpec& spec);

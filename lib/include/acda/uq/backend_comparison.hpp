@@ -4,6 +4,7 @@
 #include <chrono>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -21,27 +22,40 @@ struct ComparisonRow {
   double absolute_error_std = 0.0;  ///< the sample deviation of the replicates' errors (0 for one)
 };
 
-/// Generates the backend's set for `joint`, takes the mean of `g` over it, and times both, repeating
-/// until `min_seconds` have passed (so that sub-microsecond sizes are timed meaningfully).
+/// Generates the backend's set for `joint`, takes `mean_of(set)` over it, and times both, repeating until
+/// `min_seconds` have passed (so that sub-microsecond sizes are timed meaningfully). `mean_of` returns the
+/// mean of every output as an Eigen vector and the evaluations it took: a pair (VectorXd, Index).
+template <class SetMean>
+ComparisonRow compare_backend_on_sets(const SetMean& mean_of, const JointDistribution& joint,
+                                      const PointSetBackend& backend, const Eigen::VectorXd& reference,
+                                      double min_seconds = 1e-2) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  int repetitions = 0;
+  std::pair<Eigen::VectorXd, Eigen::Index> estimate;
+  do {
+    estimate = mean_of(backend.generate(joint));
+    ++repetitions;
+  } while (std::chrono::duration<double>(Clock::now() - start).count() < min_seconds);
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count() / repetitions;
+  const double error = (estimate.first - reference).cwiseAbs().maxCoeff();
+  return {backend.name(), estimate.second, error, seconds};
+}
+
+/// compare_backend_on_sets with the mean of `g` (a per-point function or a batch mapping, expectation.hpp).
 template <class Function>
 ComparisonRow compare_backend(const Function& g, const JointDistribution& joint,
                               const PointSetBackend& backend, const Eigen::VectorXd& reference,
                               double min_seconds = 1e-2) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  int repetitions = 0;
-  MeanEstimate<detail::ValueOf<Function>> estimate;
-  do {
-    estimate = expectation(g, backend.generate(joint));
-    ++repetitions;
-  } while (std::chrono::duration<double>(Clock::now() - start).count() < min_seconds);
-  const double seconds = std::chrono::duration<double>(Clock::now() - start).count() / repetitions;
-  double error = 0.0;
-  if constexpr (std::is_arithmetic_v<detail::ValueOf<Function>>)
-    error = std::abs(estimate.mean - reference[0]);
-  else
-    error = (estimate.mean - reference).cwiseAbs().maxCoeff();
-  return {backend.name(), estimate.evaluations, error, seconds};
+  const auto mean_of = [&g](const WeightedPoints& set) {
+    const auto estimate = expectation(g, set);
+    if constexpr (std::is_arithmetic_v<detail::ValueOf<Function>>)
+      return std::pair<Eigen::VectorXd, Eigen::Index>(Eigen::VectorXd::Constant(1, estimate.mean),
+                                                      estimate.evaluations);
+    else
+      return std::pair<Eigen::VectorXd, Eigen::Index>(estimate.mean, estimate.evaluations);
+  };
+  return compare_backend_on_sets(mean_of, joint, backend, reference, min_seconds);
 }
 
 }  // namespace acda::uq
