@@ -12,7 +12,7 @@ Submodules:
                   register_maneuver_process(name, description, factory): how a UAV of yours maneuvers
     acda.estimation  LocalFilter, remote_estimator(name, config, seed) (Table I's estimators), IntentionEstimator,
                   stepped with numpy inputs; study_inputs(config, seed): the data Table I runs them on
-    acda.sim      simulate(config, seed, controller): trajectory.csv's columns as numpy arrays
+    acda.sim      simulate(config, seed, controller): trajectory.csv as a numpy record array
     acda.control  ControllerInput; register_controller(name, description, factory): a controller of yours;
                   learned_trace(config, seed, controller): the learned controller's trace
     acda.studies  table1, table2, table3, compare_solvers, compare_backends, reproduce: the commands' studies,

@@ -1,6 +1,6 @@
 // acda's configuration (the command line's config file: the same keys, defaults and messages) and one
 // simulated realisation, from Python: a Config from TOML text, a file or a nested dict, and simulate()
-// returning the columns of trajectory.csv as numpy arrays.
+// returning trajectory.csv as a numpy record array.
 #include <array>
 #include <cstdint>
 #include <fstream>
@@ -115,18 +115,29 @@ void save_config(const app::Config& config, const std::string& path) {
     throw InvalidArgument("path", path, "must be a file that can be written");
 }
 
-/// Every column of trajectory.csv over the realisation's steps (NaN where the CSV has an empty cell).
-py::dict trajectory_arrays(const sim::Realization& realization) {
-  py::dict columns;
+/// The record dtype of trajectory.csv's rows: a float64 field per column, in its order. Made once and never
+/// released (a static is destroyed after the interpreter).
+const py::dtype& trajectory_dtype() {
+  static const py::dtype* dtype = [] {
+    py::list fields;
+    for (const app::TrajectoryColumn& column : app::trajectory_columns())
+      fields.append(py::make_tuple(column.name, "f8"));
+    return new py::dtype(py::dtype::from_args(fields));
+  }();
+  return *dtype;
+}
+
+/// trajectory.csv as a numpy record array, a record per step, a float64 field per column (NaN where the CSV
+/// has an empty cell): one array made per realisation.
+py::array trajectory_records(const sim::Realization& realization) {
+  const auto& columns = app::trajectory_columns();
   const auto steps = static_cast<py::ssize_t>(realization.steps.size());
-  for (const app::TrajectoryColumn& column : app::trajectory_columns()) {
-    py::array_t<double> values(steps);
-    double* out = values.mutable_data();
-    for (py::ssize_t k = 0; k < steps; ++k)
-      out[k] = column.value(realization.steps[static_cast<std::size_t>(k)]).value_or(std::nan(""));
-    columns[py::str(column.name)] = values;
-  }
-  return columns;
+  py::array records(trajectory_dtype(), std::vector<py::ssize_t>{steps});
+  auto* out = static_cast<double*>(records.mutable_data());
+  for (py::ssize_t k = 0; k < steps; ++k)
+    for (const app::TrajectoryColumn& column : columns)
+      *out++ = column.value(realization.steps[static_cast<std::size_t>(k)]).value_or(std::nan(""));
+  return records;
 }
 
 sim::Realization simulate(const app::Config& config, std::uint64_t seed, const std::string& controller) {
@@ -173,11 +184,13 @@ void bind_sim(py::module_ sim) {
           py::gil_scoped_release release;
           realization = simulate(config, seed, controller);
         }
-        return trajectory_arrays(realization);
+        return trajectory_records(realization);
       },
       py::arg("config"), py::arg("seed") = 1, py::arg("controller") = "oracle",
       "One realisation (acda simulate): both UAVs' antennas driven by the registered controller (acda list "
-      "controllers). Returns trajectory.csv's columns as numpy arrays, NaN where GPS is denied.");
+      "controllers). Returns trajectory.csv as a numpy record array: flight[\"uav1_x_m\"] is that column "
+      "over the "
+      "steps (float64, NaN where GPS is denied), flight.dtype.names every column in its order.");
   sim.def(
       "controllers", [] { return studies::controller_registry().names(); },
       "The registered antenna controllers' names.");

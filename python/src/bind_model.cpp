@@ -1,6 +1,7 @@
 // The radio models from Python, vectorised over numpy arrays: the antenna's gain pattern (eq. 11), the
 // free-space term and the RSSI of the link (eq. 10), the optimal heading (eqs. 12-13); and the paper's
 // mappings of the remote UAV's maneuver as built-in callables of acda.uq.expectation (no Python per point).
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -25,10 +26,11 @@ namespace acda::python {
 namespace {
 
 using Positions = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;
+/// A numpy input as C-order float64 (a strided view, e.g. a record array's column, is copied).
+using Input = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 /// (n, 2) positions, or one (2,) position repeated n times; `field` names it in the error.
-Positions positions_of(const py::array_t<double, py::array::forcecast>& array, py::ssize_t n,
-                       const std::string& field) {
+Positions positions_of(const Input& array, py::ssize_t n, const std::string& field) {
   Positions out(n, 2);
   if (array.ndim() == 1 && array.shape(0) == 2) {
     out.col(0).setConstant(array.at(0));
@@ -46,8 +48,7 @@ Positions positions_of(const py::array_t<double, py::array::forcecast>& array, p
 }
 
 /// The number of rows of a link's inputs: that of the (n, 2) position arrays, 1 when both are (2,).
-py::ssize_t rows_of(const py::array_t<double, py::array::forcecast>& a,
-                    const py::array_t<double, py::array::forcecast>& b) {
+py::ssize_t rows_of(const Input& a, const Input& b) {
   for (const auto* array : {&a, &b})
     if (array->ndim() == 2)
       return array->shape(0);
@@ -56,18 +57,15 @@ py::ssize_t rows_of(const py::array_t<double, py::array::forcecast>& a,
 
 /// eq. (10) for n pairs of link ends; headings broadcast like numpy's (n,) or scalars.
 py::array_t<double> rssi_of(const model::LinkBudget& link, const model::AntennaInEnvironment& antenna_a,
-                            const model::AntennaInEnvironment& antenna_b,
-                            const py::array_t<double, py::array::forcecast>& position_a,
-                            const py::array_t<double, py::array::forcecast>& heading_a,
-                            const py::array_t<double, py::array::forcecast>& position_b,
-                            const py::array_t<double, py::array::forcecast>& heading_b) {
+                            const model::AntennaInEnvironment& antenna_b, const Input& position_a,
+                            const Input& heading_a, const Input& position_b, const Input& heading_b) {
   link.validate("link.");
   antenna_a.validate("antenna_a.");
   antenna_b.validate("antenna_b.");
   const py::ssize_t n = rows_of(position_a, position_b);
   const Positions a = positions_of(position_a, n, "position_a");
   const Positions b = positions_of(position_b, n, "position_b");
-  const auto headings = [n](const py::array_t<double, py::array::forcecast>& h, const std::string& field) {
+  const auto headings = [n](const Input& h, const std::string& field) {
     if (h.size() != 1 && h.size() != n)
       throw InvalidArgument(field, std::to_string(h.size()) + " values",
                             "must be one, or one per position (" + std::to_string(n) + ")");
@@ -84,15 +82,14 @@ py::array_t<double> rssi_of(const model::LinkBudget& link, const model::AntennaI
 
 /// The mean of a built-in mapping of the maneuver (speed, curvature) over the whole set, in C++.
 template <class Mapping>
-py::object mean_of(const uq::WeightedPoints& points, const Mapping& mapping) {
+py::array_t<double> mean_of(const uq::WeightedPoints& points, const Mapping& mapping) {
   if (points.dimension() != 2)
     throw InvalidArgument("expectation", std::to_string(points.dimension()) + " inputs",
                           "a maneuver mapping takes 2: speed (m/s), curvature (1/m)");
-  const auto estimate = uq::expectation(mapping, points);
-  if constexpr (std::is_arithmetic_v<decltype(estimate.mean)>)
-    return py::float_(estimate.mean);
-  else
-    return py::cast(Eigen::VectorXd(estimate.mean));
+  const model::UavState mean = uq::expectation(mapping, points).mean;
+  py::array_t<double> out(3);
+  std::copy_n(mean.data(), 3, out.mutable_data());
+  return out;
 }
 
 void bind_patterns(py::module_ model) {
@@ -151,8 +148,7 @@ void bind_link(py::module_ model) {
             "headings (n,) or scalars (rad). Returns (n,).");
   model.def(
       "optimal_antenna_heading",
-      [](const py::array_t<double, py::array::forcecast>& own,
-         const py::array_t<double, py::array::forcecast>& other, double shift) {
+      [](const Input& own, const Input& other, double shift) {
         const py::ssize_t n = rows_of(own, other);
         const Positions a = positions_of(own, n, "own_position"),
                         b = positions_of(other, n, "other_position");

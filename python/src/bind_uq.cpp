@@ -175,8 +175,7 @@ void bind_point_sets(py::module_& uq) {
                                  "A weighted point set: E[g(X)] ~ sum_j w_j g(x_j). points is (n, d).")
       .def(py::init(&points_from_arrays), py::arg("points"), py::arg("weights"),
            "From an (n, d) array of points and their n weights (checked: finite, summing to 1).")
-      .def_property_readonly(
-          "points", [](const uq::WeightedPoints& s) { return Eigen::MatrixXd(s.points.transpose()); })
+      .def_property_readonly("points", &points_array, "The (n, d) array of the points, one per row.")
       .def_property_readonly("weights", [](const uq::WeightedPoints& s) { return s.weights; })
       .def_property_readonly("covariance_weights",
                              [](const uq::WeightedPoints& s) { return s.weights_of_covariance(); })

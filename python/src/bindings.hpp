@@ -8,6 +8,10 @@ namespace acda::python {
 /// point sets as numpy arrays, and the expectation of a vectorised Python callable over a point set.
 void bind_uq(pybind11::module_ uq);
 
+/// acda.uq: MpcmBackend, MpcmOffdBackend, UnscentedBackend, SmolyakBackend, SobolBackend, MonteCarloBackend,
+/// each with its own options (after bind_uq: they derive from its PointSetBackend).
+void bind_uq_backends(pybind11::module_ uq);
+
 /// acda.uq.compare: the backend comparison on a vectorised Python callable.
 void bind_uq_compare(pybind11::module_ uq);
 
@@ -25,7 +29,7 @@ void bind_estimation(pybind11::module_ estimation);
 /// acda: Config and its loaders (the command line's keys, defaults and messages).
 void bind_config(pybind11::module_ acda);
 
-/// acda.sim: simulate() returning trajectory.csv's columns as numpy arrays, the registered controllers.
+/// acda.sim: simulate() returning trajectory.csv as a numpy record array, the registered controllers.
 void bind_sim(pybind11::module_ sim);
 
 /// acda.control: ControllerInput, controllers written in Python registered by name, the learned

@@ -16,6 +16,7 @@ PYBIND11_MODULE(_core, m) {
   pybind11::module_ uq =
       m.def_submodule("uq", "Distributions, Gauss rules, uncertainty backends, expectations");
   acda::python::bind_uq(uq);
+  acda::python::bind_uq_backends(uq);
   acda::python::bind_uq_compare(uq);
   pybind11::module_ model =
       m.def_submodule("model", "The radio, the maneuver mappings, the mobility and its maneuver processes");

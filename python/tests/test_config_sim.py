@@ -42,11 +42,11 @@ def test_bad_keys_are_refused_with_the_command_lines_message():
 def test_simulate_gives_every_column_as_numpy_arrays_from_the_seed():
     config = acda.Config()
     flight = acda.sim.simulate(config, seed=3)
-    assert flight["time_s"].shape == (45,) and flight["time_s"].dtype == np.float64
-    assert {"uav1_x_m", "uav2_gps_x_m", "rssi_true_dbm", "uav1_control_rate_radps"} <= set(flight)
+    assert flight.shape == (45,) and flight["time_s"].shape == (45,) and flight["time_s"].dtype == np.float64
+    assert {"uav1_x_m", "uav2_gps_x_m", "rssi_true_dbm", "uav1_control_rate_radps"} <= set(flight.dtype.names)
     again = acda.sim.simulate(config, seed=3)
-    for name, values in flight.items():
-        np.testing.assert_array_equal(values, again[name])
+    for name in flight.dtype.names:
+        np.testing.assert_array_equal(flight[name], again[name])
     assert not np.array_equal(flight["uav1_x_m"], acda.sim.simulate(config, seed=4)["uav1_x_m"])
     denied = acda.sim.simulate(acda.config_from_dict({"uav1": {"gps": {"denied_windows": [[10.0, 20.0]]}}}), seed=3)
     inside = (denied["time_s"] >= 10.0) & (denied["time_s"] < 20.0)
@@ -62,7 +62,7 @@ def test_simulate_equals_the_command_lines_trajectory(tmp_path, run_acda, contro
         rows = list(csv.reader(file))
     header, body = rows[0], rows[1:]
     flight = acda.sim.simulate(acda.Config(), seed=seed, controller=controller)
-    assert list(flight) == header
+    assert list(flight.dtype.names) == header
     for c, name in enumerate(header):
         expected = np.array([float(row[c]) if row[c] else math.nan for row in body])
         np.testing.assert_array_equal(flight[name], expected, err_msg=name)

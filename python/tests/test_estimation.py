@@ -121,3 +121,17 @@ def test_a_denied_fix_is_a_gap_and_bad_inputs_are_refused():
         estimator.initialize(np.zeros(3), -np.eye(3))
     with pytest.raises(ValueError, match="mean"):
         estimator.initialize(np.array([0.0, math.nan, 0.0]), np.eye(3))
+
+
+def test_no_reference_leaks_over_ten_thousand_steps():
+    import gc
+    import sys
+    estimator = estimation.remote_estimator("raw gps", acda.Config(), seed=1)
+    estimator.initialize(np.zeros(3), np.eye(3))
+    gps, position = np.array([1.0, 2.0]), np.zeros(2)
+    before = sys.getrefcount(gps), sys.getrefcount(position), sys.getrefcount(estimator)
+    for _ in range(10000):
+        estimator.step(gps, -50.0, position, 0.0, 0.0)
+        estimator.state
+    gc.collect()
+    assert (sys.getrefcount(gps), sys.getrefcount(position), sys.getrefcount(estimator)) == before

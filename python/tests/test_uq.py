@@ -127,3 +127,21 @@ def test_no_reference_leaks_over_ten_thousand_calls():
         uq.expectation(points, f)
     gc.collect()
     assert (sys.getrefcount(f), sys.getrefcount(points)) == before
+
+
+def test_the_backend_classes_are_the_registrys_backends_with_their_own_options():
+    joint = uq.JointDistribution([uq.Uniform(10.0, 15.0), uq.Normal(0.0, 0.01)])
+    pairs = [(uq.MpcmBackend([3, 4]), None), (uq.MpcmBackend(default_points=3), ("mpcm", 3)),
+             (uq.UnscentedBackend(), ("unscented", 1)), (uq.UnscentedBackend("merwe"), ("unscented-merwe", 1)),
+             (uq.SmolyakBackend(level=4), ("smolyak", 4)), (uq.MpcmOffdBackend(1), ("mpcm-offd", 1)),
+             (uq.SobolBackend(256, seed=3), ("sobol", 256)), (uq.MonteCarloBackend(100, seed=3), ("monte-carlo", 100))]
+    for backend, (name, size) in [(b, r) for b, r in pairs if r is not None]:
+        registered = uq.backend(name, size=size, seed=3).generate(joint)
+        np.testing.assert_array_equal(backend.generate(joint).points, registered.points)
+        np.testing.assert_array_equal(backend.generate(joint).weights, registered.weights)
+    assert len(pairs[0][0].generate(joint)) == 12  # 3 x 4 points
+    assert "Lemma 1" in uq.MpcmBackend.__doc__ and "Sobol" in uq.SobolBackend.__doc__
+    with pytest.raises(ValueError, match="scheme"):
+        uq.UnscentedBackend("cubature")
+    with pytest.raises(ValueError, match="sample_count"):
+        uq.MonteCarloBackend(0)
