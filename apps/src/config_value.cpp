@@ -41,8 +41,12 @@ void read_into(const toml::node& node, const std::string& key, double* field) {
 
 void read_into(const toml::node& node, const std::string& key, int* field) {
   const std::optional<std::int64_t> value = node.value_exact<std::int64_t>();
-  if (!value || *value < std::numeric_limits<int>::min() || *value > std::numeric_limits<int>::max())
+  if (!value)
     throw InvalidArgument(key, toml_text(node), "must be an integer");
+  if (*value < std::numeric_limits<int>::min() || *value > std::numeric_limits<int>::max())
+    throw InvalidArgument(key, toml_text(node),
+                          "must be an integer in [" + std::to_string(std::numeric_limits<int>::min()) + ", " +
+                              std::to_string(std::numeric_limits<int>::max()) + "]");
   *field = static_cast<int>(*value);
 }
 

@@ -1,6 +1,7 @@
 #include "study_runs.hpp"
 
 #include "acda/error.hpp"
+#include "acda/memory.hpp"
 #include "acda/sim/parallel.hpp"
 #include "config_file.hpp"
 #include "processes.hpp"
@@ -13,6 +14,9 @@ namespace acda::app {
 void StudyRunOptions::validate() const {
   if (realizations < 1)
     throw InvalidArgument("--realizations", std::to_string(realizations), "must be >= 1");
+  require_seed_range("--seed", seed, realizations);
+  // What the tables keep of each realisation (metrics, errors, estimates of every row), at most this.
+  require_fits_in_memory("--realizations", realizations, 16 * 1024, "the tables' per-realisation values");
   sim::resolve_jobs(jobs, "--jobs");
 }
 

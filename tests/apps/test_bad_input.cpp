@@ -2,6 +2,7 @@
 // key and the value, and no output file.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "acda_process.hpp"
 
@@ -56,7 +57,19 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"ZeroRssiNoise", "rssi_noise_std_db = 0.0\n", "1: rssi_noise_std_db = 0: must be > 0"},
         BadConfig{"NegativeGpsNoise", "\n\nuav2.gps.noise_std_m = -1\n",
                   "3: uav2.gps.noise_std_m = -1: must be > 0"},
-        BadConfig{"MalformedToml", "[uav1.mobility\nspeed_min_mps = 3\n", "1: TOML syntax error"}),
+        BadConfig{"MalformedToml", "[uav1.mobility\nspeed_min_mps = 3\n", "1: TOML syntax error"},
+        // Counts: a step count past the int range (it wrapped to 45 steps), an integer key past it, a sample
+        // count past its backend's range, named by the key the user wrote.
+        BadConfig{"StepCountPastTheIntegerRange", "duration_s = 4294967341.0\n",
+                  "1: duration_s = 4294967341: is 4294967341 steps of step_s = 1: at most 2147483647 steps"},
+        BadConfig{
+            "IntegerKeyPastTheIntegerRange", "[estimation]\nparticle_count = 99999999999\n",
+            "2: estimation.particle_count = 99999999999: must be an integer in [-2147483648, 2147483647]"},
+        BadConfig{"MonteCarloPointsPastTheirRange", "[estimation]\nmonte_carlo_points = 2000000000\n",
+                  "2: estimation.monte_carlo_points = 2000000000: must be in [1, 10^9]"},
+        BadConfig{"BackendPointsPastTheBackendsRange",
+                  "[control]\nbackend = \"monte-carlo\"\nbackend_points = 2000000000\n",
+                  "3: control.backend_points = 2000000000: must be in [1, 10^9]"}),
     [](const ::testing::TestParamInfo<BadConfig>& info) { return info.param.name; });
 
 TEST(BadInput, MissingConfigFileIsNamed) {
@@ -85,6 +98,56 @@ TEST(BadInput, SeedsOutsideTheirRangeOrNotDecimalAreRefusedOnEveryCommand) {
   const AcdaResult largest = sandbox.run("simulate --seed 18446744073709551615 --out out");
   ASSERT_EQ(largest.exit_status, 0) << largest.err;
   EXPECT_THAT(largest.out, HasSubstr("seed 18446744073709551615,"));
+}
+
+// A block of seeds that would wrap past 2^64 - 1 (realisation r has seed + r) is refused, naming --seed.
+TEST(BadInput, SeedBlocksThatWouldWrapAreRefused) {
+  AcdaSandbox sandbox;
+  for (const char* command : {"estimate", "control", "reproduce"}) {
+    const AcdaResult result =
+        sandbox.run(std::string(command) + " --seed 18446744073709551615 --realizations 2 --out out");
+    EXPECT_EQ(result.exit_status, 2) << command;
+    EXPECT_THAT(result.err, HasSubstr("--seed = 18446744073709551615: with 2 realisations the last seed "
+                                      "would pass 2^64 - 1 = 18446744073709551615: at most "
+                                      "18446744073709551614"))
+        << command;
+    EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out")) << command;
+  }
+}
+
+// Counts whose memory exceeds the machine's are refused before the run, naming the key and the memory (each
+// case needs far more than a test machine has: it is skipped on one that could hold it).
+TEST(BadInput, CountsBeyondTheMachinesMemoryAreRefusedNamingTheKey) {
+  const double memory =
+      static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  struct Case {
+    const char* text;
+    const char* message;
+    double bytes;  ///< a lower bound of what the count needs
+  };
+  const Case cases[] = {
+      {"duration_s = 2000000000.0\n",
+       "1: duration_s = 2000000000: a realisation's step records and traces (2000000000 steps) would take "
+       "about",
+       2e9 * 200.0},
+      {"[estimation]\nparticle_count = 2000000000\n",
+       "2: estimation.particle_count = 2000000000: the particle filter's particles would take about",
+       2e9 * 120.0},
+      {"[control]\nparticle_filter_particles = 2000000000\n",
+       "2: control.particle_filter_particles = 2000000000: the hand-over particle filter's particles would "
+       "take "
+       "about",
+       2e9 * 120.0}};
+  AcdaSandbox sandbox;
+  for (const Case& c : cases) {
+    if (memory >= c.bytes)
+      GTEST_SKIP() << "this machine could hold " << c.text;
+    write_text(sandbox.work() / "big.toml", c.text);
+    const AcdaResult result = sandbox.run("config --config big.toml");
+    EXPECT_EQ(result.exit_status, 2) << c.text;
+    EXPECT_THAT(result.err, HasSubstr(c.message)) << c.text;
+    EXPECT_THAT(result.err, HasSubstr("of memory")) << c.text;
+  }
 }
 
 TEST(BadInput, FailedRunLeavesEarlierOutputUntouched) {

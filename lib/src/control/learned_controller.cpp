@@ -10,6 +10,7 @@
 
 #include "acda/control/scan_fix.hpp"
 #include "acda/estimation/particle_filter.hpp"
+#include "acda/memory.hpp"
 #include "acda/model/angles.hpp"
 #include "acda/model/link.hpp"
 #include "acda/require.hpp"
@@ -43,6 +44,9 @@ void LearnedControllerOptions::validate(const std::string& prefix) const {
   if (particle_filter_particles < 0)
     throw InvalidArgument(prefix + "particle_filter_particles", std::to_string(particle_filter_particles),
                           "must be >= 0");
+  require_fits_in_memory(prefix + "particle_filter_particles", particle_filter_particles,
+                         estimation::ParticleFilter::kBytesPerParticle,
+                         "the hand-over particle filter's particles");
   local_filter.validate(prefix + "local_filter.");
 }
 

@@ -12,6 +12,7 @@
 #include <boost/random/uniform_real_distribution.hpp>
 
 #include "acda/estimation/maneuver_uncertainty.hpp"
+#include "acda/memory.hpp"
 #include "acda/model/angles.hpp"
 #include "acda/require.hpp"
 
@@ -21,6 +22,8 @@ void ParticleFilterOptions::validate(const std::string& prefix) const {
   validate_switching_model(prefix, mobility, step_s, switch_probability);
   if (particle_count < 1)
     throw InvalidArgument(prefix + "particle_count", std::to_string(particle_count), "must be >= 1");
+  require_fits_in_memory(prefix + "particle_count", particle_count, ParticleFilter::kBytesPerParticle,
+                         "the particles");
   require_in_range(prefix + "resample_threshold", resample_threshold, 0.0, 1.0);
   require_non_negative(prefix + "roughening.position_std_m", roughening.position_std_m);
   require_non_negative(prefix + "roughening.heading_std_rad", roughening.heading_std_rad);

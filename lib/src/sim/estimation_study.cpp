@@ -14,6 +14,7 @@
 #include "acda/estimation/particle_filter.hpp"
 #include "acda/estimation/raw_gps.hpp"
 #include "acda/estimation/switching_estimator.hpp"
+#include "acda/memory.hpp"
 #include "acda/require.hpp"
 #include "acda/uq/backend_registry.hpp"
 
@@ -184,14 +185,21 @@ void register_builtin_estimators(RemoteEstimatorRegistry& registry) {
 void EstimationStudyOptions::validate(const std::string& prefix) const {
   if (realizations < 1)
     throw InvalidArgument(prefix + "realizations", std::to_string(realizations), "must be >= 1");
+  require_seed_range(prefix + "first_seed", first_seed, realizations);
   if (traced_realization < 0 || traced_realization >= realizations)
     throw InvalidArgument(prefix + "traced_realization", std::to_string(traced_realization),
                           "must be in [0, realizations - 1 = " + std::to_string(realizations - 1) + "]");
   if (particle_count < 1)
     throw InvalidArgument(prefix + "particle_count", std::to_string(particle_count), "must be >= 1");
+  require_fits_in_memory(prefix + "particle_count", particle_count,
+                         estimation::ParticleFilter::kBytesPerParticle, "the particle filter's particles");
   require_in_range(prefix + "particle_resample_threshold", particle_resample_threshold, 0.0, 1.0);
-  if (monte_carlo_points < 1)
-    throw InvalidArgument(prefix + "monte_carlo_points", std::to_string(monte_carlo_points), "must be >= 1");
+  if (monte_carlo_points < 1 || monte_carlo_points > 1000000000)
+    throw InvalidArgument(prefix + "monte_carlo_points", std::to_string(monte_carlo_points),
+                          "must be in [1, 10^9]");
+  // The Monte Carlo backend's set of the maneuver: speed, curvature and a weight per point.
+  require_fits_in_memory(prefix + "monte_carlo_points", monte_carlo_points, 3 * sizeof(double),
+                         "the Monte Carlo points");
   require_positive(prefix + "initial_position_std_m", initial_position_std_m);
   require_positive(prefix + "initial_heading_std_rad", initial_heading_std_rad);
   resolve_jobs(jobs, prefix + "jobs");

@@ -1,7 +1,5 @@
 #include "acda/sim/experiment.hpp"
 
-#include "acda/sim/parallel.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <stdexcept>
 
 #include "acda/error.hpp"
+#include "acda/memory.hpp"
 #include "acda/sim/parallel.hpp"
 
 namespace acda::sim {
@@ -17,6 +16,7 @@ namespace acda::sim {
 void ExperimentOptions::validate(const std::string& prefix) const {
   if (realizations < 1)
     throw InvalidArgument(prefix + "realizations", std::to_string(realizations), "must be >= 1");
+  require_seed_range(prefix + "first_seed", first_seed, realizations);
   if (metrics_from_step < 0)
     throw InvalidArgument(prefix + "metrics_from_step", std::to_string(metrics_from_step), "must be >= 0");
   resolve_jobs(jobs, prefix + "jobs");

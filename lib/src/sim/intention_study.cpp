@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "acda/memory.hpp"
 #include "acda/require.hpp"
 
 namespace acda::sim {
@@ -109,6 +110,7 @@ void summarise_rows(IntentionStudyResult& result) {
 void IntentionStudyOptions::validate(const std::string& prefix) const {
   if (realizations < 1)
     throw InvalidArgument(prefix + "realizations", std::to_string(realizations), "must be >= 1");
+  require_seed_range(prefix + "first_seed", first_seed, realizations);
   if (traced_realization < 0 || traced_realization >= realizations)
     throw InvalidArgument(prefix + "traced_realization", std::to_string(traced_realization),
                           "must be in [0, realizations)");

@@ -1,9 +1,13 @@
 #include "acda/sim/scenario.hpp"
 
 #include <cmath>
+#include <limits>
 
+#include "acda/control/learned_controller.hpp"
+#include "acda/memory.hpp"
 #include "acda/model/angles.hpp"
 #include "acda/require.hpp"
+#include "acda/sim/simulator.hpp"
 
 namespace acda::sim {
 
@@ -24,7 +28,12 @@ void UavConfig::validate(const std::string& prefix) const {
 }
 
 int Scenario::step_count() const {
-  return static_cast<int>(std::lround(duration_s / step_s));
+  const double steps = std::round(duration_s / step_s);  // in double: no wrap before the bound below
+  if (!(steps <= static_cast<double>(std::numeric_limits<int>::max())))
+    throw InvalidArgument("duration_s", to_text(duration_s),
+                          "is " + to_text(steps) + " steps of step_s = " + to_text(step_s) + ": at most " +
+                              std::to_string(std::numeric_limits<int>::max()) + " steps");
+  return static_cast<int>(steps);
 }
 
 void Scenario::validate() const {
@@ -32,6 +41,11 @@ void Scenario::validate() const {
   require_positive("step_s", step_s);
   if (step_count() < 1)
     throw InvalidArgument("duration_s", to_text(duration_s), "must hold at least one step of step_s");
+  // A realisation keeps every step's record and each learned controller's trace of it.
+  require_fits_in_memory(
+      "duration_s", duration_s,
+      static_cast<double>(sizeof(StepRecord) + kUavCount * sizeof(control::LearnedControlStep)) / step_s,
+      "a realisation's step records and traces (" + std::to_string(step_count()) + " steps)");
   link.validate("link.");
   require_positive("rssi_noise_std_db", rssi_noise_std_db);
   for (int i = 0; i < kUavCount; ++i) {

@@ -62,7 +62,14 @@ std::shared_ptr<const PointSetBackend> make_backend(const std::string& name, con
   const BackendFactory factory = backend_registry().factory(field, name);
   if (request.size < 1)
     throw InvalidArgument(size_field, std::to_string(request.size), "must be >= 1");
-  return factory(request);
+  try {
+    return factory(request);
+  } catch (const InvalidArgument& e) {
+    // The backend's own options are made from the size alone: its refusal is of the size the user gave.
+    if (e.value() != std::to_string(request.size))
+      throw;
+    throw InvalidArgument(size_field, e.value(), e.allowed() + " (" + name + "'s " + e.field() + ")");
+  }
 }
 
 }  // namespace acda::uq

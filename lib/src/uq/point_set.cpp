@@ -1,7 +1,9 @@
 #include "acda/uq/point_set.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <new>
 #include <sstream>
 
 #include "acda/error.hpp"
@@ -48,7 +50,14 @@ void validate_points(const WeightedPoints& set, Eigen::Index dimension, const st
 WeightedPoints PointSetBackend::generate(const JointDistribution& joint, GenerationSummary* summary) const {
   const auto start = std::chrono::steady_clock::now();
   std::string details;
-  WeightedPoints set = build(joint, details);
+  WeightedPoints set;
+  try {
+    set = build(joint, details);
+  } catch (const std::bad_alloc&) {
+    throw InvalidArgument("backend \"" + name() + "\"",
+                          "its point set of " + std::to_string(joint.dimension()) + " inputs",
+                          "does not fit in this machine's memory: choose a smaller size");
+  }
   validate_points(set, joint.dimension(), "backend \"" + name() + "\"");
   if (summary) {
     summary->backend = name();

@@ -91,6 +91,9 @@ class ParticleFilter final : public RemoteEstimator {
   using Particles = Eigen::Matrix<double, 5, Eigen::Dynamic>;  // rows: x, y, heading, speed, curvature
   static constexpr int kSpeedRow = 3;
   static constexpr int kCurvatureRow = 4;
+  /// What one particle holds: its state and the resampling copy (5 + 5), its weight, its log-likelihood and
+  /// its residual (1 + 1 + 3) doubles.
+  static constexpr double kBytesPerParticle = 15 * sizeof(double);
 
   /// Throws acda::InvalidArgument naming the field when the options are out of range.
   explicit ParticleFilter(const ParticleFilterOptions& options = {});
