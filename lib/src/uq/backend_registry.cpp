@@ -68,7 +68,7 @@ std::shared_ptr<const PointSetBackend> make_backend(const std::string& name, con
     // The backend's own options are made from the size alone: its refusal is of the size the user gave.
     if (e.value() != std::to_string(request.size))
       throw;
-    throw InvalidArgument(size_field, e.value(), e.allowed() + " (" + name + "'s " + e.field() + ")");
+    throw InvalidArgument(size_field, e.value(), e.allowed() + " for backend " + name);
   }
 }
 
