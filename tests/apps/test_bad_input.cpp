@@ -67,6 +67,18 @@ INSTANTIATE_TEST_SUITE_P(
             "2: estimation.particle_count = 99999999999: must be an integer in [-2147483648, 2147483647]"},
         BadConfig{"MonteCarloPointsPastTheirRange", "[estimation]\nmonte_carlo_points = 2000000000\n",
                   "2: estimation.monte_carlo_points = 2000000000: must be in [1, 10^9]"},
+        // Keys that contradict the flight, each message naming the key it contradicts.
+        BadConfig{"MetricsFromPastTheLastStep", "[control]\nmetrics_from_step = 45\n",
+                  "2: control.metrics_from_step = 45: must be below the flight's 45 steps (duration_s = 45, "
+                  "step_s = 1)"},
+        BadConfig{"LearningPhaseAsLongAsTheFlight", "[control]\nlearning_duration_s = 45.0\n",
+                  "2: control.learning_duration_s = 45: must be at most the last step's time, 44 s "
+                  "(duration_s = 45): the control phase would never run"},
+        BadConfig{"StepLongerThanTheFlight", "step_s = 60.0\n",
+                  "1: step_s = 60: must not exceed duration_s = 45"},
+        BadConfig{
+            "DeniedWindowAtNegativeTimes", "[uav1.gps]\ndenied_windows = [[-20.0, -10.0]]\n",
+            "2: uav1.gps.denied_windows[0] = [-20, -10]: needs begin_s >= 0: the flight starts at t = 0 s"},
         BadConfig{"BackendPointsPastTheBackendsRange",
                   "[control]\nbackend = \"monte-carlo\"\nbackend_points = 2000000000\n",
                   "3: control.backend_points = 2000000000: must be in [1, 10^9]"}),

@@ -20,9 +20,11 @@ void GpsModel::validate(const std::string& prefix) const {
     const TimeWindow& window = denied_windows[i];
     require_finite(field + ".begin_s", window.begin_s);
     require_finite(field + ".end_s", window.end_s);
+    const std::string text = "[" + to_text(window.begin_s) + ", " + to_text(window.end_s) + "]";
     if (!(window.begin_s < window.end_s))
-      throw InvalidArgument(field, "[" + to_text(window.begin_s) + ", " + to_text(window.end_s) + "]",
-                            "needs begin_s < end_s");
+      throw InvalidArgument(field, text, "needs begin_s < end_s");
+    if (window.begin_s < 0.0)
+      throw InvalidArgument(field, text, "needs begin_s >= 0: the flight starts at t = 0 s");
   }
 }
 

@@ -115,6 +115,9 @@ ExperimentResult run_experiment(const Scenario& scenario, const std::vector<Expe
                                 const ExperimentOptions& options, const ExperimentProgress& progress) {
   scenario.validate();
   options.validate();
+  if (options.metrics_from_step >= scenario.step_count())
+    throw InvalidArgument("experiment.metrics_from_step", std::to_string(options.metrics_from_step),
+                          "must be below the flight's " + std::to_string(scenario.step_count()) + " steps");
   for (const ExperimentArm& arm : arms)
     if (!arm.make)
       throw InvalidArgument("experiment.arms." + arm.name, "no factory", "must make controllers");

@@ -39,6 +39,8 @@ int Scenario::step_count() const {
 void Scenario::validate() const {
   require_positive("duration_s", duration_s);
   require_positive("step_s", step_s);
+  if (step_s > duration_s)
+    throw InvalidArgument("step_s", to_text(step_s), "must not exceed duration_s = " + to_text(duration_s));
   if (step_count() < 1)
     throw InvalidArgument("duration_s", to_text(duration_s), "must hold at least one step of step_s");
   // A realisation keeps every step's record and each learned controller's trace of it.
