@@ -200,6 +200,7 @@ void run_control(const StudyRunOptions& options, int traced_realizations) {
   if (traced_realizations < 0 || traced_realizations > options.realizations)
     throw InvalidArgument("--traces", std::to_string(traced_realizations),
                           "must be in [0, --realizations = " + std::to_string(options.realizations) + "]");
+  studies::require_metrics_window(config.control, config.scenario);
   sim::ExperimentOptions experiment;
   experiment.first_seed = options.seed;
   experiment.realizations = options.realizations;

@@ -68,12 +68,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"MonteCarloPointsPastTheirRange", "[estimation]\nmonte_carlo_points = 2000000000\n",
                   "2: estimation.monte_carlo_points = 2000000000: must be in [1, 10^9]"},
         // Keys that contradict the flight, each message naming the key it contradicts.
-        BadConfig{"MetricsFromPastTheLastStep", "[control]\nmetrics_from_step = 45\n",
-                  "2: control.metrics_from_step = 45: must be below the flight's 45 steps (duration_s = 45, "
-                  "step_s = 1)"},
-        BadConfig{"LearningPhaseAsLongAsTheFlight", "[control]\nlearning_duration_s = 45.0\n",
-                  "2: control.learning_duration_s = 45: must be at most the last step's time, 44 s "
-                  "(duration_s = 45): the control phase would never run"},
         BadConfig{"StepLongerThanTheFlight", "step_s = 60.0\n",
                   "1: step_s = 60: must not exceed duration_s = 45"},
         BadConfig{
@@ -160,6 +154,27 @@ TEST(BadInput, CountsBeyondTheMachinesMemoryAreRefusedNamingTheKey) {
     EXPECT_THAT(result.err, HasSubstr(c.message)) << c.text;
     EXPECT_THAT(result.err, HasSubstr("of memory")) << c.text;
   }
+}
+
+// Table II's keys that contradict the flight are refused when Table II runs on it (other commands do not use
+// them): no step left to average, no step left for the learned controllers' control phase.
+TEST(BadInput, TableTwoKeysThatContradictTheFlightAreRefused) {
+  AcdaSandbox sandbox;
+  const std::pair<const char*, const char*> cases[] = {
+      {"[control]\nmetrics_from_step = 45\n",
+       "control.metrics_from_step = 45: must be below the flight's 45 steps (duration_s = 45, step_s = 1)"},
+      {"duration_s = 10.0\n",
+       "control.learning_duration_s = 15: must be at most the last step's time, 9 s (duration_s = 10): a "
+       "learned controller's control phase would never run"}};
+  for (const auto& [text, message] : cases) {
+    write_text(sandbox.work() / "bad.toml", text);
+    const AcdaResult result = sandbox.run("control --config bad.toml --realizations 2 --out out");
+    EXPECT_EQ(result.exit_status, 2) << text;
+    EXPECT_THAT(result.err, HasSubstr(message)) << text;
+    EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out")) << text;
+  }
+  write_text(sandbox.work() / "short.toml", "duration_s = 10.0\n");  // no learned controller: it runs
+  EXPECT_EQ(sandbox.run("estimate --config short.toml --realizations 1 --out out").exit_status, 0);
 }
 
 TEST(BadInput, FailedRunLeavesEarlierOutputUntouched) {

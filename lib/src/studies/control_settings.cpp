@@ -68,18 +68,23 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
       learned_options(*this, scenario, uav, mode).validate("control.");
   if (metrics_from_step < 0)
     throw InvalidArgument("control.metrics_from_step", std::to_string(metrics_from_step), "must be >= 0");
-  // Keys that contradict the flight: no step left to average, no step left for the control phase.
+}
+
+void require_metrics_window(const ControlSettings& settings, const sim::Scenario& scenario) {
   const int steps = scenario.step_count();
-  if (metrics_from_step >= steps)
-    throw InvalidArgument("control.metrics_from_step", std::to_string(metrics_from_step),
+  if (settings.metrics_from_step >= steps)
+    throw InvalidArgument("control.metrics_from_step", std::to_string(settings.metrics_from_step),
                           "must be below the flight's " + std::to_string(steps) + " steps (duration_s = " +
                               to_text(scenario.duration_s) + ", step_s = " + to_text(scenario.step_s) + ")");
-  const double last_step_s = (steps - 1) * scenario.step_s;
-  if (learning_duration_s > last_step_s)
-    throw InvalidArgument("control.learning_duration_s", to_text(learning_duration_s),
+}
+
+void require_control_phase(const ControlSettings& settings, const sim::Scenario& scenario) {
+  const double last_step_s = (scenario.step_count() - 1) * scenario.step_s;
+  if (settings.learning_duration_s > last_step_s)
+    throw InvalidArgument("control.learning_duration_s", to_text(settings.learning_duration_s),
                           "must be at most the last step's time, " + to_text(last_step_s) +
                               " s (duration_s = " + to_text(scenario.duration_s) +
-                              "): the control phase would never run");
+                              "): a learned controller's control phase would never run");
 }
 
 learning::FitSetup fit_setup(const sim::Scenario& scenario, int uav, bool true_guess) {

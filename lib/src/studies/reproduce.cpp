@@ -64,6 +64,7 @@ void run_part(ReproducePart part, const ReproduceSpec& spec, const ReproduceResu
 
 void ReproduceSpec::validate() const {
   control.validate(scenario);
+  require_metrics_window(control, scenario);
   experiment_options_of(*this).validate("reproduce.");  // realizations, jobs
   if (!(long_link_m > 0.0) || !std::isfinite(long_link_m))
     throw InvalidArgument("reproduce.long_link_m", number(long_link_m), "must be finite and > 0");

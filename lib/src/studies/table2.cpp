@@ -6,6 +6,7 @@
 #include "acda/control/learned_controller.hpp"
 #include "acda/control/optimizer_registry.hpp"
 #include "acda/learning/fitter_registry.hpp"
+#include "acda/require.hpp"
 
 namespace acda::studies {
 
@@ -14,6 +15,7 @@ namespace {
 ControllerFactory learned(estimation::MeasurementMode mode) {
   return [mode](const ControllerRequest& r) -> std::unique_ptr<control::AntennaController> {
     const ControlSettings& settings = r.settings;
+    require_control_phase(settings, r.scenario);
     const learning::FitSetup setup =
         fit_setup(r.scenario, r.uav, settings.environment_parameters == EnvironmentSource::kTrue);
     return std::make_unique<control::LearnedController>(
@@ -82,6 +84,7 @@ void Table2Spec::validate(const sim::Scenario& scenario) const {
   controller_arms(controllers, control);
   sim::ExperimentOptions options = experiment_options(*this);
   options.validate("table2.");
+  require_metrics_window(control, scenario);
 }
 
 sim::ExperimentOptions experiment_options(const Table2Spec& spec) {

@@ -136,6 +136,14 @@ struct ControlSettings {
   void validate(const sim::Scenario& scenario) const;
 };
 
+/// Table II's window [control.metrics_from_step, K) of `scenario`'s K steps holds a step. Throws
+/// InvalidArgument naming the key, the steps, duration_s and step_s.
+void require_metrics_window(const ControlSettings& settings, const sim::Scenario& scenario);
+
+/// A learned controller flying `scenario` reaches its control phase: control.learning_duration_s is at most
+/// the last step's time. Throws InvalidArgument naming the key and duration_s.
+void require_control_phase(const ControlSettings& settings, const sim::Scenario& scenario);
+
 /// The settings of `preset`.
 ControlSettings control_preset(ControlPreset preset);
 
