@@ -93,9 +93,16 @@ Config parse_config(std::string_view text, const std::string& source_name) {
   return config;
 }
 
+void require_regular_file(const std::string& option, const std::string& path) {
+  // Checked before opening: opening a FIFO for reading blocks until something writes to it.
+  if (!std::filesystem::is_regular_file(path))
+    throw InvalidArgument(option, path, "must name a readable TOML file (a regular file)");
+}
+
 Config load_config_file(const std::string& path) {
+  require_regular_file("--config", path);
   std::ifstream file(path, std::ios::binary);
-  if (!std::filesystem::is_regular_file(path) || !file)
+  if (!file)
     throw InvalidArgument("--config", path, "must name a readable TOML file");
   const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
   return parse_config(text, path);

@@ -19,6 +19,10 @@ Config parse_config(std::string_view text, const std::string& source_name);
 /// parse_config of the file at `path`; an acda::InvalidArgument too when it cannot be read.
 Config load_config_file(const std::string& path);
 
+/// Throws acda::InvalidArgument naming `option` unless `path` is a regular file (a directory, a FIFO or a
+/// device is refused before it is opened).
+void require_regular_file(const std::string& option, const std::string& path);
+
 /// load_config_file(path), or the validated defaults when `path` is empty.
 Config load_config_or_defaults(const std::string& path);
 

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "acda/error.hpp"
+#include "config_file.hpp"
 #include "output_number.hpp"
 
 namespace acda::app {
@@ -19,6 +20,7 @@ studies::BackendComparisonSpec load_compare_settings(const std::string& file) {
   studies::BackendComparisonSpec s;
   if (file.empty())
     return s;
+  require_regular_file("--config", file);
   toml::table table;
   try {
     table = toml::parse_file(file);

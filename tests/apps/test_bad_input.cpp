@@ -2,6 +2,7 @@
 // key and the value, and no output file.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "acda_process.hpp"
@@ -175,6 +176,23 @@ TEST(BadInput, TableTwoKeysThatContradictTheFlightAreRefused) {
   }
   write_text(sandbox.work() / "short.toml", "duration_s = 10.0\n");  // no learned controller: it runs
   EXPECT_EQ(sandbox.run("estimate --config short.toml --realizations 1 --out out").exit_status, 0);
+}
+
+// --config on what is not a regular file is refused before it is opened: a FIFO used to block for ever, a
+// directory given to uq compare was ignored.
+TEST(BadInput, ConfigThatIsNotARegularFileIsRefused) {
+  AcdaSandbox sandbox;
+  ASSERT_EQ(mkfifo((sandbox.work() / "fifo").c_str(), 0600), 0);
+  std::filesystem::create_directory(sandbox.work() / "directory");
+  for (const char* path : {"fifo", "directory"})
+    for (const char* command : {"simulate", "uq compare"}) {
+      const AcdaResult result = sandbox.run(std::string(command) + " --config " + path + " --out out");
+      EXPECT_EQ(result.exit_status, 2) << command << " " << path;
+      EXPECT_THAT(result.err, HasSubstr(std::string("--config = ") + path +
+                                        ": must name a readable TOML file (a regular file)"))
+          << command;
+      EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out")) << command << " " << path;
+    }
 }
 
 TEST(BadInput, FailedRunLeavesEarlierOutputUntouched) {
