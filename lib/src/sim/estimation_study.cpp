@@ -194,9 +194,9 @@ void EstimationStudyOptions::validate(const std::string& prefix) const {
   require_fits_in_memory(prefix + "particle_count", particle_count,
                          estimation::ParticleFilter::kBytesPerParticle, "the particle filter's particles");
   require_in_range(prefix + "particle_resample_threshold", particle_resample_threshold, 0.0, 1.0);
-  if (monte_carlo_points < 1 || monte_carlo_points > 1000000000)
-    throw InvalidArgument(prefix + "monte_carlo_points", std::to_string(monte_carlo_points),
-                          "must be in [1, 10^9]");
+  // The Monte Carlo backend's own range, under this key (make_backend names the size field).
+  uq::make_backend("monte-carlo", {monte_carlo_points, 1}, prefix + "monte_carlo_points",
+                   prefix + "monte_carlo_points");
   // The Monte Carlo backend's set of the maneuver: speed, curvature and a weight per point.
   require_fits_in_memory(prefix + "monte_carlo_points", monte_carlo_points, 3 * sizeof(double),
                          "the Monte Carlo points");
