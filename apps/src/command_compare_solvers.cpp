@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -12,7 +13,7 @@
 #include "acda/studies/solver_comparison.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
-#include "output_files.hpp"
+#include "output_directory.hpp"
 #include "output_number.hpp"
 #include "processes.hpp"
 #include "study_runs.hpp"
@@ -91,6 +92,7 @@ void run_compare_solvers(CompareSolversOptions options) {
   const Config config = load_config_or_defaults(options.config_file);
   options.settings.ceres_window = config.control.ceres_window;
   const studies::SolverComparisonSettings& settings = options.settings;
+  std::optional<OutputDirectory> out = open_output_directory(options.out_dir, "compare-solvers");
   // Repetition r is "seed" r + 1 of the blocks spread over the processes.
   const studies::SolverComparisonRuns runs = spread_over_processes<studies::SolverComparisonRuns>(
       1, settings.repetitions,
@@ -105,10 +107,10 @@ void run_compare_solvers(CompareSolversOptions options) {
   const std::vector<studies::FitterRow> fitters = studies::fitter_rows(runs, settings.samples);
   const std::vector<studies::OptimizerRow> optimizers = studies::optimizer_rows(runs);
   const std::string md = markdown(fitters, optimizers, settings);
-  write_output_files(options.out_dir, "--out",
-                     {{"fitters.csv", fitters_csv(fitters)},
-                      {"optimizers.csv", optimizers_csv(optimizers)},
-                      {"compare_solvers.md", md}});
+  out->write({{"fitters.csv", fitters_csv(fitters)},
+              {"optimizers.csv", optimizers_csv(optimizers)},
+              {"compare_solvers.md", md}});
+  out->commit();
   std::cout << md << "-> " << options.out_dir << "/{fitters.csv,optimizers.csv,compare_solvers.md}\n";
 }
 
@@ -128,7 +130,7 @@ void add_compare_solvers_command(CLI::App& app) {
                    "Seeds per data setting and value functions, >= 1 (spread over the ranks of an MPI run)")
       ->capture_default_str();
   add_jobs_option(*command, options->settings.jobs);
-  command->add_option("--out", options->out_dir, "Output directory (created if missing)")
+  command->add_option("--out", options->out_dir, kOutputDirectoryHelp)
       ->type_name("DIR")
       ->capture_default_str();
   command->callback([options] { run_compare_solvers(*options); });

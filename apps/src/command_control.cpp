@@ -19,7 +19,7 @@
 #include "acda/studies/table2.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
-#include "output_files.hpp"
+#include "output_directory.hpp"
 #include "output_number.hpp"
 #include "processes.hpp"
 #include "published_values.hpp"
@@ -179,7 +179,7 @@ std::string steps_csv(const sim::Scenario& scenario, const std::vector<sim::Expe
 
 }  // namespace
 
-void write_table2_files(const Config& config, const StudyRunOptions& options,
+void write_table2_files(const OutputDirectory& out, const Config& config, const StudyRunOptions& options,
                         const sim::ExperimentResult& result, int traced_realizations) {
   const std::vector<sim::ExperimentArm> arms = studies::table2_arms(config.control);
   std::vector<OutputFile> files{{"table2.csv", table2_csv(result)},
@@ -189,7 +189,7 @@ void write_table2_files(const Config& config, const StudyRunOptions& options,
   if (traced_realizations > 0)
     files.push_back(
         {"traces.csv", steps_csv(config.scenario, arms, options.seed, traced_realizations, true)});
-  write_output_files(options.out_dir, "--out", files);
+  out.write(files);
 }
 
 namespace {
@@ -205,11 +205,13 @@ void run_control(const StudyRunOptions& options, int traced_realizations) {
   experiment.first_seed = options.seed;
   experiment.realizations = options.realizations;
   experiment.metrics_from_step = config.control.metrics_from_step;
+  std::optional<OutputDirectory> out = open_output_directory(options.out_dir, "control");
   const sim::ExperimentResult result = spread_experiment(
       config.scenario, studies::table2_arms(config.control), experiment, options, "acda control");
   if (!is_root_process())
     return;
-  write_table2_files(config, options, result, traced_realizations);
+  write_table2_files(*out, config, options, result, traced_realizations);
+  out->commit();
   std::cout << result.report() << "-> " << options.out_dir
             << "/{table2.csv,table2.md,realizations.csv,steps.csv"
             << (traced_realizations > 0 ? ",traces.csv" : "") << "}\n";

@@ -13,7 +13,7 @@
 #include "acda/sim/estimation_study.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
-#include "output_files.hpp"
+#include "output_directory.hpp"
 #include "output_number.hpp"
 #include "processes.hpp"
 #include "published_values.hpp"
@@ -118,11 +118,10 @@ std::string table_markdown(const sim::EstimationStudyResult& result) {
 
 }  // namespace
 
-void write_table1_files(const StudyRunOptions& options, const sim::EstimationStudyResult& result) {
-  write_output_files(options.out_dir, "--out",
-                     {{"estimates.csv", estimates_csv(result)},
-                      {"table1.csv", table_csv(result)},
-                      {"table1.md", table_markdown(result)}});
+void write_table1_files(const OutputDirectory& out, const sim::EstimationStudyResult& result) {
+  out.write({{"estimates.csv", estimates_csv(result)},
+             {"table1.csv", table_csv(result)},
+             {"table1.md", table_markdown(result)}});
 }
 
 namespace {
@@ -134,11 +133,13 @@ void run_estimate(const StudyRunOptions& options) {
   study.first_seed = options.seed;
   study.realizations = options.realizations;
   study.traced_realization = 0;
+  std::optional<OutputDirectory> out = open_output_directory(options.out_dir, "estimate");
   const sim::EstimationStudyResult result =
       spread_estimation_study(config.scenario, study, options, "acda estimate");
   if (!is_root_process())
     return;
-  write_table1_files(options, result);
+  write_table1_files(*out, result);
+  out->commit();
   const auto error = [&](const char* estimator, MeasurementMode mode) {
     return result.row({estimator, mode}).error_m.mean;
   };

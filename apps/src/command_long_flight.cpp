@@ -6,12 +6,15 @@
 // to estimator_steps.csv as it is computed (never held in memory). Exit status 1 when the flight is not
 // healthy (the files are written).
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,7 +27,7 @@
 #include "acda/studies/table2.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
-#include "output_files.hpp"
+#include "output_directory.hpp"
 #include "output_number.hpp"
 #include "seed_option.hpp"
 
@@ -48,13 +51,15 @@ struct LongFlightCommandOptions {
   std::string out_dir = "out/long-flight";
 };
 
-/// Every estimator's estimate and covariance, one row per estimator, mode and step, written as it comes.
+/// Every estimator's estimate and covariance, one row per estimator, mode and step, written as it comes
+/// into `file` (in the output directory's staging directory); `shown` names it in messages. Every write is
+/// checked: a full disk or a file-size limit is an error, not a file cut mid-row.
 class EstimatorStepsFile {
  public:
-  explicit EstimatorStepsFile(const std::filesystem::path& path) : out_(path) {
-    if (!out_)
-      throw InvalidArgument("--out", path.parent_path().string(), "must be a writable directory");
+  EstimatorStepsFile(const std::filesystem::path& file, std::filesystem::path shown)
+      : out_(file, std::ios::binary), shown_(std::move(shown)) {
     out_ << "estimator,mode,step,x_m,y_m,heading_rad,cov_xx,cov_xy,cov_xh,cov_yy,cov_yh,cov_hh\n";
+    check();
   }
   void operator()(const sim::EstimatorHealth& row, int step, const model::UavState& estimate,
                   const Eigen::Matrix3d& covariance) {
@@ -65,10 +70,21 @@ class EstimatorStepsFile {
       for (int j = i; j < 3; ++j)
         out_ << ',' << number_text(covariance(i, j));
     out_ << '\n';
+    check();
+  }
+  /// Flushes and closes the file; throws as every write does.
+  void close() {
+    out_.close();
+    check();
   }
 
  private:
+  void check() const {
+    if (!out_)
+      throw std::runtime_error("cannot write " + shown_.string() + ": " + std::strerror(errno));
+  }
   std::ofstream out_;
+  std::filesystem::path shown_;
 };
 
 nlohmann::json summary_json(const sim::LongFlightHealth& health, const LongFlightCommandOptions& options) {
@@ -123,21 +139,17 @@ void run_long_flight(const LongFlightCommandOptions& options) {
   flight.estimators = options.estimators;
   flight.estimation = config.estimation;
 
-  std::unique_ptr<EstimatorStepsFile> steps;
-  if (options.steps_csv) {
-    std::error_code error;
-    std::filesystem::create_directories(options.out_dir, error);
-    if (error)
-      throw InvalidArgument("--out", options.out_dir, "cannot be created: " + error.message());
-    steps =
-        std::make_unique<EstimatorStepsFile>(std::filesystem::path(options.out_dir) / "estimator_steps.csv");
-  }
+  OutputDirectory out(options.out_dir, "--out", "long-flight");
+  std::optional<EstimatorStepsFile> steps;
+  if (options.steps_csv)
+    steps.emplace(out.staging() / "estimator_steps.csv", out.path() / "estimator_steps.csv");
   const sim::LongFlightHealth health = sim::check_long_flight(
       config.scenario, options.seed, arms, flight,
       steps ? sim::EstimatorStepObserver(std::ref(*steps)) : sim::EstimatorStepObserver());
-  steps.reset();  // flushed and closed before the summary says it is there
-  write_output_files(options.out_dir, "--out",
-                     {{"summary.json", summary_json(health, options).dump(2) + "\n"}});
+  if (steps)
+    steps->close();
+  out.write({{"summary.json", summary_json(health, options).dump(2) + "\n"}});
+  out.commit();
   std::cout << health.report() << "-> " << options.out_dir << "/summary.json"
             << (options.steps_csv ? ", estimator_steps.csv" : "") << "\n";
   if (!health.healthy())
@@ -189,7 +201,7 @@ void add_long_flight_command(CLI::App& app) {
   command->add_flag(
       "--steps-csv", options->steps_csv,
       "Also stream every estimator's estimate and covariance at every step to estimator_steps.csv");
-  command->add_option("--out", options->out_dir, "Output directory (created if missing)")
+  command->add_option("--out", options->out_dir, kOutputDirectoryHelp)
       ->type_name("DIR")
       ->capture_default_str();
   command->callback([options] { run_long_flight(*options); });

@@ -1,20 +1,20 @@
 // `acda reproduce`: the library's reproduction protocol (studies/reproduce.hpp: Tables I-III, the
 // uncertainty backends, the loop of Fig. 3 closed, Table II with other backends and on a 1-km link) on the
 // embedded defaults (or a config file), its studies spread over the processes of the run; each part's files
-// written as the part ends, then the data of Figs. 4-10, the figures and report.md. The main job of
-// ./scripts/run.
+// written as the part ends, then the data of Figs. 4-10, the figures and report.md, all into the staging
+// directory of output_directory.hpp and moved into --out at the end. The main job of ./scripts/run.
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "acda/studies/reproduce.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
-#include "output_files.hpp"
+#include "output_directory.hpp"
 #include "processes.hpp"
 #include "reproduce_results.hpp"
 #include "table3_output.hpp"
@@ -41,15 +41,15 @@ studies::ReproduceSpec reproduce_spec(const Config& config, const StudyRunOption
 }
 
 /// Keeps the time of each part, prints "reproduce: <part> in X s" (unless quiet) and writes each part's
-/// files as it ends; both on rank 0 alone.
+/// files into `out` as it ends; both on the process that writes (`out` is null on the others).
 class PartOutput final : public studies::ReproduceObserver {
  public:
-  PartOutput(const Config& config, const ReproduceResults& results)
-      : config_(config), results_(results), root_(is_root_process()) {}
+  PartOutput(const Config& config, const ReproduceResults& results, const OutputDirectory* out)
+      : config_(config), results_(results), out_(out) {}
 
   void part_finished(studies::ReproducePart part, const std::string& title, double seconds,
                      const studies::ReproduceResult& so_far) override {
-    if (root_)
+    if (out_ != nullptr)
       write_files(part, so_far);
     record(title, seconds);
   }
@@ -57,7 +57,7 @@ class PartOutput final : public studies::ReproduceObserver {
   /// Keeps and prints the time of a part of the command's own (the figures).
   void record(const std::string& title, double seconds) {
     parts.push_back({title, seconds});
-    if (root_ && !results_.options.quiet) {
+    if (out_ != nullptr && !results_.options.quiet) {
       char line[160];
       std::snprintf(line, sizeof line, "reproduce: %s in %.1f s\n", title.c_str(), seconds);
       std::cerr << line;
@@ -72,20 +72,18 @@ class PartOutput final : public studies::ReproduceObserver {
     using Part = studies::ReproducePart;
     switch (part) {
       case Part::kTable1:
-        write_table1_files(options, so_far.table1);
+        write_table1_files(*out_, so_far.table1);
         break;
       case Part::kTable2:
-        write_table2_files(config_, options, so_far.table2);
+        write_table2_files(*out_, config_, options, so_far.table2);
         break;
       case Part::kTable3:
-        write_output_files(options.out_dir, "--out",
-                           {{"table3.csv", table3_csv(so_far.table3)},
-                            {"intention_trajectory.csv", intention_trajectory_csv(so_far.table3.traced)}});
+        out_->write({{"table3.csv", table3_csv(so_far.table3)},
+                     {"intention_trajectory.csv", intention_trajectory_csv(so_far.table3.traced)}});
         break;
       case Part::kBackendComparison:
-        write_output_files(options.out_dir, "--out",
-                           {{"uq_compare.csv", comparison_csv(so_far.backends)},
-                            {"uq_compare.md", comparison_markdown(so_far.backends, results_.spec.backends)}});
+        out_->write({{"uq_compare.csv", comparison_csv(so_far.backends)},
+                     {"uq_compare.md", comparison_markdown(so_far.backends, results_.spec.backends)}});
         break;
       case Part::kEstimatedPdfs:
       case Part::kTable2Backends:
@@ -96,37 +94,37 @@ class PartOutput final : public studies::ReproduceObserver {
 
   const Config& config_;
   const ReproduceResults& results_;
-  bool root_;
+  const OutputDirectory* out_;
 };
 
 void run_reproduce(const ReproduceOptions& reproduce) {
   const StudyRunOptions& options = reproduce.study;
   options.validate();
   const Config config = load_config_or_defaults(options.config_file);
-  const std::filesystem::path out = options.out_dir;
   ReproduceResults results;
   results.options = options;
   results.config_text = format_config(config);
   results.spec = reproduce_spec(config, options);
-  PartOutput output(config, results);
+  std::optional<OutputDirectory> out = open_output_directory(options.out_dir, "reproduce");
+  PartOutput output(config, results, out ? &*out : nullptr);
   ProcessRunner runner(options, "acda reproduce: ");  // every rank runs its blocks of the studies
   results.tables = studies::run_reproduce(results.spec, runner, output);
-  if (!is_root_process())
+  if (!out)
     return;
-  write_output_files(out, "--out",
-                     {{"loop.csv", loop_csv(results)},
-                      {"backends.csv", backends_csv(results)},
-                      {"long_link.csv", long_link_csv(results)},
-                      {"parameters.toml", results.config_text}});
+  out->write({{"loop.csv", loop_csv(results)},
+              {"backends.csv", backends_csv(results)},
+              {"long_link.csv", long_link_csv(results)},
+              {"parameters.toml", results.config_text}});
   if (reproduce.plots) {
     const auto start = std::chrono::steady_clock::now();
-    results.plots = run_plot_script(out);
+    results.plots = run_plot_script(out->staging(), out->path());
     output.record("figures", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   } else {
     results.plots.message = "figures not made (--no-plots)";
   }
   results.parts = output.parts;
-  write_output_files(out, "--out", {{"report.md", reproduce_report(results)}});
+  out->write({{"report.md", reproduce_report(results)}});
+  out->commit();
   double total = 0.0;
   for (const TimedPart& part : results.parts)
     total += part.seconds;
@@ -134,7 +132,7 @@ void run_reproduce(const ReproduceOptions& reproduce) {
   std::snprintf(line, sizeof line,
                 "reproduce: %d realisations from seed %llu in %.1f s; %s -> %s/report.md\n",
                 options.realizations, static_cast<unsigned long long>(options.seed), total,
-                results.plots.message.c_str(), out.string().c_str());
+                results.plots.message.c_str(), out->path().c_str());
   std::cout << line;
 }
 

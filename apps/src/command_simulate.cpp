@@ -11,7 +11,7 @@
 #include "acda/studies/table2.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
-#include "output_files.hpp"
+#include "output_directory.hpp"
 #include "output_summary.hpp"
 #include "output_trajectory.hpp"
 #include "seed_option.hpp"
@@ -30,6 +30,7 @@ void run_simulate(const SimulateOptions& options) {
   const Config config = load_config_or_defaults(options.config_file);
   const studies::ControllerFactory make =
       studies::controller_registry().factory("--controller", options.controller);
+  OutputDirectory out(options.out_dir, "--out", "simulate");
   std::array<std::unique_ptr<control::AntennaController>, sim::kUavCount> controllers;
   std::array<control::AntennaController*, sim::kUavCount> driving{};
   for (std::size_t uav = 0; uav < sim::kUavCount; ++uav) {
@@ -40,9 +41,9 @@ void run_simulate(const SimulateOptions& options) {
 
   const SimulationRun run{config, options.config_file, options.controller, realization};
   const SimulationMetrics metrics = sim::realization_metrics(realization);
-  write_output_files(options.out_dir, "--out",
-                     {{"trajectory.csv", trajectory_csv(realization)},
-                      {"summary.json", simulation_summary_json(run, metrics).dump(2) + "\n"}});
+  out.write({{"trajectory.csv", trajectory_csv(realization)},
+             {"summary.json", simulation_summary_json(run, metrics).dump(2) + "\n"}});
+  out.commit();
   std::cout << simulation_summary_line(run, metrics) << " -> " << options.out_dir
             << "/{trajectory.csv,summary.json}\n";
 }
@@ -64,7 +65,7 @@ void add_simulate_command(CLI::App& app) {
           "at the true optimal heading gamma), hold (motor at rest, the antenna turns with its UAV), "
           "gps-alignment, learned-rssi, learned-fused (with the config's [control] settings)")
       ->capture_default_str();
-  command->add_option("--out", options->out_dir, "Output directory (created if missing)")
+  command->add_option("--out", options->out_dir, kOutputDirectoryHelp)
       ->type_name("DIR")
       ->capture_default_str();
   command->callback([options] { run_simulate(*options); });

@@ -10,7 +10,7 @@
 #include "acda/uq/distributions.hpp"
 #include "acda/uq/gauss_rule.hpp"
 #include "commands.hpp"
-#include "output_files.hpp"
+#include "output_directory.hpp"
 #include "uq_comparison.hpp"
 
 namespace acda::app {
@@ -34,10 +34,11 @@ void run_rule(const std::string& distribution_text, int points) {
 
 void run_compare(const std::string& config_file, const std::string& out_dir) {
   const studies::BackendComparisonSpec settings = load_compare_settings(config_file);
+  OutputDirectory out(out_dir, "--out", "uq compare");
   const std::vector<studies::MappingResult> results = compare_backends(settings);
-  write_output_files(
-      out_dir, "--out",
+  out.write(
       {{"compare.csv", comparison_csv(results)}, {"compare.md", comparison_markdown(results, settings)}});
+  out.commit();
   std::cout << "uq compare: " << results.size() << " mappings -> " << out_dir
             << "/{compare.csv,compare.md}\n";
 }
@@ -71,9 +72,7 @@ void add_uq_command(CLI::App& app) {
           "replicates (runs of each random backend: its row's mean error and spread), extra_backends "
           "([\"name:size\", ...] of `acda list backends`, rows after the library's sweeps)")
       ->type_name("FILE");
-  compare->add_option("--out", *out_dir, "Output directory (created if missing)")
-      ->type_name("DIR")
-      ->capture_default_str();
+  compare->add_option("--out", *out_dir, kOutputDirectoryHelp)->type_name("DIR")->capture_default_str();
   compare->callback([config_file, out_dir] { run_compare(*config_file, *out_dir); });
 }
 

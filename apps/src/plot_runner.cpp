@@ -1,8 +1,12 @@
 #include "plot_runner.hpp"
 
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <fstream>
 #include <utility>
@@ -21,12 +25,27 @@ std::string shell_quoted(const std::string& text) {
   return quoted + "'";
 }
 
-/// The exit status of `command` run by sh (-1 when it could not run or was killed).
+/// The exit status of `command` run by sh (-1 when it could not run or was killed). The child starts with
+/// no signal blocked, whatever this process blocks (interrupt_cleanup.hpp), so an interrupt reaches it.
 int run_shell(const std::string& command) {
-  const int status = std::system(command.c_str());
-  if (status == -1 || !WIFEXITED(status))
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
+  const char* arguments[] = {"sh", "-c", command.c_str(), nullptr};
+  pid_t child = 0;
+  const int error =
+      posix_spawn(&child, "/bin/sh", nullptr, &attributes, const_cast<char* const*>(arguments), environ);
+  posix_spawnattr_destroy(&attributes);
+  if (error != 0)
     return -1;
-  return WEXITSTATUS(status);
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0)
+    if (errno != EINTR)
+      return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 bool has_matplotlib(const std::string& python) {
@@ -52,14 +71,14 @@ std::vector<std::string> python_candidates() {
   return candidates;
 }
 
-PlotOutcome run_plot_script(const std::filesystem::path& out_dir) {
+PlotOutcome run_plot_script(const std::filesystem::path& out_dir, const std::filesystem::path& shown_dir) {
   PlotOutcome outcome;
   const std::filesystem::path script = out_dir / "plot_figures.py";
   {
     std::ofstream file(script, std::ios::binary);
     file << plot_script();
     if (!file) {
-      outcome.message = "could not write " + script.string() + ": no figures";
+      outcome.message = "could not write " + (shown_dir / "plot_figures.py").string() + ": no figures";
       return outcome;
     }
   }
@@ -74,7 +93,7 @@ PlotOutcome run_plot_script(const std::filesystem::path& out_dir) {
         "no Python 3 with numpy and matplotlib (tried $ACDA_PYTHON, /usr/bin/python3, python3): "
         "tables written, figures not. Install Debian's python3-matplotlib (sudo apt-get install "
         "python3-matplotlib), then run: /usr/bin/python3 " +
-        script.string() + " " + out_dir.string();
+        (shown_dir / "plot_figures.py").string() + " " + shown_dir.string();
     return outcome;
   }
   const std::filesystem::path figures = out_dir / "figures";
@@ -91,10 +110,11 @@ PlotOutcome run_plot_script(const std::filesystem::path& out_dir) {
     if (entry.path().extension() == ".png")
       outcome.figures.push_back(entry.path().filename().string());
   std::sort(outcome.figures.begin(), outcome.figures.end(), figure_order);
-  outcome.message = std::to_string(outcome.figures.size()) + " figures by " + outcome.interpreter +
-                    (outcome.exit_status == 0 ? ""
-                                              : " (the script exited " + std::to_string(outcome.exit_status) +
-                                                    ": see " + log.string() + ")");
+  outcome.message =
+      std::to_string(outcome.figures.size()) + " figures by " + outcome.interpreter +
+      (outcome.exit_status == 0 ? ""
+                                : " (the script exited " + std::to_string(outcome.exit_status) + ": see " +
+                                      (shown_dir / "figures" / "plot.log").string() + ")");
   return outcome;
 }
 

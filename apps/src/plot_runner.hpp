@@ -21,7 +21,8 @@ std::vector<std::string> python_candidates();
 
 /// Writes out_dir/plot_figures.py and runs it on out_dir with the first candidate that imports numpy and
 /// matplotlib; its output goes to out_dir/figures/plot.log. Never throws for a missing Python: the outcome
-/// says how to get the figures.
-PlotOutcome run_plot_script(const std::filesystem::path& out_dir);
+/// says how to get the figures. Messages name `shown_dir` in place of out_dir: where the files will be
+/// (out_dir is the staging directory of output_directory.hpp).
+PlotOutcome run_plot_script(const std::filesystem::path& out_dir, const std::filesystem::path& shown_dir);
 
 }  // namespace acda::app

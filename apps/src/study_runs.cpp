@@ -35,9 +35,7 @@ void add_study_options(CLI::App& command, StudyRunOptions& options, const std::s
   add_jobs_option(command, options.jobs);
   command.add_flag("--quiet", options.quiet, "No progress line on standard error");
   options.out_dir = default_out;
-  command.add_option("--out", options.out_dir, "Output directory (created if missing)")
-      ->type_name("DIR")
-      ->capture_default_str();
+  command.add_option("--out", options.out_dir, kOutputDirectoryHelp)->type_name("DIR")->capture_default_str();
 }
 
 sim::EstimationStudyResult spread_estimation_study(const sim::Scenario& scenario,

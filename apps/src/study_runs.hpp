@@ -13,6 +13,7 @@
 #include "acda/sim/intention_study.hpp"
 #include "acda/studies/study_runner.hpp"
 #include "config_keys.hpp"
+#include "output_directory.hpp"
 
 namespace acda::app {
 
@@ -72,14 +73,14 @@ class ProcessRunner final : public studies::StudyRunner {
   std::string label_prefix_;
 };
 
-/// Table I's files: estimates.csv, table1.csv, table1.md into options.out_dir.
-void write_table1_files(const StudyRunOptions& options, const sim::EstimationStudyResult& result);
+/// Table I's files: estimates.csv, table1.csv, table1.md into `out`.
+void write_table1_files(const OutputDirectory& out, const sim::EstimationStudyResult& result);
 
 /// Table II's files: table2.csv, table2.md, realizations.csv and steps.csv (the first seed's run of every
-/// arm of `config`'s Table II again, step by step) into options.out_dir. `traced_realizations` > 0 also
+/// arm of `config`'s Table II again, step by step) into `out`. `traced_realizations` > 0 also
 /// writes traces.csv: steps.csv's rows, with a leading seed column, for that many of the first
 /// realisations (at most options.realizations).
-void write_table2_files(const Config& config, const StudyRunOptions& options,
+void write_table2_files(const OutputDirectory& out, const Config& config, const StudyRunOptions& options,
                         const sim::ExperimentResult& result, int traced_realizations = 0);
 
 }  // namespace acda::app

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -52,15 +53,50 @@ class AcdaSandbox {
 
   /// Runs `<launcher> acda <arguments>`, e.g. launcher "mpirun -np 2".
   AcdaResult run_under(const std::string& launcher, const std::string& arguments) const {
-    const std::string command = "cd '" + work().string() + "' && " + launcher + " '" + ACDA_EXECUTABLE +
-                                "' " + arguments + " > '" + (root_ / "stdout").string() + "' 2> '" +
-                                (root_ / "stderr").string() + "'";
-    const int status = std::system(command.c_str());
+    return run_to(launcher, arguments, (root_ / "stdout").string());
+  }
+
+  /// Runs `<launcher> acda <arguments>` with its standard output sent to `stdout_path` (e.g. /dev/full);
+  /// `out` of the result is then empty.
+  AcdaResult run_to(const std::string& launcher, const std::string& arguments,
+                    const std::string& stdout_path) const {
+    std::filesystem::remove(root_ / "stdout");
+    const int status = std::system(shell_line(launcher, arguments, stdout_path).c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(root_ / "stdout"),
             read_text(root_ / "stderr")};
   }
 
+  /// Starts `acda <arguments>` in the background (its own process, not a shell's child) and returns its
+  /// process id, for a test that signals it; wait for it with finish().
+  pid_t start(const std::string& arguments) const {
+    const std::string line = "exec '" + std::string(ACDA_EXECUTABLE) + "' " + arguments + " > '" +
+                             (root_ / "stdout").string() + "' 2> '" + (root_ / "stderr").string() + "'";
+    const pid_t child = ::fork();
+    if (child == 0) {
+      if (::chdir(work().c_str()) == 0)
+        ::execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    return child;
+  }
+
+  /// Waits for a process of start() to end: its raw wait status (WIFSIGNALED, WTERMSIG, ...).
+  static int finish(pid_t child) {
+    int status = 0;
+    while (::waitpid(child, &status, 0) < 0)
+      if (errno != EINTR)
+        return -1;
+    return status;
+  }
+
+  std::string captured_stderr() const { return read_text(root_ / "stderr"); }
+
  private:
+  std::string shell_line(const std::string& launcher, const std::string& arguments,
+                         const std::string& stdout_path) const {
+    return "cd '" + work().string() + "' && " + launcher + " '" + ACDA_EXECUTABLE + "' " + arguments +
+           " > '" + stdout_path + "' 2> '" + (root_ / "stderr").string() + "'";
+  }
   std::filesystem::path root_;
 };
 

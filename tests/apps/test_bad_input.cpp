@@ -204,7 +204,8 @@ TEST(BadInput, FailedRunLeavesEarlierOutputUntouched) {
   EXPECT_EQ(sandbox.run("simulate --config bad.toml --seed 9 --out out").exit_status, 2);
   EXPECT_EQ(read_text(sandbox.work() / "out/trajectory.csv"), trajectory);
   EXPECT_EQ(read_text(sandbox.work() / "out/summary.json"), summary);
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(sandbox.work() / "out"), {}), 2);
+  // The two files and the mark that says which command wrote the directory (output_directory.hpp).
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(sandbox.work() / "out"), {}), 3);
 }
 
 TEST(BadInput, UnwritableOutputDirectoryIsNamed) {
