@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -7,6 +8,7 @@
 #include "acda/require.hpp"
 #include "acda/uq/distributions.hpp"
 #include "fill_with_draws.hpp"
+#include "representable_scale.hpp"
 
 namespace acda::uq {
 
@@ -17,6 +19,14 @@ Beta::Beta(double a, double b, double lower, double upper) : a_(a), b_(b), lower
   require_finite("beta.upper", upper);
   if (!(lower < upper))
     throw InvalidArgument("beta.upper", to_text(upper), "must be > lower = " + to_text(lower));
+  // Shapes whose Jacobi recurrence (a - 1, b - 1 > -1) and Gauss rule double precision still resolves.
+  for (const auto& [field, shape] : {std::pair{"beta.a", a}, std::pair{"beta.b", b}})
+    if (!(shape >= 1e-6 && shape <= 1e12))
+      throw InvalidArgument(field, to_text(shape), "must be in [1e-6, 1e12]");
+  detail::require_representable_location("beta.lower", lower);
+  detail::require_representable_location("beta.upper", upper);
+  detail::require_representable_scale("beta.[lower, upper]", detail::interval_text(lower, upper), "the width",
+                                      upper - lower, std::max(std::abs(lower), std::abs(upper)));
   log_normaliser_ = std::lgamma(a) + std::lgamma(b) - std::lgamma(a + b) + std::log(upper - lower);
 }
 

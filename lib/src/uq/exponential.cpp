@@ -3,11 +3,13 @@
 #include "acda/require.hpp"
 #include "acda/uq/distributions.hpp"
 #include "fill_with_draws.hpp"
+#include "representable_scale.hpp"
 
 namespace acda::uq {
 
 Exponential::Exponential(double rate) : rate_(rate) {
   require_positive("exponential.rate", rate);
+  detail::require_representable_scale("exponential.rate", to_text(rate), "1 / rate", 1.0 / rate, 0.0);
 }
 
 std::string Exponential::describe() const {

@@ -74,7 +74,12 @@ GaussRule golub_welsch(const RecurrenceCoefficients& recurrence) {
 
 GaussRule gauss_rule(const Distribution& distribution, int points) {
   require_point_count("points", points);
-  return golub_welsch(distribution.recurrence(points));
+  try {
+    return golub_welsch(distribution.recurrence(points));
+  } catch (const InvalidArgument& error) {  // a recurrence double precision cannot hold
+    throw NumericalFailure(distribution.describe() + ": its " + std::to_string(points) +
+                           "-point Gauss rule is out of double precision's reach (" + error.what() + ")");
+  }
 }
 
 }  // namespace acda::uq

@@ -1,8 +1,11 @@
+#include <cmath>
+
 #include <boost/random/normal_distribution.hpp>
 
 #include "acda/require.hpp"
 #include "acda/uq/distributions.hpp"
 #include "fill_with_draws.hpp"
+#include "representable_scale.hpp"
 #include "standard_normal.hpp"
 
 namespace acda::uq {
@@ -10,6 +13,8 @@ namespace acda::uq {
 Normal::Normal(double mean, double std) : mean_(mean), std_(std) {
   require_finite("normal.mean", mean);
   require_positive("normal.sigma", std);
+  detail::require_representable_location("normal.mean", mean);
+  detail::require_representable_scale("normal.sigma", to_text(std), "sigma", std, std::abs(mean));
 }
 
 std::string Normal::describe() const {

@@ -26,14 +26,10 @@ std::vector<double> parse_numbers(const std::string& field, const std::string& w
   }
   return numbers;
 }
-}  // namespace
 
-std::shared_ptr<const Distribution> parse_distribution(const std::string& field, const std::string& text) {
-  const auto colon = text.find(':');
-  if (colon == std::string::npos)
-    throw InvalidArgument(field, text, kAllowed);
-  const std::string family = text.substr(0, colon);
-  const std::vector<double> p = parse_numbers(field, text, text.substr(colon + 1));
+// The distribution `family` with parameters `p`; null for an unknown family or a wrong count.
+std::shared_ptr<const Distribution> make_distribution(const std::string& family,
+                                                      const std::vector<double>& p) {
   if (family == "uniform" && p.size() == 2)
     return std::make_shared<Uniform>(p[0], p[1]);
   if (family == "normal" && p.size() == 2)
@@ -46,6 +42,22 @@ std::shared_ptr<const Distribution> parse_distribution(const std::string& field,
     return std::make_shared<Beta>(p[0], p[1], p[2], p[3]);
   if (family == "truncated_normal" && p.size() == 4)
     return std::make_shared<TruncatedNormal>(p[0], p[1], p[2], p[3]);
+  return nullptr;
+}
+}  // namespace
+
+std::shared_ptr<const Distribution> parse_distribution(const std::string& field, const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos)
+    throw InvalidArgument(field, text, kAllowed);
+  const std::string family = text.substr(0, colon);
+  const std::vector<double> p = parse_numbers(field, text, text.substr(colon + 1));
+  try {
+    if (auto distribution = make_distribution(family, p))
+      return distribution;
+  } catch (const InvalidArgument& error) {
+    throw InvalidArgument(field, text, error.what());  // what the user typed first, then which parameter
+  }
   throw InvalidArgument(field, text, kAllowed);
 }
 

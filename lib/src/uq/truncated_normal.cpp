@@ -4,6 +4,7 @@
 #include "acda/error.hpp"
 #include "acda/require.hpp"
 #include "acda/uq/distributions.hpp"
+#include "representable_scale.hpp"
 #include "standard_normal.hpp"
 
 namespace acda::uq {
@@ -24,6 +25,8 @@ TruncatedNormal::TruncatedNormal(double mean, double std, double lower, double u
     : mean_(mean), std_(std), lower_(lower), upper_(upper), stieltjes_(stieltjes) {
   require_finite("truncated_normal.mean", mean);
   require_positive("truncated_normal.sigma", std);
+  detail::require_representable_location("truncated_normal.mean", mean);
+  detail::require_representable_scale("truncated_normal.sigma", to_text(std), "sigma", std, std::abs(mean));
   if (std::isnan(lower))
     throw InvalidArgument("truncated_normal.lower", to_text(lower), "must be a number");
   if (std::isnan(upper))

@@ -1,7 +1,11 @@
+#include <algorithm>
+#include <cmath>
+
 #include "acda/error.hpp"
 #include "acda/require.hpp"
 #include "acda/uq/distributions.hpp"
 #include "fill_with_draws.hpp"
+#include "representable_scale.hpp"
 
 namespace acda::uq {
 
@@ -10,6 +14,10 @@ Uniform::Uniform(double lower, double upper) : lower_(lower), upper_(upper) {
   require_finite("uniform.upper", upper);
   if (!(lower < upper))
     throw InvalidArgument("uniform.upper", to_text(upper), "must be > lower = " + to_text(lower));
+  detail::require_representable_location("uniform.lower", lower);
+  detail::require_representable_location("uniform.upper", upper);
+  detail::require_representable_scale("uniform.[lower, upper]", detail::interval_text(lower, upper),
+                                      "the width", upper - lower, std::max(std::abs(lower), std::abs(upper)));
 }
 
 std::string Uniform::describe() const {

@@ -32,7 +32,9 @@ class NumericalFailure : public std::runtime_error {
 /// eigen-solver does not converge or returns non-finite values.
 GaussRule golub_welsch(const RecurrenceCoefficients& recurrence);
 
-/// The `points`-point Gauss rule of a distribution (its recurrence, then Golub-Welsch).
+/// The `points`-point Gauss rule of a distribution (its recurrence, then Golub-Welsch). Throws
+/// acda::InvalidArgument for a bad `points`, NumericalFailure naming the distribution (describe()) when its
+/// recurrence or rule is not finite in double precision.
 GaussRule gauss_rule(const Distribution& distribution, int points);
 
 }  // namespace acda::uq
