@@ -21,6 +21,16 @@ InvalidArgument unknown_key(const std::string& key, const toml::node& node) {
                          allowed + (similar.empty() ? "" : "?") + " (`acda config` lists every key)");
 }
 
+InvalidArgument unknown_table(const std::string& table) {
+  std::string allowed = "unknown table";
+  const std::vector<std::string> similar = similar_config_tables(table);
+  for (std::size_t i = 0; i < similar.size(); ++i)
+    allowed += (i == 0 ? "; did you mean [" : " or [") + similar[i] + "]";
+  return InvalidArgument(
+      table, "a table",
+      allowed + (similar.empty() ? "" : "?") + " (`acda config` lists every table and key)");
+}
+
 // Reads every key of `table` (whose own dotted name is `prefix`) into `config`.
 void read_table(const toml::table& table, const std::string& prefix, Config& config) {
   for (const auto& [name, node] : table) {
@@ -32,6 +42,8 @@ void read_table(const toml::table& table, const std::string& prefix, Config& con
       if (keys == nullptr)
         throw InvalidArgument(key, toml_text(node), "must be a table of the keys " + key + ".*");
       read_table(*keys, key + ".", config);
+    } else if (node.is_table()) {
+      throw unknown_table(key);
     } else {
       throw unknown_key(key, node);
     }

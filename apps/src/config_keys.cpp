@@ -206,6 +206,19 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
+// Which of `names` are the closest spellings of `name`, if at most a third of its letters are wrong.
+std::vector<bool> closest_spellings(std::string_view name, const std::vector<std::string>& names) {
+  std::vector<std::size_t> distances;
+  for (const std::string& candidate : names)
+    distances.push_back(edit_distance(name, candidate));
+  const std::size_t closest = *std::min_element(distances.begin(), distances.end());
+  const bool typo = closest <= std::max<std::size_t>(1, name.size() / 3);
+  std::vector<bool> chosen;
+  for (const std::size_t distance : distances)
+    chosen.push_back(typo && distance == closest);
+  return chosen;
+}
+
 std::string_view leaf_of(std::string_view name) {
   const std::size_t dot = name.rfind('.');
   return dot == std::string_view::npos ? name : name.substr(dot + 1);
@@ -241,19 +254,29 @@ bool is_config_table(std::string_view name) {
 }
 
 std::vector<std::string> similar_config_keys(std::string_view name) {
-  // A typo: the closest spellings, if at most a third of the letters are wrong. A misplaced key: the same
-  // leaf in another table.
-  std::vector<std::size_t> distances;
+  // A typo: the closest spellings. A misplaced key: the same leaf in another table.
+  std::vector<std::string> names;
   for (const ConfigKey& key : config_keys())
-    distances.push_back(edit_distance(name, key.name));
-  const std::size_t closest = *std::min_element(distances.begin(), distances.end());
-  const bool typo = closest <= std::max<std::size_t>(1, name.size() / 3);
+    names.push_back(key.name);
+  const std::vector<bool> typo = closest_spellings(name, names);
   std::vector<std::string> similar;
-  for (std::size_t i = 0; i < distances.size(); ++i) {
-    const ConfigKey& key = config_keys()[i];
-    if ((typo && distances[i] == closest) || leaf_of(name) == key.leaf())
-      similar.push_back(key.name);
-  }
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (typo[i] || leaf_of(name) == config_keys()[i].leaf())
+      similar.push_back(names[i]);
+  return similar;
+}
+
+std::vector<std::string> similar_config_tables(std::string_view name) {
+  std::vector<std::string> tables;
+  for (const ConfigKey& key : config_keys())
+    for (std::size_t dot = key.name.find('.'); dot != std::string::npos; dot = key.name.find('.', dot + 1))
+      if (std::find(tables.begin(), tables.end(), key.name.substr(0, dot)) == tables.end())
+        tables.push_back(key.name.substr(0, dot));
+  const std::vector<bool> typo = closest_spellings(name, tables);
+  std::vector<std::string> similar;
+  for (std::size_t i = 0; i < tables.size(); ++i)
+    if (typo[i])
+      similar.push_back(tables[i]);
   return similar;
 }
 

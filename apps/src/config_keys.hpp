@@ -49,4 +49,7 @@ bool is_config_table(std::string_view name);
 /// table); empty if none is close.
 std::vector<std::string> similar_config_keys(std::string_view name);
 
+/// The tables a user may have meant by the unknown table `name` (a close spelling); empty if none is close.
+std::vector<std::string> similar_config_tables(std::string_view name);
+
 }  // namespace acda::app

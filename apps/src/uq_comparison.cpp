@@ -11,7 +11,9 @@
 #include <toml++/toml.h>
 
 #include "acda/error.hpp"
+#include "config_error.hpp"
 #include "config_file.hpp"
+#include "config_value.hpp"
 #include "output_number.hpp"
 
 namespace acda::app {
@@ -84,23 +86,34 @@ studies::BackendComparisonSpec load_compare_settings(const std::string& file) {
       {"replicates", integer(s.replicates)},
       {"extra_backends", backend_list(s.extra_backends)},
   };
-  for (const auto& [key, node] : table) {
-    bool known = false;
-    for (const auto& [name, read] : keys) {
-      if (name != key.str())
-        continue;
-      known = true;
-      if (!read(node))
-        throw InvalidArgument(std::string(key.str()), "wrong type or out of range",
-                              "must be a string (distributions), an integer in the key's range or, for "
-                              "extra_backends, an array of \"name\" or \"name:size\" strings");
+  const auto line_of = [&](const std::string& key) -> std::optional<int> {
+    const toml::node* node = table.get(key);
+    if (node == nullptr || node->source().begin.line == 0)
+      return std::nullopt;
+    return static_cast<int>(node->source().begin.line);
+  };
+  try {
+    for (const auto& [key, node] : table) {
+      bool known = false;
+      for (const auto& [name, read] : keys) {
+        if (name != key.str())
+          continue;
+        known = true;
+        if (!read(node))
+          throw InvalidArgument(std::string(key.str()), toml_text(node),
+                                "must be a string (distributions), an integer in the key's range or, for "
+                                "extra_backends, an array of \"name\" or \"name:size\" strings");
+      }
+      if (!known)
+        throw InvalidArgument(std::string(key.str()), toml_text(node),
+                              "unknown key; allowed: speed, curvature, steps, mpcm_max_points, "
+                              "monte_carlo_max_exponent, sobol_max_exponent, smolyak_max_level, seed, "
+                              "replicates, extra_backends");
     }
-    if (!known)
-      throw InvalidArgument(std::string(key.str()), "unknown key",
-                            "allowed: speed, curvature, steps, mpcm_max_points, monte_carlo_max_exponent, "
-                            "sobol_max_exponent, smolyak_max_level, seed, replicates, extra_backends");
+    s.validate();
+  } catch (const InvalidArgument& error) {
+    throw ConfigFileError(file, line_of(error.field()), error);
   }
-  s.validate();
   return s;
 }
 

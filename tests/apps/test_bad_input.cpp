@@ -58,6 +58,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"ZeroRssiNoise", "rssi_noise_std_db = 0.0\n", "1: rssi_noise_std_db = 0: must be > 0"},
         BadConfig{"NegativeGpsNoise", "\n\nuav2.gps.noise_std_m = -1\n",
                   "3: uav2.gps.noise_std_m = -1: must be > 0"},
+        BadConfig{"MisspeltTable", "[uav1.mobilty]\nspeed_min_mps = 3\n",
+                  "1: uav1.mobilty = a table: unknown table; did you mean [uav1.mobility]?"},
         BadConfig{"MalformedToml", "[uav1.mobility\nspeed_min_mps = 3\n", "1: TOML syntax error"},
         // Counts: a step count past the int range (it wrapped to 45 steps), an integer key past it, a sample
         // count past its backend's range, named by the key the user wrote.
@@ -223,6 +225,36 @@ TEST(BadInput, UqCompareSettingOutsideTheIntegerRangeIsRefused) {
   const AcdaResult result = sandbox.run("uq compare --config big.toml --out out");
   EXPECT_EQ(result.exit_status, 2);
   EXPECT_THAT(result.err, HasSubstr("steps"));
+  EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
+}
+
+// Messages in the words the user typed: the distribution text first, then which of its parameters.
+TEST(BadInput, UqRuleOnParametersOutOfDoublePrecisionNamesTheTextTyped) {
+  AcdaSandbox sandbox;
+  const AcdaResult shape = sandbox.run("uq rule --dist beta:1e300,1");
+  EXPECT_EQ(shape.exit_status, 2);
+  EXPECT_EQ(shape.out, "");
+  EXPECT_EQ(
+      shape.err,
+      "acda: error: --dist = beta:1e300,1: beta.a = 1.0000000000000001e+300: must be in [1e-6, 1e12]\n");
+  const AcdaResult width = sandbox.run("uq rule --dist uniform:-1e308,1e308");
+  EXPECT_EQ(width.exit_status, 2);
+  EXPECT_THAT(width.err,
+              HasSubstr("acda: error: --dist = uniform:-1e308,1e308: uniform.lower = -1e+308: must be "
+                        "in [-1e100, 1e100]"));
+}
+
+TEST(BadInput, UqCompareSettingsErrorsNameTheFileAndLine) {
+  AcdaSandbox sandbox;
+  write_text(sandbox.work() / "settings.toml", "steps = 3\nsped = \"uniform:1,2\"\n");
+  const AcdaResult unknown = sandbox.run("uq compare --config settings.toml --out out");
+  EXPECT_EQ(unknown.exit_status, 2);
+  EXPECT_THAT(unknown.err,
+              HasSubstr("acda: error: settings.toml:2: sped = 'uniform:1,2': unknown key; allowed: speed,"));
+  write_text(sandbox.work() / "settings.toml", "\nsteps = -3\n");
+  const AcdaResult range = sandbox.run("uq compare --config settings.toml --out out");
+  EXPECT_EQ(range.exit_status, 2);
+  EXPECT_THAT(range.err, HasSubstr("acda: error: settings.toml:2: steps = -3: must be in [0, 1000]"));
   EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
 }
 
