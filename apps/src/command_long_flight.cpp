@@ -7,6 +7,7 @@
 // healthy (the files are written).
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -124,12 +125,20 @@ nlohmann::json summary_json(const sim::LongFlightHealth& health, const LongFligh
 
 void run_long_flight(const LongFlightCommandOptions& options) {
   Config config = load_config_or_defaults(options.config_file);
+  if (!std::isfinite(options.hours) || !(options.hours > 0.0))
+    throw InvalidArgument("--hours", number_text(options.hours), "must be a positive number of hours");
   config.scenario.duration_s = 3600.0 * options.hours;
   if (config.scenario.duration_s < 2.0 * config.scenario.step_s)
     throw InvalidArgument(
         "--hours", number_text(options.hours),
         "must hold at least two steps of step_s = " + number_text(config.scenario.step_s) + " s");
-  config.scenario.validate();
+  try {
+    config.scenario.validate();
+  } catch (const InvalidArgument& error) {
+    if (error.field() != "duration_s")
+      throw;
+    throw InvalidArgument("--hours", number_text(options.hours), error.what());  // the duration it set
+  }
   std::vector<sim::ExperimentArm> arms;
   for (const sim::ExperimentArm& arm : studies::table2_arms(config.control))
     if (std::find(options.controllers.begin(), options.controllers.end(), arm.name) !=
@@ -182,7 +191,6 @@ void add_long_flight_command(CLI::App& app) {
       ->add_option("--hours", options->hours,
                    "Length of the flight in hours (replaces the config's duration_s; 24 h at step_s = 1 s is "
                    "86,400 steps)")
-      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command
       ->add_option("--controllers", options->controllers,

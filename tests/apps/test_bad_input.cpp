@@ -228,6 +228,22 @@ TEST(BadInput, UqCompareSettingOutsideTheIntegerRangeIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
 }
 
+// --hours replaces duration_s: a duration out of range is named by the option that set it.
+TEST(BadInput, LongFlightHoursOutOfRangeNameTheOption) {
+  AcdaSandbox sandbox;
+  const AcdaResult steps = sandbox.run("long-flight --hours 1e6 --out lf");
+  EXPECT_EQ(steps.exit_status, 2);
+  EXPECT_THAT(steps.err,
+              HasSubstr("acda: error: --hours = 1e+06: duration_s = 3600000000: is 3600000000 steps "
+                        "of step_s = 1: at most 2147483647 steps"));
+  for (const char* hours : {"inf", "nan", "-2"}) {
+    const AcdaResult bad = sandbox.run(std::string("long-flight --hours ") + hours + " --out lf");
+    EXPECT_EQ(bad.exit_status, 2) << hours;
+    EXPECT_THAT(bad.err, HasSubstr("must be a positive number of hours")) << hours;
+  }
+  EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "lf"));
+}
+
 // Messages in the words the user typed: the distribution text first, then which of its parameters.
 TEST(BadInput, UqRuleOnParametersOutOfDoublePrecisionNamesTheTextTyped) {
   AcdaSandbox sandbox;
