@@ -3,8 +3,15 @@
 #include <algorithm>
 #include <numeric>
 
+#include "acda/parameter_ranges.hpp"
+
 namespace acda::app {
 namespace {
+
+// A key's doc with the range its validate() checks: "...; in [-50, 60]".
+std::string ranged(const std::string& doc, const ValueRange& range) {
+  return doc + "; in " + range.text();
+}
 
 // The keys of one UAV (index 0 or 1), prefixed "uav1." or "uav2.".
 void add_uav_keys(std::vector<ConfigKey>& keys, int uav) {
@@ -14,30 +21,42 @@ void add_uav_keys(std::vector<ConfigKey>& keys, int uav) {
     keys.push_back(
         {prefix + name, doc, [uav, field](Config& config) { return field(config.scenario.uavs[uav]); }});
   };
-  add("initial_state", "[x_m, y_m, heading_rad]: the UAV's position and heading at t = 0",
+  add("initial_state",
+      "[x_m, y_m, heading_rad]: the UAV's position and heading at t = 0; x_m and y_m in " +
+          ranges::kPositionM.text() + ", heading_rad in " + ranges::kHeadingRad.text(),
       [](sim::UavConfig& u) { return &u.initial_state; });
-  add("antenna_initial_heading_rad", "rad: where the antenna points at t = 0 (world frame)",
+  add("antenna_initial_heading_rad",
+      ranged("rad: where the antenna points at t = 0 (world frame)", ranges::kHeadingRad),
       [](sim::UavConfig& u) { return &u.antenna_initial_heading_rad; });
-  add("antenna_max_rate_radps", "rad/s: the antenna motor's rate limit |omega'| (eq. 8)",
+  add("antenna_max_rate_radps",
+      ranged("rad/s: the antenna motor's rate limit |omega'| (eq. 8)", ranges::kAntennaRateRadps),
       [](sim::UavConfig& u) { return &u.antenna_max_rate_radps; });
 
-  add("mobility.speed_min_mps", "m/s: lower bound of the uniform speed pdf (eq. 2)",
+  add("mobility.speed_min_mps",
+      ranged("m/s: lower bound of the uniform speed pdf (eq. 2)", ranges::kSpeedMps),
       [](sim::UavConfig& u) { return &u.mobility.speed_min_mps; });
-  add("mobility.speed_max_mps", "m/s: upper bound of the uniform speed pdf (eq. 2)",
+  add("mobility.speed_max_mps",
+      ranged("m/s: upper bound of the uniform speed pdf (eq. 2)", ranges::kSpeedMps),
       [](sim::UavConfig& u) { return &u.mobility.speed_max_mps; });
   add("mobility.curvature_mean_per_m",
-      "1/m: mean of the Gaussian curvature pdf (eq. 3; 0 = straight on average)",
+      ranged("1/m: mean of the Gaussian curvature pdf (eq. 3; 0 = straight on average)",
+             ranges::kCurvatureMeanPerM),
       [](sim::UavConfig& u) { return &u.mobility.curvature_mean_per_m; });
-  add("mobility.curvature_std_per_m", "1/m: standard deviation of the Gaussian curvature pdf (eq. 3)",
+  add("mobility.curvature_std_per_m",
+      ranged("1/m: standard deviation of the Gaussian curvature pdf (eq. 3; > 0 for the remote estimators)",
+             ranges::kCurvatureStdPerM),
       [](sim::UavConfig& u) { return &u.mobility.curvature_std_per_m; });
   add("mobility.speed_pdf",
       "any other pdf of a new maneuver's speed (m/s): uniform:LO,HI, beta:A,B,LO,HI, "
       "truncated_normal:MU,SIGMA,LO,HI, "
-      "...; \"\": U[speed_min_mps, speed_max_mps]",
+      "...; \"\": U[speed_min_mps, speed_max_mps]; its mean in " +
+          ranges::kSpeedMps.text() + ", its standard deviation at most " + to_text(ranges::kSpeedMps.hi),
       [](sim::UavConfig& u) { return &u.mobility.speed_pdf; });
   add("mobility.curvature_pdf",
       "any other pdf of a new maneuver's curvature (1/m), as speed_pdf; \"\": N(curvature_mean_per_m, "
-      "curvature_std_per_m^2)",
+      "curvature_std_per_m^2); its mean in " +
+          ranges::kCurvatureMeanPerM.text() + ", its standard deviation at most " +
+          to_text(ranges::kCurvatureStdPerM.hi),
       [](sim::UavConfig& u) { return &u.mobility.curvature_pdf; });
   add("mobility.process",
       "how the UAV's maneuvers unfold in the simulated flight (acda list processes): \"smooth-turn\" (the "
@@ -45,24 +64,32 @@ void add_uav_keys(std::vector<ConfigKey>& keys, int uav) {
       "assume random switching whatever flies",
       [](sim::UavConfig& u) { return &u.maneuver_process; });
   add("mobility.switch_rate_per_s",
-      "1/s: maneuver switching rate lambda (eq. 1); mean maneuver duration 1/lambda",
+      ranged(
+          "1/s: maneuver switching rate lambda (eq. 1); mean maneuver duration 1/lambda; lambda step_s <= 1",
+          ranges::kSwitchRatePerS),
       [](sim::UavConfig& u) { return &u.mobility.switch_rate_per_s; });
 
-  add("antenna.element_count", "n, the number of elements of the end-fire array (eq. 11)",
+  add("antenna.element_count",
+      ranged("n, the number of elements of the end-fire array (eq. 11)", ranges::kElementCount),
       [](sim::UavConfig& u) { return &u.antenna.pattern.element_count; });
-  add("antenna.element_spacing_wavelengths", "d_a / lambda: spacing of the array's elements (eq. 11)",
+  add("antenna.element_spacing_wavelengths",
+      ranged("d_a / lambda: spacing of the array's elements (eq. 11)", ranges::kElementSpacingWavelengths),
       [](sim::UavConfig& u) { return &u.antenna.pattern.element_spacing_wavelengths; });
-  add("antenna.gain_max_dbi", "dBi: G_max, the gain on the beam axis (eq. 11)",
+  add("antenna.gain_max_dbi", ranged("dBi: G_max, the gain on the beam axis (eq. 11)", ranges::kGainDbi),
       [](sim::UavConfig& u) { return &u.antenna.pattern.gain_max_dbi; });
-  add("antenna.gain_min_dbi", "dBi: G_min of eq. (11); sets the beamwidth",
+  add("antenna.gain_min_dbi",
+      ranged("dBi: G_min of eq. (11); sets the beamwidth; < gain_max_dbi", ranges::kGainDbi),
       [](sim::UavConfig& u) { return &u.antenna.pattern.gain_min_dbi; });
   add("antenna.environment_shift_rad",
-      "rad: theta_env, the shift of the best direction from the line of sight",
+      ranged("rad: theta_env, the shift of the best direction from the line of sight",
+             ranges::kEnvironmentShiftRad),
       [](sim::UavConfig& u) { return &u.antenna.environment_shift_rad; });
 
-  add("gps.noise_std_m", "m: GPS noise standard deviation per axis (eq. 9)",
+  add("gps.noise_std_m", ranged("m: GPS noise standard deviation per axis (eq. 9)", ranges::kGpsNoiseStdM),
       [](sim::UavConfig& u) { return &u.gps.noise_std_m; });
-  add("gps.denied_windows", "[[begin_s, end_s], ...]: half-open time intervals without GPS",
+  add("gps.denied_windows",
+      "[[begin_s, end_s], ...]: half-open time intervals without GPS; begin_s < end_s, both in " +
+          ranges::kTimeS.text(),
       [](sim::UavConfig& u) { return &u.gps.denied_windows; });
 }
 
@@ -86,26 +113,28 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       [](studies::ControlSettings& c) { return &c.backend; });
   add("backend_points", "mpcm: points per input (3: the paper's 3x3); monte-carlo: samples",
       [](studies::ControlSettings& c) { return &c.backend_points; });
-  add("look_ahead_steps", "N, the look-ahead window of eq. (25)",
+  add("look_ahead_steps", ranged("N, the look-ahead window of eq. (25)", ranges::kLookAheadSteps),
       [](studies::ControlSettings& c) { return &c.look_ahead_steps; });
-  add("discount", "alpha in (0, 1], the discount of eq. (25)",
+  add("discount", ranged("alpha, the discount of eq. (25)", ranges::kDiscount),
       [](studies::ControlSettings& c) { return &c.discount; });
   add("window_policy",
       "the own antenna over the look-ahead window after its first step: held (eq. 25, the rate held) or "
       "track (a rollout: then towards the predicted optimum at the motor limit)",
       [](studies::ControlSettings& c) { return ChoiceField(&c.window_policy); });
   add("learning_duration_s",
-      "s: the learning phase with GPS (Section III-A); then fused or GPS-denied (III-B)",
+      ranged("s: the learning phase with GPS (Section III-A); then fused or GPS-denied (III-B)",
+             ranges::kTimeS),
       [](studies::ControlSettings& c) { return &c.learning_duration_s; });
-  add("probe_amplitude_rad", "rad: probing sweep of the learning phase, in [0, pi/2) (0: off)",
+  add("probe_amplitude_rad",
+      ranged("rad: probing sweep of the learning phase (0: off)", ranges::kAntennaOffsetRad),
       [](studies::ControlSettings& c) { return &c.probe_amplitude_rad; });
-  add("probe_period_s", "s: period of the probing sweep",
+  add("probe_period_s", ranged("s: period of the probing sweep", ranges::kDurationS),
       [](studies::ControlSettings& c) { return &c.probe_period_s; });
   add("opening_lobe_steps",
       ">= 0: the first this many commands of the learning phase lobe either side of the derived optimum, "
       "uav1 + - + -, uav2 + + - - (beyond the paper: they tell the fitter theta_env's sign; 0: off)",
       [](studies::ControlSettings& c) { return &c.opening_lobe_steps; });
-  add("opening_lobe_amplitude_rad", "rad in [0, pi/2): the opening lobes' offset",
+  add("opening_lobe_amplitude_rad", ranged("rad: the opening lobes' offset", ranges::kAntennaOffsetRad),
       [](studies::ControlSettings& c) { return &c.opening_lobe_amplitude_rad; });
   add("control_phase_fit",
       "after the learning phase: frozen (the paper) or with-gps (refit on every step with GPS: "
@@ -116,22 +145,26 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
       "G_min, theta_env and fits nothing)",
       [](studies::ControlSettings& c) { return ChoiceField(&c.environment_parameters); });
   add("gain_min_prior_sd_db",
-      "dB, >= 0: ceres fitters (newton has none), sd of a prior on G_min at -10 dBi (the datasheet's 45 deg "
-      "-3 dB beamwidth; 0: none)",
+      ranged("dB: ceres fitters (newton has none), sd of a prior on G_min at -10 dBi (the datasheet's 45 deg "
+             "-3 dB beamwidth; 0: none)",
+             ranges::kPriorSdDb),
       [](studies::ControlSettings& c) { return &c.gain_min_prior_sd_db; });
   add("lobe_amplitude_rad",
-      "rad in [0, pi/2): sequential lobing of the antenna on control steps without GPS, uav1 + - + -, uav2 "
-      "+ + - - (0: off, the paper's policy)",
+      ranged("rad: sequential lobing of the antenna on control steps without GPS, uav1 + - + -, uav2 "
+             "+ + - - (0: off, the paper's policy)",
+             ranges::kAntennaOffsetRad),
       [](studies::ControlSettings& c) { return &c.lobe_amplitude_rad; });
   add("lobe_bearing_sigmas",
-      ">= 0: the lobes shrink to this many standard deviations of the estimate's bearing (0: always "
-      "lobe_amplitude_rad)",
+      ranged("the lobes shrink to this many standard deviations of the estimate's bearing (0: always "
+             "lobe_amplitude_rad)",
+             ranges::kSigmas),
       [](studies::ControlSettings& c) { return &c.lobe_bearing_sigmas; });
   add("search_spread_sigmas",
-      ">= 0: the search for a lost remote without GPS starts when the estimate moves further in a step than "
-      "the remote can fly by more than this many of its position spreads (and search_floor_m); 0: off",
+      ranged("the search for a lost remote without GPS starts when the estimate moves further in a step than "
+             "the remote can fly by more than this many of its position spreads (and search_floor_m); 0: off",
+             ranges::kSigmas),
       [](studies::ControlSettings& c) { return &c.search_spread_sigmas; });
-  add("search_floor_m", "m, > 0: the least such excess",
+  add("search_floor_m", ranged("m: the least such excess", ranges::kSearchFloorM),
       [](studies::ControlSettings& c) { return &c.search_floor_m; });
   add("particle_filter_particles",
       ">= 0: a particle filter of this many particles tracks the remote beside the MPCM-UKF and drives the "
@@ -161,27 +194,39 @@ void add_estimation_keys(std::vector<ConfigKey>& keys) {
   };
   add("particle_count", "particles of the particle-filter reference (the accuracy ceiling), >= 1",
       [](sim::EstimationStudyOptions& e) { return &e.particle_count; });
-  add("particle_resample_threshold", "resample when the effective sample size < this fraction, in [0, 1]",
+  add("particle_resample_threshold",
+      ranged("resample when the effective sample size < this fraction", ranges::kFraction),
       [](sim::EstimationStudyOptions& e) { return &e.particle_resample_threshold; });
   add("monte_carlo_points", "points of the MPCM-UKF's Monte Carlo backend (Step 4), >= 1",
       [](sim::EstimationStudyOptions& e) { return &e.monte_carlo_points; });
-  add("initial_position_std_m", "m: std of the remote estimators' initial position error (drawn, per axis)",
+  add("initial_position_std_m",
+      ranged("m: std of the remote estimators' initial position error (drawn, per axis)",
+             ranges::kInitialPositionStdM),
       [](sim::EstimationStudyOptions& e) { return &e.initial_position_std_m; });
-  add("initial_heading_std_rad", "rad: std of the remote estimators' initial heading error (drawn)",
+  add("initial_heading_std_rad",
+      ranged("rad: std of the remote estimators' initial heading error (drawn)",
+             ranges::kInitialHeadingStdRad),
       [](sim::EstimationStudyOptions& e) { return &e.initial_heading_std_rad; });
 }
 
 std::vector<ConfigKey> make_config_keys() {
   std::vector<ConfigKey> keys = {
-      {"duration_s", "s: T, the length of one realisation", [](Config& c) { return &c.scenario.duration_s; }},
-      {"step_s", "s: delta, the sampling period", [](Config& c) { return &c.scenario.step_s; }},
-      {"rssi_noise_std_db", "dB: standard deviation of the RSSI measurement noise at each receiver",
+      {"duration_s", ranged("s: T, the length of one realisation", ranges::kDurationS),
+       [](Config& c) { return &c.scenario.duration_s; }},
+      {"step_s", ranged("s: delta, the sampling period; <= duration_s", ranges::kStepS),
+       [](Config& c) { return &c.scenario.step_s; }},
+      {"rssi_noise_std_db",
+       ranged("dB: standard deviation of the RSSI measurement noise at each receiver",
+              ranges::kRssiNoiseStdDb),
        [](Config& c) { return &c.scenario.rssi_noise_std_db; }},
-      {"link.tx_power_dbm", "dBm: P_t, the transmit power (eq. 10)",
+      {"link.tx_power_dbm", ranged("dBm: P_t, the transmit power (eq. 10)", ranges::kTxPowerDbm),
        [](Config& c) { return &c.scenario.link.tx_power_dbm; }},
-      {"link.carrier_frequency_hz", "Hz: carrier frequency; sets the wavelength of eqs. (10)-(11)",
+      {"link.carrier_frequency_hz",
+       ranged("Hz: carrier frequency; sets the wavelength of eqs. (10)-(11)", ranges::kCarrierFrequencyHz),
        [](Config& c) { return &c.scenario.link.carrier_frequency_hz; }},
-      {"link.min_distance_m", "m: distances below this are clamped in the Friis term (far field only)",
+      {"link.min_distance_m",
+       ranged("m: distances below this are clamped in the Friis term (far field only)",
+              ranges::kMinDistanceM),
        [](Config& c) { return &c.scenario.link.min_distance_m; }},
   };
   for (int uav = 0; uav < sim::kUavCount; ++uav)

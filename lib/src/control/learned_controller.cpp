@@ -13,6 +13,7 @@
 #include "acda/memory.hpp"
 #include "acda/model/angles.hpp"
 #include "acda/model/link.hpp"
+#include "acda/parameter_ranges.hpp"
 #include "acda/require.hpp"
 
 namespace acda::control {
@@ -26,11 +27,9 @@ std::optional<Eigen::Vector2d> usable(const std::optional<Eigen::Vector2d>& fix,
 }  // namespace
 
 void LearnedControllerOptions::validate(const std::string& prefix) const {
-  require_non_negative(prefix + "learning_duration_s", learning_duration_s);
-  if (!(probe_amplitude_rad >= 0.0 && probe_amplitude_rad < 0.5 * model::kPi))
-    throw InvalidArgument(prefix + "probe_amplitude_rad", to_text(probe_amplitude_rad),
-                          "must be in [0, pi/2)");
-  require_positive(prefix + "probe_period_s", probe_period_s);
+  require_in(prefix + "learning_duration_s", learning_duration_s, ranges::kTimeS);
+  require_in(prefix + "probe_amplitude_rad", probe_amplitude_rad, ranges::kAntennaOffsetRad);
+  require_in(prefix + "probe_period_s", probe_period_s, ranges::kDurationS);
   if (opening_lobe_steps < 0)
     throw InvalidArgument(prefix + "opening_lobe_steps", std::to_string(opening_lobe_steps), "must be >= 0");
   SequentialLobing{.amplitude_rad = opening_lobe_amplitude_rad}.validate(prefix + "opening_lobe_");

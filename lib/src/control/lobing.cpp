@@ -6,14 +6,14 @@
 
 #include "acda/error.hpp"
 #include "acda/model/angles.hpp"
+#include "acda/parameter_ranges.hpp"
 #include "acda/require.hpp"
 
 namespace acda::control {
 
 void SequentialLobing::validate(const std::string& prefix) const {
-  if (!(amplitude_rad >= 0.0 && amplitude_rad < 0.5 * model::kPi))
-    throw InvalidArgument(prefix + "amplitude_rad", to_text(amplitude_rad), "must be in [0, pi/2)");
-  require_non_negative(prefix + "bearing_sigmas", bearing_sigmas);
+  require_in(prefix + "amplitude_rad", amplitude_rad, ranges::kAntennaOffsetRad);
+  require_in(prefix + "bearing_sigmas", bearing_sigmas, ranges::kSigmas);
 }
 
 double SequentialLobing::offset_rad(long index, double bearing_std_rad) const {

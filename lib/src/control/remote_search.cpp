@@ -5,13 +5,14 @@
 
 #include "acda/error.hpp"
 #include "acda/model/angles.hpp"
+#include "acda/parameter_ranges.hpp"
 #include "acda/require.hpp"
 
 namespace acda::control {
 
 void RemoteSearchOptions::validate(const std::string& prefix) const {
-  require_non_negative(prefix + "spread_sigmas", spread_sigmas);
-  require_positive(prefix + "floor_m", floor_m);
+  require_in(prefix + "spread_sigmas", spread_sigmas, ranges::kSigmas);
+  require_in(prefix + "floor_m", floor_m, ranges::kSearchFloorM);
   if (scan_steps < 2)
     throw InvalidArgument(prefix + "scan_steps", std::to_string(scan_steps), "must be >= 2");
   if (slot != 0 && slot != 1)

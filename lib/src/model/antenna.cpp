@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "acda/model/angles.hpp"
+#include "acda/parameter_ranges.hpp"
 #include "acda/require.hpp"
 
 namespace acda::model {
@@ -24,11 +25,11 @@ double AntennaPattern::gain_dbi(double offset_rad) const {
 }
 
 void AntennaPattern::validate(const std::string& prefix) const {
-  if (element_count < 1)
-    throw InvalidArgument(prefix + "element_count", std::to_string(element_count), "must be >= 1");
-  require_positive(prefix + "element_spacing_wavelengths", element_spacing_wavelengths);
-  require_finite(prefix + "gain_max_dbi", gain_max_dbi);
-  require_finite(prefix + "gain_min_dbi", gain_min_dbi);
+  require_in(prefix + "element_count", element_count, ranges::kElementCount);
+  require_in(prefix + "element_spacing_wavelengths", element_spacing_wavelengths,
+             ranges::kElementSpacingWavelengths);
+  require_in(prefix + "gain_max_dbi", gain_max_dbi, ranges::kGainDbi);
+  require_in(prefix + "gain_min_dbi", gain_min_dbi, ranges::kGainDbi);
   if (!(gain_min_dbi < gain_max_dbi))
     throw InvalidArgument(prefix + "gain_min_dbi", to_text(gain_min_dbi),
                           "must be < gain_max_dbi (" + to_text(gain_max_dbi) + ")");

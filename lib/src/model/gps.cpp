@@ -4,6 +4,7 @@
 
 #include <boost/random/normal_distribution.hpp>
 
+#include "acda/parameter_ranges.hpp"
 #include "acda/require.hpp"
 
 namespace acda::model {
@@ -14,7 +15,7 @@ bool GpsModel::available(double time_s) const {
 }
 
 void GpsModel::validate(const std::string& prefix) const {
-  require_positive(prefix + "noise_std_m", noise_std_m);
+  require_in(prefix + "noise_std_m", noise_std_m, ranges::kGpsNoiseStdM);
   for (std::size_t i = 0; i < denied_windows.size(); ++i) {
     const std::string field = prefix + "denied_windows[" + std::to_string(i) + "]";
     const TimeWindow& window = denied_windows[i];
@@ -25,6 +26,7 @@ void GpsModel::validate(const std::string& prefix) const {
       throw InvalidArgument(field, text, "needs begin_s < end_s");
     if (window.begin_s < 0.0)
       throw InvalidArgument(field, text, "needs begin_s >= 0: the flight starts at t = 0 s");
+    require_in(field + ".end_s", window.end_s, ranges::kTimeS);
   }
 }
 

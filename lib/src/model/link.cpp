@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "acda/model/angles.hpp"
+#include "acda/parameter_ranges.hpp"
 #include "acda/require.hpp"
 
 namespace acda::model {
@@ -22,14 +23,14 @@ double LinkBudget::free_space_gain_db(double distance_m) const {
 }
 
 void LinkBudget::validate(const std::string& prefix) const {
-  require_finite(prefix + "tx_power_dbm", tx_power_dbm);
-  require_positive(prefix + "carrier_frequency_hz", carrier_frequency_hz);
-  require_positive(prefix + "min_distance_m", min_distance_m);
+  require_in(prefix + "tx_power_dbm", tx_power_dbm, ranges::kTxPowerDbm);
+  require_in(prefix + "carrier_frequency_hz", carrier_frequency_hz, ranges::kCarrierFrequencyHz);
+  require_in(prefix + "min_distance_m", min_distance_m, ranges::kMinDistanceM);
 }
 
 void AntennaInEnvironment::validate(const std::string& prefix) const {
   pattern.validate(prefix);
-  require_in_range(prefix + "environment_shift_rad", environment_shift_rad, -kPi, kPi);
+  require_in(prefix + "environment_shift_rad", environment_shift_rad, ranges::kEnvironmentShiftRad);
 }
 
 double optimal_antenna_heading(const Eigen::Vector2d& own_position, const Eigen::Vector2d& other_position,

@@ -7,6 +7,7 @@
 #include <boost/random/uniform_real_distribution.hpp>
 
 #include "acda/model/angles.hpp"
+#include "acda/parameter_ranges.hpp"
 #include "acda/require.hpp"
 #include "acda/uq/distributions.hpp"
 
@@ -24,6 +25,19 @@ double versinc(double x) {
   if (std::abs(x) < 1e-4)
     return x / 2.0 - x * x * x / 24.0;
   return (1.0 - std::cos(x)) / x;
+}
+
+// A pdf given in place of a parameter pair: its mean in `mean`, its standard deviation at most `spread_max`.
+void require_moments_in(const std::string& field, const uq::Distribution& pdf, const ValueRange& mean,
+                        double spread_max) {
+  const double mean_value = pdf.mean(), spread_value = std::sqrt(pdf.variance());
+  if (!mean.contains(mean_value))
+    throw InvalidArgument(field, pdf.describe(),
+                          "its mean " + to_text(mean_value) + " must be in " + mean.text());
+  if (!(spread_value <= spread_max))
+    throw InvalidArgument(
+        field, pdf.describe(),
+        "its standard deviation " + to_text(spread_value) + " must be at most " + to_text(spread_max));
 }
 
 }  // namespace
@@ -44,17 +58,22 @@ const char* to_string(SwitchProbabilityForm form) {
 }
 
 void MobilityModel::validate(const std::string& prefix) const {
-  require_positive(prefix + "speed_min_mps", speed_min_mps);
-  require_positive(prefix + "speed_max_mps", speed_max_mps);
+  require_in(prefix + "speed_min_mps", speed_min_mps, ranges::kSpeedMps);
+  require_in(prefix + "speed_max_mps", speed_max_mps, ranges::kSpeedMps);
   if (!(speed_min_mps <= speed_max_mps))
     throw InvalidArgument(prefix + "speed_min_mps", to_text(speed_min_mps),
                           "must be <= speed_max_mps (" + to_text(speed_max_mps) + ")");
-  require_finite(prefix + "curvature_mean_per_m", curvature_mean_per_m);
-  require_non_negative(prefix + "curvature_std_per_m", curvature_std_per_m);
-  require_non_negative(prefix + "switch_rate_per_s", switch_rate_per_s);
+  require_in(prefix + "curvature_mean_per_m", curvature_mean_per_m, ranges::kCurvatureMeanPerM);
+  require_in(prefix + "curvature_std_per_m", curvature_std_per_m, ranges::kCurvatureStdPerM);
+  require_in(prefix + "switch_rate_per_s", switch_rate_per_s, ranges::kSwitchRatePerS);
   if (speed_pdf && !(speed_pdf->support().lower >= 0.0))
     throw InvalidArgument(prefix + "speed_pdf", speed_pdf->describe(),
                           "must have its support in [0, inf): a speed is not negative");
+  if (speed_pdf)
+    require_moments_in(prefix + "speed_pdf", *speed_pdf, ranges::kSpeedMps, ranges::kSpeedMps.hi);
+  if (curvature_pdf)
+    require_moments_in(prefix + "curvature_pdf", *curvature_pdf, ranges::kCurvatureMeanPerM,
+                       ranges::kCurvatureStdPerM.hi);
 }
 
 uq::JointDistribution MobilityModel::maneuver_distribution() const {

@@ -6,6 +6,7 @@
 #include "acda/control/learned_controller.hpp"
 #include "acda/memory.hpp"
 #include "acda/model/angles.hpp"
+#include "acda/parameter_ranges.hpp"
 #include "acda/require.hpp"
 #include "acda/sim/simulator.hpp"
 
@@ -20,10 +21,11 @@ void UavConfig::validate(const std::string& prefix) const {
   if (!maneuver_process)
     throw InvalidArgument(prefix + "mobility.process", "none", "must be a registered maneuver process");
   for (int i = 0; i < 3; ++i)
-    require_finite(prefix + "initial_state[" + std::to_string(i) + "]", initial_state[i]);
+    require_in(prefix + "initial_state[" + std::to_string(i) + "]", initial_state[i],
+               i == model::kStateHeading ? ranges::kHeadingRad : ranges::kPositionM);
   antenna.validate(prefix + "antenna.");
-  require_finite(prefix + "antenna_initial_heading_rad", antenna_initial_heading_rad);
-  require_positive(prefix + "antenna_max_rate_radps", antenna_max_rate_radps);
+  require_in(prefix + "antenna_initial_heading_rad", antenna_initial_heading_rad, ranges::kHeadingRad);
+  require_in(prefix + "antenna_max_rate_radps", antenna_max_rate_radps, ranges::kAntennaRateRadps);
   gps.validate(prefix + "gps.");
 }
 
@@ -37,8 +39,8 @@ int Scenario::step_count() const {
 }
 
 void Scenario::validate() const {
-  require_positive("duration_s", duration_s);
-  require_positive("step_s", step_s);
+  require_in("duration_s", duration_s, ranges::kDurationS);
+  require_in("step_s", step_s, ranges::kStepS);
   if (step_s > duration_s)
     throw InvalidArgument("step_s", to_text(step_s), "must not exceed duration_s = " + to_text(duration_s));
   if (step_count() < 1)
@@ -49,7 +51,7 @@ void Scenario::validate() const {
       static_cast<double>(sizeof(StepRecord) + kUavCount * sizeof(control::LearnedControlStep)) / step_s,
       "a realisation's step records and traces (" + std::to_string(step_count()) + " steps)");
   link.validate("link.");
-  require_positive("rssi_noise_std_db", rssi_noise_std_db);
+  require_in("rssi_noise_std_db", rssi_noise_std_db, ranges::kRssiNoiseStdDb);
   for (int i = 0; i < kUavCount; ++i) {
     const std::string prefix = uav_key(i) + ".";
     uavs[static_cast<std::size_t>(i)].validate(prefix);
