@@ -14,15 +14,23 @@ std::shared_ptr<const uq::PointSetBackend> maneuver_backend_or_default(
   return std::make_shared<uq::MpcmBackend>(mpcm);
 }
 
+void validate_new_maneuver_pdf(const std::string& prefix, const model::MobilityModel& mobility) {
+  const std::string why =
+      ": the remote estimators' pdf of a new maneuver (Theorem 1, Step 4) needs a spread; for a "
+      "near-constant ";
+  if (!mobility.speed_pdf && !(mobility.speed_min_mps < mobility.speed_max_mps))
+    throw InvalidArgument(prefix + "speed_min_mps", to_text(mobility.speed_min_mps),
+                          "must be < speed_max_mps (" + to_text(mobility.speed_max_mps) + ")" + why +
+                              "speed give a narrow interval");
+  if (!mobility.curvature_pdf && !(mobility.curvature_std_per_m > 0.0))
+    throw InvalidArgument(prefix + "curvature_std_per_m", to_text(mobility.curvature_std_per_m),
+                          "must be > 0" + why + "curvature give a small spread (e.g. 1e-6)");
+}
+
 void validate_switching_model(const std::string& prefix, const model::MobilityModel& mobility, double step_s,
                               model::SwitchProbabilityForm form) {
   mobility.validate(prefix + "mobility.");
-  if (!mobility.speed_pdf && !(mobility.speed_min_mps < mobility.speed_max_mps))
-    throw InvalidArgument(
-        prefix + "mobility.speed_min_mps", to_text(mobility.speed_min_mps),
-        "must be < speed_max_mps (" + to_text(mobility.speed_max_mps) + ") for the new-maneuver pdf");
-  if (!mobility.curvature_pdf)
-    require_positive(prefix + "mobility.curvature_std_per_m", mobility.curvature_std_per_m);
+  validate_new_maneuver_pdf(prefix + "mobility.", mobility);
   require_positive(prefix + "step_s", step_s);
   if (mobility.switch_probability(step_s, form) > 1.0)
     throw InvalidArgument(prefix + "mobility.switch_rate_per_s", to_text(mobility.switch_rate_per_s),

@@ -4,6 +4,8 @@
 
 #include "acda/control/optimizer_registry.hpp"
 #include "acda/error.hpp"
+#include "acda/estimation/maneuver_uncertainty.hpp"
+#include "acda/parameter_ranges.hpp"
 #include "acda/require.hpp"
 #include "acda/uq/backend_registry.hpp"
 
@@ -46,13 +48,10 @@ std::shared_ptr<const uq::PointSetBackend> maneuver_backend(const ControlSetting
 }
 
 void ControlSettings::validate(const sim::Scenario& scenario) const {
-  if (look_ahead_steps < 0 || look_ahead_steps > 10000)
-    throw InvalidArgument("control.look_ahead_steps", std::to_string(look_ahead_steps),
-                          "must be in [0, 10000]");
-  if (!(discount > 0.0 && discount <= 1.0))
-    throw InvalidArgument("control.discount", to_text(discount), "must be in (0, 1]");
-  require_non_negative("control.learning_duration_s", learning_duration_s);
-  require_non_negative("control.gain_min_prior_sd_db", gain_min_prior_sd_db);
+  require_in("control.look_ahead_steps", look_ahead_steps, ranges::kLookAheadSteps);
+  require_in("control.discount", discount, ranges::kDiscount);
+  require_in("control.learning_duration_s", learning_duration_s, ranges::kTimeS);
+  require_in("control.gain_min_prior_sd_db", gain_min_prior_sd_db, ranges::kPriorSdDb);
   control::SequentialLobing{.amplitude_rad = lobe_amplitude_rad, .bearing_sigmas = lobe_bearing_sigmas}
       .validate("control.lobe_");  // names control.lobe_amplitude_rad, control.lobe_bearing_sigmas
   control::RemoteSearchOptions{.spread_sigmas = search_spread_sigmas, .floor_m = search_floor_m}.validate(
@@ -62,6 +61,11 @@ void ControlSettings::validate(const sim::Scenario& scenario) const {
   maneuver_backend(*this);
   if (ceres_window < 3)
     throw InvalidArgument("control.ceres_window", std::to_string(ceres_window), "must be >= 3");
+  // Each UAV is the other's remote: its new-maneuver pdf is checked under its own keys before the learned
+  // controllers' remote estimators check their copy of it.
+  for (int uav = 0; uav < sim::kUavCount; ++uav)
+    estimation::validate_new_maneuver_pdf(sim::uav_key(uav) + ".mobility.",
+                                          scenario.uavs[static_cast<std::size_t>(uav)].mobility);
   // The probing sweep's and the opening lobes' keys are checked here, under the same names.
   for (int uav = 0; uav < sim::kUavCount; ++uav)
     for (const auto mode : {estimation::MeasurementMode::kFused, estimation::MeasurementMode::kRssi})
