@@ -1,6 +1,9 @@
 #include "output_summary.hpp"
 
 #include <sstream>
+#include <type_traits>
+
+#include "acda/require.hpp"
 
 #include "config_file.hpp"
 
@@ -14,12 +17,21 @@ nlohmann::json parameters_json(const Config& config) {
   return nlohmann::json::parse(json.str());
 }
 
-// {"uav1": values[0], "uav2": values[1]}
+// `value` as JSON, which would write inf or NaN as null: throws NonFiniteResult naming `quantity` instead.
 template <class T>
-nlohmann::json per_uav(const std::array<T, sim::kUavCount>& values) {
+nlohmann::json finite_json(const std::string& quantity, T value) {
+  if constexpr (std::is_floating_point_v<T>)
+    require_finite_result("summary.json", quantity, value);
+  return value;
+}
+
+// {"uav1": values[0], "uav2": values[1]}, `quantity` of each
+template <class T>
+nlohmann::json per_uav(const std::string& quantity, const std::array<T, sim::kUavCount>& values) {
   nlohmann::json object = nlohmann::json::object();
   for (int uav = 0; uav < sim::kUavCount; ++uav)
-    object[sim::uav_key(uav)] = values[static_cast<std::size_t>(uav)];
+    object[sim::uav_key(uav)] =
+        finite_json(quantity + "." + sim::uav_key(uav), values[static_cast<std::size_t>(uav)]);
   return object;
 }
 
@@ -33,10 +45,11 @@ nlohmann::json simulation_summary_json(const SimulationRun& run, const Simulatio
       {"config_file", run.config_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(run.config_file)},
       {"parameters", parameters_json(run.config)},
       {"step_count", run.realization.steps.size()},
-      {"rssi_measured_mean_dbm", per_uav(metrics.rssi_measured_mean_dbm)},
-      {"rssi_true_mean_dbm", metrics.rssi_true_mean_dbm},
-      {"antenna_error_mean_abs_rad", per_uav(metrics.antenna_error_mean_abs_rad)},
-      {"gps_available_steps", per_uav(metrics.gps_available_steps)},
+      {"rssi_measured_mean_dbm", per_uav("rssi_measured_mean_dbm", metrics.rssi_measured_mean_dbm)},
+      {"rssi_true_mean_dbm", finite_json("rssi_true_mean_dbm", metrics.rssi_true_mean_dbm)},
+      {"antenna_error_mean_abs_rad",
+       per_uav("antenna_error_mean_abs_rad", metrics.antenna_error_mean_abs_rad)},
+      {"gps_available_steps", per_uav("gps_available_steps", metrics.gps_available_steps)},
   };
 }
 

@@ -193,11 +193,59 @@ TEST(Scenario, RejectsOutOfRangeValuesNamingTheField) {
       {[](Scenario& s) { s.uavs[0].gps.noise_std_m = -1.0; }, "uav1.gps.noise_std_m"},
       {[](Scenario& s) { s.uavs[0].initial_state[2] = std::nan(""); }, "uav1.initial_state[2]"},
       {[](Scenario& s) { s.uavs[1].maneuver_process = nullptr; }, "uav2.mobility.process"},
+      // Physically absurd magnitudes (acda/parameter_ranges.hpp).
+      {[](Scenario& s) { s.link.tx_power_dbm = 1e308; }, "link.tx_power_dbm"},
+      {[](Scenario& s) { s.uavs[0].initial_state[0] = 1e308; }, "uav1.initial_state[0]"},
+      {[](Scenario& s) { s.uavs[1].initial_state[2] = 1e20; }, "uav2.initial_state[2]"},
+      {[](Scenario& s) { s.uavs[1].antenna_initial_heading_rad = 1e20; }, "uav2.antenna_initial_heading_rad"},
+      {[](Scenario& s) { s.uavs[0].antenna_max_rate_radps = 1e6; }, "uav1.antenna_max_rate_radps"},
+      {[](Scenario& s) { s.uavs[1].antenna.pattern.element_count = 1000000000; },
+       "uav2.antenna.element_count"},
+      {[](Scenario& s) { s.duration_s = 1e8; }, "duration_s"},
+      {[](Scenario& s) { s.rssi_noise_std_db = 1e308; }, "rssi_noise_std_db"},
   };
   for (const Case& c : cases) {
     Scenario scenario;
     c.spoil(scenario);
     EXPECT_EQ(testing_support::rejected_field([&] { scenario.validate(); }), c.field);
+  }
+}
+
+TEST(Scenario, TheEndsOfEveryRangeAreValid) {
+  Scenario scenario;
+  scenario.link.tx_power_dbm = 60.0;
+  scenario.uavs[0].initial_state = model::UavState(-1e5, 1e5, -4.0 * model::kPi);
+  scenario.uavs[1].antenna_initial_heading_rad = 4.0 * model::kPi;
+  scenario.uavs[1].antenna.pattern.element_count = 256;
+  scenario.uavs[0].mobility.speed_max_mps = 300.0;
+  EXPECT_NO_THROW(scenario.validate());
+}
+
+/// A process whose speed overflows the position: 1e308 m/s, past any range (a user's process is not checked).
+class Overflowing final : public model::ManeuverProcess {
+ public:
+  std::string name() const override { return "overflowing"; }
+  model::ManeuverSchedule sample(const model::MobilityModel&, int steps, double, Rng&) const override {
+    model::ManeuverSchedule schedule;
+    schedule.maneuvers.assign(static_cast<std::size_t>(steps), model::Maneuver{1e308, 0.0});
+    schedule.switched.assign(static_cast<std::size_t>(steps), 0);
+    return schedule;
+  }
+};
+
+// A non-finite truth is an error naming the step and the quantity where it first appears, not a NaN passed on
+// to every output: at step 1 UAV 2 is 1e308 m away, so 4 pi d overflows and the Friis term is -inf.
+TEST(Simulator, ANonFiniteQuantityThrowsNamingTheStepAndTheQuantity) {
+  Scenario scenario;
+  scenario.uavs[1].maneuver_process = std::make_shared<const Overflowing>();
+  control::OracleController a(0.3), b(-0.2);
+  try {
+    run(scenario, 42, a, b);
+    FAIL() << "no NonFiniteResult";
+  } catch (const NonFiniteResult& e) {
+    EXPECT_EQ(e.where(), "step 1 (t = 1 s)");
+    EXPECT_EQ(e.quantity(), "rssi_true_dbm");
+    EXPECT_EQ(std::string(e.what()), "step 1 (t = 1 s): rssi_true_dbm = -inf: not a finite number");
   }
 }
 

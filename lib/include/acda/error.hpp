@@ -1,9 +1,11 @@
 #pragma once
-// The one exception type of acda for bad input from a user (a parameter out of range, a malformed
-// distribution, a wrong size). Numeric trouble inside a filter or solver is never thrown: it is
-// recovered where it happens and counted in that component's summary.
+// The exception types of acda: InvalidArgument for bad input from a user (a parameter out of range, a
+// malformed distribution, a wrong size); NonFiniteResult for a study's result that is not a finite number,
+// which no output file may hold. Numeric trouble inside a filter or solver is never thrown: it is recovered
+// where it happens and counted in that component's summary.
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace acda {
 
@@ -23,6 +25,24 @@ class InvalidArgument : public std::invalid_argument {
 
  private:
   std::string field_, value_, allowed_;
+};
+
+/// A quantity of a study's result (the simulated truth, an estimate scored in a table) that is inf or NaN:
+/// thrown where it appears, naming the step and the quantity, instead of writing it to a file.
+class NonFiniteResult : public std::runtime_error {
+ public:
+  /// `where`: "step 12" (with the realisation's seed or the estimator where they matter); `quantity`: its
+  /// name as in the output files ("rssi_true_dbm", "uav2 x_m"); `value`: its text ("inf", "nan").
+  NonFiniteResult(std::string where, std::string quantity, std::string value)
+      : std::runtime_error(where + ": " + quantity + " = " + value + ": not a finite number"),
+        where_(std::move(where)),
+        quantity_(std::move(quantity)) {}
+
+  const std::string& where() const { return where_; }
+  const std::string& quantity() const { return quantity_; }
+
+ private:
+  std::string where_, quantity_;
 };
 
 }  // namespace acda

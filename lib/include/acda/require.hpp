@@ -31,6 +31,12 @@ inline void require_non_negative(const std::string& field, double value) {
     throw InvalidArgument(field, to_text(value), "must be >= 0");
 }
 
+/// A result's quantity is finite: throws acda::NonFiniteResult naming `where` and `quantity` otherwise.
+inline void require_finite_result(const std::string& where, const std::string& quantity, double value) {
+  if (!std::isfinite(value))
+    throw NonFiniteResult(where, quantity, to_text(value));
+}
+
 /// lo <= value <= hi.
 inline void require_in_range(const std::string& field, double value, double lo, double hi) {
   if (!(value >= lo && value <= hi))

@@ -11,10 +11,12 @@
 #include "acda/control/antenna_controller.hpp"
 #include "acda/estimation/imm_estimator.hpp"
 #include "acda/estimation/local_filter.hpp"
+#include "acda/estimation/maneuver_uncertainty.hpp"
 #include "acda/estimation/particle_filter.hpp"
 #include "acda/estimation/raw_gps.hpp"
 #include "acda/estimation/switching_estimator.hpp"
 #include "acda/memory.hpp"
+#include "acda/parameter_ranges.hpp"
 #include "acda/require.hpp"
 #include "acda/uq/backend_registry.hpp"
 
@@ -96,9 +98,23 @@ double mean_separation(const Realization& realization) {
   return sum / static_cast<double>(realization.steps.size() - 1);
 }
 
+// Every estimate a table scores is finite (the estimators recover their numeric trouble; long-flight counts
+// what they did not): throws NonFiniteResult naming the realisation, the estimator, the step and the
+// quantity.
+void require_finite_track(const std::vector<model::UavState>& track, const std::string& description,
+                          std::uint64_t seed) {
+  static const char* const kQuantities[] = {"x_m", "y_m", "heading_rad"};
+  for (std::size_t k = 0; k < track.size(); ++k)
+    for (int i = 0; i < 3; ++i)
+      if (!std::isfinite(track[k][i]))
+        throw NonFiniteResult("seed " + std::to_string(seed) + ", step " + std::to_string(k),
+                              description + " estimate " + kQuantities[i], to_text(track[k][i]));
+}
+
 RowRealization score(const std::string& description, std::vector<model::UavState> track,
                      const std::vector<model::UavState>& truth, double separation, double seconds,
-                     bool keep_estimates) {
+                     bool keep_estimates, std::uint64_t seed) {
+  require_finite_track(track, description, seed);
   RowRealization row;
   row.description = description;
   row.mean_error_m = mean_distance_error(track, truth);
@@ -193,15 +209,15 @@ void EstimationStudyOptions::validate(const std::string& prefix) const {
     throw InvalidArgument(prefix + "particle_count", std::to_string(particle_count), "must be >= 1");
   require_fits_in_memory(prefix + "particle_count", particle_count,
                          estimation::ParticleFilter::kBytesPerParticle, "the particle filter's particles");
-  require_in_range(prefix + "particle_resample_threshold", particle_resample_threshold, 0.0, 1.0);
+  require_in(prefix + "particle_resample_threshold", particle_resample_threshold, ranges::kFraction);
   // The Monte Carlo backend's own range, under this key (make_backend names the size field).
   uq::make_backend("monte-carlo", {monte_carlo_points, 1}, prefix + "monte_carlo_points",
                    prefix + "monte_carlo_points");
   // The Monte Carlo backend's set of the maneuver: speed, curvature and a weight per point.
   require_fits_in_memory(prefix + "monte_carlo_points", monte_carlo_points, 3 * sizeof(double),
                          "the Monte Carlo points");
-  require_positive(prefix + "initial_position_std_m", initial_position_std_m);
-  require_positive(prefix + "initial_heading_std_rad", initial_heading_std_rad);
+  require_in(prefix + "initial_position_std_m", initial_position_std_m, ranges::kInitialPositionStdM);
+  require_in(prefix + "initial_heading_std_rad", initial_heading_std_rad, ranges::kInitialHeadingStdRad);
   resolve_jobs(jobs, prefix + "jobs");
   if (remote_mobility_belief)
     remote_mobility_belief->validate(prefix + "remote_mobility_belief.");
@@ -212,6 +228,20 @@ void EstimationStudyOptions::validate(const std::string& prefix) const {
       if (remote_estimators[j] == remote_estimators[i])
         throw InvalidArgument(field, "\"" + remote_estimators[i] + "\"", "must name each estimator once");
   }
+}
+
+void validate_estimation_scenario(const Scenario& scenario, const EstimationStudyOptions& options,
+                                  const std::string& prefix) {
+  if (scenario.step_count() < 2)
+    throw InvalidArgument("duration_s", to_text(scenario.duration_s),
+                          "must hold at least two steps of step_s = " + to_text(scenario.step_s) +
+                              ": the estimators' errors are scored over steps 1..K-1");
+  if (options.remote_mobility_belief)
+    estimation::validate_new_maneuver_pdf(prefix + "remote_mobility_belief.",
+                                          *options.remote_mobility_belief);
+  else
+    estimation::validate_new_maneuver_pdf(uav_key(kRemoteUav) + ".mobility.",
+                                          scenario.uavs[kRemoteUav].mobility);
 }
 
 std::string mode_label(const EstimationRowKey& key) {
@@ -309,7 +339,7 @@ RealizationEstimates run_estimation_realization(const Scenario& scenario,
       result.rows.push_back(
           score(with_gps ? "local ukf (own maneuver, own gps)" : "local ukf (own maneuver, no gps)",
                 inputs.local_track[with_gps], inputs.local_truth, inputs.mean_separation_m,
-                inputs.local_seconds[with_gps], keep_estimates));
+                inputs.local_seconds[with_gps], keep_estimates, seed));
       continue;
     }
     const auto estimator = make_study_estimator(key.estimator, scenario, options, seed);
@@ -317,7 +347,7 @@ RealizationEstimates run_estimation_realization(const Scenario& scenario,
     auto track = estimation::estimate_track(*estimator, inputs.initial_mean, inputs.initial_covariance,
                                             inputs.observations[with_gps], key.mode);
     result.rows.push_back(score(estimator->name(), std::move(track), inputs.remote_truth,
-                                inputs.mean_separation_m, seconds_since(start), keep_estimates));
+                                inputs.mean_separation_m, seconds_since(start), keep_estimates, seed));
   }
   if (realization_out != nullptr)
     *realization_out = inputs.realization;
@@ -349,6 +379,7 @@ EstimationStudyResult run_estimation_study(const Scenario& scenario, const Estim
                                            const EstimationProgress& progress) {
   scenario.validate();
   options.validate();
+  validate_estimation_scenario(scenario, options);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<EstimationRowKey> keys = estimation_rows(options);
   EstimationStudyResult result;

@@ -40,15 +40,6 @@ bool finite(double value) {
   return std::isfinite(value);
 }
 
-bool step_finite(const StepRecord& s) {
-  for (std::size_t uav = 0; uav < kUavCount; ++uav)
-    if (!s.true_state[uav].allFinite() || !finite(s.antenna_heading_rad[uav]) ||
-        !finite(s.optimal_heading_rad[uav]) || !finite(s.rssi_measured_dbm[uav]) ||
-        !finite(s.control_rate_radps[uav]) || (s.gps_m[uav] && !s.gps_m[uav]->allFinite()))
-      return false;
-  return finite(s.rssi_true_dbm);
-}
-
 bool learned_step_finite(const control::LearnedControlStep& t) {
   return t.local_estimate.allFinite() && t.remote_estimate.allFinite() && finite(t.commanded_rate_radps) &&
          finite(t.parameters.gain_max_dbi) && finite(t.parameters.gain_min_dbi) &&
@@ -65,8 +56,10 @@ ArmHealth fly_arm(const Scenario& scenario, const ExperimentArm& arm, std::uint6
   std::array<const control::LearnedController*, kUavCount> learned{};
   for (std::size_t uav = 0; uav < kUavCount; ++uav)
     learned[uav] = dynamic_cast<const control::LearnedController*>(run.controllers[uav].get());
+  // The flight itself is finite (simulate throws NonFiniteResult otherwise): what is counted is the learned
+  // controllers' own estimates and commands.
   for (std::size_t k = 0; k < steps.size(); ++k) {
-    bool ok = step_finite(steps[k]);
+    bool ok = true;
     for (const control::LearnedController* controller : learned)
       if (controller != nullptr && k < controller->trace().size())
         ok = ok && learned_step_finite(controller->trace()[k]);
@@ -121,10 +114,15 @@ EstimatorHealth run_estimator(const Scenario& scenario, const LongFlightOptions&
   const auto& observations = inputs.observations[key.mode != estimation::MeasurementMode::kRssi ? 1 : 0];
   estimator->initialize(inputs.initial_mean, inputs.initial_covariance);
   double error_sum = 0.0;
+  long error_steps = 0;  // with a finite estimate: a non-finite one is counted, not averaged
   for (std::size_t k = 0; k <= observations.size(); ++k) {
     if (k > 0) {
       estimator->step(estimation::restrict_to(observations[k - 1], key.mode));
-      error_sum += (estimator->state().head<2>() - inputs.remote_truth[k].head<2>()).norm();
+      const double error = (estimator->state().head<2>() - inputs.remote_truth[k].head<2>()).norm();
+      if (finite(error)) {
+        error_sum += error;
+        ++error_steps;
+      }
     }
     const model::UavState state = estimator->state();
     const Eigen::Matrix3d covariance = estimator->covariance();
@@ -132,7 +130,9 @@ EstimatorHealth run_estimator(const Scenario& scenario, const LongFlightOptions&
     if (observer)
       observer(health, static_cast<int>(k), state, covariance);
   }
-  health.mean_error_m = observations.empty() ? 0.0 : error_sum / static_cast<double>(observations.size());
+  health.mean_error_m = error_steps == 0 ? 0.0 : error_sum / static_cast<double>(error_steps);
+  if (!finite(health.min_eigenvalue))  // no finite covariance at all: every step is counted non-finite
+    health.min_eigenvalue = 0.0;
   add_estimator_counts(*estimator, health);
   return health;
 }
@@ -198,6 +198,7 @@ LongFlightHealth check_long_flight(const Scenario& scenario, std::uint64_t seed,
                                    const EstimatorStepObserver& observer) {
   scenario.validate();
   options.validate();
+  validate_estimation_scenario(scenario, options.estimation, "long_flight.estimation.");
   const auto start = std::chrono::steady_clock::now();
   LongFlightHealth health;
   health.seed = seed;

@@ -1,11 +1,13 @@
 #include "acda/sim/simulator.hpp"
 
 #include <array>
+#include <cmath>
 #include <limits>
 
 #include <boost/random/normal_distribution.hpp>
 
 #include "acda/model/angles.hpp"
+#include "acda/require.hpp"
 
 namespace acda::sim {
 
@@ -13,6 +15,42 @@ namespace {
 
 Rng stream(std::uint64_t seed, RandomStream purpose) {
   return make_stream(seed, static_cast<std::uint64_t>(purpose));
+}
+
+// Every quantity of step k is finite, named as in a trajectory's columns ("uav2_x_m", "rssi_true_dbm"): a
+// model driven out of its range would otherwise write inf or NaN into every output. The UAVs' own state is
+// checked before what is derived from both (gamma, GPS, RSSI, rates), so the first name is the cause. Throws
+// NonFiniteResult.
+void require_finite_step(const StepRecord& record, int k) {
+  const auto require = [&](const std::string& quantity, double value) {
+    if (!std::isfinite(value))  // the message is built only then: this runs on every step
+      throw NonFiniteResult("step " + std::to_string(k) + " (t = " + to_text(record.time_s) + " s)", quantity,
+                            to_text(value));
+  };
+  const auto check = [&](std::size_t uav, const char* quantity, double value) {
+    if (!std::isfinite(value))
+      require(uav_key(static_cast<int>(uav)) + "_" + quantity, value);
+  };
+  for (std::size_t i = 0; i < kUavCount; ++i) {
+    check(i, "x_m", record.true_state[i][model::kStateX]);
+    check(i, "y_m", record.true_state[i][model::kStateY]);
+    check(i, "heading_rad", record.true_state[i][model::kStateHeading]);
+    check(i, "speed_mps", record.maneuver[i].speed_mps);
+    check(i, "curvature_per_m", record.maneuver[i].curvature_per_m);
+    check(i, "antenna_heading_rad", record.antenna_heading_rad[i]);
+  }
+  for (std::size_t i = 0; i < kUavCount; ++i) {
+    check(i, "optimal_heading_rad", record.optimal_heading_rad[i]);
+    if (record.gps_m[i]) {
+      check(i, "gps_x_m", record.gps_m[i]->x());
+      check(i, "gps_y_m", record.gps_m[i]->y());
+    }
+  }
+  require("rssi_true_dbm", record.rssi_true_dbm);
+  for (std::size_t i = 0; i < kUavCount; ++i) {
+    check(i, "rssi_measured_dbm", record.rssi_measured_dbm[i]);
+    check(i, "control_rate_radps", record.control_rate_radps[i]);
+  }
 }
 
 }  // namespace
@@ -100,6 +138,7 @@ Realization simulate(const Scenario& scenario, std::uint64_t seed,
       record.control_rate_radps[i] =
           model::clamp_control_rate(command, scenario.uavs[i].antenna_max_rate_radps);
     }
+    require_finite_step(record, k);
     for (std::size_t i = 0; i < kUavCount; ++i) {
       const model::Maneuver& maneuver = record.maneuver[i];
       state[i] = model::step_smooth_turn(state[i], maneuver, dt);

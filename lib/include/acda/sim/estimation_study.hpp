@@ -47,8 +47,8 @@ struct EstimationStudyOptions {
   int particle_count = 10000;  ///< of the particle filter, >= 1 (near its ceiling at the defaults)
   double particle_resample_threshold = 0.5;  ///< ESS fraction, in [0, 1]
   int monte_carlo_points = 100;              ///< of the MPCM-UKF's Monte Carlo backend, >= 1
-  double initial_position_std_m = 1.0;       ///< > 0
-  double initial_heading_std_rad = 0.1;      ///< > 0
+  double initial_position_std_m = 1.0;       ///< in ranges::kInitialPositionStdM
+  double initial_heading_std_rad = 0.1;      ///< in ranges::kInitialHeadingStdRad
   int jobs = 1;  ///< threads (0: every core); the result does not depend on it (times per step aside)
   /// The remote UAV's maneuver pdfs the estimators assume; empty: the scenario's true ones. The paper's
   /// Fig. 3 loop takes them from the intention estimator (estimated_mobility of intention_study.hpp).
@@ -147,6 +147,14 @@ struct RemoteEstimatorFactory {
 };
 using RemoteEstimatorRegistry = Registry<RemoteEstimatorFactory>;
 
+/// What estimating the remote needs of a valid scenario: at least two steps (the errors are scored over steps
+/// 1..K-1), and the remote UAV's mobility as the estimators assume it (the belief, or the scenario's uav2)
+/// with a spread for their new-maneuver pdf (estimation::validate_new_maneuver_pdf). Throws
+/// acda::InvalidArgument naming the key the user wrote ("duration_s", "uav2.mobility.curvature_std_per_m", or
+/// `prefix` + "remote_mobility_belief. ...").
+void validate_estimation_scenario(const Scenario& scenario, const EstimationStudyOptions& options,
+                                  const std::string& prefix = "estimation.");
+
 /// The one registry of remote estimators, with the library's own (table1_estimators()) registered.
 RemoteEstimatorRegistry& remote_estimator_registry();
 
@@ -167,7 +175,8 @@ RealizationEstimates run_estimation_realization(const Scenario& scenario,
 using EstimationProgress = IndexProgress;
 
 /// Every row on seeds first_seed .. first_seed + R - 1, on options.jobs threads. Validates the scenario and
-/// the options.
+/// the options. An estimate that is not finite throws acda::NonFiniteResult naming the seed, the step, the
+/// estimator and the quantity (run_estimation_realization likewise).
 EstimationStudyResult run_estimation_study(const Scenario& scenario, const EstimationStudyOptions& options,
                                            const EstimationProgress& progress = {});
 

@@ -37,7 +37,7 @@ struct LongFlightOptions {
 struct ArmHealth {
   std::string arm;
   long steps = 0;
-  long non_finite_steps = 0;  ///< steps with a non-finite state, heading, RSSI, rate or learned estimate
+  long non_finite_steps = 0;  ///< steps with a non-finite learned estimate or command (the flight is finite)
   RealizationMetrics metrics;
 };
 
@@ -48,12 +48,13 @@ struct EstimatorHealth {
   long steps = 0;
   long non_finite_steps = 0;             ///< a non-finite state or covariance
   long not_positive_definite_steps = 0;  ///< smallest eigenvalue <= 0, or not finite
-  double min_eigenvalue = std::numeric_limits<double>::infinity();  ///< over every step's covariance
+  /// Over every step's finite covariance (0 when none is: every step is then counted non-finite).
+  double min_eigenvalue = std::numeric_limits<double>::infinity();
   double max_eigenvalue = 0.0;
   long covariance_repairs = 0, covariance_resets = 0;  ///< the UKF's own counts (0 for filters without)
   long gated_measurements = 0, gate_recoveries = 0;    ///< the innovation gate's (innovation_gate.hpp)
   long screened_rssi = 0;                              ///< RSSI values the outlier screen dropped
-  double mean_error_m = 0.0;                           ///< over steps 1..K-1
+  double mean_error_m = 0.0;  ///< over the steps 1..K-1 with a finite estimate (0 when none has one)
 };
 
 struct LongFlightHealth {

@@ -43,7 +43,8 @@ struct Realization {
 };
 
 /// Runs one realisation. `controllers[i]` drives UAV i+1's antenna; both are reset first. The scenario must
-/// be valid (Scenario::validate).
+/// be valid (Scenario::validate). Every quantity of every step is finite: a step with one that is not throws
+/// acda::NonFiniteResult naming the step and the quantity (e.g. "step 12 (t = 12 s): rssi_true_dbm = inf").
 Realization simulate(const Scenario& scenario, std::uint64_t seed,
                      const std::array<control::AntennaController*, kUavCount>& controllers);
 
