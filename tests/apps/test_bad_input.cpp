@@ -62,8 +62,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"MalformedToml", "[uav1.mobility\nspeed_min_mps = 3\n", "1: TOML syntax error"},
         // Counts: a step count past the int range (it wrapped to 45 steps), an integer key past it, a sample
         // count past its backend's range, named by the key the user wrote.
-        BadConfig{"StepCountPastTheIntegerRange", "duration_s = 4294967341.0\n",
-                  "1: duration_s = 4294967341: is 4294967341 steps of step_s = 1: at most 2147483647 steps"},
+        BadConfig{"StepCountPastTheIntegerRange", "duration_s = 1e7\nstep_s = 0.001\n",
+                  "1: duration_s = 10000000: is 10000000000 steps of step_s = 0.001: at most 2147483647 steps"},
         BadConfig{
             "IntegerKeyPastTheIntegerRange", "[estimation]\nparticle_count = 99999999999\n",
             "2: estimation.particle_count = 99999999999: must be an integer in [-2147483648, 2147483647]"},
@@ -134,8 +134,8 @@ TEST(BadInput, CountsBeyondTheMachinesMemoryAreRefusedNamingTheKey) {
     double bytes;  ///< a lower bound of what the count needs
   };
   const Case cases[] = {
-      {"duration_s = 2000000000.0\n",
-       "1: duration_s = 2000000000: a realisation's step records and traces (2000000000 steps) would take "
+      {"duration_s = 1e7\nstep_s = 0.005\n",
+       "1: duration_s = 10000000: a realisation's step records and traces (2000000000 steps) would take "
        "about",
        2e9 * 200.0},
       {"[estimation]\nparticle_count = 2000000000\n",

@@ -122,7 +122,7 @@ TEST(ParameterRanges, GpsRefusesAbsurdNoiseAndWindowEnds) {
   gps.noise_std_m = 1e308;
   EXPECT_EQ(rejected_field([&] { gps.validate("p."); }), "p.noise_std_m");
   gps.noise_std_m = 1.0;
-  gps.denied_windows = {{10.0, 1e6}};
+  gps.denied_windows = {{10.0, 1e7}};
   EXPECT_EQ(rejected_field([&] { gps.validate("p."); }), "");
   gps.denied_windows = {{10.0, 1e308}};
   EXPECT_EQ(rejected_field([&] { gps.validate("p."); }), "p.denied_windows[0].end_s");

@@ -8,10 +8,11 @@
 namespace acda::ranges {
 
 // Time.
-/// s: a flight of up to 11.6 days; also the period of a probing sweep.
-inline constexpr ValueRange kDurationS{.lo = 0.0, .hi = 1e6, .lo_open = true};
+/// s: a flight of up to 116 days (the longest solar-powered UAV flights last about 64); also the period of a
+/// probing sweep.
+inline constexpr ValueRange kDurationS{.lo = 0.0, .hi = 1e7, .lo_open = true};
 /// s: a time within a flight (a GPS-denied window's ends, the learning phase).
-inline constexpr ValueRange kTimeS{.lo = 0.0, .hi = 1e6};
+inline constexpr ValueRange kTimeS{.lo = 0.0, .hi = 1e7};
 /// s: the sampling period, up to a minute.
 inline constexpr ValueRange kStepS{.lo = 0.0, .hi = 60.0, .lo_open = true};
 
