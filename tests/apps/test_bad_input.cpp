@@ -64,8 +64,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"MalformedToml", "[uav1.mobility\nspeed_min_mps = 3\n", "1: TOML syntax error"},
         // Counts: a step count past the int range (it wrapped to 45 steps), an integer key past it, a sample
         // count past its backend's range, named by the key the user wrote.
-        BadConfig{"StepCountPastTheIntegerRange", "duration_s = 1e7\nstep_s = 0.001\n",
-                  "1: duration_s = 10000000: is 10000000000 steps of step_s = 0.001: at most 2147483647 steps"},
+        BadConfig{
+            "StepCountPastTheIntegerRange", "duration_s = 1e7\nstep_s = 0.001\n",
+            "1: duration_s = 10000000: is 10000000000 steps of step_s = 0.001: at most 2147483647 steps"},
         BadConfig{
             "IntegerKeyPastTheIntegerRange", "[estimation]\nparticle_count = 99999999999\n",
             "2: estimation.particle_count = 99999999999: must be an integer in [-2147483648, 2147483647]"},
@@ -74,6 +75,10 @@ INSTANTIATE_TEST_SUITE_P(
         // Keys that contradict the flight, each message naming the key it contradicts.
         BadConfig{"StepLongerThanTheFlight", "step_s = 60.0\n",
                   "1: step_s = 60: must not exceed duration_s = 45"},
+        BadConfig{
+            "DeniedWindowAfterTheFlight", "[uav2.gps]\ndenied_windows = [[100.0, 200.0]]\n",
+            "2: uav2.gps.denied_windows[0] = [100, 200]: needs begin_s < duration_s = 45: it begins after "
+            "the flight ends"},
         BadConfig{
             "DeniedWindowAtNegativeTimes", "[uav1.gps]\ndenied_windows = [[-20.0, -10.0]]\n",
             "2: uav1.gps.denied_windows[0] = [-20, -10]: needs begin_s >= 0: the flight starts at t = 0 s"},
@@ -226,6 +231,27 @@ TEST(BadInput, UqCompareSettingOutsideTheIntegerRangeIsRefused) {
   const AcdaResult result = sandbox.run("uq compare --config big.toml --out out");
   EXPECT_EQ(result.exit_status, 2);
   EXPECT_THAT(result.err, HasSubstr("steps"));
+  EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
+}
+
+// The remote estimators' pdfs of a new maneuver too narrow for a Gauss rule, named by the keys that made
+// them.
+TEST(BadInput, NewManeuverPdfTooNarrowForItsGaussRuleNamesTheKey) {
+  AcdaSandbox sandbox;
+  write_text(sandbox.work() / "narrow.toml", "[uav2.mobility]\ncurvature_std_per_m = 1e-13\n");
+  const AcdaResult curvature = sandbox.run("estimate --config narrow.toml --realizations 1 --out out");
+  EXPECT_EQ(curvature.exit_status, 2);
+  EXPECT_THAT(curvature.err,
+              HasSubstr("acda: error: narrow.toml:2: uav2.mobility.curvature_std_per_m = 1e-13: the "
+                        "remote estimators' pdf of a new maneuver: normal.sigma = 1e-13: sigma = "
+                        "1e-13 must be in [1e-12, 1e100]"));
+  write_text(sandbox.work() / "narrow.toml",
+             "[uav1.mobility]\nspeed_min_mps = 12.0\nspeed_max_mps = 12.000000000001\n");
+  const AcdaResult speed = sandbox.run("control --config narrow.toml --realizations 1 --out out");
+  EXPECT_EQ(speed.exit_status, 2);
+  EXPECT_THAT(speed.err,
+              HasSubstr("acda: error: narrow.toml:3: uav1.mobility.speed_max_mps = 12.000000000001: the "
+                        "remote estimators' pdf of a new maneuver: uniform.[lower, upper]"));
   EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
 }
 

@@ -1,6 +1,7 @@
 #include "acda/estimation/maneuver_uncertainty.hpp"
 
 #include "acda/require.hpp"
+#include "acda/uq/distributions.hpp"
 #include "acda/uq/mpcm.hpp"
 
 namespace acda::estimation {
@@ -25,6 +26,21 @@ void validate_new_maneuver_pdf(const std::string& prefix, const model::MobilityM
   if (!mobility.curvature_pdf && !(mobility.curvature_std_per_m > 0.0))
     throw InvalidArgument(prefix + "curvature_std_per_m", to_text(mobility.curvature_std_per_m),
                           "must be > 0" + why + "curvature give a small spread (e.g. 1e-6)");
+  // The pdfs themselves, which refuse a spread too narrow for their Gauss rules (uq's distributions).
+  const auto named = [&](const char* key, double value, const auto& make) {
+    try {
+      make();
+    } catch (const InvalidArgument& error) {
+      throw InvalidArgument(prefix + key, to_text(value),
+                            std::string("the remote estimators' pdf of a new maneuver: ") + error.what());
+    }
+  };
+  if (!mobility.speed_pdf)
+    named("speed_max_mps", mobility.speed_max_mps,
+          [&] { uq::Uniform(mobility.speed_min_mps, mobility.speed_max_mps); });
+  if (!mobility.curvature_pdf)
+    named("curvature_std_per_m", mobility.curvature_std_per_m,
+          [&] { uq::Normal(mobility.curvature_mean_per_m, mobility.curvature_std_per_m); });
 }
 
 void validate_switching_model(const std::string& prefix, const model::MobilityModel& mobility, double step_s,

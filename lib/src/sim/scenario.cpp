@@ -55,6 +55,15 @@ void Scenario::validate() const {
   for (int i = 0; i < kUavCount; ++i) {
     const std::string prefix = uav_key(i) + ".";
     uavs[static_cast<std::size_t>(i)].validate(prefix);
+    const auto& windows = uavs[static_cast<std::size_t>(i)].gps.denied_windows;
+    for (std::size_t w = 0; w < windows.size(); ++w)
+      if (!(windows[w].begin_s < duration_s)) {
+        std::string text = "[";
+        text += to_text(windows[w].begin_s) + ", " + to_text(windows[w].end_s) + "]";
+        throw InvalidArgument(
+            prefix + "gps.denied_windows[" + std::to_string(w) + "]", text,
+            "needs begin_s < duration_s = " + to_text(duration_s) + ": it begins after the flight ends");
+      }
     // P = lambda delta is a probability (eq. 21).
     const double rate = uavs[static_cast<std::size_t>(i)].mobility.switch_rate_per_s;
     if (rate * step_s > 1.0)

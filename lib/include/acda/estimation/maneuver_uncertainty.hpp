@@ -16,7 +16,8 @@ std::shared_ptr<const uq::PointSetBackend> maneuver_backend_or_default(
     const std::shared_ptr<const uq::PointSetBackend>& backend);
 
 /// What a remote estimator needs of a UAV's mobility beyond MobilityModel::validate: a proper new-maneuver
-/// pdf (for the uniform and normal of eqs. 2-3, speed_min < speed_max and curvature std > 0; MobilityModel
+/// pdf (for the uniform and normal of eqs. 2-3, speed_min < speed_max and curvature std > 0, both wide enough
+/// for their Gauss rules in double precision, uq/distributions.hpp; MobilityModel
 /// allows a fixed speed and curvature for a simulated flight). Throws acda::InvalidArgument naming `prefix` +
 /// the field and why, `prefix` being the mobility's as the user wrote it ("uav2.mobility.").
 void validate_new_maneuver_pdf(const std::string& prefix, const model::MobilityModel& mobility);
