@@ -145,11 +145,10 @@ toml::table config_table(const Config& config) {
 std::string format_config(const Config& config) {
   const toml::table values = config_table(config);
   std::ostringstream out;
-  out << "# acda configuration: every key, with its value. Keys left out of a config file keep their "
-         "defaults,\n"
-         "# the paper's study (Section V; see PAPER-NOTES.md). Units are in the names: _s, _m, _rad, _mps "
-         "(m/s),\n"
-         "# _radps (rad/s), _per_m (1/m), _per_s (1/s), _hz, _db, _dbm, _dbi.\n\n";
+  out << "# acda configuration: every key, with its value. Keys left out of a config file keep their\n"
+         "# defaults, the paper's study (Section V; papers/liu2020/README.md says which values the paper\n"
+         "# leaves out). Units are in the names: _s, _m, _rad, _mps (m/s), _radps (rad/s), _per_m (1/m),\n"
+         "# _per_s (1/s), _hz, _db, _dbm, _dbi.\n\n";
   std::string table;
   for (const ConfigKey& key : config_keys()) {
     if (key.table() != table) {

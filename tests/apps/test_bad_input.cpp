@@ -234,24 +234,31 @@ TEST(BadInput, UqCompareSettingOutsideTheIntegerRangeIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
 }
 
+// Writes `text` into `file` and runs `arguments`: exit status 2, nothing on standard output, `message` on
+// standard error.
+void expect_refused(const AcdaSandbox& sandbox, const std::string& file, const std::string& text,
+                    const std::string& arguments, const std::string& message) {
+  write_text(sandbox.work() / file, text);
+  const AcdaResult result = sandbox.run(arguments);
+  EXPECT_EQ(result.exit_status, 2) << arguments;
+  EXPECT_EQ(result.out, "") << arguments;
+  EXPECT_THAT(result.err, HasSubstr(message)) << arguments;
+}
+
 // The remote estimators' pdfs of a new maneuver too narrow for a Gauss rule, named by the keys that made
 // them.
 TEST(BadInput, NewManeuverPdfTooNarrowForItsGaussRuleNamesTheKey) {
   AcdaSandbox sandbox;
-  write_text(sandbox.work() / "narrow.toml", "[uav2.mobility]\ncurvature_std_per_m = 1e-13\n");
-  const AcdaResult curvature = sandbox.run("estimate --config narrow.toml --realizations 1 --out out");
-  EXPECT_EQ(curvature.exit_status, 2);
-  EXPECT_THAT(curvature.err,
-              HasSubstr("acda: error: narrow.toml:2: uav2.mobility.curvature_std_per_m = 1e-13: the "
-                        "remote estimators' pdf of a new maneuver: normal.sigma = 1e-13: sigma = "
-                        "1e-13 must be in [1e-12, 1e100]"));
-  write_text(sandbox.work() / "narrow.toml",
-             "[uav1.mobility]\nspeed_min_mps = 12.0\nspeed_max_mps = 12.000000000001\n");
-  const AcdaResult speed = sandbox.run("control --config narrow.toml --realizations 1 --out out");
-  EXPECT_EQ(speed.exit_status, 2);
-  EXPECT_THAT(speed.err,
-              HasSubstr("acda: error: narrow.toml:3: uav1.mobility.speed_max_mps = 12.000000000001: the "
-                        "remote estimators' pdf of a new maneuver: uniform.[lower, upper]"));
+  expect_refused(
+      sandbox, "narrow.toml", "[uav2.mobility]\ncurvature_std_per_m = 1e-13\n",
+      "estimate --config narrow.toml --realizations 1 --out out",
+      "acda: error: narrow.toml:2: uav2.mobility.curvature_std_per_m = 1e-13: the remote estimators' "
+      "pdf of a new maneuver: normal.sigma = 1e-13: sigma = 1e-13 must be in [1e-12, 1e100]");
+  expect_refused(sandbox, "narrow.toml",
+                 "[uav1.mobility]\nspeed_min_mps = 12.0\nspeed_max_mps = 12.000000000001\n",
+                 "control --config narrow.toml --realizations 1 --out out",
+                 "acda: error: narrow.toml:3: uav1.mobility.speed_max_mps = 12.000000000001: the remote "
+                 "estimators' pdf of a new maneuver: uniform.[lower, upper]");
   EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
 }
 
@@ -289,15 +296,11 @@ TEST(BadInput, UqRuleOnParametersOutOfDoublePrecisionNamesTheTextTyped) {
 
 TEST(BadInput, UqCompareSettingsErrorsNameTheFileAndLine) {
   AcdaSandbox sandbox;
-  write_text(sandbox.work() / "settings.toml", "steps = 3\nsped = \"uniform:1,2\"\n");
-  const AcdaResult unknown = sandbox.run("uq compare --config settings.toml --out out");
-  EXPECT_EQ(unknown.exit_status, 2);
-  EXPECT_THAT(unknown.err,
-              HasSubstr("acda: error: settings.toml:2: sped = 'uniform:1,2': unknown key; allowed: speed,"));
-  write_text(sandbox.work() / "settings.toml", "\nsteps = -3\n");
-  const AcdaResult range = sandbox.run("uq compare --config settings.toml --out out");
-  EXPECT_EQ(range.exit_status, 2);
-  EXPECT_THAT(range.err, HasSubstr("acda: error: settings.toml:2: steps = -3: must be in [0, 1000]"));
+  expect_refused(sandbox, "settings.toml", "steps = 3\nsped = \"uniform:1,2\"\n",
+                 "uq compare --config settings.toml --out out",
+                 "acda: error: settings.toml:2: sped = 'uniform:1,2': unknown key; allowed: speed,");
+  expect_refused(sandbox, "settings.toml", "\nsteps = -3\n", "uq compare --config settings.toml --out out",
+                 "acda: error: settings.toml:2: steps = -3: must be in [0, 1000]");
   EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out"));
 }
 
