@@ -265,11 +265,10 @@ TEST(BadInput, NewManeuverPdfTooNarrowForItsGaussRuleNamesTheKey) {
 // --hours replaces duration_s: a duration out of range is named by the option that set it.
 TEST(BadInput, LongFlightHoursOutOfRangeNameTheOption) {
   AcdaSandbox sandbox;
-  const AcdaResult steps = sandbox.run("long-flight --hours 1e6 --out lf");
+  const AcdaResult steps = sandbox.run("long-flight --hours 3000 --out lf");
   EXPECT_EQ(steps.exit_status, 2);
   EXPECT_THAT(steps.err,
-              HasSubstr("acda: error: --hours = 1e+06: duration_s = 3600000000: is 3600000000 steps "
-                        "of step_s = 1: at most 2147483647 steps"));
+              HasSubstr("acda: error: --hours = 3000: duration_s = 10800000: must be in (0, 10000000]"));
   for (const char* hours : {"inf", "nan", "-2"}) {
     const AcdaResult bad = sandbox.run(std::string("long-flight --hours ") + hours + " --out lf");
     EXPECT_EQ(bad.exit_status, 2) << hours;

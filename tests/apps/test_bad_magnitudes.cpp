@@ -68,10 +68,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadMagnitude{"SwitchRate", "simulate",
                      "duration_s = 45.0\nstep_s = 0.001\nuav1.mobility.switch_rate_per_s = 1e3\n",
                      "3: uav1.mobility.switch_rate_per_s = 1000: must be in [0, 100]"},
-        BadMagnitude{
-            "SpeedPdfMean", "simulate", "uav2.mobility.speed_pdf = \"uniform:0,1e308\"\n",
-            "1: uav2.mobility.speed_pdf = uniform:0,1e+308: its mean 5.0000000000000001e+307 must be in "
-            "(0, 300]"},
+        BadMagnitude{"SpeedPdfMean", "simulate", "uav2.mobility.speed_pdf = \"uniform:0,1e6\"\n",
+                     "1: uav2.mobility.speed_pdf = uniform:0,1000000: its mean 500000 must be in (0, 300]"},
         BadMagnitude{"CurvaturePdfSpread", "simulate", "uav1.mobility.curvature_pdf = \"normal:0,1e6\"\n",
                      "1: uav1.mobility.curvature_pdf = normal:0,1000000: its standard deviation 1000000 "
                      "must be at most 1"},

@@ -44,7 +44,7 @@ uav2.mobility.speed_min_mps = 11.5
 [uav1]
 initial_state = [1, -2.5, 0.25]
 [uav1.gps]
-denied_windows = [[5, 10.5], [20, 30]]
+denied_windows = [[5, 10.5], [8, 30]]
 [uav1.antenna]
 element_count = 6
 )",

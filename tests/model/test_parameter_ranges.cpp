@@ -108,7 +108,7 @@ TEST(ParameterRanges, MobilityRefusesAbsurdSpeedsCurvaturesRatesAndPdfs) {
   EXPECT_EQ(rejected_with<model::MobilityModel>(rate, 100.0), "");
   EXPECT_EQ(rejected_with<model::MobilityModel>(rate, 1e9), "p.switch_rate_per_s");
   model::MobilityModel pdfs;
-  pdfs.speed_pdf = std::make_shared<uq::Uniform>(0.0, 1e308);
+  pdfs.speed_pdf = std::make_shared<uq::Uniform>(0.0, 1e6);
   EXPECT_EQ(rejected_field([&] { pdfs.validate("p."); }), "p.speed_pdf");
   pdfs.speed_pdf = nullptr;
   pdfs.curvature_pdf = std::make_shared<uq::Normal>(0.0, 2.0);

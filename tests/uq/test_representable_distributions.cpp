@@ -53,7 +53,7 @@ TEST(RepresentableDistributions, ScalesOutsideDoublePrecisionAreRefusedNamingThe
 TEST(RepresentableDistributions, SpreadsTooNarrowForTheirPlaceAreRefused) {
   // At 1e12 a spread of 1e-3 is 1e-15 of the place: 16-digit doubles cannot keep 20 nodes apart.
   EXPECT_THAT(refusal([] { Normal(1e12, 1e-3); }),
-              HasSubstr("must be at least 1e-10 of the distance from 0"));
+              HasSubstr("must be at least 1e-12 of the distance from 0"));
   EXPECT_THAT(refusal([] { Uniform(1e12, 1e12 + 1e-3); }), HasSubstr("not distinct doubles"));
   expect_sound_rule(Normal(1e9, 1.0));  // 1e-9 of the place: accepted, and sound
   expect_sound_rule(Uniform(1e9, 1e9 + 1.0));

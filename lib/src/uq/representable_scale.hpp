@@ -14,8 +14,9 @@ namespace acda::uq::detail {
 /// tridiagonal eigen-solver deflates on a test that is not invariant to the matrix's scale.
 inline constexpr double kMinScale = 1e-12;
 inline constexpr double kMaxScale = 1e100;
-/// A spread at least this fraction of the distance from 0: 100 Gauss nodes still distinct.
-inline constexpr double kMinRelativeScale = 1e-10;
+/// A spread at least this fraction of the distance from 0: 100 Gauss nodes still distinct (at 1e-14 some
+/// coincide).
+inline constexpr double kMinRelativeScale = 1e-12;
 
 /// "[lower, upper]", for messages.
 inline std::string interval_text(double lower, double upper) {
@@ -46,7 +47,7 @@ inline void require_representable_scale(const std::string& field, const std::str
                               " must be in [1e-12, 1e100] (its Gauss rule is computed in double precision)");
   if (scale < kMinRelativeScale * distance_from_zero)
     throw InvalidArgument(field, value,
-                          what + " = " + to_text(scale) + " must be at least 1e-10 of the distance from 0, " +
+                          what + " = " + to_text(scale) + " must be at least 1e-12 of the distance from 0, " +
                               to_text(distance_from_zero) +
                               ": narrower, its Gauss nodes are not distinct doubles");
 }
