@@ -9,8 +9,9 @@ include(GoogleTest)
 set(ACDA_SHARED_STUDY_SUITES EstimationStudy TableOne TableTwo ReproduceRun)
 list(TRANSFORM ACDA_SHARED_STUDY_SUITES APPEND ".*" OUTPUT_VARIABLE shared_study_patterns)
 list(JOIN shared_study_patterns ":" shared_study_filter)
-# The quick tier (./scripts/test quick): the unit tests of every module, built by this target; ctest leaves
-# out the labels apps (end to end), statistical (the shared studies), fuzz and consumer.
+# The quick tier (./scripts/test quick): the test executables, built by this target; ctest runs the unit tests
+# of every module and leaves out the labels apps (end to end), statistical (the shared studies), fuzz and
+# consumer.
 add_custom_target(acda_quick_tests)
 file(GLOB ACDA_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${ACDA_TEST_DIRS})
@@ -58,9 +59,7 @@ foreach(dir ${ACDA_TEST_DIRS})
                                ACDA_PUBLISHED_TOML="${PROJECT_SOURCE_DIR}/papers/liu2020/published.toml")
     add_dependencies(test_${folder} acda)
   endif()
-  if(NOT folder STREQUAL "apps")
-    add_dependencies(acda_quick_tests test_${folder})
-  endif()
+  add_dependencies(acda_quick_tests test_${folder})  # test_apps too: built, so that ctest knows its tests
   gtest_discover_tests(test_${folder} TEST_FILTER "-${shared_study_filter}" DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS ${folder})
   foreach(suite ${ACDA_SHARED_STUDY_SUITES})
