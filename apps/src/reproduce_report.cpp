@@ -53,7 +53,7 @@ void parameters_section(std::ostringstream& md, const ReproduceResults& r) {
      << " (every study and every estimator or controller on the same seeds; a realisation depends on its "
         "seed "
         "alone, not on `--jobs`). Every parameter is in `parameters.toml` (the embedded defaults are "
-        "PAPER-NOTES' values, each a config key: `acda config` explains them).\n\n"
+        "the values of papers/liu2020/README.md, each a config key: `acda config` explains them).\n\n"
      << "| part | time (s) |\n|---|---:|\n";
   double total = 0.0;
   for (const TimedPart& part : r.parts) {
@@ -103,7 +103,7 @@ void table1_section(std::ostringstream& md, const ReproduceResults& r) {
      << format(" (%.3f, %.3f, %.3f, %.2f m).\n", fused, gps, raw, rssi)
      << "- The paper's own form of eq. (24) mixes only the branch covariances and leaves out the spread of "
         "the "
-        "branch means (PAPER-NOTES): "
+        "branch means (papers/liu2020/README.md): "
      << (paper_gps > raw
              ? format("it ends over-confident and loses to raw GPS (%.3f m against %.3f m)", paper_gps, raw)
              : format("here it beats raw GPS (%.3f m against %.3f m)", paper_gps, raw))
@@ -175,7 +175,8 @@ void table3_section(std::ostringstream& md, const ReproduceResults& r) {
      << "; mean maneuver duration by eq. (34) " << holds(within(duration, duration.true_value)) << ".\n"
      << "- The paper reads its lambda_2 of 2 as a rate and as a mean duration at once; it is a mean duration "
         "of "
-        "2 s (PAPER-NOTES). Eq. (34) counts detected switches on the 1 s grid, where several switches of the "
+        "2 s (papers/liu2020/README.md). Eq. (34) counts detected switches on the 1 s grid, where several "
+        "switches of the "
         "continuous-time model can fall into one step: the grid-corrected rate -ln(1 - 1/g)/delta (g: the "
         "mean "
         "gap in steps) is the estimator of the continuous rate, eq. (34) the per-step switch frequency.\n"
@@ -295,7 +296,8 @@ std::string reproduce_report(const ReproduceResults& results) {
         "Long-Distance and Broad-Band Aerial Communication*, IEEE TVT 69(1), 2020. The paper's numbers are "
         "those of `papers/liu2020/published.toml` (each with its line in the text); the damaged equations "
         "are "
-        "implemented as PAPER-NOTES corrects them, and the values the paper leaves out are our defaults, "
+        "implemented as papers/liu2020/README.md corrects them, and the values the paper leaves out are our "
+        "defaults, "
         "each "
         "a parameter.\n\n";
   parameters_section(md, results);

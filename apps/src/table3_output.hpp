@@ -11,7 +11,7 @@
 namespace acda::app {
 
 /// The paper's (estimated, real) pair for a row of Table III, by the row's symbol; empty for rows the paper
-/// does not print (the paper's lambda_2 is read as a mean duration, PAPER-NOTES).
+/// does not print (the paper's lambda_2 is read as a mean duration, papers/liu2020/README.md).
 struct PaperTable3Cell {
   std::optional<double> estimated, real;
 };

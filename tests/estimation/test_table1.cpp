@@ -165,14 +165,15 @@ TEST(TableOne, NoMomentMatchedMpcmEstimatorDiverges) {
   }
 }
 
-// Moment-matched covariances (PAPER-NOTES) and posterior branch weights: Table I's ordering holds.
+// Moment-matched covariances (papers/liu2020/README.md) and posterior branch weights: Table I's ordering
+// holds.
 TEST(TableOne, OrderingHoldsForTheMomentMatchedPosteriorMpcmUkf) {
   expect_table_one_ordering("mpcm-ukf (mpcm 3 per input, moment-matched, posterior weights)");
 }
 
 // A finding, asserted so that a change which alters it is noticed: the paper's own form (eq. 24 mixes only
 // the branch covariances, prior weights) is worse than raw GPS on our defaults (2.41 m against 1.24 m over
-// 100 realisations), and the moment-matched mixture of PAPER-NOTES repairs it.
+// 100 realisations), and the moment-matched mixture of papers/liu2020/README.md repairs it.
 TEST(TableOne, ThePaperEq24FormLosesToRawGpsAndMomentMatchingRepairsIt) {
   const Table& t = table_one();
   const double paper = t.errors.at("mpcm-ukf (mpcm 3 per input, paper, prior weights) / gps").mean();

@@ -25,7 +25,8 @@ struct TwoUavData {
   int steps() const { return static_cast<int>(local_truth.size()); }
 };
 
-/// The RSSI model of the defaults (PAPER-NOTES): theta_env 0.3 rad at UAV 1, -0.2 rad at UAV 2, 2 dB noise.
+/// The RSSI model of the defaults (papers/liu2020/README.md): theta_env 0.3 rad at UAV 1, -0.2 rad at UAV 2,
+/// 2 dB noise.
 RssiModel default_rssi_model();
 model::MobilityModel default_mobility();
 

@@ -84,7 +84,7 @@ model::Maneuver RandomSwitchingEstimator::remark1_maneuver() const {
   const double speed = (estimate_.mean.head<2>() - earlier.head<2>()).norm() / options_.step_s;
   const double turn_rate =
       model::angle_difference(estimate_.mean[model::kStateHeading], earlier[model::kStateHeading]) /
-      options_.step_s;  // PAPER-NOTES: the heading phi, and the difference wrapped
+      options_.step_s;  // papers/liu2020/README.md: the heading phi, and the difference wrapped
   model::Maneuver maneuver{speed, speed > 0.0 ? turn_rate / speed : 0.0};
   if (options_.clamp_estimated_maneuver) {
     const model::MobilityModel& m = options_.mobility;

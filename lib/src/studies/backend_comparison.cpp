@@ -117,7 +117,7 @@ MappingResult compare_mapping(const std::string& name, const Mapping& g, const u
 }
 
 model::LinkLookAhead paper_link(int steps) {
-  model::LinkLookAhead setting;  // PAPER-NOTES defaults: 40 m apart, theta_env 0.3 and -0.2 rad
+  model::LinkLookAhead setting;  // papers/liu2020/README.md defaults: 40 m apart, theta_env 0.3 and -0.2 rad
   setting.window.steps = steps;
   setting.local_maneuver = {12.5, 0.0};
   setting.local_antenna.environment_shift_rad = 0.3;

@@ -2,7 +2,7 @@
 // One Gaussian from a weighted set of Gaussian estimates (Step 4(c) and Step 5 of the paper, the IMM's
 // mixing): the mean is the weighted mean (circular for angle components); the covariance is either the
 // paper's eq. (24), sum_s p_s P_s, or the moment-matched mixture sum_s p_s (P_s + d_s d_s^T) with
-// d_s = residual(x_s, x) (PAPER-NOTES), which accounts for the spread of the means.
+// d_s = residual(x_s, x) (papers/liu2020/README.md), which accounts for the spread of the means.
 #include <string>
 #include <vector>
 

@@ -17,7 +17,7 @@ struct LocalFilterOptions {
   double step_s = 1.0;                                                        ///< delta, > 0
   model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;  ///< as the simulated flight
   ProcessNoise process_noise;
-  double gps_noise_std_m = 1.0;  ///< > 0; PAPER-NOTES: 1 m per axis
+  double gps_noise_std_m = 1.0;  ///< > 0; papers/liu2020/README.md: 1 m per axis
   UkfOptions ukf;
   void validate(const std::string& prefix = "local_filter.") const;
 };

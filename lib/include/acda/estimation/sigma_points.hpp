@@ -1,9 +1,9 @@
 #pragma once
-// The sigma points of the UKF (paper Step 3(a), (c) as corrected by PAPER-NOTES): mean, mean +- sqrt(n +
-// lambda) L_i, with L_i the i-th column of the lower Cholesky factor of the covariance. The scheme (Julier's
-// kappa, the paper's default kappa = 3 - n; Merwe's scaled alpha, beta) and its weights come from uq's
-// unscented transform (acda/uq/unscented.hpp), evaluated once on N(0, I): points are then mean + L * unit
-// points.
+// The sigma points of the UKF (paper Step 3(a), (c) as corrected by papers/liu2020/README.md): mean, mean +-
+// sqrt(n + lambda) L_i, with L_i the i-th column of the lower Cholesky factor of the covariance. The scheme
+// (Julier's kappa, the paper's default kappa = 3 - n; Merwe's scaled alpha, beta) and its weights come from
+// uq's unscented transform (acda/uq/unscented.hpp), evaluated once on N(0, I): points are then mean + L *
+// unit points.
 //
 // A sigma-point rule is any class with the members of UnscentedSigmaPoints (kCount, Points, Weights,
 // mean_weights(), covariance_weights(), place()); the UKF takes it as a template parameter.

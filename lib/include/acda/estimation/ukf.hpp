@@ -3,7 +3,8 @@
 //   predict: sigma points of the estimate (sigma_points.hpp) through the caller's process f, weighted mean
 //            (circular for angle components), covariance + process noise Q;
 //   update:  sigma points of the prediction through the measurement model h, P_zz = cov(Z) + R, P_xz,
-//            K = P_xz P_zz^-1 by a Cholesky solve, x = x + K (z - z_hat), P = P - K P_zz K^T (PAPER-NOTES).
+//            K = P_xz P_zz^-1 by a Cholesky solve, x = x + K (z - z_hat), P = P - K P_zz K^T
+//            (papers/liu2020/README.md).
 // Innovations and residuals are wrapped for angle components. A covariance that fails its factorisation is
 // repaired (covariance_repair.hpp); NaN/Inf measurements are rejected; a measurement beyond the innovation
 // gate is not used, or used part by part (innovation_gate.hpp); all of it counted in summary().

@@ -22,7 +22,8 @@ struct FitSetup {
   ParameterBounds bounds;
   /// The starting estimate (clamped into the bounds); the default is the datasheet pattern, no shift.
   EnvironmentParameters initial_guess;
-  /// The RSSI noise assumed for the reported covariance (dB, > 0); 2 dB by default (PAPER-NOTES).
+  /// The RSSI noise assumed for the reported covariance (dB, > 0); 2 dB by default
+  /// (papers/liu2020/README.md).
   double rssi_noise_sigma_db = 2.0;
   void validate(const std::string& prefix) const;
 };

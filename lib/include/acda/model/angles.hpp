@@ -1,5 +1,5 @@
 #pragma once
-// Angles: every heading in acda is wrapped to (-pi, pi] (PAPER-NOTES, eqs. 12-13).
+// Angles: every heading in acda is wrapped to (-pi, pi] (papers/liu2020/README.md, eqs. 12-13).
 #include <Eigen/Core>
 
 namespace acda::model {

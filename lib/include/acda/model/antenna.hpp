@@ -1,6 +1,6 @@
 #pragma once
 // Directional antenna: heading dynamics (eq. 8) and the Hansen-Woodyard end-fire gain pattern (eq. 11 in
-// the corrected form of PAPER-NOTES).
+// the corrected form of papers/liu2020/README.md).
 #include <string>
 
 namespace acda::model {

@@ -20,7 +20,8 @@ struct TimeWindow {
 };
 
 struct GpsModel {
-  double noise_std_m = 1.0;  ///< per axis; Table I's raw GPS error 1.25 m = 1.2533 * std (PAPER-NOTES).
+  double noise_std_m =
+      1.0;  ///< per axis; Table I's raw GPS error 1.25 m = 1.2533 * std (papers/liu2020/README.md).
   std::vector<TimeWindow> denied_windows;
 
   bool available(double time_s) const;

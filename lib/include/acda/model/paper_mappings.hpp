@@ -20,7 +20,7 @@ UavState predict_steps(const UavState& state, double speed_mps, double curvature
 
 /// The look-ahead window of eqs. (14)/(26).
 struct LookAheadWindow {
-  int steps = 5;          ///< N (PAPER-NOTES default), [0, 10000]
+  int steps = 5;          ///< N (papers/liu2020/README.md default), [0, 10000]
   double discount = 0.9;  ///< alpha, (0, 1]
   double step_s = 1.0;    ///< delta, > 0
   MotionIntegrator integrator = MotionIntegrator::kPaperEuler;

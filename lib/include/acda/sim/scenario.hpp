@@ -1,6 +1,6 @@
 #pragma once
-// Every parameter of one study, with its documented default (PAPER-NOTES' tables). The default-constructed
-// Scenario is the paper's study of Section V: T = 45 s, delta = 1 s, two UAVs 40 m apart.
+// Every parameter of one study, with its documented default (the tables of papers/liu2020/README.md). The
+// default-constructed Scenario is the paper's study of Section V: T = 45 s, delta = 1 s, two UAVs 40 m apart.
 #include <array>
 #include <memory>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
-// MPCM (Lemma 1, eqs. 16-19; PAPER-NOTES "MPCM"): per input the n_i roots of its degree-n_i orthonormal
-// polynomial, on their tensor grid, weighted by the products of the Christoffel (Gauss) weights. The
-// mean is exact when G has degree <= 2 n_i - 1 in input i. The reduced mapping G' (eq. 17) interpolates
+// MPCM (Lemma 1, eqs. 16-19; papers/liu2020/README.md "MPCM"): per input the n_i roots of its degree-n_i
+// orthonormal polynomial, on their tensor grid, weighted by the products of the Christoffel (Gauss) weights.
+// The mean is exact when G has degree <= 2 n_i - 1 in input i. The reduced mapping G' (eq. 17) interpolates
 // G on that grid in the tensor basis of degree < n_i per input: a surrogate with the same mean.
 #include <string>
 #include <type_traits>
@@ -62,8 +62,8 @@ class MpcmBackend final : public PointSetBackend {
 };
 
 /// G' of eq. (17) in the orthonormal tensor basis Phi_k(a) = prod_i p_{k_i}(a_i), k_i < n_i. Its
-/// coefficients are the discrete projections Omega_k = sum_j W_j G(x_j) Phi_k(x_j) (PAPER-NOTES: L^T
-/// diag(.) y), so G' interpolates G at the grid, E[G'] = Omega_0 and Var[G'] = sum_{k>0} Omega_k^2.
+/// coefficients are the discrete projections Omega_k = sum_j W_j G(x_j) Phi_k(x_j) (papers/liu2020/README.md:
+/// L^T diag(.) y), so G' interpolates G at the grid, E[G'] = Omega_0 and Var[G'] = sum_{k>0} Omega_k^2.
 class ReducedMapping {
  public:
   /// `values`: outputs x grid size, column j = G at grid point j.

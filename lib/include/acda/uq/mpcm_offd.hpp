@@ -1,8 +1,8 @@
 #pragma once
-// MPCM-OFFD (PAPER-NOTES "MPCM"; the authors' MPCMOFFD.m): 2 points per input (its 2-point Gauss nodes)
-// placed on a two-level orthogonal fractional factorial design of resolution 2 tau + 1, tau the highest
-// interaction order kept, with 2^k runs, k >= ceil(log2 sum_{i<=tau} C(m, i)). The mean is the constant
-// coefficient of the least-squares fit in the basis of interactions of order <= tau (one linear
+// MPCM-OFFD (papers/liu2020/README.md "MPCM"; the authors' MPCMOFFD.m): 2 points per input (its 2-point Gauss
+// nodes) placed on a two-level orthogonal fractional factorial design of resolution 2 tau + 1, tau the
+// highest interaction order kept, with 2^k runs, k >= ceil(log2 sum_{i<=tau} C(m, i)). The mean is the
+// constant coefficient of the least-squares fit in the basis of interactions of order <= tau (one linear
 // orthonormal polynomial per input), so it is a weighted point set: w = X (X^T X)^-1 e_0. Exact when G
 // is a sum of interactions of at most tau inputs, each of degree <= 3. Falls back to the full 2^m design
 // when m < 3 or tau > ceil(m/2) - 1.

@@ -9,7 +9,7 @@
 // guess (the datasheet pattern) adds the residual (sigma / sd) (G_min - guess), sigma the assumed RSSI
 // noise. G_min is what the data identify worst (little of it shows near the beam axis) and what trades off
 // against theta_env when the samples lie on one side of the optimum; the datasheet's -3 dB beamwidth gives
-// it, G_max and the array's shape known (PAPER-NOTES: G_min = -10 dBi for about 45 deg).
+// it, G_max and the array's shape known (papers/liu2020/README.md: G_min = -10 dBi for about 45 deg).
 #include <cstddef>
 #include <string>
 #include <string_view>
