@@ -3,8 +3,8 @@
 // side of the derived optimum (the one predicted for the step the command reaches), so that the RSSI, whose
 // pattern is flat on the beam axis, tells the remote estimator on which side the remote is. Each UAV lobes
 // with its own code, orthogonal to the other's over four steps: UAV 1 + - + -, UAV 2 + + - -. With one code
-// on both, each UAV reads the other's lobing as its own bearing error (measured in README, Table II). The
-// lobes cost RSSI (eq. 11: 0.73 dB per antenna at 0.2 rad off the axis of the default 45-degree beam), so
+// on both, each UAV reads the other's lobing as its own bearing error (papers/liu2020/FINDINGS.md, lobing).
+// The lobes cost RSSI (eq. 11: 0.73 dB per antenna at 0.2 rad off the axis of the default 45-degree beam), so
 // with `bearing_sigmas` > 0 they shrink with the estimate's bearing uncertainty: a remote far away, whose
 // bearing moves slowly, needs little lobing.
 #include <string>
