@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -47,6 +48,25 @@ void exchange(const fs::path& a, const fs::path& b, const fs::path& aside) {
     throw rename_failure(a, b);
   if (::rename(aside.c_str(), a.c_str()) != 0)
     throw rename_failure(aside, a);
+}
+
+// Writes `content` to `path`, the write and the close checked; `shown` names the file in the message.
+void write_checked(const fs::path& path, const std::string& content, const fs::path& shown) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << content;
+  out.close();
+  if (!out)
+    throw std::runtime_error("cannot write " + shown.string() + ": " + std::strerror(errno));
+}
+
+// Whether the working directory is `directory` or lies inside it: replacing it would pull the directory
+// out from under the process (and the user's shell).
+bool holds_working_directory(const fs::path& directory) {
+  std::error_code error;
+  const fs::path inside = fs::weakly_canonical(fs::current_path(), error);
+  const fs::path outer = fs::weakly_canonical(directory, error);
+  return !error &&
+         std::mismatch(outer.begin(), outer.end(), inside.begin(), inside.end()).first == outer.end();
 }
 
 void remove_tree(const fs::path& path) noexcept {
@@ -130,30 +150,20 @@ void OutputDirectory::write(const std::vector<OutputFile>& files) const {
     const fs::path path = staging_ / file.name;
     std::error_code error;
     fs::create_directories(path.parent_path(), error);
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << file.content;
-    out.close();
-    if (error || !out)
-      throw std::runtime_error("cannot write " + (path_ / file.name).string() + ": " + std::strerror(errno));
+    if (error)
+      throw std::runtime_error("cannot write " + (path_ / file.name).string() + ": " + error.message());
+    write_checked(path, file.content, path_ / file.name);
   }
 }
 
 void OutputDirectory::commit() {
   const std::lock_guard<std::mutex> lock(interrupt_mutex());
-  {
-    std::ofstream marker(staging_ / kMarkerName, std::ios::binary);
-    marker << marker_text(command_);
-    marker.close();
-    if (!marker)
-      throw std::runtime_error("cannot write " + (staging_ / kMarkerName).string() + ": " +
-                               std::strerror(errno));
-  }
+  write_checked(staging_ / kMarkerName, marker_text(command_), path_ / kMarkerName);
   std::error_code error;
   if (!fs::exists(target_, error)) {
     if (::rename(staging_.c_str(), target_.c_str()) != 0)
       throw rename_failure(staging_, target_);
-  } else if (read_marker(target_) == marker_text(command_) &&
-             !fs::equivalent(target_, fs::current_path(), error)) {
+  } else if (read_marker(target_) == marker_text(command_) && !holds_working_directory(target_)) {
     replace_whole();
   } else {
     move_each_into_place();

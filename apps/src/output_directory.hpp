@@ -4,7 +4,8 @@
 // the files are written into a hidden sibling staging directory. commit() moves them into place at once:
 //  - a directory that is missing, or that an earlier run of the same command wrote, is replaced whole (the
 //    staging directory renamed onto it: the old run's files never mix with the new run's);
-//  - any other directory (one the user made, another command's, the working directory) keeps what it holds:
+//  - any other directory (one the user made, another command's, the working directory or one holding it)
+//  keeps what it holds:
 //    only this run's files are moved into it, each whole, after all of them are written.
 // Left without commit() (an exception, or SIGINT / SIGTERM / SIGHUP through interrupt_cleanup.hpp), it
 // removes the staging directory, the lock and every directory it made, and leaves an older run untouched.

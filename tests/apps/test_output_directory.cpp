@@ -102,6 +102,17 @@ TEST(OutputDirectory, ARunReplacesAnEarlierRunOfTheSameCommandWhole) {
   EXPECT_EQ(entries(sandbox.work()), std::set<std::string>{"out"});
 }
 
+TEST(OutputDirectory, ADirectoryHoldingTheWorkingDirectoryIsNeverReplacedWhole) {
+  AcdaSandbox sandbox;
+  ASSERT_EQ(sandbox.run("simulate --out out").exit_status, 0);
+  fs::create_directories(sandbox.work() / "out/sub");
+  write_text(sandbox.work() / "out/sub/notes.txt", "mine\n");
+  ASSERT_EQ(sandbox.run_under("cd out/sub &&", "simulate --seed 2 --out ..").exit_status, 0);
+  EXPECT_EQ(read_text(sandbox.work() / "out/sub/notes.txt"),
+            "mine\n");  // the shell's directory is still there
+  EXPECT_TRUE(fs::exists(sandbox.work() / "out/trajectory.csv"));
+}
+
 TEST(OutputDirectory, ADirectoryTheUserMadeKeepsItsOtherFiles) {
   AcdaSandbox sandbox;
   fs::create_directory(sandbox.work() / "mine");

@@ -27,12 +27,14 @@ std::string refusal(Make make) {
   return "";
 }
 
-// A 20-point rule of `d` whose nodes are distinct, whose weights sum to 1 and whose mean is d's.
+// A 20-point rule of `d` whose nodes are distinct, whose weights sum to 1 and whose mean is d's: to the
+// rounding of 20 nodes at d's distance from 0 (1e-14 of it), and 1e-12 of its spread.
 void expect_sound_rule(const Distribution& d) {
   const GaussRule rule = gauss_rule(d, 20);
   EXPECT_EQ(std::set<double>(rule.nodes.begin(), rule.nodes.end()).size(), 20u) << d.describe();
   EXPECT_NEAR(rule.weights.sum(), 1.0, 1e-14) << d.describe();
-  EXPECT_NEAR(rule.nodes.dot(rule.weights), d.mean(), 1e-12 * (std::abs(d.mean()) + std::sqrt(d.variance())))
+  EXPECT_NEAR(rule.nodes.dot(rule.weights), d.mean(),
+              1e-14 * std::abs(d.mean()) + 1e-12 * std::sqrt(d.variance()))
       << d.describe();
 }
 

@@ -10,8 +10,9 @@
 
 namespace acda::uq::detail {
 
-/// Below about 1e-16 the rules go wrong (20 points of U[0, 1e-18]: variance off by 1e-11): Eigen's
-/// tridiagonal eigen-solver deflates on a test that is not invariant to the matrix's scale.
+/// Below about 1e-16 the rules go wrong (the 5-, 20- and 100-point rules of U[0, 1e-18]: mean or variance
+/// off by up to 1.3e-11 relative): Eigen's tridiagonal eigen-solver deflates on a test that is not invariant
+/// to the matrix's scale.
 inline constexpr double kMinScale = 1e-12;
 inline constexpr double kMaxScale = 1e100;
 /// A spread at least this fraction of the distance from 0: 100 Gauss nodes still distinct (at 1e-14 some
