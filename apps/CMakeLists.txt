@@ -34,3 +34,6 @@ if(ACDA_WITH_MPI)
 endif()
 add_executable(acda src/main.cpp)
 target_link_libraries(acda PRIVATE acda_app acda_warnings)
+# docs/cli.md and docs/config.md, printed from the same tables (apps/src/reference_docs.hpp).
+add_executable(acda-reference reference/main.cpp)
+target_link_libraries(acda-reference PRIVATE acda_app acda_warnings)

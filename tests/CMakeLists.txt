@@ -129,3 +129,12 @@ if(TARGET acda_solvers_ceres)
   endforeach()
 endif()
 
+
+# docs/cli.md and docs/config.md are current: generated from the program's tables (tests/check_reference_docs.cmake).
+if(TARGET acda-reference)
+  add_test(NAME reference_docs_are_current
+           COMMAND ${CMAKE_COMMAND} -DREFERENCE=$<TARGET_FILE:acda-reference> -DDOCS_DIR=${PROJECT_SOURCE_DIR}/docs
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/reference_docs -P ${CMAKE_CURRENT_SOURCE_DIR}/check_reference_docs.cmake)
+  set_tests_properties(reference_docs_are_current PROPERTIES LABELS docs)
+  add_dependencies(acda_quick_tests acda-reference)
+endif()

@@ -6,6 +6,13 @@
 
 namespace acda::app {
 
+inline constexpr const char* kProgramDescription =
+    "acda: directional antenna control for UAV-to-UAV links (Liu et al., IEEE TVT 2020)";
+
+/// Sets the program's description and adds every subcommand below to `app` (main() and the generated
+/// reference docs/cli.md build the same app).
+void add_commands(CLI::App& app);
+
 // (add_<name>_command declarations are added here by each subcommand's file)
 void add_config_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);

@@ -24,17 +24,8 @@ int with_standard_output_checked(int status) {
 
 int run(int argc, char** argv) {
   acda::solvers::register_solvers();  // the solver back-ends of this build, by name
-  CLI::App app{"acda: directional antenna control for UAV-to-UAV links (Liu et al., IEEE TVT 2020)"};
-  app.require_subcommand(1);
-  acda::app::add_config_command(app);
-  acda::app::add_simulate_command(app);
-  acda::app::add_uq_command(app);
-  acda::app::add_estimate_command(app);
-  acda::app::add_control_command(app);
-  acda::app::add_compare_solvers_command(app);
-  acda::app::add_reproduce_command(app);
-  acda::app::add_long_flight_command(app);
-  acda::app::add_list_command(app);
+  CLI::App app;
+  acda::app::add_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
