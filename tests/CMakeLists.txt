@@ -138,3 +138,23 @@ if(TARGET acda-reference)
   set_tests_properties(reference_docs_are_current PROPERTIES LABELS docs)
   add_dependencies(acda_quick_tests acda-reference)
 endif()
+
+# examples/extending: a program per extension point of docs/extending.md, built against this tree's targets (as
+# an outside project builds them against the installed package) and run; each prints what
+# examples/extending/expected/<name>.txt matches (tests/run_example.cmake).
+if(TARGET acda_solvers_ceres AND TARGET acda_solvers_nlopt AND TARGET acda_solvers_newton)
+  foreach(example backend estimator controller fitter optimizer maneuver_process)
+    add_executable(extend_${example} ${PROJECT_SOURCE_DIR}/examples/extending/${example}.cpp)
+    target_link_libraries(extend_${example} PRIVATE acda::core acda::solvers acda_warnings)
+    add_dependencies(acda_quick_tests extend_${example})
+    add_test(NAME extending_example_${example}
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:extend_${example}>
+                     -DEXPECTED=${PROJECT_SOURCE_DIR}/examples/extending/expected/${example}.txt
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
+    set_tests_properties(extending_example_${example} PROPERTIES LABELS examples)
+  endforeach()
+endif()
+add_test(NAME extending_page_shows_the_examples_code
+         COMMAND ${CMAKE_COMMAND} -DPAGE=${PROJECT_SOURCE_DIR}/docs/extending.md
+                 -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples/extending -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_excerpts.cmake)
+set_tests_properties(extending_page_shows_the_examples_code PROPERTIES LABELS docs)

@@ -46,9 +46,5 @@ find_program(program ${EXECUTABLE} PATHS ${consumer_build} NO_DEFAULT_PATH REQUI
 run_step("running ${EXECUTABLE}" ${program})
 message(STATUS "${EXECUTABLE} printed:\n${step_output}")
 
-file(STRINGS ${SOURCE_DIR}/examples/${EXAMPLE}/expected_output.txt expected)
-foreach(pattern ${expected})
-  if(NOT step_output MATCHES "${pattern}")
-    message(FATAL_ERROR "${EXAMPLE}: the output has no line matching `${pattern}`")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/../expected_output.cmake)
+check_expected_output("${step_output}" ${SOURCE_DIR}/examples/${EXAMPLE}/expected_output.txt ${EXAMPLE})
