@@ -104,6 +104,16 @@ add_test(NAME core_headers_include_no_solver
          COMMAND ${CMAKE_COMMAND} -DHEADER_DIR=${PROJECT_SOURCE_DIR}/lib/include -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/check_no_solver_includes.cmake)
 
+# The API reference (docs/Doxyfile, as ./scripts/docs builds it) has no doxygen warning: every public name is
+# documented and every comment is well formed. Only where doxygen is installed.
+find_program(DOXYGEN_EXECUTABLE doxygen)
+if(DOXYGEN_EXECUTABLE)
+  add_test(NAME api_reference_has_no_warnings COMMAND ${DOXYGEN_EXECUTABLE} docs/Doxyfile
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(api_reference_has_no_warnings PROPERTIES LABELS docs
+                       ENVIRONMENT ACDA_DOCS_OUT=${CMAKE_CURRENT_BINARY_DIR}/api_reference)
+endif()
+
 # Fuzzing of the text acda reads from users (config files, distribution specs): tests/fuzz/CMakeLists.txt.
 add_subdirectory(fuzz)
 
