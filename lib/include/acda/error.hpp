@@ -9,6 +9,8 @@
 
 namespace acda {
 
+/// Bad input from a user: a parameter out of range, a malformed distribution, a wrong size. The message is
+/// "field = value: allowed".
 class InvalidArgument : public std::invalid_argument {
  public:
   /// `field`: the parameter's name as the user sees it (e.g. "uav2.mobility.speed_min_mps");
@@ -19,8 +21,11 @@ class InvalidArgument : public std::invalid_argument {
         value_(std::move(value)),
         allowed_(std::move(allowed)) {}
 
+  /// The parameter's name as the user sees it.
   const std::string& field() const { return field_; }
+  /// Its offending value, as text.
   const std::string& value() const { return value_; }
+  /// What would have been accepted.
   const std::string& allowed() const { return allowed_; }
 
  private:
@@ -38,7 +43,9 @@ class NonFiniteResult : public std::runtime_error {
         where_(std::move(where)),
         quantity_(std::move(quantity)) {}
 
+  /// Where the value appeared ("step 12", with the seed or the estimator where they matter).
   const std::string& where() const { return where_; }
+  /// The quantity's name as in the output files.
   const std::string& quantity() const { return quantity_; }
 
  private:

@@ -19,14 +19,18 @@
 
 namespace acda {
 
+/// A registry of one kind of component: names mapped to factories (`Factory`: a std::function that makes
+/// one). Thread-safe; the factory is copied out under the lock and called outside it.
 template <class Factory>
 class Registry {
  public:
+  /// One registered name.
   struct Entry {
-    std::string name;
+    std::string name;  ///< as studies, configs and commands name it
     std::string description;         ///< one line: what it is, what its size parameter means
     Factory factory;                 ///< empty when not available
     std::string unavailable_reason;  ///< non-empty: known to this build, but not built into it
+    /// Built into this build (unavailable_reason is empty).
     bool available() const { return unavailable_reason.empty(); }
   };
 
@@ -40,6 +44,7 @@ class Registry {
   Registry(const Registry&) = delete;
   Registry& operator=(const Registry&) = delete;
 
+  /// What the registry holds, as a user reads it ("uncertainty backend").
   const std::string& kind() const { return kind_; }
 
   /// Registers `name`. Throws InvalidArgument when the name is empty or already registered (available or

@@ -16,16 +16,19 @@ inline std::string to_text(double value) {
   return out.str();
 }
 
+/// Throws acda::InvalidArgument "field = value: must be a finite number" when `value` is inf or NaN.
 inline void require_finite(const std::string& field, double value) {
   if (!std::isfinite(value))
     throw InvalidArgument(field, to_text(value), "must be a finite number");
 }
 
+/// Throws acda::InvalidArgument "field = value: must be > 0" unless `value` is finite and > 0.
 inline void require_positive(const std::string& field, double value) {
   if (!(value > 0.0) || !std::isfinite(value))
     throw InvalidArgument(field, to_text(value), "must be > 0");
 }
 
+/// Throws acda::InvalidArgument "field = value: must be >= 0" unless `value` is finite and >= 0.
 inline void require_non_negative(const std::string& field, double value) {
   if (!(value >= 0.0) || !std::isfinite(value))
     throw InvalidArgument(field, to_text(value), "must be >= 0");
@@ -37,7 +40,7 @@ inline void require_finite_result(const std::string& where, const std::string& q
     throw NonFiniteResult(where, quantity, to_text(value));
 }
 
-/// lo <= value <= hi.
+/// Throws acda::InvalidArgument "field = value: must be in [lo, hi]" unless lo <= value <= hi (NaN never is).
 inline void require_in_range(const std::string& field, double value, double lo, double hi) {
   if (!(value >= lo && value <= hi))
     throw InvalidArgument(field, to_text(value), "must be in [" + to_text(lo) + ", " + to_text(hi) + "]");

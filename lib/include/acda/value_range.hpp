@@ -12,14 +12,18 @@
 
 namespace acda {
 
+/// An interval of allowed values of one parameter, either end open or closed; an angle's ends in multiples
+/// of pi (`in_pi`).
 struct ValueRange {
-  double lo = 0.0;
-  double hi = 0.0;
+  double lo = 0.0;  ///< the lower end (in multiples of pi when in_pi).
+  double hi = 0.0;  ///< the upper end (in multiples of pi when in_pi).
   bool lo_open = false;  ///< (lo, ...: lo itself is not allowed.
   bool hi_open = false;  ///< ..., hi): hi itself is not allowed.
   bool in_pi = false;    ///< lo and hi are multiples of pi (an angle in rad).
 
+  /// The lower end in the parameter's unit (lo * pi when in_pi).
   constexpr double lower() const { return in_pi ? lo * std::numbers::pi : lo; }
+  /// The upper end in the parameter's unit (hi * pi when in_pi).
   constexpr double upper() const { return in_pi ? hi * std::numbers::pi : hi; }
   /// Whether `value` lies in the interval (NaN never does).
   constexpr bool contains(double value) const {

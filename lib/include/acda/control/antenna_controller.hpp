@@ -17,16 +17,16 @@ namespace acda::control {
 
 /// What one UAV has at step k when it chooses its antenna's rate for the step k -> k+1.
 struct ControllerInput {
-  int step = 0;
-  double time_s = 0.0;
-  double step_s = 1.0;
+  int step = 0;  ///< k, from 0.
+  double time_s = 0.0;  ///< t_k = k step_s (s).
+  double step_s = 1.0;  ///< the sampling period (s).
   // Measurements this UAV has (remote GPS arrives over the link).
-  std::optional<Eigen::Vector2d> own_gps_m;
-  std::optional<Eigen::Vector2d> remote_gps_m;
-  double rssi_measured_dbm = 0.0;
+  std::optional<Eigen::Vector2d> own_gps_m;  ///< this UAV's own GPS fix (m); nullopt when denied or not received.
+  std::optional<Eigen::Vector2d> remote_gps_m;  ///< the remote UAV's GPS fix received over the link (m); nullopt when none.
+  double rssi_measured_dbm = 0.0;  ///< RSSI at this UAV's receiver (dBm), with its noise; may be non-finite in a bad stream.
   // What this UAV knows of itself: its own maneuver (Section III-A1) and its antenna heading.
-  model::Maneuver own_maneuver;
-  double antenna_heading_rad = 0.0;
+  model::Maneuver own_maneuver;  ///< this UAV's own maneuver for the step k -> k+1 (Section III-A1).
+  double antenna_heading_rad = 0.0;  ///< this UAV's antenna heading in the world frame (rad).
   /// The remote UAV's antenna aim at this step, sent over the link as the remote's controller gives it
   /// (AntennaController::antenna_aim_rad; NaN: none sent).
   double remote_antenna_aim_rad = std::numeric_limits<double>::quiet_NaN();
@@ -34,14 +34,17 @@ struct ControllerInput {
 
 /// The truth of one step as a reference controller sees it.
 struct TruthView {
-  model::UavState own_state = model::UavState::Zero();
-  model::UavState remote_state = model::UavState::Zero();
-  model::Maneuver remote_maneuver;
+  model::UavState own_state = model::UavState::Zero();  ///< this UAV's true state.
+  model::UavState remote_state = model::UavState::Zero();  ///< the remote UAV's true state.
+  model::Maneuver remote_maneuver;  ///< the remote UAV's true maneuver for the step k -> k+1.
 };
 
+/// The interface through which a UAV drives its antenna: one command (a rate) per step, from the UAV's own
+/// observation (ControllerInput) alone.
 class AntennaController {
  public:
   virtual ~AntennaController() = default;
+  /// The controller's name as studies and tables print it ("oracle", "learned-fused").
   virtual std::string name() const = 0;
   /// Called once before step 0 of each realisation.
   virtual void reset() {}
@@ -57,6 +60,7 @@ class AntennaController {
 /// simulator calls command_with_truth). Called without the truth (command), it holds its world heading.
 class TruthfulController : public AntennaController {
  public:
+  /// The commanded antenna rate (rad/s) for the coming step, given the step's truth beside the observation.
   virtual double command_with_truth(const ControllerInput& input, const TruthView& truth) = 0;
   double command(const ControllerInput& input) final;
 };
@@ -81,9 +85,11 @@ class HoldHeadingController final : public AntennaController {
 /// heading) holds the world heading instead, counted.
 class OracleController final : public TruthfulController {
  public:
+  /// `environment_shift_rad`: the true theta_env of this UAV's own antenna (rad).
   explicit OracleController(double environment_shift_rad) : environment_shift_rad_(environment_shift_rad) {}
   std::string name() const override { return "oracle"; }
   double command_with_truth(const ControllerInput& input, const TruthView& truth) override;
+  /// Steps with a non-finite input, on which the world heading was held.
   long non_finite_inputs() const { return non_finite_inputs_; }
 
  private:

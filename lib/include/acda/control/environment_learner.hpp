@@ -12,12 +12,15 @@
 
 namespace acda::control {
 
+/// When an EnvironmentLearner feeds its fitter.
 struct EnvironmentLearning {
   /// false: nothing is fitted, the fitter's first guess is the model throughout.
   bool learn_environment = true;
   bool keep_learning_with_gps = false;  ///< fit on control-phase steps with both GPS fixes too.
 };
 
+/// The learned controller's model of its own antenna's environment: a fitter, fed in the learning phase on
+/// every step with a finite RSSI and in the control phase only with `keep_learning_with_gps` and both fixes.
 class EnvironmentLearner {
  public:
   /// `fitter` must not be null (throws acda::InvalidArgument).
@@ -33,7 +36,9 @@ class EnvironmentLearner {
                                    const Eigen::Vector2d& remote_m, double antenna_heading_rad,
                                    double rssi_dbm);
 
+  /// The learned parameters so far (the fitter's first guess before any fit).
   const learning::EnvironmentParameters& parameters() const { return fitter_->parameters(); }
+  /// The fitter.
   const learning::EnvironmentFitter& fitter() const { return *fitter_; }
   /// The learned model as the remote estimators' RSSI update takes it: the own antenna with the learned
   /// parameters, the remote antenna on its optimum (no shift; of the learned pattern when the model says

@@ -11,6 +11,7 @@
 
 namespace acda::control {
 
+/// The excitation commands of a learned controller: probing sweep, opening lobes, sequential lobing.
 struct ExcitationOptions {
   double probe_amplitude_rad = 0.0;  ///< >= 0, < pi/2; 0: no probing sweep.
   double probe_period_s = 7.0;       ///< > 0.
@@ -19,14 +20,17 @@ struct ExcitationOptions {
   SequentialLobing lobing;                  ///< off when its amplitude is 0; its code is the opening's too.
 };
 
+/// Which excitation a lobed command belongs to.  ///< kOpening: an opening lobe of the learning phase; kSequential: sequential lobing (lobing.hpp).
 enum class LobeKind { kOpening, kSequential };
 
 /// A lobed command: its kind and its offset from the optimum predicted for the next step (rad).
 struct Lobe {
-  LobeKind kind = LobeKind::kOpening;
-  double offset_rad = 0.0;
+  LobeKind kind = LobeKind::kOpening;  ///< which excitation it belongs to.
+  double offset_rad = 0.0;  ///< offset from the optimum predicted for the next step (rad).
 };
 
+/// The commands that excite a learned controller's learning and tracking instead of following the policy
+/// (the probing sweep's offset, the opening lobes, the sequential lobes); it counts the lobes gone out.
 class Excitation {
  public:
   /// The options are the controller's, validated there.

@@ -6,6 +6,7 @@
 
 namespace acda::control {
 
+/// What golden_section_maximize did.
 struct GoldenSectionResult {
   int iterations = 0;      ///< bracket reductions.
   bool converged = false;  ///< the bracket shrank below the tolerance within the evaluation budget.
@@ -16,8 +17,11 @@ struct GoldenSectionResult {
 GoldenSectionResult golden_section_maximize(CountedObjective& objective, double lower, double upper,
                                             double tolerance, int max_evaluations);
 
+/// Golden-section search over the whole rate range [-limit, limit], both ends evaluated as well, so that a
+/// maximiser on the motor limit is returned exactly; exact for a unimodal value function.
 class GoldenSectionOptimizer final : public PolicyOptimizer {
  public:
+  /// Throws acda::InvalidArgument when `options` are out of range.
   explicit GoldenSectionOptimizer(PolicyOptimizerOptions options = {}) : PolicyOptimizer(options) {}
   std::string name() const override { return "golden_section"; }
 

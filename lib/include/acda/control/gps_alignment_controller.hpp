@@ -11,6 +11,8 @@
 
 namespace acda::control {
 
+/// The paper's comparison [11]: the antenna points towards the other UAV's GPS position (no RSSI, no
+/// theta_env, no prediction); without both fixes it keeps the last target.
 class GpsAlignmentController final : public AntennaController {
  public:
   std::string name() const override { return "gps-alignment"; }

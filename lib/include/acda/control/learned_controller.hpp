@@ -61,6 +61,8 @@
 
 namespace acda::control {
 
+/// The options of a LearnedController. Default-constructed: the paper's controller, every addition of acda
+/// off (acda's recommended settings: studies::ControlSettings).
 struct LearnedControllerOptions {
   /// What the remote estimator uses after the learning phase: kFused (RL-fusion) or kRssi (RL-RSSI,
   /// GPS-denied). kGps is allowed (GPS only, no RSSI in the estimate).
@@ -72,7 +74,7 @@ struct LearnedControllerOptions {
   /// `opening_lobe_amplitude_rad` (in [0, pi/2)) either side of the derived optimum, in `lobing.code`
   /// (not when `learn_environment` is false: there is nothing for them to tell).
   int opening_lobe_steps = 0;
-  double opening_lobe_amplitude_rad = 0.0;
+  double opening_lobe_amplitude_rad = 0.0;  ///< rad, in [0, pi/2): the opening lobes' offset.
   bool keep_learning_with_gps = false;  ///< fit on control-phase steps with both GPS fixes too.
   /// false: nothing is fitted, the fitter's first guess is the model throughout (an ablation: given the true
   /// parameters as that guess, the controller shows what learning them costs).
@@ -81,20 +83,20 @@ struct LearnedControllerOptions {
   double rssi_noise_std_db = 2.0;                ///< assumed by the remote estimator's RSSI update, > 0.
   SequentialLobing lobing;                       ///< off by default (amplitude 0).
   RemoteSearchOptions search;                    ///< off by default (spread_sigmas 0).
-  ValueFunctionOptions value;
-  PolicyIterationOptions policy_iteration;
+  ValueFunctionOptions value;  ///< the value function of eq. (25).
+  PolicyIterationOptions policy_iteration;  ///< policy iteration at each step (eqs. 26-27).
   /// The remote estimator (its `mobility` holds the remote's pdfs; `rssi` is replaced by the learned model).
   estimation::SwitchingEstimatorOptions remote_estimator;
   /// Beyond the paper: > 0: the default tracker's particle filter of this many particles, fed beside the
   /// MPCM-UKF from the first fix on and tracking from the control phase on (default_remote_tracker). 0:
   /// the MPCM-UKF alone (the paper).
   int particle_filter_particles = 0;
-  std::uint64_t particle_filter_seed = 1;
+  std::uint64_t particle_filter_seed = 1;  ///< the particle filter's seed, used at every initialisation.
   /// Beyond the paper: the remote estimators' RSSI update takes the remote antenna along the aim the remote
   /// sends over the link (ControllerInput::remote_antenna_aim_rad), when it sends one, instead of on its
   /// optimum. false: on its optimum, as the paper (which has no such message).
   bool use_remote_antenna_aim = false;
-  estimation::LocalFilterOptions local_filter;
+  estimation::LocalFilterOptions local_filter;  ///< the local UAV's own filter.
   /// Throws InvalidArgument naming the field and its range.
   void validate(const std::string& prefix = "controller.") const;
   /// The probing, opening-lobe and lobing fields.
@@ -103,31 +105,32 @@ struct LearnedControllerOptions {
 
 /// One step of a learned controller, for Figs. 5, 6 and 8.
 struct LearnedControlStep {
-  int step = 0;
-  double time_s = 0.0;
+  int step = 0;  ///< k.
+  double time_s = 0.0;  ///< t_k (s).
   bool learning = true;      ///< in the learning phase.
   bool initialized = false;  ///< the estimators had their two first fixes (else the command holds).
-  bool gps_used = false;
+  bool gps_used = false;  ///< the own GPS fix was usable at this step (allowed in this phase and mode, finite).
   learning::EnvironmentParameters parameters;  ///< the learned model after this step's update.
-  learning::FitTermination fit = learning::FitTermination::waiting_for_samples;
-  model::UavState local_estimate = model::UavState::Zero();
-  model::UavState remote_estimate = model::UavState::Zero();
+  learning::FitTermination fit = learning::FitTermination::waiting_for_samples;  ///< what this step's fitter update did.
+  model::UavState local_estimate = model::UavState::Zero();  ///< the local filter's estimate of the own state.
+  model::UavState remote_estimate = model::UavState::Zero();  ///< the tracked estimate of the remote state.
   double derived_optimal_heading_rad = 0.0;  ///< gamma at step k from the estimates and the learned shift.
   /// A lobed step's centre: gamma predicted for step k + 1, when the command has brought the antenna there
   /// (NaN on the policy's steps).
   double lobe_centre_rad = std::numeric_limits<double>::quiet_NaN();
-  double commanded_rate_radps = 0.0;
-  PolicyIterationTermination policy = PolicyIterationTermination::converged;
-  int policy_iterations = 0;
-  int value_evaluations = 0;
+  double commanded_rate_radps = 0.0;  ///< the command sent out (rad/s).
+  PolicyIterationTermination policy = PolicyIterationTermination::converged;  ///< how this step's policy iteration ended.
+  int policy_iterations = 0;  ///< its improvements.
+  int value_evaluations = 0;  ///< its evaluations of V.
 };
 
+/// The counts of a LearnedController since reset().
 struct LearnedControllerTotals {
-  long steps = 0;
+  long steps = 0;  ///< inputs seen.
   long held_steps = 0;  ///< not yet initialised, a non-finite or stale input: the world heading held.
   long non_finite_commands = 0;   ///< replaced by the hold command.
   long policy_not_converged = 0;  ///< steps whose policy iteration hit its cap.
-  long optimizer_failures = 0;
+  long optimizer_failures = 0;  ///< improvements whose optimiser reported failure.
   long stale_inputs = 0;  ///< time_s not after the previous input's (duplicated, out of order) or NaN: held.
   long lobed_commands = 0;          ///< commands of the sequential lobing (not the policy's).
   long opening_lobed_commands = 0;  ///< commands of the learning phase's opening lobes.
@@ -142,6 +145,9 @@ struct LearnedControllerTotals {
 /// naming the field when the options are out of range.
 RemoteTracker default_remote_tracker(const LearnedControllerOptions& options);
 
+/// The paper's controller (Section III): RSSI-model learning, remote-state estimation and policy iteration
+/// on the value function of eq. (25), all on this UAV's own observations; a learning phase, then a control
+/// phase (see the header's comment). Owns its fitter, optimiser and tracker: controllers share no state.
 class LearnedController final : public AntennaController {
  public:
   /// Validates `options`; `fitter` and `optimizer` must not be null. The value function's RSSI model is the
@@ -161,14 +167,19 @@ class LearnedController final : public AntennaController {
   /// The heading less the learned theta_env.
   double antenna_aim_rad(double antenna_heading_rad) const override;
 
+  /// One record per command since reset().
   const std::vector<LearnedControlStep>& trace() const { return trace_; }
   /// The counts since reset() (the opening lobes' from the excitation, which keeps them).
   LearnedControllerTotals totals() const;
+  /// The environment fitter.
   const learning::EnvironmentFitter& fitter() const { return learner_.fitter(); }
+  /// The local UAV's own filter.
   const estimation::LocalUavFilter& local_filter() const { return local_; }
+  /// The remote tracker (its estimators and the hand-over).
   const RemoteTracker& tracker() const { return tracker_; }
   /// The estimator whose estimate the controller uses now (tracker().tracking()).
   const estimation::RemoteEstimator& tracking_estimator() const { return tracker_.tracking(); }
+  /// The value function of eq. (25) with the learned model.
   const LookAheadValueFunction& value_function() const { return value_; }
 
  private:

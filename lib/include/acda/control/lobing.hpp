@@ -13,17 +13,19 @@
 
 namespace acda::control {
 
+/// The sign pattern of a UAV's lobes; the two UAVs' codes are orthogonal over four steps.
 enum class LobeCode {
   kAlternate,  ///< + - + - ...
   kPairs,      ///< + + - - ...
 };
 
+/// Sequential lobing of the GPS-denied control phase (beyond the paper): off by default.
 struct SequentialLobing {
   double amplitude_rad = 0.0;  ///< in [0, pi/2); 0: off (the paper's policy decides every command).
   /// >= 0: the lobe is min(amplitude_rad, bearing_sigmas * the bearing's standard deviation); 0: always
   /// amplitude_rad.
   double bearing_sigmas = 0.0;
-  LobeCode code = LobeCode::kAlternate;
+  LobeCode code = LobeCode::kAlternate;  ///< the sign pattern (UAV 1: kAlternate, UAV 2: kPairs, for orthogonal codes).
   /// Throws InvalidArgument naming `prefix` + "amplitude_rad" or "bearing_sigmas".
   void validate(const std::string& prefix) const;
   /// The offset from the derived optimum of lobed command number `index` (0, 1, 2, ...) when the bearing's

@@ -11,7 +11,9 @@
 
 namespace acda::control {
 
+/// Makes a policy optimiser with the given options.
 using OptimizerFactory = std::function<std::unique_ptr<PolicyOptimizer>(const PolicyOptimizerOptions&)>;
+/// The registry of policy optimisers.
 using OptimizerRegistry = Registry<OptimizerFactory>;
 
 /// The one registry of policy optimisers, with the library's baselines registered.

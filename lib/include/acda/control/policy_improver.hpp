@@ -9,6 +9,8 @@
 
 namespace acda::control {
 
+/// The learned controller's policy improvement (Section III-B): policy iteration over the antenna's rate by
+/// a policy optimiser, within the motor limit, warm-started from the rate last commanded.
 class PolicyImprover {
  public:
   /// `optimizer` must not be null (throws acda::InvalidArgument); `rate_limit_radps` > 0 and `options`

@@ -17,32 +17,37 @@
 
 namespace acda::control {
 
+/// The stopping rule of policy iteration.
 struct PolicyIterationOptions {
   double rate_tolerance_radps = 1e-4;              ///< stop when |u_{j+1} - u_j| is below this, > 0.
   int max_iterations = 10;                         ///< improvements at most, >= 1.
   void validate(const std::string& prefix) const;  ///< throws InvalidArgument naming the field and range.
 };
 
+/// How policy iteration ended.
 enum class PolicyIterationTermination {
   converged,       ///< the policy changed by less than the tolerance.
   max_iterations,  ///< the cap was reached first.
 };
+/// "converged", "max_iterations".
 const char* to_string(PolicyIterationTermination termination);
 
+/// What one policy iteration did.
 struct PolicyIterationSummary {
   double rate_radps = 0.0;  ///< the final policy.
   double value = 0.0;       ///< V there.
-  double initial_value = 0.0;
+  double initial_value = 0.0;  ///< V at the initial policy.
   int iterations = 0;          ///< improvements made.
   int evaluations = 0;         ///< of V, the policy evaluations and all the optimiser's.
   int optimizer_failures = 0;  ///< improvements whose optimiser reported failure (their best point is used).
-  PolicyIterationTermination termination = PolicyIterationTermination::max_iterations;
-  PolicyOptimizationSummary last_improvement;
-  double time_s = 0.0;
+  PolicyIterationTermination termination = PolicyIterationTermination::max_iterations;  ///< how it ended.
+  PolicyOptimizationSummary last_improvement;  ///< the optimiser's summary of the last improvement.
+  double time_s = 0.0;  ///< wall time (s).
 
   std::string brief_report() const;  ///< one line.
   std::string full_report() const;   ///< several lines, every field.
 };
+/// Writes summary.brief_report().
 std::ostream& operator<<(std::ostream& out, const PolicyIterationSummary& summary);
 
 /// Policy iteration from `initial_rate_radps` (clamped into [-rate_limit, rate_limit]). An improvement that

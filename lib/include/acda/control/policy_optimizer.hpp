@@ -13,15 +13,17 @@ namespace acda::control {
 /// The function to maximise. `value` is required; `value_and_derivative` (V(u), with dV/du written to its
 /// second argument) only by the optimisers whose needs_derivative() is true.
 struct ScalarObjective {
-  std::function<double(double rate_radps)> value;
-  std::function<double(double rate_radps, double& derivative)> value_and_derivative;
+  std::function<double(double rate_radps)> value;  ///< V(u), u in rad/s.
+  std::function<double(double rate_radps, double& derivative)> value_and_derivative;  ///< V(u), with dV/du written to the second argument.
 };
 
+/// How a policy optimiser's search ended.
 enum class PolicyTermination {
   converged,        ///< the rate tolerance (or the back-end's own criterion) was met.
   max_evaluations,  ///< the evaluation budget ran out first.
   failed,           ///< the back-end gave up; the summary still holds the best point evaluated.
 };
+/// "converged", "max_evaluations", "failed".
 const char* to_string(PolicyTermination termination);
 
 /// Options every back-end shares.
@@ -31,31 +33,40 @@ struct PolicyOptimizerOptions {
   void validate(const std::string& prefix) const;  ///< throws InvalidArgument naming the field and range.
 };
 
+/// What one PolicyOptimizer::maximize did.
 struct PolicyOptimizationSummary {
   double rate_radps = 0.0;  ///< the best rate evaluated, within [-rate_limit, rate_limit].
   double value = -std::numeric_limits<double>::infinity();  ///< V there.
-  int evaluations = 0;
+  int evaluations = 0;  ///< of the objective.
   int non_finite_values = 0;  ///< evaluations that returned NaN or inf (treated as -inf, never the best).
   int iterations = 0;         ///< the back-end's own count (bracket reductions, NLopt: evaluations).
-  PolicyTermination termination = PolicyTermination::failed;
-  std::string message;
-  double time_s = 0.0;
+  PolicyTermination termination = PolicyTermination::failed;  ///< how the search ended.
+  std::string message;  ///< the back-end's own words, may be empty.
+  double time_s = 0.0;  ///< wall time (s).
 
   std::string brief_report() const;  ///< one line.
   std::string full_report() const;   ///< several lines, every field.
 };
+/// Writes summary.brief_report().
 std::ostream& operator<<(std::ostream& out, const PolicyOptimizationSummary& summary);
 
 /// The objective as a search sees it: every call counted, non-finite values counted and read as -inf, the
 /// best point kept.
 class CountedObjective {
  public:
+  /// Refers to `objective`, which must outlive this.
   explicit CountedObjective(const ScalarObjective& objective) : objective_(objective) {}
+  /// V at `rate_radps`, counted; a non-finite value is counted and returned as -inf.
   double value(double rate_radps);
+  /// As value(); a non-finite derivative is returned as 0. Needs objective.value_and_derivative.
   double value_and_derivative(double rate_radps, double& derivative);
+  /// Calls so far.
   int evaluations() const { return evaluations_; }
+  /// Calls that returned NaN or inf.
   int non_finite_values() const { return non_finite_values_; }
+  /// The rate of the best value so far (the first point's until one is better).
   double best_rate_radps() const { return best_rate_; }
+  /// The best value so far (-inf before any call or when all were non-finite).
   double best_value() const { return best_value_; }
 
  private:
@@ -65,12 +76,16 @@ class CountedObjective {
   double best_rate_ = 0.0, best_value_ = -std::numeric_limits<double>::infinity();
 };
 
+/// A one-dimensional maximiser of the policy's value over the antenna rate (eq. 27): a back-end.
 class PolicyOptimizer {
  public:
   explicit PolicyOptimizer(PolicyOptimizerOptions options);  ///< validates `options`.
   virtual ~PolicyOptimizer() = default;
+  /// The back-end's name as a config names it ("golden_section").
   virtual std::string name() const = 0;
+  /// Whether maximize() needs ScalarObjective::value_and_derivative.
   virtual bool needs_derivative() const { return false; }
+  /// The options, validated.
   const PolicyOptimizerOptions& options() const { return options_; }
 
   /// The maximiser of `objective` over [-rate_limit_radps, rate_limit_radps]; local back-ends start from

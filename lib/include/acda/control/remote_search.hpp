@@ -16,12 +16,14 @@
 
 namespace acda::control {
 
+/// The search for a lost remote (RemoteSearch); off by default.
 struct RemoteSearchOptions {
   double spread_sigmas = 0.0;  ///< >= 0; 0: no search.
   double floor_m = 60.0;       ///< > 0.
   int scan_steps = 4;  ///< >= 2: headings 2 pi / scan_steps apart (4 at 1 s: pi/2 rad/s, the motor limit).
   int slot = 0;        ///< 0 or 1: this UAV's slot (the other UAV has the other).
   int cooldown_steps = 8;  ///< >= 0.
+  /// spread_sigmas > 0.
   bool enabled() const { return spread_sigmas > 0.0; }
   /// Throws InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix) const;
@@ -29,21 +31,25 @@ struct RemoteSearchOptions {
 
 /// What the search wants at one step.
 struct SearchCommand {
+  /// What the search wants of the controller.
   enum class Kind {
     kNone,  ///< not searching: the controller commands as usual
     kHold,  ///< lost, waiting for its slot: hold the antenna's world heading
     kTurn,  ///< scanning: turn the antenna to `target_heading_rad` by the next step
   };
-  Kind kind = Kind::kNone;
-  double target_heading_rad = 0.0;
+  Kind kind = Kind::kNone;  ///< what to do.
+  double target_heading_rad = 0.0;  ///< kTurn: where the antenna is to point at the next step (rad).
   /// Set on the step that ends a scan (kind kNone): the antenna heading of the strongest RSSI, and that RSSI
   /// (NaN when the scan had no finite value).
   std::optional<double> strongest_heading_rad;
-  double strongest_rssi_dbm = 0.0;
+  double strongest_rssi_dbm = 0.0;  ///< the strongest RSSI of a finished scan (dBm).
 };
 
+/// The search for a remote a GPS-denied learned controller has lost: detects the loss, waits for this UAV's
+/// slot, scans a full circle and hands back the strongest heading.
 class RemoteSearch {
  public:
+  /// Validates `options` (throws acda::InvalidArgument naming the field).
   explicit RemoteSearch(RemoteSearchOptions options = {});
   /// Forgets everything (a new flight); the count runs on.
   void reset();

@@ -16,6 +16,8 @@ namespace acda::control {
 /// Makes a fresh, uninitialised remote estimator (one per realisation).
 using RemoteEstimatorMaker = std::function<std::unique_ptr<estimation::RemoteEstimator>()>;
 
+/// A controller's belief of the remote UAV: the learning phase's estimator and, optionally, the one that
+/// takes over from the control phase on (both fed from the first fix).
 class RemoteTracker {
  public:
   /// This step's observation for an estimator whose last estimate is the state, moving by the maneuver.
@@ -43,7 +45,9 @@ class RemoteTracker {
   const estimation::RemoteEstimator& tracking() const;
   /// The learning phase's estimator (the same one through both phases).
   const estimation::RemoteEstimator& learning_phase_estimator() const { return *learning_; }
+  /// The tracking estimator's state estimate.
   model::UavState state() const { return tracking().state(); }
+  /// The tracking estimator's position-and-heading covariance.
   Eigen::Matrix3d covariance() const { return tracking().covariance(); }
   /// The tracking estimator's maneuver estimate, or the fallback.
   model::Maneuver maneuver() const;

@@ -42,8 +42,8 @@ enum class WindowPolicy {
   /// "turn towards the predicted optimum, at most at the motor limit" (the no-switch branch's optimum).
   /// A held rate that brings the antenna onto the optimum keeps turning past it, so from a heading far off
   /// (after a close pass the antenna may point backwards, on the back lobe between two nulls of eq. 11) no
-  /// held rate may be worth more than staying (on a seed of Table II it was so for 30 s); the rollout's
-  /// first step is judged by what can follow it.
+  /// held rate may be worth more than staying; the rollout's first step is judged by what can follow it
+  /// (papers/liu2020/FINDINGS.md, the rollout).
   kTrackOptimum,
 };
 /// "held", "track" (the names of its ChoiceNames below).
@@ -52,33 +52,37 @@ const char* to_string(WindowPolicy policy);
 }  // namespace acda::control
 
 template <>
+/// The names of WindowPolicy's forms, as a config writes them.
 struct acda::ChoiceNames<acda::control::WindowPolicy> {
+  /// The enum.
   using WindowPolicy = acda::control::WindowPolicy;
+  /// Each form with its name.
   static constexpr std::pair<WindowPolicy, std::string_view> entries[] = {
       {WindowPolicy::kHeld, "held"}, {WindowPolicy::kTrackOptimum, "track"}};
 };
 
 namespace acda::control {
 
+/// The options of the value function of eq. (25).
 struct ValueFunctionOptions {
   model::LookAheadWindow window;  ///< N = 5, alpha = 0.9, delta = 1 s.
-  WindowPolicy window_policy = WindowPolicy::kHeld;
+  WindowPolicy window_policy = WindowPolicy::kHeld;  ///< how the own antenna moves after the first step.
   double motor_limit_radps = 1.5707963267948966;  ///< the base policy's limit (kTrackOptimum), > 0
   /// The point set of the remote's new maneuver (speed, curvature); null: MPCM with 3 points per input.
   std::shared_ptr<const uq::PointSetBackend> backend;
-  model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kPaper;
+  model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kPaper;  ///< P of eq. (21), or the exact 1 - exp(-lambda delta).
   /// Throws InvalidArgument naming the field; `remote_mobility` must give P in [0, 1].
   void validate(const std::string& prefix, const model::MobilityModel& remote_mobility) const;
 };
 
 /// What the local UAV believes at step k: the arguments of eq. (25).
 struct ValueInputs {
-  model::UavState local_state = model::UavState::Zero();
-  model::Maneuver local_maneuver;
-  double local_antenna_heading_rad = 0.0;
-  model::UavState remote_state = model::UavState::Zero();
+  model::UavState local_state = model::UavState::Zero();  ///< the local UAV's estimated state.
+  model::Maneuver local_maneuver;  ///< its own maneuver, known, flown over the window.
+  double local_antenna_heading_rad = 0.0;  ///< its antenna heading now (rad).
+  model::UavState remote_state = model::UavState::Zero();  ///< the remote's estimated state.
   model::Maneuver remote_maneuver;  ///< in force now (estimated, Remark 1).
-  learning::EnvironmentParameters own_parameters;
+  learning::EnvironmentParameters own_parameters;  ///< the learned G_max, G_min, theta_env of the own antenna.
   /// The value of pointing this far off the predicted optimum (a probing sweep); 0: the optimum.
   double aim_offset_rad = 0.0;
 };
@@ -86,6 +90,7 @@ struct ValueInputs {
 /// V(u) for one step's inputs; cheap to evaluate many times. Valid while its LookAheadValueFunction lives.
 class PreparedValue {
  public:
+  /// V(u) at the own antenna's rate u (rad/s) on the window's first step.
   double value(double rate_radps) const;
   /// V and dV/du (analytic).
   double value_and_derivative(double rate_radps, double& derivative) const;
@@ -96,6 +101,7 @@ class PreparedValue {
   /// The same at step k + 1, where the remote is predicted on its current maneuver (the heading a command
   /// now reaches when the next RSSI is measured); the one at k when N = 0.
   double optimal_heading_next_rad() const { return optimal_heading_next_rad_; }
+  /// Terms of the sum: distinct (branch, step) pairs.
   std::size_t terms() const { return terms_.size(); }
 
  private:
@@ -122,6 +128,8 @@ class PreparedValue {
   std::vector<Term> terms_;
 };
 
+/// The value function of eq. (25) for the local UAV's antenna, with the remote's new maneuver integrated by a
+/// point set built once; prepare() precomputes a step, the PreparedValue evaluates V(u) cheaply.
 class LookAheadValueFunction {
  public:
   /// `model`: the learned RSSI model (radio, antenna shapes, remote antenna type); `remote_mobility`: the
@@ -132,10 +140,15 @@ class LookAheadValueFunction {
   /// Precomputes everything of eq. (25) but the own antenna's rate. Inputs must be finite.
   PreparedValue prepare(const ValueInputs& inputs) const;
 
+  /// The options, validated.
   const ValueFunctionOptions& options() const { return options_; }
+  /// The learned RSSI model it predicts with.
   const learning::RssiModel& model() const { return model_; }
+  /// The new-maneuver point set (rows: speed, curvature).
   const uq::WeightedPoints& new_maneuver_points() const { return new_maneuvers_; }
+  /// The point set's backend name.
   const std::string& point_set_name() const { return point_set_name_; }
+  /// P, the probability of a switch per transition of the window.
   double switch_probability() const { return switch_probability_; }
 
  private:
