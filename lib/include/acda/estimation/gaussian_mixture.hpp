@@ -13,6 +13,7 @@
 
 namespace acda::estimation {
 
+/// The covariance of a mixture of Gaussian estimates.
 enum class CovarianceMixing {
   kPaper,         ///< eq. (24): the weighted covariances only (reproduction default)
   kMomentMatched  ///< plus the spread of the means: the covariance of the mixture
@@ -24,8 +25,11 @@ std::string to_string(CovarianceMixing mixing);
 }  // namespace acda::estimation
 
 template <>
+/// The names of CovarianceMixing's forms, as a config writes them.
 struct acda::ChoiceNames<acda::estimation::CovarianceMixing> {
+  /// The enum.
   using CovarianceMixing = acda::estimation::CovarianceMixing;
+  /// Each form with its name.
   static constexpr std::pair<CovarianceMixing, std::string_view> entries[] = {
       {CovarianceMixing::kPaper, "paper"}, {CovarianceMixing::kMomentMatched, "moment-matched"}};
 };

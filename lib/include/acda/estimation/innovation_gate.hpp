@@ -34,6 +34,7 @@ enum class GatePart : int {
   kWhole = 0,          ///< a measurement on its own (a GPS fix, an RSSI value alone), or its fix part
   kRssiBesideFix = 1,  ///< the RSSI value of a fused measurement, gated beside its fix
 };
+/// The number of GatePart values.
 inline constexpr int kGatePartCount = 2;
 
 /// The part of each of a measurement's M components.
@@ -59,6 +60,7 @@ GateParts<Model::kSize> gate_parts_of(const Model& model) {
 template <int M>
 using ComponentMask = Eigen::Array<bool, M, 1>;
 
+/// The options of the innovation gate.
 struct GateOptions {
   /// The probability that a correct measurement (a GPS fix, an RSSI value) of a consistent filter is gated,
   /// in [0, 0.5); 0 disables the gate. 1e-12 puts the gate at d^2 = 50.8 (7.1 sigma) for RSSI, 55.3 for GPS:
@@ -72,10 +74,9 @@ struct GateOptions {
   /// is gated beyond about 37 m plus the filter's spread; an RSSI value alone (2 dB) beyond about 71 dB.
   double noise_margin = 5.0;
   /// The margin of the RSSI value of a fused measurement, in [0, 100]. Its fix keeps the filter's spread
-  /// honest, so a smaller margin can hold: 2 (the gate about 4 dB plus 7 of the filter's RSSI spread) gates
-  /// a 50-dB outlier beside a good fix, and on the default study's seeds no correct value of a consistent
-  /// filter (tests/hardening). RSSI alone keeps noise_margin: at 2 the RSSI-only filters that have lost the
-  /// remote gate their correct values too, and Table I's moment-matched RSSI-only row diverged on a seed.
+  /// honest, so a smaller margin can hold: at 2 (the gate about 4 dB plus 7 of the filter's RSSI spread) a
+  /// 50-dB outlier beside a good fix is gated. An RSSI value alone keeps noise_margin (why:
+  /// papers/liu2020/FINDINGS.md, Table I).
   double rssi_noise_margin = 2.0;
   /// Consecutive updates with a gated part after which the next such update is used whole (a recovery), in
   /// [1, 1000]. 5: a glitch of up to 5 s of 1 Hz GPS is ridden out, a lasting offset is followed after 6 s.
@@ -121,17 +122,19 @@ PartSquares part_innovation_squares(const Vector<M>& innovation, const Matrix<M>
 /// What the gate decided for one measurement.
 template <int M>
 struct GateDecision {
-  ComponentMask<M> admitted = ComponentMask<M>::Constant(true);
+  ComponentMask<M> admitted = ComponentMask<M>::Constant(true);  ///< per component: used.
   bool recovery = false;  ///< used whole after `recovery_after` gated updates in a row
   /// max over the gated parts of d^2 / quantile (>= 1 when recovering): how much too small S was.
   double excess = 1.0;
 };
 
+/// The innovation gate of one filter: decides which parts of each measurement are used and when to recover.
 class InnovationGate {
  public:
   /// `options` validated by their owner (UkfOptions::validate, ParticleFilterOptions::validate).
   explicit InnovationGate(const GateOptions& options);
 
+  /// probability > 0.
   bool enabled() const { return enabled_; }
   /// The covariance the innovation is tested against: S + D R D, D the diagonal of each component's margin.
   template <int M>

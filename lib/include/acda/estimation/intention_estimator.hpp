@@ -16,6 +16,7 @@
 
 namespace acda::estimation {
 
+/// The options of IntentionEstimator.
 struct IntentionOptions {
   /// Length of the causal moving average applied to the incoming positions and headings (1: none). The
   /// paper smooths GPS by a moving average (Section V) but gives no length.
@@ -50,9 +51,9 @@ struct IntentionEstimate {
   /// means a switch per step with probability 1/g = 1 - exp(-lambda delta). eq. (34) ignores that several
   /// switches can fall in one step; this corrects it. Empty when undefined (mean gap of one step or less).
   std::optional<double> grid_corrected_switch_rate_per_s;
-  std::int64_t speed_samples = 0;
-  std::int64_t curvature_samples = 0;
-  std::int64_t completed_maneuvers = 0;
+  std::int64_t speed_samples = 0;  ///< speed values in mu_v and sigma_v.
+  std::int64_t curvature_samples = 0;  ///< curvature values in its mean and variance.
+  std::int64_t completed_maneuvers = 0;  ///< maneuvers whose start and end were both observed (the j of eq. 34).
   std::int64_t rejected_samples = 0;     ///< non-finite inputs, each dropped as a gap of one step
   std::int64_t missing_steps = 0;        ///< steps with nothing to add (add_missing)
   std::int64_t implausible_samples = 0;  ///< positions beyond max_speed_mps, each dropped as a gap
@@ -63,8 +64,11 @@ struct IntentionEstimate {
   model::MobilityModel to_mobility_model() const;
 };
 
+/// Online estimation of the remote UAV's maneuver pdfs (Section IV, eqs. 28-34) from consecutive estimated
+/// states or positions at a fixed step.
 class IntentionEstimator {
  public:
+  /// `step_s` > 0; validates `options` (throws acda::InvalidArgument naming the field).
   IntentionEstimator(double step_s, IntentionOptions options = {});
 
   /// Adds the estimated state at the next step (heading as estimated).
@@ -81,6 +85,7 @@ class IntentionEstimator {
   /// gap.
   const std::optional<Eigen::Vector2d>& smoothed_position() const { return previous_position_; }
 
+  /// The pdf parameters from what has been added so far.
   IntentionEstimate estimate() const;
   /// Steps k at which a switch was detected (the turn rate of step k -> k+1 differs).
   const std::vector<int>& detected_switch_steps() const { return switch_steps_; }

@@ -13,24 +13,31 @@
 
 namespace acda::estimation {
 
+/// The options of the local UAV's filter (LocalUavFilter).
 struct LocalFilterOptions {
   double step_s = 1.0;                                                        ///< delta, > 0
   model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;  ///< as the simulated flight
-  ProcessNoise process_noise;
+  ProcessNoise process_noise;  ///< the process noise of the smooth turn (smooth_turn_process.hpp).
   double gps_noise_std_m = 1.0;  ///< > 0; papers/liu2020/README.md: 1 m per axis
-  UkfOptions ukf;
+  UkfOptions ukf;  ///< the sigma points, gate and covariance repair.
+  /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix = "local_filter.") const;
 };
 
+/// The counts of a LocalUavFilter.
 struct LocalFilterSummary {
-  long steps = 0;
+  long steps = 0;  ///< step() calls.
   long predict_only_steps = 0;  ///< no GPS at that step (denied window, or the fix was rejected)
-  UkfSummary ukf;
+  UkfSummary ukf;  ///< the counts of the UKF steps.
+  /// Every count, on one line.
   std::string report() const;
 };
 
+/// The local UAV's filter (Section III-A1): a UKF on [x, y, heading] under the UAV's own known maneuver,
+/// updated by its own GPS (eq. 9).
 class LocalUavFilter {
  public:
+  /// Validates `options` (throws acda::InvalidArgument naming the field).
   explicit LocalUavFilter(const LocalFilterOptions& options = {});
   /// Step 1: the estimate at step 0.
   void initialize(const model::UavState& mean, const Eigen::Matrix3d& covariance);
@@ -40,8 +47,11 @@ class LocalUavFilter {
   /// The GPS update alone (e.g. the fix of step 0 right after initialize).
   void update(const Eigen::Vector2d& gps_m);
 
+  /// The estimate [x, y, heading] (m, m, rad).
   const model::UavState& state() const { return filter_.mean(); }
+  /// Its covariance (m^2, rad^2).
   const Eigen::Matrix3d& covariance() const { return filter_.covariance(); }
+  /// The counts so far.
   LocalFilterSummary summary() const;
 
  private:

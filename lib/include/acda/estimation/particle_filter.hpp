@@ -29,25 +29,27 @@
 
 namespace acda::estimation {
 
+/// The options of the particle filter (ParticleFilter).
 struct ParticleFilterOptions {
   /// The remote UAV's maneuver pdfs and switch rate (speed_min <= speed_max; curvature std >= 0).
   model::MobilityModel mobility;
   double step_s = 1.0;  ///< delta, > 0
-  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;
+  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;  ///< how each particle is advanced over a step.
   /// Default: exact, the probability of the simulated flight (the paper's form must have lambda delta <= 1).
   model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kExact;
-  int particle_count = 10000;       ///< >= 1; near the ceiling at the defaults (bench)
+  int particle_count = 10000;       ///< >= 1 (the default's reason: papers/liu2020/FINDINGS.md)
   double resample_threshold = 0.5;  ///< resample when ESS < threshold * count; in [0, 1] (0: never)
   /// Roughening (Gordon, Salmond, Smith 1993): Gaussian noise of these stds (>= 0) added to every particle
   /// each step, a random walk of each component; all 0 is the exact model, whose flight is noise-free. A
   /// little keeps copies made by resampling apart, and lets the survivors of a rare maneuver (a 3-sigma
   /// turn) adapt instead of losing the track (the defaults' measurements: papers/liu2020/FINDINGS.md).
+  /// The roughening's standard deviations per step (>= 0).
   struct Roughening {
-    double position_std_m = 0.05;
-    double heading_std_rad = 0.005;
-    double speed_std_mps = 0.2;
-    double curvature_std_per_m = 0.002;
-  } roughening;
+    double position_std_m = 0.05;  ///< m.
+    double heading_std_rad = 0.005;  ///< rad.
+    double speed_std_mps = 0.2;  ///< m/s.
+    double curvature_std_per_m = 0.002;  ///< 1/m.
+  } roughening;  ///< the roughening.
   /// Regeneration: after an admitted GPS fix, when the fix is more than `distance_sigmas` GPS standard
   /// deviations from the updated estimate, or no particle explains it, every particle is drawn again:
   /// position ~ N(fix, gps_noise_std_m^2 I), heading uniform, maneuver from the pdfs (the filter's
@@ -57,7 +59,7 @@ struct ParticleFilterOptions {
   double regeneration_distance_sigmas = 6.0;
   double gps_noise_std_m = 1.0;  ///< > 0
   RssiModel rssi;                ///< used when observations carry RSSI
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;  ///< of the filter's own generator, re-seeded at every initialize.
   /// The innovation gate, as the UKF's (innovation_gate.hpp), on the cloud's predicted measurement; a
   /// recovery uses the measurement whole (the cloud is not spread; a fix on a lasting offset, out of its
   /// reach, regenerates it there).
@@ -66,14 +68,15 @@ struct ParticleFilterOptions {
   void validate(const std::string& prefix = "particle_filter.") const;
 };
 
+/// The counts of a ParticleFilter since its last initialize.
 struct ParticleFilterSummary {
-  long particle_count = 0;
-  double switch_probability = 0.0;
-  long steps = 0;
+  long particle_count = 0;  ///< the options' particle count.
+  double switch_probability = 0.0;  ///< P of a switch per step in the form used.
+  long steps = 0;  ///< step() calls.
   long predict_only_steps = 0;     ///< no usable measurement
   long rejected_measurements = 0;  ///< non-finite GPS/RSSI values dropped
   long screened_rssi = 0;          ///< RSSI values dropped by the outlier screen (rssi_screen.hpp)
-  long resamples = 0;
+  long resamples = 0;  ///< systematic resamplings.
   /// Updates where no particle of non-zero weight had a non-zero likelihood (all zero, or NaN predictions):
   /// the measurement was ignored and the weights kept. Weights are combined in logs, so no update underflows.
   long degenerate_updates = 0;
@@ -82,14 +85,21 @@ struct ParticleFilterSummary {
   long gate_recoveries = 0;                ///< updates used whole after gate.recovery_after gated in a row
   long regenerations = 0;                  ///< clouds drawn again around a fix they could not reach
   double min_effective_sample_size = 0.0;  ///< over the updates, before resampling
+  /// Every count, one "name: value" per line.
   std::string report() const;
 };
 
+/// Reference: a bootstrap particle filter of the remote UAV on the true random-switching model (eqs. 1-4),
+/// weighted by the same measurement models and gate as the UKF; the accuracy ceiling of the estimators.
 class ParticleFilter final : public RemoteEstimator {
  public:
+  /// The roughening's standard deviations.
   using Roughening = ParticleFilterOptions::Roughening;
+  /// The particles, one per column: x, y, heading, speed, curvature.
   using Particles = Eigen::Matrix<double, 5, Eigen::Dynamic>;  // rows: x, y, heading, speed, curvature
+  /// The row of the particles' speed.
   static constexpr int kSpeedRow = 3;
+  /// The row of the particles' curvature.
   static constexpr int kCurvatureRow = 4;
   /// What one particle holds: its state and the resampling copy (5 + 5), its weight, its log-likelihood and
   /// its residual (1 + 1 + 3) doubles.
@@ -98,6 +108,7 @@ class ParticleFilter final : public RemoteEstimator {
   /// Throws acda::InvalidArgument naming the field when the options are out of range.
   explicit ParticleFilter(const ParticleFilterOptions& options = {});
 
+  /// "particle filter (<count> particles)".
   std::string name() const override;
   /// Draws [x, y, heading] from N(mean, covariance) (covariance positive semi-definite) and the maneuvers
   /// from the pdfs; equal weights; re-seeds the generator.
@@ -107,6 +118,7 @@ class ParticleFilter final : public RemoteEstimator {
   Eigen::Matrix3d covariance() const override { return covariance_; }
   std::string report() const override { return summary().report(); }
 
+  /// The particles after the last step.
   const Particles& particles() const { return particles_; }
   const Eigen::VectorXd& weights() const { return weights_; }  ///< normalised
   /// The weighted mean maneuver (speed, curvature) of the particles.
@@ -117,6 +129,7 @@ class ParticleFilter final : public RemoteEstimator {
   /// the outlier screen (values and options) are kept. Throws acda::InvalidArgument naming the field when
   /// `rssi` is out of range.
   void set_rssi_model(const RssiModel& rssi) override;
+  /// The counts since the last initialize.
   ParticleFilterSummary summary() const;
 
  private:

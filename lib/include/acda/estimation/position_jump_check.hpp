@@ -12,6 +12,7 @@
 
 namespace acda::estimation {
 
+/// The options of PositionJumpCheck.
 struct PositionJumpOptions {
   double max_speed_mps = std::numeric_limits<double>::infinity();  ///< > 0; +inf: nothing refused
   double step_s = 1.0;                                             ///< > 0
@@ -19,6 +20,8 @@ struct PositionJumpOptions {
   int recovery_after = 5;                                          ///< >= 1
 };
 
+/// The plausibility check of a stream of positions: a jump further than the UAV can fly since the last
+/// accepted position is refused; after `recovery_after` refusals in a row the next position is accepted.
 class PositionJumpCheck {
  public:
   /// Throws acda::InvalidArgument naming `prefix` + the field.
@@ -29,6 +32,7 @@ class PositionJumpCheck {
   void skip() { ++steps_since_accepted_; }
   /// Forgets the reference (a new flight); the count runs on.
   void reset();
+  /// Positions refused so far.
   long refused() const { return refused_; }
 
  private:

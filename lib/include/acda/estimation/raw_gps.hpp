@@ -17,16 +17,21 @@
 
 namespace acda::estimation {
 
+/// Reference: the raw GPS fix as the estimate (Table I's "GPS signals"), the heading that of the last
+/// displacement between fixes; implausible jumps refused (position_jump_check.hpp).
 class RawGpsReference final : public RemoteEstimator {
  public:
   /// `gps_noise_std_m` > 0; `max_speed_mps` > 0 (+inf: no fix refused); `step_s` > 0.
   explicit RawGpsReference(double gps_noise_std_m = 1.0,
                            double max_speed_mps = std::numeric_limits<double>::infinity(),
                            double step_s = 1.0);
+  /// "raw gps".
   std::string name() const override { return "raw gps"; }
   void initialize(const model::UavState& mean, const Eigen::Matrix3d& covariance) override;
   void step(const RemoteObservation& observation) override;
+  /// The last kept fix and the heading of the last displacement.
   model::UavState state() const override { return state_; }
+  /// The initial covariance, its position block set to gps_noise_std_m^2 I at each kept fix.
   Eigen::Matrix3d covariance() const override { return covariance_; }
   std::string report() const override;
   /// No usable fix: absent, non-finite or refused.

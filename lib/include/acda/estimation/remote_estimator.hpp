@@ -17,6 +17,7 @@
 
 namespace acda::estimation {
 
+/// Which of the remote's measurements an estimator may use (Table I's columns).  ///< kGps: the GPS fix only; kRssi: the RSSI only (GPS-denied); kFused: both.
 enum class MeasurementMode { kGps, kRssi, kFused };
 /// "gps", "rssi", "fused".
 std::string to_string(MeasurementMode mode);
@@ -31,15 +32,19 @@ struct RemoteObservation {
 /// The observation with only what `mode` allows.
 RemoteObservation restrict_to(const RemoteObservation& observation, MeasurementMode mode);
 
+/// The interface of every estimator of the remote UAV's state [x, y, heading] (m, m, rad).
 class RemoteEstimator {
  public:
   virtual ~RemoteEstimator() = default;
+  /// The estimator's name as tables print it.
   virtual std::string name() const = 0;
   /// Step 1: the estimate at step 0 (before any measurement).
   virtual void initialize(const model::UavState& mean, const Eigen::Matrix3d& covariance) = 0;
   /// From step k-1 to k with the step-k observation.
   virtual void step(const RemoteObservation& observation) = 0;
+  /// The estimate [x, y, heading] (m, m, rad) after the last step.
   virtual model::UavState state() const = 0;
+  /// Its covariance (m^2, rad^2).
   virtual Eigen::Matrix3d covariance() const = 0;
   /// What the estimator did, one "name: value" per line.
   virtual std::string report() const = 0;

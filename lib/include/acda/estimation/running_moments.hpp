@@ -9,11 +9,14 @@
 
 namespace acda::estimation {
 
+/// Online mean and unbiased variance of a stream of samples (Welford's update; eqs. 28-29, 32-33).
 class RunningMoments {
  public:
   /// Adds one sample; non-finite samples are ignored and counted.
   void add(double sample);
+  /// Finite samples added.
   std::int64_t count() const { return count_; }
+  /// Non-finite samples ignored.
   std::int64_t rejected() const { return rejected_; }
   /// Sample mean (eq. 28); 0 before the first sample.
   double mean() const { return mean_; }

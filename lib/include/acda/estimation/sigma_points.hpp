@@ -14,11 +14,15 @@
 
 namespace acda::estimation {
 
+/// The unscented sigma points of an N-state (Step 3 of the paper): mean +- sqrt(n + lambda) L_i, with the
+/// scheme and weights of uq::UnscentedOptions.
 template <int N>
 class UnscentedSigmaPoints {
  public:
-  static constexpr int kCount = 2 * N + 1;
+  static constexpr int kCount = 2 * N + 1;  ///< 2N + 1 points.
+  /// The points, one per column.
   using Points = Eigen::Matrix<double, N, kCount>;
+  /// One weight per point.
   using Weights = Eigen::Matrix<double, kCount, 1>;
 
   /// Throws acda::InvalidArgument (naming the field) when `options` do not fit an N-state.
@@ -31,7 +35,9 @@ class UnscentedSigmaPoints {
     covariance_weights_ = unit.weights_of_covariance();
   }
 
+  /// The weights of the mean (sum 1; the centre's may be negative).
   const Weights& mean_weights() const { return mean_weights_; }
+  /// The weights of the covariance (the mean weights unless the scheme gives its own, as Merwe's does).
   const Weights& covariance_weights() const { return covariance_weights_; }
 
   /// The points of N(mean, L L^T), angle components wrapped.

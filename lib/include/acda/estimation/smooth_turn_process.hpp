@@ -20,10 +20,12 @@ inline AngleComponents<3> uav_state_angles() {
 /// call on many states at once), which the UKF uses: the sines and cosines of all headings then come from
 /// one vectorised call (uq::batch_sincos).
 struct SmoothTurnProcess {
+  /// The state [x, y, heading].
   using Value = Vector<3>;
-  model::Maneuver maneuver;
-  double step_s = 1.0;
-  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;
+  model::Maneuver maneuver;  ///< the maneuver in force over the step.
+  double step_s = 1.0;  ///< delta (s), > 0.
+  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;  ///< how the step is integrated.
+  /// f(state): the state one step later.
   Vector<3> operator()(const Vector<3>& state) const {
     return model::step_smooth_turn(state, maneuver, step_s, integrator);
   }
@@ -46,8 +48,9 @@ struct SmoothTurnProcess {
 
 /// Q = diag(position_std^2, position_std^2, heading_std^2), per step.
 struct ProcessNoise {
-  double position_std_m = 0.05;
-  double heading_std_rad = 0.005;
+  double position_std_m = 0.05;  ///< m per step, > 0.
+  double heading_std_rad = 0.005;  ///< rad per step, > 0.
+  /// Q (m^2, rad^2).
   Matrix<3> covariance() const;
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix) const;

@@ -13,15 +13,18 @@
 
 namespace acda::estimation {
 
+/// A column vector of N doubles.
 template <int N>
 using Vector = Eigen::Matrix<double, N, 1>;
+/// An N x N matrix of doubles.
 template <int N>
 using Matrix = Eigen::Matrix<double, N, N>;
 
 /// Which components of an N-vector are angles, wrapped to (-pi, pi].
 template <int N>
 struct AngleComponents {
-  std::array<bool, N> is_angle{};
+  std::array<bool, N> is_angle{};  ///< true for each angle component.
+  /// Only component `index` (in [0, N)) an angle.
   static AngleComponents only(int index) {
     AngleComponents angles;
     angles.is_angle[static_cast<std::size_t>(index)] = true;
@@ -32,8 +35,8 @@ struct AngleComponents {
 /// A Gaussian estimate of an N-vector.
 template <int N>
 struct Gaussian {
-  Vector<N> mean = Vector<N>::Zero();
-  Matrix<N> covariance = Matrix<N>::Identity();
+  Vector<N> mean = Vector<N>::Zero();  ///< with angle components in (-pi, pi].
+  Matrix<N> covariance = Matrix<N>::Identity();  ///< symmetric positive semi-definite.
 };
 
 /// `angle_rad` wrapped to (-pi, pi], inline for the common case of an angle already in range.
@@ -102,9 +105,9 @@ inline double circular_mean(const double* angles, Eigen::Index stride, const dou
 /// point j. A circular mean of a known component then takes no trig of its own.
 template <int N, int Count>
 struct AngleTrig {
-  Eigen::Matrix<double, N, Count> sin;
-  Eigen::Matrix<double, N, Count> cos;
-  AngleComponents<N> known;
+  Eigen::Matrix<double, N, Count> sin;  ///< sines, in the rows `known`.
+  Eigen::Matrix<double, N, Count> cos;  ///< cosines, in the rows `known`.
+  AngleComponents<N> known;  ///< the rows filled.
 };
 
 /// sum_j w_j x_j over the columns: linear for plain components, `angle_mean` for angles. Weights sum to 1 and

@@ -35,25 +35,29 @@ std::string to_string(BranchWeighting weighting);
 }  // namespace acda::estimation
 
 template <>
+/// The names of BranchWeighting's forms, as a config writes them.
 struct acda::ChoiceNames<acda::estimation::BranchWeighting> {
+  /// The enum.
   using BranchWeighting = acda::estimation::BranchWeighting;
+  /// Each form with its name.
   static constexpr std::pair<BranchWeighting, std::string_view> entries[] = {
       {BranchWeighting::kPrior, "prior"}, {BranchWeighting::kPosterior, "posterior"}};
 };
 
 namespace acda::estimation {
 
+/// The options of the remote UAV's random-switching estimator (RandomSwitchingEstimator).
 struct SwitchingEstimatorOptions {
   /// The remote UAV's maneuver pdfs (a proper pdf of each: validate_switching_model) and switch rate.
   model::MobilityModel mobility;
   double step_s = 1.0;  ///< delta, > 0; switch_rate * delta <= 1 with the paper's form
-  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;
+  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;  ///< how each branch's state is advanced over a step.
   /// The point set of the new maneuver; null: MPCM with 3 points per input (the paper's 3x3).
   std::shared_ptr<const uq::PointSetBackend> backend;
   /// The library's default is the moment-matched mixture; eq. (24) as printed (kPaper) is what the paper's
   /// estimator does (studies::ControlPreset::kPaper, Table I's "mpcm-ukf paper" row).
   CovarianceMixing covariance_mixing = CovarianceMixing::kMomentMatched;
-  model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kPaper;
+  model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kPaper;  ///< P of eq. (21), or the exact 1 - exp(-lambda delta).
   BranchWeighting branch_weighting = BranchWeighting::kPosterior;  ///< the paper: kPrior
   /// Remark 1's estimated maneuver is clamped to the pdfs' support: speed to the speed pdf's support,
   /// curvature to its mean +- 4 standard deviations (our addition: without it an RSSI-only track feeds its
@@ -63,28 +67,35 @@ struct SwitchingEstimatorOptions {
   ProcessNoise process_noise{0.3, 0.03};
   double gps_noise_std_m = 1.0;  ///< > 0
   RssiModel rssi;                ///< used when observations carry RSSI
-  UkfOptions ukf;
+  UkfOptions ukf;  ///< the sigma points, gate and covariance repair of the UKF.
+  /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix = "switching_estimator.") const;
 };
 
+/// The counts of a RandomSwitchingEstimator since its construction.
 struct SwitchingEstimatorSummary {
   std::string point_set;            ///< the backend's name, e.g. "mpcm 3x3"
   long new_maneuver_points = 0;     ///< size of Step 4's set
   double switch_probability = 0.0;  ///< P of Step 5
-  long steps = 0;
+  long steps = 0;  ///< step() calls.
   long predict_only_steps = 0;     ///< no usable measurement
   long branch_steps = 0;           ///< UKF steps over all branches
   long rejected_measurements = 0;  ///< non-finite GPS/RSSI values dropped
   long screened_rssi = 0;          ///< RSSI values dropped by the outlier screen (rssi_screen.hpp)
-  UkfSummary ukf;
+  UkfSummary ukf;  ///< the counts of the UKF steps over all branches.
+  /// Every count, one "name: value" per line.
   std::string report() const;
 };
 
+/// The paper's MPCM-UKF of the remote UAV (Section III-A1, Theorem 1, Steps 1-5): a UKF step under the
+/// previous maneuver and one under each point of the new maneuver's point set, mixed with the switching
+/// probability.
 class RandomSwitchingEstimator final : public RemoteEstimator {
  public:
   /// Throws acda::InvalidArgument naming the field when the options are out of range.
   explicit RandomSwitchingEstimator(const SwitchingEstimatorOptions& options = {});
 
+  /// "mpcm-ukf (<point set>, <covariance mixing>, <branch weighting>)".
   std::string name() const override;
   void initialize(const model::UavState& mean, const Eigen::Matrix3d& covariance) override;
   void step(const RemoteObservation& observation) override;
@@ -102,7 +113,9 @@ class RandomSwitchingEstimator final : public RemoteEstimator {
   const model::Maneuver& last_previous_maneuver() const { return previous_maneuver_; }
   /// last_previous_maneuver(): Remark 1's estimate (or the given maneuver) of the last step.
   std::optional<model::Maneuver> maneuver_estimate() const override { return previous_maneuver_; }
+  /// Step 4's point set of the new maneuver (rows: speed, curvature).
   const uq::WeightedPoints& new_maneuver_points() const { return new_maneuvers_; }
+  /// The counts so far.
   SwitchingEstimatorSummary summary() const;
 
  private:

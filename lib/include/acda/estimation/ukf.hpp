@@ -37,17 +37,20 @@ namespace acda::estimation {
 /// What one measurement update did. For a rejected update the estimate is unchanged.
 template <int M>
 struct UpdateOutcome {
-  bool accepted = false;
+  bool accepted = false;  ///< the estimate was updated.
   Vector<M> innovation = Vector<M>::Zero();                 ///< z - z_hat (angles wrapped)
   Matrix<M> innovation_covariance = Matrix<M>::Identity();  ///< P_zz
   double log_likelihood = 0.0;                              ///< log N(innovation; 0, P_zz)
 };
 
+/// The unscented Kalman filter of Step 3 (a)-(d) on an N-state, with any process and measurement model (see
+/// the header's comment for a model's members); repairs, rejections and gating counted in summary().
 template <int N, class SigmaPoints = UnscentedSigmaPoints<N>>
 class UnscentedKalmanFilter {
  public:
+  /// The sigma points of one estimate, one per column.
   using Points = typename SigmaPoints::Points;
-  static constexpr int kStateSize = N;
+  static constexpr int kStateSize = N;  ///< N.
 
   /// `state_angles`: the angle components of the state (the heading). Throws acda::InvalidArgument when the
   /// options are out of range.
@@ -59,11 +62,17 @@ class UnscentedKalmanFilter {
     estimate_.mean = add<N>(mean, Vector<N>::Zero(), angles_);
     estimate_.covariance = covariance;
   }
+  /// The current estimate.
   const Gaussian<N>& estimate() const { return estimate_; }
+  /// Its mean.
   const Vector<N>& mean() const { return estimate_.mean; }
+  /// Its covariance.
   const Matrix<N>& covariance() const { return estimate_.covariance; }
+  /// The state's angle components.
   const AngleComponents<N>& angles() const { return angles_; }
+  /// The counts since construction.
   const UkfSummary& summary() const { return summary_; }
+  /// The options, validated.
   const UkfOptions& options() const { return options_; }
 
   /// Predicts the own estimate through `process` with process noise Q. `process` is a callable Vector<N> ->
@@ -137,7 +146,7 @@ class UnscentedKalmanFilter {
   // The update in three parts, for several hypotheses that gate one measurement together
   // (innovation_gate.hpp): predict_measurement for each, gate once on all, then apply (or recover) each.
 
-  /// Step 3(c) on `estimate` (whose covariance is repaired in place when not positive definite).
+  /// What Step 3(c) predicts of one measurement under one estimate.
   template <int M>
   struct MeasurementPrediction {
     bool valid = false;                        ///< finite measurement and predictions, P_zz positive definite
@@ -147,6 +156,8 @@ class UnscentedKalmanFilter {
     Eigen::Matrix<double, N, M> cross_covariance = Eigen::Matrix<double, N, M>::Zero();  ///< P_xz
     SmallCholesky<M> factor;                                                             ///< of P_zz
   };
+  /// Step 3(c) on `estimate` (whose covariance is repaired in place when not positive definite); a
+  /// measurement with a non-finite entry, or a prediction that fails, gives an invalid prediction, counted.
   template <class Model>
   MeasurementPrediction<Model::kSize> predict_measurement(Gaussian<N>& estimate, const Model& model,
                                                           const Vector<Model::kSize>& z) {

@@ -9,6 +9,7 @@
 
 namespace acda::estimation {
 
+/// The options of the unscented Kalman filter (ukf.hpp).
 struct UkfOptions {
   /// The sigma-point scheme: Julier with kappa = 3 - n, the paper's Step 3(a), unless set.
   uq::UnscentedOptions sigma_points;
@@ -28,7 +29,7 @@ struct UkfOptions {
 
 /// What the filter did, counted since construction (or the last reset of the summary).
 struct UkfSummary {
-  long predictions = 0;
+  long predictions = 0;  ///< predict steps
   long updates = 0;                ///< accepted measurement updates
   long rejected_measurements = 0;  ///< a measurement with a NaN or Inf entry: not used
   long rejected_updates = 0;       ///< innovation covariance not positive definite, or non-finite result
@@ -38,6 +39,7 @@ struct UkfSummary {
   long gated_measurements = 0;     ///< GPS fixes / RSSI values beyond the innovation gate: not used
   long gate_recoveries = 0;        ///< updates used whole after gate.recovery_after gated ones in a row
 
+  /// Adds every count of `other`.
   UkfSummary& operator+=(const UkfSummary& other);
   /// One line per count, e.g. "predictions: 45".
   std::string report() const;
