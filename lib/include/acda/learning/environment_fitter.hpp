@@ -18,13 +18,14 @@ namespace acda::learning {
 
 /// What every fitter needs, whatever its back-end.
 struct FitSetup {
-  RssiModel model;
-  ParameterBounds bounds;
+  RssiModel model;  ///< the RSSI model whose own-antenna parameters are learned.
+  ParameterBounds bounds;  ///< the box the estimate stays in.
   /// The starting estimate (clamped into the bounds); the default is the datasheet pattern, no shift.
   EnvironmentParameters initial_guess;
   /// The RSSI noise assumed for the reported covariance (dB, > 0); 2 dB by default
   /// (papers/liu2020/README.md).
   double rssi_noise_sigma_db = 2.0;
+  /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix) const;
 };
 
@@ -33,13 +34,16 @@ struct FitterTotals {
   long samples = 0;           ///< fed to update().
   long rejected_samples = 0;  ///< non-finite, dropped.
   long fits = 0;              ///< updates that ran the back-end.
-  long ill_conditioned_steps = 0;
+  long ill_conditioned_steps = 0;  ///< steps on a (near) singular system, over all updates.
   long failures = 0;  ///< updates that ended ill_conditioned or failed.
 };
 
+/// The interface of every environment-parameter fitter (Section III-A2): fed one RssiSample per step, it
+/// refits (G_max, G_min, theta_env) on its window of the latest samples, warm-started from its estimate.
 class EnvironmentFitter {
  public:
   virtual ~EnvironmentFitter() = default;
+  /// The back-end's name as a config names it.
   virtual std::string name() const = 0;
 
   /// Feeds one sample and refits once the window holds enough samples. Never throws on numeric trouble:
@@ -48,8 +52,11 @@ class EnvironmentFitter {
   /// Forgets every sample and the totals; the next fit starts from `initial_guess` (clamped).
   void reset(const EnvironmentParameters& initial_guess);
 
+  /// The current estimate (the clamped initial guess before any fit).
   const EnvironmentParameters& parameters() const { return parameters_; }
+  /// The setup, validated.
   const FitSetup& setup() const { return setup_; }
+  /// The counts since construction or reset().
   const FitterTotals& totals() const { return totals_; }
   /// The learned RSSI model's prediction for `sample` (eq. 10 with the current estimate).
   double predict_rssi_dbm(const RssiSample& sample) const;

@@ -11,6 +11,8 @@
 
 namespace acda::learning {
 
+/// How well a set of samples determines (G_max, G_min, theta_env): the Fisher information, its conditioning
+/// and the Cramer-Rao bounds.
 struct Identifiability {
   /// F = J^T J / sigma^2 (J: d z_R / d parameters over the samples; units dB, dB, rad).
   Eigen::Matrix3d fisher_information = Eigen::Matrix3d::Zero();
@@ -30,6 +32,7 @@ struct Identifiability {
 Identifiability assess_identifiability(const RssiModel& model, const EnvironmentParameters& parameters,
                                        std::span<const RssiSample> samples, double rssi_noise_sigma_db,
                                        double rank_tolerance = 1e-10);
+/// The same on prepared samples.
 Identifiability assess_identifiability(const RssiModel& model, const EnvironmentParameters& parameters,
                                        std::span<const PreparedSample> samples, double rssi_noise_sigma_db,
                                        double rank_tolerance = 1e-10);

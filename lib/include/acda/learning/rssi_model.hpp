@@ -3,7 +3,7 @@
 // own antenna's environment parameters, with its analytic derivative (the Jacobian of Newton's method and of
 // the least-squares fits).
 //
-// What the data can identify (measured in tests/learning/test_identifiability.cpp):
+// What the data can identify (the structure of the Jacobian):
 // - Only the sum of the two antennas' gains enters eq. (10). With `RemoteAntennaModel::same_type` (the
 //   paper: both antennas of one type, so the remote's G_max, G_min are the learned ones) and the remote at
 //   its optimum, z = const + G_max (1 + AF_own) + G_min (1 - AF_own): G_max and G_min are told apart only
@@ -24,6 +24,7 @@
 
 namespace acda::learning {
 
+/// What the fitter's model takes the remote antenna's gains to be.
 enum class RemoteAntennaModel {
   same_type,      ///< the remote antenna has the learned G_max, G_min (paper, Section II-B2).
   known_pattern,  ///< the remote antenna's gains are `RssiModel::remote_antenna.pattern`'s: not learned.
@@ -31,6 +32,7 @@ enum class RemoteAntennaModel {
 
 /// Parses "same_type" / "known_pattern"; anything else is an InvalidArgument naming `field`.
 RemoteAntennaModel remote_antenna_model_from_name(const std::string& field, const std::string& name);
+/// "same_type", "known_pattern".
 const char* to_string(RemoteAntennaModel model);
 
 /// What of a sample does not depend on the learned parameters, computed once per sample, since solvers
@@ -43,15 +45,18 @@ struct PreparedSample {
   double rssi_dbm = 0.0;   ///< the measurement.
 };
 
+/// The RSSI model a fitter learns: eq. (10) with eq. (11)'s gains and eq. (13)'s shift, as a function of the
+/// own antenna's (G_max, G_min, theta_env), with its analytic Jacobian.
 struct RssiModel {
-  model::LinkBudget link;
+  model::LinkBudget link;  ///< the radio: transmit power, carrier frequency, distance clamp.
   /// The own antenna's element count and spacing (eq. 11); its gains are the learned parameters, not these.
   model::AntennaPattern own_pattern_shape;
-  RemoteAntennaModel remote_model = RemoteAntennaModel::same_type;
+  RemoteAntennaModel remote_model = RemoteAntennaModel::same_type;  ///< whether the remote's gains are the learned ones or known.
   /// The remote antenna: its shift (used with a sample's remote heading), its shape, and for
   /// `known_pattern` its gains.
   model::AntennaInEnvironment remote_antenna;
 
+  /// What of `sample` does not depend on the learned parameters.
   PreparedSample prepare(const RssiSample& sample) const;
   /// z_R of eq. (10) without noise, in dBm, with `parameters` for the own antenna.
   double predict_rssi_dbm(const EnvironmentParameters& parameters, const RssiSample& sample) const;
@@ -63,6 +68,7 @@ struct RssiModel {
                           Eigen::RowVector3d* jacobian = nullptr) const;
   /// The own antenna with `parameters`, for model::rssi_dbm (the simulator's form of the same model).
   model::AntennaInEnvironment own_antenna(const EnvironmentParameters& parameters) const;
+  /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix) const;
 };
 
