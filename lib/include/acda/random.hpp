@@ -3,8 +3,8 @@
 // Independent streams for independent purposes are derived from (seed, stream id), so that a result
 // depends on the seed alone, never on thread count or evaluation order.
 //
-// The engine is PCG64 (O'Neill 2014, Debian's libpcg-cpp-dev): 32 bytes of state, built in nanoseconds, with
-// 2^127 selectable streams; a Mersenne Twister costs ~2 us to seed, which dominated a 45-step realisation.
+// The engine is PCG64 (O'Neill 2014, Debian's libpcg-cpp-dev): 32 bytes of state, cheap to construct for each
+// realisation and stream (unlike a Mersenne Twister's 2.5 KB), with 2^127 selectable streams.
 // Inside acda, draws use Boost.Random's distributions (ziggurat normal), which give the same numbers on every
 // standard library, unlike std::normal_distribution.
 #include <cstdint>
@@ -13,6 +13,7 @@
 
 namespace acda {
 
+/// acda's random engine: PCG64.
 using Rng = pcg64;
 
 /// SplitMix64's finaliser (Steele, Lea, Flood 2014): a bijective mix of 64 bits with full avalanche.

@@ -4,6 +4,7 @@
 
 namespace acda::model {
 
+/// pi.
 inline constexpr double kPi = 3.14159265358979323846;
 
 /// `angle_rad` wrapped to (-pi, pi]. NaN stays NaN; +-Inf gives NaN.

@@ -21,6 +21,7 @@ struct AntennaPattern {
   double array_factor(double offset_rad) const;
   /// Gain in dBi at `offset_rad` from the beam axis.
   double gain_dbi(double offset_rad) const;
+  /// Throws acda::InvalidArgument naming `prefix` + the field when a value is out of its physical range.
   void validate(const std::string& prefix) const;
 };
 

@@ -14,18 +14,23 @@ namespace acda::model {
 
 /// [begin_s, end_s): a half-open interval of time.
 struct TimeWindow {
-  double begin_s = 0.0;
-  double end_s = 0.0;
+  double begin_s = 0.0;  ///< the window's start (s).
+  double end_s = 0.0;  ///< its end (s), not included.
+  /// begin_s <= time_s < end_s.
   bool contains(double time_s) const { return time_s >= begin_s && time_s < end_s; }
 };
 
+/// The GPS of one UAV (eq. 9): noise of `noise_std_m` per axis, none inside the denied windows.
 struct GpsModel {
   double noise_std_m =
       1.0;  ///< per axis; Table I's raw GPS error 1.25 m = 1.2533 * std (papers/liu2020/README.md).
-  std::vector<TimeWindow> denied_windows;
+  std::vector<TimeWindow> denied_windows;  ///< the times without GPS.
 
+  /// No denied window contains `time_s`.
   bool available(double time_s) const;
+  /// R = noise_std_m^2 I (m^2).
   Eigen::Matrix2d covariance() const { return noise_std_m * noise_std_m * Eigen::Matrix2d::Identity(); }
+  /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix) const;
 };
 

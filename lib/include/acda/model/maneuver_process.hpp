@@ -21,6 +21,7 @@
 
 namespace acda::model {
 
+/// The random process of a UAV's true maneuvers in a simulated flight (see the header's comment).
 class ManeuverProcess {
  public:
   virtual ~ManeuverProcess() = default;
@@ -32,19 +33,23 @@ class ManeuverProcess {
                                   Rng& rng) const = 0;
 };
 
+/// The paper's process (eqs. 1-3): Exp(lambda) durations, each new maneuver drawn from the pdfs.
 class SmoothTurnProcess final : public ManeuverProcess {
  public:
   std::string name() const override { return "smooth-turn"; }
   ManeuverSchedule sample(const MobilityModel& mobility, int steps, double step_s, Rng& rng) const override;
 };
 
+/// Speed and curvature as first-order Gauss-Markov processes with the pdfs' means and variances.
 class GaussMarkovProcess final : public ManeuverProcess {
  public:
   std::string name() const override { return "gauss-markov"; }
   ManeuverSchedule sample(const MobilityModel& mobility, int steps, double step_s, Rng& rng) const override;
 };
 
+/// Makes a maneuver process.
 using ManeuverProcessFactory = std::function<std::shared_ptr<const ManeuverProcess>()>;
+/// The registry of maneuver processes.
 using ManeuverProcessRegistry = Registry<ManeuverProcessFactory>;
 
 /// The registry of maneuver processes, the library's two registered on first use.

@@ -20,13 +20,16 @@ namespace acda::model {
 
 /// Planar state of one UAV: [x (m), y (m), heading phi (rad, wrapped)], eq. (4).
 using UavState = Eigen::Vector3d;
+/// The row of x in UavState.
 inline constexpr int kStateX = 0;
+/// The row of y in UavState.
 inline constexpr int kStateY = 1;
+/// The row of the heading in UavState.
 inline constexpr int kStateHeading = 2;
 
 /// Type-1 random variables of one maneuver (eqs. 2, 3, 6, 7).
 struct Maneuver {
-  double speed_mps = 0.0;
+  double speed_mps = 0.0;  ///< v (m/s).
   double curvature_per_m = 0.0;                                           ///< 1/r; 0 is straight flight.
   double turn_rate_radps() const { return speed_mps * curvature_per_m; }  ///< eq. (5): omega = v kappa.
 };
@@ -84,26 +87,29 @@ struct MobilityModel {
   /// The uniform speed pdf (eq. 2) and the normal curvature pdf (eq. 3), where speed_pdf and curvature_pdf
   /// are not given.
   double speed_min_mps = 10.0;
-  double speed_max_mps = 15.0;
-  double curvature_mean_per_m = 0.0;
-  double curvature_std_per_m = 0.01;
+  double speed_max_mps = 15.0;  ///< the uniform speed pdf's upper end (m/s).
+  double curvature_mean_per_m = 0.0;  ///< the normal curvature pdf's mean (1/m).
+  double curvature_std_per_m = 0.01;  ///< its standard deviation (1/m).
   double switch_rate_per_s = 0.5;  ///< lambda of eq. (1); the mean maneuver duration is 1 / lambda.
   /// Any other pdf of a new maneuver's speed (m/s, support in [0, inf)) or curvature (1/m), e.g. a beta on
   /// an interval or a truncated normal; null: the uniform and normal above. Every draw and every expectation
   /// over a new maneuver (the simulator, the estimators, the value function) takes these.
   std::shared_ptr<const uq::Distribution> speed_pdf;
-  std::shared_ptr<const uq::Distribution> curvature_pdf;
+  std::shared_ptr<const uq::Distribution> curvature_pdf;  ///< as speed_pdf, for the curvature.
 
   /// The new maneuver's pdf: speed then curvature ("speed_mps", "curvature_per_m").
   uq::JointDistribution maneuver_distribution() const;
   /// Moments and support of the new maneuver's speed and curvature (those of maneuver_distribution()).
   double mean_speed_mps() const;
   double speed_variance() const;  ///< (m/s)^2
+  /// The speed's support (m/s).
   uq::Support speed_support() const;
+  /// The curvature's mean (1/m).
   double mean_curvature_per_m() const;
   double curvature_variance() const;      ///< (1/m)^2
   double curvature_spread_per_m() const;  ///< its standard deviation
 
+  /// 1 / lambda (s).
   double mean_duration_s() const { return 1.0 / switch_rate_per_s; }
   /// P = lambda * delta of eq. (21), the paper's first-order form; requires lambda * delta <= 1 (validated by
   /// the scenario).
@@ -112,6 +118,7 @@ struct MobilityModel {
   /// continuous-time Exp(lambda) durations that sample_maneuver_schedule draws (0.39 against eq. 21's 0.5 at
   /// the defaults).
   double switch_probability_exact(double step_s) const { return -std::expm1(-switch_rate_per_s * step_s); }
+  /// P in the given form.
   double switch_probability(double step_s, SwitchProbabilityForm form) const {
     return form == SwitchProbabilityForm::kPaper ? switch_probability(step_s)
                                                  : switch_probability_exact(step_s);
@@ -126,9 +133,11 @@ Maneuver draw_maneuver(const MobilityModel& model, Rng& rng);
 /// The maneuver in force at each step k = 0..steps-1 of the sampling grid t = k * step_s. Switching times
 /// are drawn in continuous time from Exp(switch_rate); a step takes the maneuver in force at its start.
 struct ManeuverSchedule {
-  std::vector<Maneuver> maneuvers;
+  std::vector<Maneuver> maneuvers;  ///< maneuvers[k]: the maneuver in force over step k.
   std::vector<char> switched;  ///< switched[k] != 0: a new maneuver starts at step k (never at k = 0).
 };
+/// Draws the schedule of `steps` steps (>= 0) of `step_s` (> 0) from `model`'s pdfs and switch rate, every
+/// draw from `rng`.
 ManeuverSchedule sample_maneuver_schedule(const MobilityModel& model, int steps, double step_s, Rng& rng);
 
 }  // namespace acda::model
