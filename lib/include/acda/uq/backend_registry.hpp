@@ -31,7 +31,9 @@ struct BackendRequest {
   Eigen::Index dimension = 0;
 };
 
+/// Makes a point-set backend for a request.
 using BackendFactory = std::function<std::shared_ptr<const PointSetBackend>(const BackendRequest&)>;
+/// The registry of uncertainty backends.
 using BackendRegistry = Registry<BackendFactory>;
 
 /// The one registry of backends, with the library's own registered.

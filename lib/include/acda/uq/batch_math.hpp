@@ -9,6 +9,7 @@
 
 namespace acda::uq {
 
+/// The implementations of the batch cos and sin.
 enum class BatchMathKernel {
   kScalar,  ///< std::cos / std::sin, one value at a time
   kSse2,    ///< SLEEF, 2 doubles per call
@@ -32,7 +33,9 @@ void batch_sincos(const double* angles, double* sin_out, double* cos_out, std::p
 
 /// The same with a given kernel (tests and benchmarks compare them); it must be supported.
 void batch_cos(BatchMathKernel kernel, const double* angles, double* out, std::ptrdiff_t count);
+/// batch_sin with a given kernel.
 void batch_sin(BatchMathKernel kernel, const double* angles, double* out, std::ptrdiff_t count);
+/// batch_sincos with a given kernel.
 void batch_sincos(BatchMathKernel kernel, const double* angles, double* sin_out, double* cos_out,
                   std::ptrdiff_t count);
 

@@ -16,20 +16,27 @@ namespace acda::uq {
 /// A writable row of a dimension x count point matrix: the values of one input at every point.
 using InputRow = Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>>;
 
+/// The interval a distribution lives on; either end may be infinite.
 struct Support {
-  double lower = -std::numeric_limits<double>::infinity();
-  double upper = std::numeric_limits<double>::infinity();
+  double lower = -std::numeric_limits<double>::infinity();  ///< -inf: unbounded below.
+  double upper = std::numeric_limits<double>::infinity();  ///< +inf: unbounded above.
 };
 
+/// One uncertain input: a probability distribution on the real line, with its orthogonal polynomials'
+/// recurrence (for Gauss rules), its quantile (for quasi-Monte Carlo) and sampling.
 class Distribution {
  public:
   virtual ~Distribution() = default;
 
   /// The family and parameters as the command line writes them, e.g. "uniform:10,15".
   virtual std::string describe() const = 0;
+  /// The interval of its mass.
   virtual Support support() const = 0;
+  /// The mean.
   virtual double mean() const = 0;
+  /// The variance.
   virtual double variance() const = 0;
+  /// The density at `x` (normalised; 0 outside the support).
   virtual double pdf(double x) const = 0;
   /// Inverse of the cdf for probability in (0, 1).
   virtual double quantile(double probability) const = 0;

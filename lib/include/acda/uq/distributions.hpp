@@ -15,6 +15,8 @@ namespace acda::uq {
 /// Uniform on [lower, upper], lower < upper. (The paper's speed, v ~ U[v_min, v_max], eq. 2.)
 class Uniform final : public Distribution {
  public:
+  /// Throws acda::InvalidArgument unless lower < upper, both finite, with a width (about 1e-12 of the
+  /// distance from 0 at least, up to 1e100) that keeps its Gauss nodes distinct doubles.
   Uniform(double lower, double upper);
   std::string describe() const override;
   Support support() const override { return {lower_, upper_}; }
@@ -32,6 +34,8 @@ class Uniform final : public Distribution {
 /// Normal N(mean, std^2), std > 0. (The paper's curvature, kappa ~ N(0, sigma^2), eq. 3 corrected.)
 class Normal final : public Distribution {
  public:
+  /// Throws acda::InvalidArgument unless `mean` is finite and `std` > 0, a std representable against the
+  /// mean (as Uniform's width).
   Normal(double mean, double std);
   std::string describe() const override;
   Support support() const override { return {}; }
@@ -49,6 +53,7 @@ class Normal final : public Distribution {
 /// Exponential of `rate` > 0 on [0, inf). (The paper's maneuver duration, eq. 1.)
 class Exponential final : public Distribution {
  public:
+  /// Throws acda::InvalidArgument unless `rate` > 0 with 1 / rate a representable scale.
   explicit Exponential(double rate);
   std::string describe() const override;
   Support support() const override;
@@ -67,6 +72,8 @@ class Exponential final : public Distribution {
 /// t = (x - lower) / (upper - lower); a, b > 0.
 class Beta final : public Distribution {
  public:
+  /// Throws acda::InvalidArgument unless a, b in [1e-6, 1e12] and lower < upper, both finite, with a
+  /// representable width (as Uniform's).
   Beta(double a, double b, double lower = 0.0, double upper = 1.0);
   std::string describe() const override;
   Support support() const override { return {lower_, upper_}; }
@@ -86,6 +93,9 @@ class Beta final : public Distribution {
 /// mean + 40 std)], where all but a negligible part of the mass lies.
 class TruncatedNormal final : public Distribution {
  public:
+  /// `stieltjes`: the discretisation of its recurrence. Throws acda::InvalidArgument unless the mean is finite,
+  /// std > 0 (representable), lower < upper (not NaN), [lower, upper] holds positive probability and
+  /// `stieltjes` is valid.
   TruncatedNormal(double mean, double std, double lower, double upper, StieltjesOptions stieltjes = {});
   std::string describe() const override;
   Support support() const override { return {lower_, upper_}; }
@@ -106,6 +116,8 @@ class TruncatedNormal final : public Distribution {
 /// sampling) comes from the adaptive discretisation.
 class PdfOnInterval final : public Distribution {
  public:
+  /// `pdf` >= 0 on the finite [lower, upper]; `name` for describe(); `stieltjes`: the discretisation.
+  /// Throws acda::InvalidArgument when the discretisation refuses them (discretise_pdf, stieltjes.hpp).
   PdfOnInterval(PdfFunction pdf, double lower, double upper, std::string name = "pdf",
                 StieltjesOptions stieltjes = {});
   std::string describe() const override;

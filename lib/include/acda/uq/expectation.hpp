@@ -54,12 +54,14 @@ concept BatchMapping = requires {
 /// A batch mapping of `Value` from a callable (points, values), e.g. a lambda.
 template <class V, class Callable>
 struct BatchFunction {
-  using Value = V;
-  Callable callable;
+  using Value = V;  ///< the value type
+  Callable callable;  ///< (points, values) -> void
+  /// Calls `callable`.
   void operator()(const Eigen::Ref<const Eigen::MatrixXd>& points, BatchValues<Value> values) const {
     callable(points, values);
   }
 };
+/// A BatchFunction of `Value` from `callable`.
 template <class Value, class Callable>
 BatchFunction<Value, std::decay_t<Callable>> batch(Callable&& callable) {
   return {std::forward<Callable>(callable)};
@@ -141,19 +143,21 @@ Vector square_root(const Vector& a) {
 }  // namespace detail
 
 template <class Value>
+/// The mean of a function over a point set (mean()).
 struct MeanEstimate {
-  Value mean;
-  Eigen::Index evaluations = 0;
+  Value mean;                    ///< sum_j w_j g(x_j)
+  Eigen::Index evaluations = 0;  ///< of the function
 };
 
 template <class Value>
+/// Mean, covariance and (for independent draws) the standard error of a function over a point set.
 struct MomentsEstimate {
-  Value mean;
+  Value mean;  ///< sum_j w_j g(x_j)
   typename detail::CovarianceOf<Value>::type covariance;  ///< variance for a scalar function
   /// Standard error of the mean per component, for independent draws only (Monte Carlo):
   /// sqrt(sum w_j^2 (y_j - mean)^2 / (1 - sum w_j^2)), which is s / sqrt(M) for equal weights.
   std::optional<Value> standard_error;
-  Eigen::Index evaluations = 0;
+  Eigen::Index evaluations = 0;  ///< of the function
 };
 
 /// sum_j w_j g(x_j): one evaluation per point.

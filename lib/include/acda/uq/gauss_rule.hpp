@@ -15,9 +15,11 @@ namespace acda::uq {
 
 class Distribution;
 
+/// A Gauss quadrature rule of a probability measure.
 struct GaussRule {
   Eigen::VectorXd nodes;    ///< increasing
   Eigen::VectorXd weights;  ///< positive, sum to 1
+  /// The number of nodes.
   Eigen::Index size() const { return nodes.size(); }
 };
 

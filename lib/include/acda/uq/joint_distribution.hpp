@@ -10,6 +10,7 @@
 
 namespace acda::uq {
 
+/// Independent uncertain inputs: the product of their marginals.
 class JointDistribution {
  public:
   /// At least one marginal, none null (acda::InvalidArgument otherwise). `names` (optional, one per
@@ -17,9 +18,13 @@ class JointDistribution {
   explicit JointDistribution(std::vector<std::shared_ptr<const Distribution>> marginals,
                              std::vector<std::string> names = {});
 
+  /// The number of inputs.
   Eigen::Index dimension() const { return static_cast<Eigen::Index>(marginals_.size()); }
+  /// The marginal of `input`, in [0, dimension()) (not checked).
   const Distribution& marginal(Eigen::Index input) const { return *marginals_[static_cast<size_t>(input)]; }
+  /// The label of `input`, in [0, dimension()) (not checked).
   const std::string& name(Eigen::Index input) const { return names_[static_cast<size_t>(input)]; }
+  /// The marginals' means.
   Eigen::VectorXd mean() const;
   /// Diagonal: the inputs are independent.
   Eigen::MatrixXd covariance() const;

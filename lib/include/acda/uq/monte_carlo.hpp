@@ -11,14 +11,18 @@
 
 namespace acda::uq {
 
+/// The options of Monte Carlo (MonteCarloBackend).
 struct MonteCarloOptions {
   Eigen::Index sample_count = 1000;  ///< M, [1, 10^9]
   std::uint64_t seed = 1;            ///< generate() draws from make_stream(seed, 0)
+  /// Throws acda::InvalidArgument unless sample_count is in [1, 10^9].
   void validate() const;
 };
 
+/// Monte Carlo: M independent draws of equal weight 1 / M.
 class MonteCarloBackend final : public PointSetBackend {
  public:
+  /// Validates `options`.
   explicit MonteCarloBackend(MonteCarloOptions options = {});
   std::string name() const override;
   /// M draws from the caller's generator (for repeated, independent sets from one stream).

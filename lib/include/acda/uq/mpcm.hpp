@@ -16,6 +16,7 @@
 
 namespace acda::uq {
 
+/// The options of MPCM (MpcmBackend): the Gauss rule of each input.
 struct MpcmOptions {
   std::vector<int> points_per_input;  ///< n_i, each in [1, kMaxRulePoints]; empty: default_points for all
   int default_points = 5;             ///< [1, kMaxRulePoints]
@@ -34,10 +35,15 @@ WeightedPoints tensor_product(const std::vector<GaussRule>& rules);
 /// The MPCM collocation grid with what the surrogate needs: the recurrences and rules of every input.
 class TensorGaussGrid {
  public:
+  /// The grid of `joint`'s inputs with the sizes of `options` (validated for its dimension).
   TensorGaussGrid(const JointDistribution& joint, const MpcmOptions& options);
+  /// n_i of each input.
   const std::vector<int>& sizes() const { return sizes_; }
+  /// The recurrence of each input's orthonormal polynomials.
   const std::vector<RecurrenceCoefficients>& recurrences() const { return recurrences_; }
+  /// The Gauss rule of each input.
   const std::vector<GaussRule>& rules() const { return rules_; }
+  /// The tensor grid: prod n_i points with the products of the rules' weights.
   const WeightedPoints& points() const { return points_; }
   /// The multi-index (one entry per input) of grid point or basis function `index`.
   std::vector<int> multi_index(Eigen::Index index) const;
@@ -49,8 +55,11 @@ class TensorGaussGrid {
   WeightedPoints points_;
 };
 
+/// MPCM (the paper's multivariate probabilistic collocation): the tensor grid of Gauss rules.
 class MpcmBackend final : public PointSetBackend {
  public:
+  /// Throws acda::InvalidArgument unless default_points is in [1, kMaxRulePoints] (the sizes per input are
+  /// checked against the joint's dimension when the set is generated).
   explicit MpcmBackend(MpcmOptions options = {});
   std::string name() const override;
 
@@ -71,8 +80,11 @@ class ReducedMapping {
 
   /// outputs x basis size; column k belongs to grid.multi_index(k).
   const Eigen::MatrixXd& coefficients() const { return coefficients_; }
+  /// G'(point), one entry per output; `point` has one entry per input.
   Eigen::VectorXd evaluate(const Eigen::Ref<const Eigen::VectorXd>& point) const;
+  /// E[G'] = Omega_0.
   Eigen::VectorXd mean() const { return coefficients_.col(0); }
+  /// Var[G'] = sum_{k>0} Omega_k^2.
   Eigen::VectorXd variance() const;
 
  private:

@@ -14,14 +14,16 @@
 
 namespace acda::uq {
 
+/// The options of MPCM-OFFD (MpcmOffdBackend).
 struct MpcmOffdOptions {
   int interaction_order = 1;  ///< tau, [1, 16]
+  /// Throws acda::InvalidArgument unless interaction_order is in [1, 16].
   void validate() const;
 };
 
 /// A two-level design: runs x factors, entries -1 or +1.
 struct TwoLevelDesign {
-  Eigen::MatrixXi levels;
+  Eigen::MatrixXi levels;  ///< runs x factors
   bool full = false;  ///< the full 2^m factorial
 };
 
@@ -29,8 +31,10 @@ struct TwoLevelDesign {
 /// interaction of order <= tau is orthogonal to every other of order <= tau (resolution >= 2 tau + 1).
 TwoLevelDesign fractional_factorial_design(int factors, int interaction_order);
 
+/// MPCM on an orthogonal fractional factorial design (see the header's comment).
 class MpcmOffdBackend final : public PointSetBackend {
  public:
+  /// Validates `options`.
   explicit MpcmOffdBackend(MpcmOffdOptions options = {});
   std::string name() const override;
 

@@ -11,6 +11,7 @@
 
 namespace acda::uq {
 
+/// A weighted point set of a distribution: the points and weights an expectation sums over.
 struct WeightedPoints {
   Eigen::MatrixXd points;   ///< dimension x size; column j is point j
   Eigen::VectorXd weights;  ///< size; sum to 1 (unscented and Smolyak weights may be negative)
@@ -19,8 +20,11 @@ struct WeightedPoints {
   /// True when the points are independent draws (Monte Carlo): then a standard error is meaningful.
   bool independent_draws = false;
 
+  /// The number of points.
   Eigen::Index size() const { return points.cols(); }
+  /// The number of inputs.
   Eigen::Index dimension() const { return points.rows(); }
+  /// covariance_weights when given, else weights.
   const Eigen::VectorXd& weights_of_covariance() const {
     return covariance_weights.size() > 0 ? covariance_weights : weights;
   }
@@ -38,6 +42,7 @@ struct GenerationSummary {
   Eigen::Index points = 0;  ///< size of the set
   double seconds = 0.0;     ///< wall time of generate()
   std::string details;      ///< backend-specific: rules, design, seed, ...
+  /// Every field, on one line.
   std::string report() const;
 };
 

@@ -7,9 +7,11 @@
 
 namespace acda::uq {
 
+/// The three-term recurrence of a measure's orthonormal polynomials.
 struct RecurrenceCoefficients {
   Eigen::VectorXd alpha;  ///< alpha_0 .. alpha_{n-1}
   Eigen::VectorXd beta;   ///< beta_0 .. beta_{n-1}; beta_0 = 1, beta_k > 0
+  /// n: the coefficients held.
   Eigen::Index size() const { return alpha.size(); }
 };
 
@@ -31,6 +33,7 @@ Eigen::VectorXd orthonormal_polynomials(const RecurrenceCoefficients& recurrence
 
 /// Throws acda::InvalidArgument unless 1 <= count <= kMaxRulePoints.
 void require_point_count(const char* field, int count);
+/// The most points of one Gauss rule.
 inline constexpr int kMaxRulePoints = 4096;
 
 }  // namespace acda::uq

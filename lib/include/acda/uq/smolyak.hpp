@@ -12,20 +12,26 @@
 
 namespace acda::uq {
 
+/// How many points the one-dimensional rule of level i has.
 enum class SmolyakGrowth {
   kLinear,  ///< n(i) = i
   kOdd,     ///< n(i) = 2 i - 1
 };
 
+/// The options of the Smolyak sparse grid (SmolyakBackend).
 struct SmolyakOptions {
   int level = 3;  ///< L: level 1 is the one-point rule at the mean; [1, 20]
-  SmolyakGrowth growth = SmolyakGrowth::kLinear;
+  SmolyakGrowth growth = SmolyakGrowth::kLinear;  ///< n(i)
+  /// Throws acda::InvalidArgument "smolyak.level" unless level is in [1, 20].
   void validate() const;
+  /// n(i).
   int points_of_level(int i) const { return growth == SmolyakGrowth::kLinear ? i : 2 * i - 1; }
 };
 
+/// The Smolyak sparse grid of Gauss rules (see the header's comment); weights may be negative.
 class SmolyakBackend final : public PointSetBackend {
  public:
+  /// Validates `options`.
   explicit SmolyakBackend(SmolyakOptions options = {});
   std::string name() const override;
 

@@ -12,18 +12,22 @@
 
 namespace acda::uq {
 
+/// The options of quasi-Monte Carlo on Sobol points (SobolBackend).
 struct SobolOptions {
   Eigen::Index point_count = 1024;  ///< [1, 2^31]
   std::uint64_t seed = 1;           ///< of the digital shift
   bool random_shift = true;         ///< false: the plain sequence (points at dyadic rationals)
+  /// Throws acda::InvalidArgument unless point_count is in [1, 2^31].
   void validate() const;
 };
 
 /// The largest number of inputs the Sobol tables support.
 int sobol_max_dimension();
 
+/// Quasi-Monte Carlo: Sobol points (optionally digitally shifted) mapped through each input's quantile.
 class SobolBackend final : public PointSetBackend {
  public:
+  /// Validates `options`.
   explicit SobolBackend(SobolOptions options = {});
   std::string name() const override;
 

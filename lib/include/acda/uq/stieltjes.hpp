@@ -12,6 +12,7 @@
 
 namespace acda::uq {
 
+/// The discretisation and stopping rule of the discretised Stieltjes procedure.
 struct StieltjesOptions {
   int initial_panels = 16;   ///< equal panels before adaptation, [1, 65536]
   int nodes_per_panel = 20;  ///< Gauss-Legendre nodes per panel, [2, 64]
@@ -25,21 +26,22 @@ struct StieltjesOptions {
 /// What the procedure did. Not converged is not an error: the coefficients of the finest discretisation
 /// are returned and `converged` says so.
 struct StieltjesSummary {
-  Eigen::Index discretisation_nodes = 0;
-  int refinements = 0;
+  Eigen::Index discretisation_nodes = 0;  ///< nodes of the finest discretisation
+  int refinements = 0;  ///< halvings of all panels
   double last_change = 0.0;  ///< relative change at the last comparison
-  bool converged = false;
+  bool converged = false;  ///< the change fell below the tolerance
   bool stagnated =
       false;  ///< stopped because the change no longer halved: the rounding floor, above tolerance
+  /// Every field, one "name: value" per line.
   std::string report() const;
 };
 
 /// A discrete measure: nodes and positive weights (not necessarily summing to one). When it comes from
 /// discretise_pdf, the nodes are grouped panel by panel (nodes_per_panel each) between `panel_edges`.
 struct DiscreteMeasure {
-  Eigen::VectorXd nodes;
-  Eigen::VectorXd weights;
-  Eigen::VectorXd panel_edges;
+  Eigen::VectorXd nodes;  ///< the nodes
+  Eigen::VectorXd weights;  ///< positive, one per node
+  Eigen::VectorXd panel_edges;  ///< from discretise_pdf: the panels' ends, increasing; else empty
 };
 
 /// A pdf (up to a constant factor) given as a function on a finite interval.

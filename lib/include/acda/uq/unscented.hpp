@@ -14,10 +14,12 @@
 
 namespace acda::uq {
 
+/// The unscented transform's scheme: Julier's kappa, or Merwe's scaled (alpha, beta, kappa).
 enum class SigmaPointScheme { kJulier, kMerwe };
 
+/// The options of the unscented transform.
 struct UnscentedOptions {
-  SigmaPointScheme scheme = SigmaPointScheme::kJulier;
+  SigmaPointScheme scheme = SigmaPointScheme::kJulier;  ///< Julier's (the paper) or Merwe's
   std::optional<double> kappa;  ///< default: 3 - n for Julier (the paper), 0 for Merwe
   double alpha = 1e-3;          ///< Merwe only, (0, 1]
   double beta = 2.0;            ///< Merwe only, >= 0 (2 is optimal for Gaussian inputs)
@@ -30,8 +32,10 @@ struct UnscentedOptions {
 WeightedPoints unscented_points(const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance,
                                 const UnscentedOptions& options = {});
 
+/// The unscented transform of a joint distribution's mean and covariance: 2n + 1 sigma points.
 class UnscentedBackend final : public PointSetBackend {
  public:
+  /// `options` are checked against the joint's dimension when the set is generated.
   explicit UnscentedBackend(UnscentedOptions options = {});
   std::string name() const override;
 
