@@ -40,11 +40,12 @@ inline constexpr const char* kLocalFilterLabel = "local ukf";
 /// mpcm-ukf moment-matched monte carlo, mpcm-ukf moment-matched unscented, imm, particle filter, raw gps.
 const std::vector<std::string>& table1_estimators();
 
+/// The options of the estimation study (Table I).
 struct EstimationStudyOptions {
-  std::uint64_t first_seed = 1;
+  std::uint64_t first_seed = 1;  ///< s: the realisations' seeds are s..s+R-1
   int realizations = 10;       ///< R, >= 1 (the paper: 10)
   int traced_realization = 0;  ///< in [0, R): the realisation whose per-step estimates are kept
-  int particle_count = 10000;  ///< of the particle filter, >= 1 (near its ceiling at the defaults)
+  int particle_count = 10000;  ///< of the particle filter, >= 1
   double particle_resample_threshold = 0.5;  ///< ESS fraction, in [0, 1]
   int monte_carlo_points = 100;              ///< of the MPCM-UKF's Monte Carlo backend, >= 1
   double initial_position_std_m = 1.0;       ///< in ranges::kInitialPositionStdM
@@ -63,7 +64,7 @@ struct EstimationStudyOptions {
 /// One row of the table: one estimator in one measurement mode.
 struct EstimationRowKey {
   std::string estimator;  ///< short label, e.g. "mpcm-ukf paper", "particle filter", "local ukf"
-  estimation::MeasurementMode mode = estimation::MeasurementMode::kGps;
+  estimation::MeasurementMode mode = estimation::MeasurementMode::kGps;  ///< the measurements it may use
   /// For the local UAV's filter, kGps is with its GPS (e1) and kRssi without (GPS-denied, predict only).
   bool operator==(const EstimationRowKey&) const = default;
 };
@@ -79,28 +80,31 @@ struct RowRealization {
   std::vector<model::UavState> estimates;  ///< steps 0..K-1, on the traced realisation only
 };
 
+/// Every row's result on one realisation.
 struct RealizationEstimates {
-  std::uint64_t seed = 0;
+  std::uint64_t seed = 0;  ///< the realisation's seed
   int steps = 0;                     ///< K
   std::vector<RowRealization> rows;  ///< in the order of estimation_rows()
 };
 
+/// One row of the table over all realisations.
 struct EstimationRow {
-  EstimationRowKey key;
+  EstimationRowKey key;  ///< the estimator and mode
   std::string description;  ///< the estimator's own name(), its settings
   MeanWithError error_m;    ///< of the per-realisation mean distance errors
-  double worst_relative_error = 0.0;
+  double worst_relative_error = 0.0;  ///< the largest over the realisations
   int diverged_realizations = 0;  ///< relative error >= 1
   double seconds_per_step = 0.0;  ///< wall time over all realisations / steps run
 };
 
+/// The estimation study's tables and the traced realisation.
 struct EstimationStudyResult {
-  std::vector<std::uint64_t> seeds;
-  std::vector<EstimationRow> rows;
+  std::vector<std::uint64_t> seeds;  ///< of the realisations, in order
+  std::vector<EstimationRow> rows;  ///< in the order of estimation_rows(options)
   std::vector<std::vector<double>> errors_m;  ///< [row][realisation], paired across rows
   Realization traced;                         ///< the traced realisation (truth, measurements)
   std::vector<std::vector<model::UavState>> traced_estimates;  ///< [row][step]
-  double time_s = 0.0;
+  double time_s = 0.0;  ///< wall time of the study (s)
   const EstimationRow& row(const EstimationRowKey& key) const;  ///< throws std::out_of_range
   std::string report() const;                                   ///< one line per row
 };
@@ -113,38 +117,45 @@ const std::vector<EstimationRowKey>& estimation_rows();
 
 /// The data every row of one realisation runs on.
 struct EstimationInputs {
-  Realization realization;
+  Realization realization;  ///< the simulated realisation (oracle controllers on both UAVs)
+  /// The true states of the local (UAV 1) and remote (UAV 2) UAV, steps 0..K-1.
   std::vector<model::UavState> local_truth, remote_truth;  ///< steps 0..K-1
   double mean_separation_m = 0.0;                          ///< over steps 1..K-1
   /// The local filter's track, [0] without its GPS (mode rssi: GPS-denied), [1] with it (gps, fused), and
   /// its wall time.
   std::array<std::vector<model::UavState>, 2> local_track;
-  std::array<double, 2> local_seconds{};
+  std::array<double, 2> local_seconds{};  ///< wall time of each local_track
   /// The remote UAV's observations at steps 1..K-1, the RSSI geometry from local_track[i].
   std::array<std::vector<estimation::RemoteObservation>, 2> observations;
   model::UavState initial_mean = model::UavState::Zero();  ///< of every remote estimator
-  Eigen::Matrix3d initial_covariance = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d initial_covariance = Eigen::Matrix3d::Identity();  ///< of every remote estimator
 };
+/// The inputs of the realisation of `seed`: simulated with the oracle controllers on both UAVs, the
+/// local filter run with and without its GPS, the remote's observations and the initial estimate drawn.
+/// Validates nothing.
 EstimationInputs make_estimation_inputs(const Scenario& scenario, const EstimationStudyOptions& options,
                                         std::uint64_t seed);
 
 /// What a remote estimator of the study is made with, once per row per realisation: its models come from
 /// the scenario's remote UAV (UAV 2) and `believed_mobility`, its random draws from `seed`.
 struct RemoteEstimatorRequest {
-  const Scenario& scenario;
-  const EstimationStudyOptions& options;
+  const Scenario& scenario;  ///< the scenario (UAV 2 is the remote)
+  const EstimationStudyOptions& options;  ///< the study's options
   std::uint64_t seed = 0;                         ///< the realisation's
   const model::MobilityModel& believed_mobility;  ///< the remote's pdfs the estimator assumes
 };
 
 /// A registered remote estimator: how it is made and the measurement modes it runs in (its rows).
 struct RemoteEstimatorFactory {
-  std::function<std::unique_ptr<estimation::RemoteEstimator>(const RemoteEstimatorRequest&)> make;
+  std::function<std::unique_ptr<estimation::RemoteEstimator>(const RemoteEstimatorRequest&)> make;  ///< makes the estimator
+  /// The modes it runs in (one row each); all three by default.
   std::vector<estimation::MeasurementMode> modes = {estimation::MeasurementMode::kGps,
                                                     estimation::MeasurementMode::kRssi,
                                                     estimation::MeasurementMode::kFused};
+  /// `make` is set.
   explicit operator bool() const { return static_cast<bool>(make); }
 };
+/// The registry of the study's remote estimators.
 using RemoteEstimatorRegistry = Registry<RemoteEstimatorFactory>;
 
 /// What estimating the remote needs of a valid scenario: at least two steps (the errors are scored over steps

@@ -17,8 +17,9 @@
 
 namespace acda::sim {
 
+/// The options of the intention-estimation study (Table III).
 struct IntentionStudyOptions {
-  std::uint64_t first_seed = 1;
+  std::uint64_t first_seed = 1;  ///< s: the seeds are s..s+R-1
   int realizations = 10;       ///< R, >= 1
   double duration_s = 600;     ///< T of Table III (10 min); the scenario's own duration is not used
   int traced_realization = 0;  ///< in [0, R): the realisation whose trajectories are kept (Fig. 10)
@@ -43,32 +44,35 @@ enum class IntentionQuantity : std::size_t {
   kSwitchRateGridCorrected,  ///< -ln(1 - 1/g) / delta
   kMeanDuration,
 };
+/// The number of IntentionQuantity values.
 inline constexpr std::size_t kIntentionQuantities = 7;
 
 /// One row of Table III: a pdf parameter of the remote UAV.
 struct IntentionRow {
   std::string quantity;  ///< e.g. "speed mean"
   std::string symbol;    ///< the paper's, e.g. "mu_v"
-  std::string unit;
+  std::string unit;  ///< e.g. "m/s"
   double true_value = 0.0;  ///< of the scenario's pdfs
   MeanWithError estimated;  ///< over realisations
 };
 
 /// One realisation's trajectories, step by step (Fig. 10): [uav][step].
 struct IntentionTrace {
-  std::uint64_t seed = 0;
-  double step_s = 1.0;
-  std::vector<std::vector<model::UavState>> truth;
+  std::uint64_t seed = 0;  ///< the realisation's seed
+  double step_s = 1.0;  ///< delta (s)
+  std::vector<std::vector<model::UavState>> truth;  ///< the true states
   std::vector<std::vector<Eigen::Vector2d>> gps;       ///< NaN where GPS was denied
   std::vector<std::vector<Eigen::Vector2d>> smoothed;  ///< the moving average; NaN before the first fix
 };
 
+/// The intention study's table, each realisation's estimate and the traced flight.
 struct IntentionStudyResult {
-  std::vector<std::uint64_t> seeds;
-  std::vector<estimation::IntentionEstimate> estimates;  ///< the remote UAV's, [realisation]
+  std::vector<std::uint64_t> seeds;  ///< of the realisations, in order
+  std::vector<estimation::IntentionEstimate> estimates;  ///< the remote UAV's, [realisation]  ///< the remote UAV's, [realisation]
   std::vector<IntentionRow> rows;                        ///< one per IntentionQuantity, in its order
-  IntentionTrace traced;
-  double time_s = 0.0;
+  IntentionTrace traced;  ///< the traced realisation's trajectories
+  double time_s = 0.0;  ///< wall time (s)
+  /// The row of `quantity`.
   const IntentionRow& row(IntentionQuantity quantity) const {
     return rows.at(static_cast<std::size_t>(quantity));
   }

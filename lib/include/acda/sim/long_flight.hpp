@@ -22,50 +22,55 @@
 
 namespace acda::sim {
 
+/// The options of the long-flight health check.
 struct LongFlightOptions {
   /// Estimator labels of estimation_rows() (not the local filter), each run in every mode it has there.
   std::vector<std::string> estimators = default_long_flight_estimators();
   EstimationStudyOptions estimation;  ///< initial errors, Monte Carlo points (first_seed etc. unused)
   /// Throws acda::InvalidArgument naming `prefix` + the field (an unknown estimator label).
   void validate(const std::string& prefix = "long_flight.") const;
-  /// Every remote estimator of Table I that carries a covariance but the particle filter (10,000
-  /// particles: about 9 ms a step, 13 h for a 24-hour flight in three modes).
+  /// Every remote estimator of Table I that carries a covariance but the particle filter, whose 10,000
+  /// particles a step cost far more than the others over a day-long flight (papers/liu2020/FINDINGS.md).
   static std::vector<std::string> default_long_flight_estimators();
 };
 
 /// One closed-loop arm over the flight.
 struct ArmHealth {
-  std::string arm;
-  long steps = 0;
+  std::string arm;  ///< the arm's name
+  long steps = 0;  ///< steps flown
   long non_finite_steps = 0;  ///< steps with a non-finite learned estimate or command (the flight is finite)
-  RealizationMetrics metrics;
+  RealizationMetrics metrics;  ///< the flight's metrics (Table II's, over all steps)
 };
 
 /// One estimator in one mode over the flight.
 struct EstimatorHealth {
-  EstimationRowKey key;
+  EstimationRowKey key;  ///< the estimator and mode
   std::string description;  ///< the estimator's name()
-  long steps = 0;
+  long steps = 0;  ///< steps estimated
   long non_finite_steps = 0;             ///< a non-finite state or covariance
   long not_positive_definite_steps = 0;  ///< smallest eigenvalue <= 0, or not finite
   /// Over every step's finite covariance (0 when none is: every step is then counted non-finite).
   double min_eigenvalue = std::numeric_limits<double>::infinity();
-  double max_eigenvalue = 0.0;
+  double max_eigenvalue = 0.0;  ///< the largest eigenvalue over every step's finite covariance
+  /// The UKF's own counts of repairs and resets (0 for filters without).
   long covariance_repairs = 0, covariance_resets = 0;  ///< the UKF's own counts (0 for filters without)
+  /// The innovation gate's counts of gated parts and recoveries (innovation_gate.hpp).
   long gated_measurements = 0, gate_recoveries = 0;    ///< the innovation gate's (innovation_gate.hpp)
   long screened_rssi = 0;                              ///< RSSI values the outlier screen dropped
   double mean_error_m = 0.0;  ///< over the steps 1..K-1 with a finite estimate (0 when none has one)
 };
 
+/// The health of one long flight: every arm and every estimator.
 struct LongFlightHealth {
-  std::uint64_t seed = 0;
+  std::uint64_t seed = 0;  ///< the flight's seed
   int steps = 0;  ///< K of the flight
-  std::vector<ArmHealth> arms;
-  std::vector<EstimatorHealth> estimators;
+  std::vector<ArmHealth> arms;  ///< in the order of the arms given
+  std::vector<EstimatorHealth> estimators;  ///< in row order
   long local_filter_non_finite_steps = 0;  ///< of the local UAV's own filter, with and without GPS
-  double time_s = 0.0;
+  double time_s = 0.0;  ///< wall time (s)
   long non_finite_steps() const;             ///< over arms, estimators and the local filter
   long not_positive_definite_steps() const;  ///< over estimators
+  /// No non-finite step and no covariance that is not positive definite.
   bool healthy() const { return non_finite_steps() == 0 && not_positive_definite_steps() == 0; }
   std::string report() const;  ///< one line per arm and per estimator
 };
