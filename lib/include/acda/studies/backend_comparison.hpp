@@ -19,10 +19,11 @@ namespace acda::studies {
 
 /// A registered backend at one size (its meaning is the backend's: `acda list backends`).
 struct BackendChoice {
-  std::string name;
-  Eigen::Index size = 3;
+  std::string name;  ///< a registered backend's name
+  Eigen::Index size = 3;  ///< its size parameter
 };
 
+/// The comparison of uncertainty backends: the mappings' inputs and the sweeps of every backend.
 struct BackendComparisonSpec {
   std::string speed = "uniform:10,15";        ///< v of Table III (a uq::parse_distribution spec)
   std::string curvature = "normal:0,0.01";    ///< kappa of Table III
@@ -41,9 +42,10 @@ struct BackendComparisonSpec {
 /// The errors 1e-3 and 1e-6 at which MPCM and Monte Carlo are compared.
 inline constexpr double kTargets[2] = {1e-3, 1e-6};
 
+/// The comparison's rows on one mapping.
 struct MappingResult {
-  std::string mapping;
-  std::vector<uq::ComparisonRow> rows;
+  std::string mapping;  ///< the mapping's name
+  std::vector<uq::ComparisonRow> rows;  ///< one per backend and size, in the order run
   double largest_std = 0.0;         ///< of the mapping's outputs, from the reference rule
   int mpcm_points_for[2] = {0, 0};  ///< n of the smallest n x n rule within kTargets (0: none up to 40)
 };

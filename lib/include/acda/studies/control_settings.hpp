@@ -36,20 +36,29 @@ enum class RemoteAntennaPlacement {
 }  // namespace acda::studies
 
 template <>
+/// The names of ControlPhaseFit's forms, as a config writes them.
 struct acda::ChoiceNames<acda::studies::ControlPhaseFit> {
+  /// The enum.
   using Fit = acda::studies::ControlPhaseFit;
+  /// Each form with its name.
   static constexpr std::pair<Fit, std::string_view> entries[] = {{Fit::kFrozen, "frozen"},
                                                                  {Fit::kWithGps, "with-gps"}};
 };
 template <>
+/// The names of EnvironmentSource's forms, as a config writes them.
 struct acda::ChoiceNames<acda::studies::EnvironmentSource> {
+  /// The enum.
   using Source = acda::studies::EnvironmentSource;
+  /// Each form with its name.
   static constexpr std::pair<Source, std::string_view> entries[] = {{Source::kLearned, "learned"},
                                                                     {Source::kTrue, "true"}};
 };
 template <>
+/// The names of RemoteAntennaPlacement's forms, as a config writes them.
 struct acda::ChoiceNames<acda::studies::RemoteAntennaPlacement> {
+  /// The enum.
   using Placement = acda::studies::RemoteAntennaPlacement;
+  /// Each form with its name.
   static constexpr std::pair<Placement, std::string_view> entries[] = {{Placement::kOptimum, "optimum"},
                                                                        {Placement::kSentAim, "sent-aim"}};
 };
@@ -65,8 +74,11 @@ enum class ControlPreset {
 }  // namespace acda::studies
 
 template <>
+/// The names of ControlPreset's forms, as a config writes them.
 struct acda::ChoiceNames<acda::studies::ControlPreset> {
+  /// The enum.
   using Preset = acda::studies::ControlPreset;
+  /// Each form with its name.
   static constexpr std::pair<Preset, std::string_view> entries[] = {{Preset::kRecommended, "recommended"},
                                                                     {Preset::kPaper, "paper"}};
 };
@@ -77,8 +89,8 @@ namespace acda::studies {
 struct ControlSettings {
   /// The preset the other fields started from (a config file's `control.preset`, read before its other keys).
   ControlPreset preset = ControlPreset::kRecommended;
-  /// The defaults are acda's recommended settings; what was measured to choose them is in
-  /// papers/liu2020/FINDINGS.md.
+  // The defaults are acda's recommended settings; what was measured to choose them is in
+  // papers/liu2020/FINDINGS.md.
   std::string fitter = "ceres";         ///< a registered fitter (acda list fitters)
   std::string optimizer = "LN_BOBYQA";  ///< a registered policy optimiser (acda list optimizers)
   std::string backend = "mpcm";         ///< a registered uncertainty backend: the remote's new maneuver
@@ -90,12 +102,12 @@ struct ControlSettings {
   control::WindowPolicy window_policy = control::WindowPolicy::kTrackOptimum;
   double learning_duration_s = 15.0;  ///< the learning phase (GPS available, Section III-A), >= 0
   double probe_amplitude_rad = 0.0;   ///< probing sweep of the learning phase (0: off)
-  double probe_period_s = 7.0;
+  double probe_period_s = 7.0;  ///< the probing sweep's period (s), > 0
   /// Opening lobes (beyond the paper): the first opening_lobe_steps commands of the learning phase point
   /// the antenna opening_lobe_amplitude_rad (in [0, pi/2)) either side of the derived optimum, UAV 1 + - + -,
   /// UAV 2 + + - -, so that the first samples tell the fitter theta_env's sign (0 steps: off).
   int opening_lobe_steps = 4;
-  double opening_lobe_amplitude_rad = 0.2;
+  double opening_lobe_amplitude_rad = 0.2;  ///< rad, in [0, pi/2)
   /// frozen (the paper: the model is fixed after the learning phase) or with-gps (refit on the sliding
   /// window on every control-phase step with GPS).
   ControlPhaseFit control_phase_fit = ControlPhaseFit::kWithGps;

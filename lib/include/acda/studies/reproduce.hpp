@@ -24,8 +24,9 @@
 
 namespace acda::studies {
 
+/// The reproduction protocol's spec: the scenario, the settings and every study's options.
 struct ReproduceSpec {
-  sim::Scenario scenario;
+  sim::Scenario scenario;  ///< the scenario of every study (the long link moves UAV 2's start)
   ControlSettings
       control;  ///< the learned controllers' settings; control.metrics_from_step: Table II's window
   /// Table I's estimators; its seeds, realisations, jobs and traced realisation (the first) are the
@@ -45,19 +46,23 @@ struct ReproduceSpec {
 
 /// One threshold of the sweep of Table III's omega^thrd: the detected switch rate (eq. 34) and mean duration.
 struct ThresholdSweepRow {
-  double threshold_radps = 0.0;
+  double threshold_radps = 0.0;  ///< omega^thrd (rad/s)
+  ///@{
+  /// The detected switch rate (eq. 34) and mean duration at this threshold, beside their true values.
   sim::IntentionRow rate, duration;
+  ///@}
 };
 
+/// Every table of the reproduction protocol.
 struct ReproduceResult {
-  sim::EstimationStudyResult table1;
-  sim::ExperimentResult table2;
-  sim::IntentionStudyResult table3;
+  sim::EstimationStudyResult table1;  ///< Table I
+  sim::ExperimentResult table2;  ///< Table II
+  sim::IntentionStudyResult table3;  ///< Table III
   std::vector<ThresholdSweepRow> threshold_sweep;  ///< in the order of spec.threshold_sweep_radps
   std::vector<MappingResult> backends;             ///< empty where the runner does not run unspread parts
   /// The loop of Fig. 3 closed: the remote pdfs the estimators and controllers assume are Table III's.
   model::MobilityModel estimated_mobility;
-  sim::EstimationStudyResult table1_estimated_pdfs;
+  sim::EstimationStudyResult table1_estimated_pdfs;  ///< Table I with the estimated remote pdfs
   sim::ExperimentResult table2_estimated_pdfs;  ///< the learned arms, named "<arm> (estimated pdfs)"
   sim::ExperimentResult table2_backends;        ///< backend_arms(spec.control)
   sim::ExperimentResult table2_long_link;       ///< Table II's arms on the long link
@@ -81,6 +86,7 @@ std::string part_title(ReproducePart part, const ReproduceSpec& spec);
 class ReproduceObserver {
  public:
   virtual ~ReproduceObserver() = default;
+  /// `part` starts; `title`: part_title(part, spec).
   virtual void part_started(ReproducePart part, const std::string& title);
   /// `seconds`: the part's wall time (this call not counted); `so_far` holds the tables of this part and of
   /// every part before it.

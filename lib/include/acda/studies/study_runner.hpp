@@ -14,6 +14,7 @@
 
 namespace acda::studies {
 
+/// Where the studies of realisations run: on this process (InProcessRunner), or spread (e.g. over MPI ranks).
 class StudyRunner {
  public:
   virtual ~StudyRunner() = default;

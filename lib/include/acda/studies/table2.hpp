@@ -21,13 +21,15 @@ namespace acda::studies {
 
 /// What a controller is made with, once per UAV per realisation.
 struct ControllerRequest {
-  const sim::Scenario& scenario;
+  const sim::Scenario& scenario;  ///< the scenario flown
   int uav = 0;  ///< 0 or 1: whose controller (its antenna, its motor limit; the other UAV is the remote)
-  const ControlSettings& settings;
+  const ControlSettings& settings;  ///< the learned controllers' settings
 };
 
+/// Makes one UAV's controller for one realisation.
 using ControllerFactory =
     std::function<std::unique_ptr<control::AntennaController>(const ControllerRequest&)>;
+/// The registry of antenna controllers.
 using ControllerRegistry = Registry<ControllerFactory>;
 
 /// The one registry of antenna controllers, with the library's own registered. A learned controller needs
@@ -37,10 +39,11 @@ ControllerRegistry& controller_registry();
 /// The rows of Table II: oracle, learned-rssi, learned-fused, gps-alignment.
 const std::vector<std::string>& table2_controllers();
 
+/// The controllers' study (Table II): which controllers, on which seeds.
 struct Table2Spec {
   ControlSettings control;                                      ///< the learned controllers' settings
   std::vector<std::string> controllers = table2_controllers();  ///< registered names, one row each, in order
-  std::uint64_t first_seed = 1;
+  std::uint64_t first_seed = 1;  ///< s: the seeds are s..s+R-1
   int realizations = 10;  ///< R, >= 1 (the paper: 10)
   int jobs = 1;           ///< threads (0: every core); the result does not depend on it
   /// Throws InvalidArgument naming "table2.<field>" or "control.<field>" (the settings for `scenario`).

@@ -20,6 +20,7 @@
 
 namespace acda::solvers::ceres {
 
+/// The loss of the Ceres fitter's residuals.
 enum class RobustLoss {
   none,    ///< plain least squares.
   huber,   ///< rho(s) = s for sqrt(s) <= scale, linear beyond.
@@ -29,8 +30,11 @@ enum class RobustLoss {
 }  // namespace acda::solvers::ceres
 
 template <>
+/// The names of RobustLoss's forms, as a config writes them.
 struct acda::ChoiceNames<acda::solvers::ceres::RobustLoss> {
+  /// The enum.
   using RobustLoss = acda::solvers::ceres::RobustLoss;
+  /// Each form with its name.
   static constexpr std::pair<RobustLoss, std::string_view> entries[] = {
       {RobustLoss::none, "none"}, {RobustLoss::huber, "huber"}, {RobustLoss::cauchy, "cauchy"}};
 };
@@ -52,11 +56,12 @@ inline std::string ceres_fitter_description(RobustLoss loss) {
 /// request's setup, window (at least 3) and prior on G_min (once: later calls do nothing). Thread-safe.
 void register_ceres_fitters();
 
+/// The options of the Ceres fitter.
 struct CeresFitterOptions {
-  learning::FitSetup setup;
+  learning::FitSetup setup;  ///< the model, bounds, initial guess and noise.
   std::size_t window_length = 20;  ///< the latest samples a fit sees, >= min_samples.
   std::size_t min_samples = 3;     ///< the first fit waits for this many, >= 3.
-  RobustLoss loss = RobustLoss::none;
+  RobustLoss loss = RobustLoss::none;  ///< the residuals' loss.
   double loss_scale_db = 3.0;         ///< where the robust loss leaves the quadratic, > 0 (dB of residual).
   double gain_min_prior_sd_db = 0.0;  ///< sd of the prior on G_min, >= 0 (0: no prior).
   int max_iterations = 50;            ///< Ceres' max_num_iterations, >= 1.
@@ -66,10 +71,14 @@ struct CeresFitterOptions {
   void validate() const;              ///< throws InvalidArgument naming the field and its range.
 };
 
+/// The environment fitter by Ceres Solver: bounded (robust) least squares over a sliding window of samples,
+/// with an optional Gaussian prior on G_min.
 class CeresFitter final : public learning::EnvironmentFitter {
  public:
+  /// Throws acda::InvalidArgument naming the field when `options` are out of range.
   explicit CeresFitter(CeresFitterOptions options = {});
   std::string name() const override;  ///< "ceres" or "ceres-huber", "ceres-cauchy".
+  /// The options, validated.
   const CeresFitterOptions& options() const { return options_; }
 
  private:

@@ -15,22 +15,25 @@
 
 namespace acda::solvers::newton {
 
+/// What the Newton fitter does with a step on a (near) singular system.
 enum class IllConditionedStep {
   damp,  ///< take the Levenberg-Marquardt step (J^T J + mu I) dp = -J^T r instead.
   skip,  ///< stop this update and keep the parameters it started from.
 };
 /// Parses "damp" / "skip"; anything else is an InvalidArgument naming `field`.
 IllConditionedStep ill_conditioned_step_from_name(const std::string& field, const std::string& name);
+/// "damp", "skip".
 const char* to_string(IllConditionedStep handling);
 
+/// The options of the Newton fitter.
 struct NewtonFitterOptions {
-  learning::FitSetup setup;
+  learning::FitSetup setup;  ///< the model, bounds, initial guess and noise.
   int max_iterations = 20;              ///< Newton steps per update, >= 1.
   double step_tolerance = 1e-10;        ///< converged when |dp|_inf (dB and rad) is below this, > 0.
   double residual_tolerance_db = 1e-9;  ///< converged when |r|_inf is below this, > 0.
   /// A step is ill-conditioned when LU's estimate of 1/cond_1(J) is below this, in (0, 1).
   double min_reciprocal_condition = 1e-8;
-  IllConditionedStep ill_conditioned_step = IllConditionedStep::damp;
+  IllConditionedStep ill_conditioned_step = IllConditionedStep::damp;  ///< what an ill-conditioned step does.
   /// mu = damping * trace(J^T J) / 3 for a damped step, > 0.
   double damping = 1e-3;
   void validate() const;  ///< throws InvalidArgument naming the field and its range.
@@ -42,10 +45,13 @@ inline constexpr const char* kNewtonDescription = "Newton's method on the latest
 /// nothing). Thread-safe.
 void register_newton_fitter();
 
+/// The paper's fitter: Newton's method on the latest three samples (three equations, three unknowns).
 class NewtonFitter final : public learning::EnvironmentFitter {
  public:
+  /// Throws acda::InvalidArgument naming the field when `options` are out of range.
   explicit NewtonFitter(NewtonFitterOptions options = {});
   std::string name() const override { return "newton"; }
+  /// The options, validated.
   const NewtonFitterOptions& options() const { return options_; }
 
  private:

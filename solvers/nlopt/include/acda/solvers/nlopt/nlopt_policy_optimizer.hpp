@@ -22,8 +22,9 @@ std::string nlopt_algorithm_description(const std::string& name);
 /// registry's common options (once: later calls do nothing). Thread-safe.
 void register_nlopt_optimizers();
 
+/// The options of an NLopt policy optimiser.
 struct NloptPolicyOptions {
-  control::PolicyOptimizerOptions common;
+  control::PolicyOptimizerOptions common;  ///< the tolerance and evaluation budget every back-end shares.
   std::string algorithm = "LN_BOBYQA";  ///< one of nlopt_algorithm_names().
   /// LN_* and LD_* only: NLopt's initial step, as a fraction of the rate range (0, 1].
   double initial_step_fraction = 0.1;
@@ -31,11 +32,14 @@ struct NloptPolicyOptions {
       const;  ///< throws InvalidArgument naming the field; an unknown algorithm lists the allowed.
 };
 
+/// A policy optimiser on one of NLopt's algorithms (nlopt_algorithm_names()).
 class NloptPolicyOptimizer final : public control::PolicyOptimizer {
  public:
+  /// Throws acda::InvalidArgument naming the field when `options` are out of range.
   explicit NloptPolicyOptimizer(NloptPolicyOptions options = {});
   std::string name() const override { return "nlopt-" + options_.algorithm; }
   bool needs_derivative() const override;
+  /// The options, validated.
   const NloptPolicyOptions& nlopt_options() const { return options_; }
 
  private:
