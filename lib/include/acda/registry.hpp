@@ -26,7 +26,7 @@ class Registry {
  public:
   /// One registered name.
   struct Entry {
-    std::string name;  ///< as studies, configs and commands name it
+    std::string name;                ///< as studies, configs and commands name it
     std::string description;         ///< one line: what it is, what its size parameter means
     Factory factory;                 ///< empty when not available
     std::string unavailable_reason;  ///< non-empty: known to this build, but not built into it

@@ -15,8 +15,8 @@ namespace acda {
 /// An interval of allowed values of one parameter, either end open or closed; an angle's ends in multiples
 /// of pi (`in_pi`).
 struct ValueRange {
-  double lo = 0.0;  ///< the lower end (in multiples of pi when in_pi).
-  double hi = 0.0;  ///< the upper end (in multiples of pi when in_pi).
+  double lo = 0.0;       ///< the lower end (in multiples of pi when in_pi).
+  double hi = 0.0;       ///< the upper end (in multiples of pi when in_pi).
   bool lo_open = false;  ///< (lo, ...: lo itself is not allowed.
   bool hi_open = false;  ///< ..., hi): hi itself is not allowed.
   bool in_pi = false;    ///< lo and hi are multiples of pi (an angle in rad).

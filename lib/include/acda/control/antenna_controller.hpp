@@ -17,15 +17,18 @@ namespace acda::control {
 
 /// What one UAV has at step k when it chooses its antenna's rate for the step k -> k+1.
 struct ControllerInput {
-  int step = 0;  ///< k, from 0.
+  int step = 0;         ///< k, from 0.
   double time_s = 0.0;  ///< t_k = k step_s (s).
   double step_s = 1.0;  ///< the sampling period (s).
   // Measurements this UAV has (remote GPS arrives over the link).
-  std::optional<Eigen::Vector2d> own_gps_m;  ///< this UAV's own GPS fix (m); nullopt when denied or not received.
-  std::optional<Eigen::Vector2d> remote_gps_m;  ///< the remote UAV's GPS fix received over the link (m); nullopt when none.
-  double rssi_measured_dbm = 0.0;  ///< RSSI at this UAV's receiver (dBm), with its noise; may be non-finite in a bad stream.
+  /// This UAV's own GPS fix (m); nullopt when denied or not received.
+  std::optional<Eigen::Vector2d> own_gps_m;
+  /// The remote UAV's GPS fix received over the link (m); nullopt when none.
+  std::optional<Eigen::Vector2d> remote_gps_m;
+  /// RSSI at this UAV's receiver (dBm), with its noise; may be non-finite in a bad stream.
+  double rssi_measured_dbm = 0.0;
   // What this UAV knows of itself: its own maneuver (Section III-A1) and its antenna heading.
-  model::Maneuver own_maneuver;  ///< this UAV's own maneuver for the step k -> k+1 (Section III-A1).
+  model::Maneuver own_maneuver;      ///< this UAV's own maneuver for the step k -> k+1 (Section III-A1).
   double antenna_heading_rad = 0.0;  ///< this UAV's antenna heading in the world frame (rad).
   /// The remote UAV's antenna aim at this step, sent over the link as the remote's controller gives it
   /// (AntennaController::antenna_aim_rad; NaN: none sent).
@@ -34,7 +37,7 @@ struct ControllerInput {
 
 /// The truth of one step as a reference controller sees it.
 struct TruthView {
-  model::UavState own_state = model::UavState::Zero();  ///< this UAV's true state.
+  model::UavState own_state = model::UavState::Zero();     ///< this UAV's true state.
   model::UavState remote_state = model::UavState::Zero();  ///< the remote UAV's true state.
   model::Maneuver remote_maneuver;  ///< the remote UAV's true maneuver for the step k -> k+1.
 };

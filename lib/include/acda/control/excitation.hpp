@@ -20,13 +20,14 @@ struct ExcitationOptions {
   SequentialLobing lobing;                  ///< off when its amplitude is 0; its code is the opening's too.
 };
 
-/// Which excitation a lobed command belongs to.  ///< kOpening: an opening lobe of the learning phase; kSequential: sequential lobing (lobing.hpp).
+/// Which excitation a lobed command belongs to: kOpening, an opening lobe of the learning phase; kSequential,
+/// the sequential lobing of the control phase (lobing.hpp).
 enum class LobeKind { kOpening, kSequential };
 
 /// A lobed command: its kind and its offset from the optimum predicted for the next step (rad).
 struct Lobe {
   LobeKind kind = LobeKind::kOpening;  ///< which excitation it belongs to.
-  double offset_rad = 0.0;  ///< offset from the optimum predicted for the next step (rad).
+  double offset_rad = 0.0;             ///< offset from the optimum predicted for the next step (rad).
 };
 
 /// The commands that excite a learned controller's learning and tracking instead of following the policy

@@ -75,7 +75,7 @@ struct LearnedControllerOptions {
   /// (not when `learn_environment` is false: there is nothing for them to tell).
   int opening_lobe_steps = 0;
   double opening_lobe_amplitude_rad = 0.0;  ///< rad, in [0, pi/2): the opening lobes' offset.
-  bool keep_learning_with_gps = false;  ///< fit on control-phase steps with both GPS fixes too.
+  bool keep_learning_with_gps = false;      ///< fit on control-phase steps with both GPS fixes too.
   /// false: nothing is fitted, the fitter's first guess is the model throughout (an ablation: given the true
   /// parameters as that guess, the controller shows what learning them costs).
   bool learn_environment = true;
@@ -83,8 +83,8 @@ struct LearnedControllerOptions {
   double rssi_noise_std_db = 2.0;                ///< assumed by the remote estimator's RSSI update, > 0.
   SequentialLobing lobing;                       ///< off by default (amplitude 0).
   RemoteSearchOptions search;                    ///< off by default (spread_sigmas 0).
-  ValueFunctionOptions value;  ///< the value function of eq. (25).
-  PolicyIterationOptions policy_iteration;  ///< policy iteration at each step (eqs. 26-27).
+  ValueFunctionOptions value;                    ///< the value function of eq. (25).
+  PolicyIterationOptions policy_iteration;       ///< policy iteration at each step (eqs. 26-27).
   /// The remote estimator (its `mobility` holds the remote's pdfs; `rssi` is replaced by the learned model).
   estimation::SwitchingEstimatorOptions remote_estimator;
   /// Beyond the paper: > 0: the default tracker's particle filter of this many particles, fed beside the
@@ -105,32 +105,36 @@ struct LearnedControllerOptions {
 
 /// One step of a learned controller, for Figs. 5, 6 and 8.
 struct LearnedControlStep {
-  int step = 0;  ///< k.
-  double time_s = 0.0;  ///< t_k (s).
+  int step = 0;              ///< k.
+  double time_s = 0.0;       ///< t_k (s).
   bool learning = true;      ///< in the learning phase.
   bool initialized = false;  ///< the estimators had their two first fixes (else the command holds).
-  bool gps_used = false;  ///< the own GPS fix was usable at this step (allowed in this phase and mode, finite).
+  /// The own GPS fix was usable at this step (allowed in this phase and mode, finite).
+  bool gps_used = false;
   learning::EnvironmentParameters parameters;  ///< the learned model after this step's update.
-  learning::FitTermination fit = learning::FitTermination::waiting_for_samples;  ///< what this step's fitter update did.
-  model::UavState local_estimate = model::UavState::Zero();  ///< the local filter's estimate of the own state.
+  /// What this step's fitter update did.
+  learning::FitTermination fit = learning::FitTermination::waiting_for_samples;
+  /// The local filter's estimate of the own state.
+  model::UavState local_estimate = model::UavState::Zero();
   model::UavState remote_estimate = model::UavState::Zero();  ///< the tracked estimate of the remote state.
   double derived_optimal_heading_rad = 0.0;  ///< gamma at step k from the estimates and the learned shift.
   /// A lobed step's centre: gamma predicted for step k + 1, when the command has brought the antenna there
   /// (NaN on the policy's steps).
   double lobe_centre_rad = std::numeric_limits<double>::quiet_NaN();
   double commanded_rate_radps = 0.0;  ///< the command sent out (rad/s).
-  PolicyIterationTermination policy = PolicyIterationTermination::converged;  ///< how this step's policy iteration ended.
+  /// How this step's policy iteration ended.
+  PolicyIterationTermination policy = PolicyIterationTermination::converged;
   int policy_iterations = 0;  ///< its improvements.
   int value_evaluations = 0;  ///< its evaluations of V.
 };
 
 /// The counts of a LearnedController since reset().
 struct LearnedControllerTotals {
-  long steps = 0;  ///< inputs seen.
+  long steps = 0;       ///< inputs seen.
   long held_steps = 0;  ///< not yet initialised, a non-finite or stale input: the world heading held.
   long non_finite_commands = 0;   ///< replaced by the hold command.
   long policy_not_converged = 0;  ///< steps whose policy iteration hit its cap.
-  long optimizer_failures = 0;  ///< improvements whose optimiser reported failure.
+  long optimizer_failures = 0;    ///< improvements whose optimiser reported failure.
   long stale_inputs = 0;  ///< time_s not after the previous input's (duplicated, out of order) or NaN: held.
   long lobed_commands = 0;          ///< commands of the sequential lobing (not the policy's).
   long opening_lobed_commands = 0;  ///< commands of the learning phase's opening lobes.

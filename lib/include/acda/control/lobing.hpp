@@ -25,7 +25,8 @@ struct SequentialLobing {
   /// >= 0: the lobe is min(amplitude_rad, bearing_sigmas * the bearing's standard deviation); 0: always
   /// amplitude_rad.
   double bearing_sigmas = 0.0;
-  LobeCode code = LobeCode::kAlternate;  ///< the sign pattern (UAV 1: kAlternate, UAV 2: kPairs, for orthogonal codes).
+  /// The sign pattern (UAV 1: kAlternate, UAV 2: kPairs, for orthogonal codes).
+  LobeCode code = LobeCode::kAlternate;
   /// Throws InvalidArgument naming `prefix` + "amplitude_rad" or "bearing_sigmas".
   void validate(const std::string& prefix) const;
   /// The offset from the derived optimum of lobed command number `index` (0, 1, 2, ...) when the bearing's

@@ -34,15 +34,15 @@ const char* to_string(PolicyIterationTermination termination);
 
 /// What one policy iteration did.
 struct PolicyIterationSummary {
-  double rate_radps = 0.0;  ///< the final policy.
-  double value = 0.0;       ///< V there.
+  double rate_radps = 0.0;     ///< the final policy.
+  double value = 0.0;          ///< V there.
   double initial_value = 0.0;  ///< V at the initial policy.
   int iterations = 0;          ///< improvements made.
   int evaluations = 0;         ///< of V, the policy evaluations and all the optimiser's.
   int optimizer_failures = 0;  ///< improvements whose optimiser reported failure (their best point is used).
   PolicyIterationTermination termination = PolicyIterationTermination::max_iterations;  ///< how it ended.
   PolicyOptimizationSummary last_improvement;  ///< the optimiser's summary of the last improvement.
-  double time_s = 0.0;  ///< wall time (s).
+  double time_s = 0.0;                         ///< wall time (s).
 
   std::string brief_report() const;  ///< one line.
   std::string full_report() const;   ///< several lines, every field.

@@ -14,7 +14,8 @@ namespace acda::control {
 /// second argument) only by the optimisers whose needs_derivative() is true.
 struct ScalarObjective {
   std::function<double(double rate_radps)> value;  ///< V(u), u in rad/s.
-  std::function<double(double rate_radps, double& derivative)> value_and_derivative;  ///< V(u), with dV/du written to the second argument.
+  /// V(u), with dV/du written to the second argument.
+  std::function<double(double rate_radps, double& derivative)> value_and_derivative;
 };
 
 /// How a policy optimiser's search ended.
@@ -37,12 +38,12 @@ struct PolicyOptimizerOptions {
 struct PolicyOptimizationSummary {
   double rate_radps = 0.0;  ///< the best rate evaluated, within [-rate_limit, rate_limit].
   double value = -std::numeric_limits<double>::infinity();  ///< V there.
-  int evaluations = 0;  ///< of the objective.
+  int evaluations = 0;                                      ///< of the objective.
   int non_finite_values = 0;  ///< evaluations that returned NaN or inf (treated as -inf, never the best).
   int iterations = 0;         ///< the back-end's own count (bracket reductions, NLopt: evaluations).
   PolicyTermination termination = PolicyTermination::failed;  ///< how the search ended.
-  std::string message;  ///< the back-end's own words, may be empty.
-  double time_s = 0.0;  ///< wall time (s).
+  std::string message;                                        ///< the back-end's own words, may be empty.
+  double time_s = 0.0;                                        ///< wall time (s).
 
   std::string brief_report() const;  ///< one line.
   std::string full_report() const;   ///< several lines, every field.

@@ -37,7 +37,7 @@ struct SearchCommand {
     kHold,  ///< lost, waiting for its slot: hold the antenna's world heading
     kTurn,  ///< scanning: turn the antenna to `target_heading_rad` by the next step
   };
-  Kind kind = Kind::kNone;  ///< what to do.
+  Kind kind = Kind::kNone;          ///< what to do.
   double target_heading_rad = 0.0;  ///< kTurn: where the antenna is to point at the next step (rad).
   /// Set on the step that ends a scan (kind kNone): the antenna heading of the strongest RSSI, and that RSSI
   /// (NaN when the scan had no finite value).

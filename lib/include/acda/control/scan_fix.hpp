@@ -9,9 +9,10 @@ namespace acda::control {
 
 /// The remote's estimate after a finished scan (scan_fix).
 struct ScanFix {
-  model::UavState state = model::UavState::Zero();  ///< on the strongest heading's line at the range the RSSI implies, with the previous heading.
+  /// On the strongest heading's line at the range the RSSI implies, with the previous heading.
+  model::UavState state = model::UavState::Zero();
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  ///< of position and heading (m^2, rad^2).
-  double range_m = 0.0;  ///< the range the strongest RSSI implies (m).
+  double range_m = 0.0;                                      ///< the range the strongest RSSI implies (m).
 };
 
 /// The remote put on the line of the scan's strongest antenna heading `antenna_heading_rad` less the

@@ -65,12 +65,13 @@ namespace acda::control {
 
 /// The options of the value function of eq. (25).
 struct ValueFunctionOptions {
-  model::LookAheadWindow window;  ///< N = 5, alpha = 0.9, delta = 1 s.
+  model::LookAheadWindow window;                     ///< N = 5, alpha = 0.9, delta = 1 s.
   WindowPolicy window_policy = WindowPolicy::kHeld;  ///< how the own antenna moves after the first step.
-  double motor_limit_radps = 1.5707963267948966;  ///< the base policy's limit (kTrackOptimum), > 0
+  double motor_limit_radps = 1.5707963267948966;     ///< the base policy's limit (kTrackOptimum), > 0
   /// The point set of the remote's new maneuver (speed, curvature); null: MPCM with 3 points per input.
   std::shared_ptr<const uq::PointSetBackend> backend;
-  model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kPaper;  ///< P of eq. (21), or the exact 1 - exp(-lambda delta).
+  /// P of eq. (21), or the exact 1 - exp(-lambda delta).
+  model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kPaper;
   /// Throws InvalidArgument naming the field; `remote_mobility` must give P in [0, 1].
   void validate(const std::string& prefix, const model::MobilityModel& remote_mobility) const;
 };
@@ -78,11 +79,12 @@ struct ValueFunctionOptions {
 /// What the local UAV believes at step k: the arguments of eq. (25).
 struct ValueInputs {
   model::UavState local_state = model::UavState::Zero();  ///< the local UAV's estimated state.
-  model::Maneuver local_maneuver;  ///< its own maneuver, known, flown over the window.
-  double local_antenna_heading_rad = 0.0;  ///< its antenna heading now (rad).
+  model::Maneuver local_maneuver;                         ///< its own maneuver, known, flown over the window.
+  double local_antenna_heading_rad = 0.0;                 ///< its antenna heading now (rad).
   model::UavState remote_state = model::UavState::Zero();  ///< the remote's estimated state.
-  model::Maneuver remote_maneuver;  ///< in force now (estimated, Remark 1).
-  learning::EnvironmentParameters own_parameters;  ///< the learned G_max, G_min, theta_env of the own antenna.
+  model::Maneuver remote_maneuver;                         ///< in force now (estimated, Remark 1).
+  /// The learned G_max, G_min, theta_env of the own antenna.
+  learning::EnvironmentParameters own_parameters;
   /// The value of pointing this far off the predicted optimum (a probing sweep); 0: the optimum.
   double aim_offset_rad = 0.0;
 };

@@ -25,21 +25,22 @@ namespace acda::estimation {
 /// The options of the IMM reference estimator (ImmEstimator).
 struct ImmOptions {
   double step_s = 1.0;  ///< > 0
-  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;  ///< how the state is advanced over a step.
+  /// How the state is advanced over a step.
+  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;
   /// Probability that each model stays in force over one step, in (0, 1): CV, then CT.
   std::array<double, 2> stay_probability{0.8, 0.8};
   std::array<double, 2> initial_model_probability{0.5, 0.5};  ///< sums to 1
   // Process noise, standard deviations per step (> 0).
-  double position_std_m = 0.05;  ///< m per step.
-  double heading_std_rad = 0.01;  ///< rad per step.
-  double speed_std_mps = 0.5;  ///< m/s per step: the speed's random walk.
+  double position_std_m = 0.05;          ///< m per step.
+  double heading_std_rad = 0.01;         ///< rad per step.
+  double speed_std_mps = 0.5;            ///< m/s per step: the speed's random walk.
   double turn_rate_std_radps = 0.05;     ///< CT's random walk of the turn rate
   double cv_turn_rate_std_radps = 1e-4;  ///< keeps CV's covariance positive definite
   /// Prior of speed and turn rate at initialize: the mobility model's pdfs (speed U[min, max], turn rate
   /// speed * curvature).
   model::MobilityModel mobility;
   double gps_noise_std_m = 1.0;  ///< > 0
-  RssiModel rssi;  ///< the RSSI measurement model (the radio, both antennas, the noise).
+  RssiModel rssi;                ///< the RSSI measurement model (the radio, both antennas, the noise).
   /// Sigma points on 5 states: Julier's kappa = 3 - n would give the centre a negative weight, so kappa = 0.
   UkfOptions ukf = default_ukf();
   /// UkfOptions with kappa = 0 (see `ukf`).
@@ -50,10 +51,10 @@ struct ImmOptions {
 
 /// The counts of an ImmEstimator.
 struct ImmSummary {
-  long steps = 0;  ///< step() calls.
-  long predict_only_steps = 0;  ///< steps with no usable measurement: the prediction alone.
+  long steps = 0;                  ///< step() calls.
+  long predict_only_steps = 0;     ///< steps with no usable measurement: the prediction alone.
   long rejected_measurements = 0;  ///< non-finite GPS fixes or RSSI values, dropped.
-  long screened_rssi = 0;  ///< RSSI values dropped by the outlier screen (rssi_screen.hpp)
+  long screened_rssi = 0;          ///< RSSI values dropped by the outlier screen (rssi_screen.hpp)
   std::array<double, 2> mean_model_probability{0.0, 0.0};  ///< CV, CT, averaged over steps
   UkfSummary ukf;  ///< the counts of the UKF steps (repairs, gated parts, recoveries).
   /// Every count, on one line.

@@ -51,9 +51,10 @@ struct IntentionEstimate {
   /// means a switch per step with probability 1/g = 1 - exp(-lambda delta). eq. (34) ignores that several
   /// switches can fall in one step; this corrects it. Empty when undefined (mean gap of one step or less).
   std::optional<double> grid_corrected_switch_rate_per_s;
-  std::int64_t speed_samples = 0;  ///< speed values in mu_v and sigma_v.
+  std::int64_t speed_samples = 0;      ///< speed values in mu_v and sigma_v.
   std::int64_t curvature_samples = 0;  ///< curvature values in its mean and variance.
-  std::int64_t completed_maneuvers = 0;  ///< maneuvers whose start and end were both observed (the j of eq. 34).
+  /// Maneuvers whose start and end were both observed (the j of eq. 34).
+  std::int64_t completed_maneuvers = 0;
   std::int64_t rejected_samples = 0;     ///< non-finite inputs, each dropped as a gap of one step
   std::int64_t missing_steps = 0;        ///< steps with nothing to add (add_missing)
   std::int64_t implausible_samples = 0;  ///< positions beyond max_speed_mps, each dropped as a gap

@@ -17,18 +17,18 @@ namespace acda::estimation {
 struct LocalFilterOptions {
   double step_s = 1.0;                                                        ///< delta, > 0
   model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;  ///< as the simulated flight
-  ProcessNoise process_noise;  ///< the process noise of the smooth turn (smooth_turn_process.hpp).
+  ProcessNoise process_noise;    ///< the process noise of the smooth turn (smooth_turn_process.hpp).
   double gps_noise_std_m = 1.0;  ///< > 0; papers/liu2020/README.md: 1 m per axis
-  UkfOptions ukf;  ///< the sigma points, gate and covariance repair.
+  UkfOptions ukf;                ///< the sigma points, gate and covariance repair.
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix = "local_filter.") const;
 };
 
 /// The counts of a LocalUavFilter.
 struct LocalFilterSummary {
-  long steps = 0;  ///< step() calls.
+  long steps = 0;               ///< step() calls.
   long predict_only_steps = 0;  ///< no GPS at that step (denied window, or the fix was rejected)
-  UkfSummary ukf;  ///< the counts of the UKF steps.
+  UkfSummary ukf;               ///< the counts of the UKF steps.
   /// Every count, on one line.
   std::string report() const;
 };

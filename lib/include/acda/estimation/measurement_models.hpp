@@ -25,9 +25,9 @@ namespace acda::estimation {
 /// when "given", a fitter's output when "learned"), and the RSSI noise.
 struct RssiModel {
   model::LinkBudget link;  ///< the radio: transmit power, carrier frequency, distance clamp.
-  model::AntennaInEnvironment local_antenna;  ///< the local UAV's antenna with its environment parameters.
+  model::AntennaInEnvironment local_antenna;   ///< the local UAV's antenna with its environment parameters.
   model::AntennaInEnvironment remote_antenna;  ///< the remote UAV's antenna with its environment parameters.
-  double noise_std_db = 2.0;  ///< the RSSI noise's standard deviation (dB), > 0.
+  double noise_std_db = 2.0;                   ///< the RSSI noise's standard deviation (dB), > 0.
   /// The outlier screen of the RSSI stream (rssi_screen.hpp).
   RssiScreenOptions screen;
   /// Throws acda::InvalidArgument naming `prefix` + the field.
@@ -41,20 +41,20 @@ RssiModel keeping_screen(const RssiModel& replacement, const RssiModel& current)
 /// What the RSSI depends on besides the remote position, at one step.
 struct LinkGeometry {
   Eigen::Vector2d local_position_m = Eigen::Vector2d::Zero();  ///< the local UAV's (estimated) position
-  double local_antenna_heading_rad = 0.0;  ///< the local antenna's heading (rad).
-  double remote_antenna_heading_rad = 0.0;  ///< the remote antenna's heading (rad).
+  double local_antenna_heading_rad = 0.0;                      ///< the local antenna's heading (rad).
+  double remote_antenna_heading_rad = 0.0;                     ///< the remote antenna's heading (rad).
 };
 
 /// Noise-free RSSI (dBm) of eq. (10) at the local UAV for the remote UAV at `remote_position_m`.
 double predicted_rssi_dbm(const RssiModel& rssi, const LinkGeometry& geometry,
                           const Eigen::Vector2d& remote_position_m);
 
-/// The remote UAV's GPS fix received over the link (eq. 9): z = [x, y] (m), R = noise_std_m^2 I, on a state of
-/// N components whose first two are the remote position.
+/// The remote UAV's GPS fix received over the link (eq. 9): z = [x, y] (m), R = noise_std_m^2 I, on a state
+/// of N components whose first two are the remote position.
 template <int N>
 struct GpsMeasurement {
   static constexpr int kSize = 2;  ///< the dimension of z.
-  double noise_std_m = 1.0;  ///< per axis (m), > 0.
+  double noise_std_m = 1.0;        ///< per axis (m), > 0.
   /// h(x) = [x, y].
   Vector<2> predict(const Vector<N>& state) const { return state.template head<2>(); }
   /// R (m^2).
@@ -66,9 +66,9 @@ struct GpsMeasurement {
 /// The RSSI at the local UAV (eqs. 10-13), z in dBm, as a function of the remote position in the state.
 template <int N>
 struct RssiMeasurement {
-  static constexpr int kSize = 1;  ///< the dimension of z.
+  static constexpr int kSize = 1;   ///< the dimension of z.
   const RssiModel* rssi = nullptr;  ///< the model; must be set and outlive the measurement.
-  LinkGeometry geometry;  ///< the local position and both antennas' headings at this step.
+  LinkGeometry geometry;            ///< the local position and both antennas' headings at this step.
   /// h(x): the noise-free RSSI (dBm) for the remote at the state's position.
   Vector<1> predict(const Vector<N>& state) const {
     return Vector<1>(predicted_rssi_dbm(*rssi, geometry, state.template head<2>()));
@@ -83,8 +83,8 @@ struct RssiMeasurement {
 template <int N>
 struct FusedMeasurement {
   static constexpr int kSize = 3;  ///< the dimension of z.
-  GpsMeasurement<N> gps;  ///< the fix part.
-  RssiMeasurement<N> rssi;  ///< the RSSI part.
+  GpsMeasurement<N> gps;           ///< the fix part.
+  RssiMeasurement<N> rssi;         ///< the RSSI part.
   /// h(x) = [x, y, RSSI(x)].
   Vector<3> predict(const Vector<N>& state) const {
     Vector<3> z;

@@ -34,7 +34,8 @@ struct ParticleFilterOptions {
   /// The remote UAV's maneuver pdfs and switch rate (speed_min <= speed_max; curvature std >= 0).
   model::MobilityModel mobility;
   double step_s = 1.0;  ///< delta, > 0
-  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;  ///< how each particle is advanced over a step.
+  /// How each particle is advanced over a step.
+  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;
   /// Default: exact, the probability of the simulated flight (the paper's form must have lambda delta <= 1).
   model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kExact;
   int particle_count = 10000;       ///< >= 1 (the default's reason: papers/liu2020/FINDINGS.md)
@@ -45,11 +46,11 @@ struct ParticleFilterOptions {
   /// turn) adapt instead of losing the track (the defaults' measurements: papers/liu2020/FINDINGS.md).
   /// The roughening's standard deviations per step (>= 0).
   struct Roughening {
-    double position_std_m = 0.05;  ///< m.
-    double heading_std_rad = 0.005;  ///< rad.
-    double speed_std_mps = 0.2;  ///< m/s.
+    double position_std_m = 0.05;        ///< m.
+    double heading_std_rad = 0.005;      ///< rad.
+    double speed_std_mps = 0.2;          ///< m/s.
     double curvature_std_per_m = 0.002;  ///< 1/m.
-  } roughening;  ///< the roughening.
+  } roughening;                          ///< the roughening.
   /// Regeneration: after an admitted GPS fix, when the fix is more than `distance_sigmas` GPS standard
   /// deviations from the updated estimate, or no particle explains it, every particle is drawn again:
   /// position ~ N(fix, gps_noise_std_m^2 I), heading uniform, maneuver from the pdfs (the filter's
@@ -59,7 +60,7 @@ struct ParticleFilterOptions {
   double regeneration_distance_sigmas = 6.0;
   double gps_noise_std_m = 1.0;  ///< > 0
   RssiModel rssi;                ///< used when observations carry RSSI
-  std::uint64_t seed = 1;  ///< of the filter's own generator, re-seeded at every initialize.
+  std::uint64_t seed = 1;        ///< of the filter's own generator, re-seeded at every initialize.
   /// The innovation gate, as the UKF's (innovation_gate.hpp), on the cloud's predicted measurement; a
   /// recovery uses the measurement whole (the cloud is not spread; a fix on a lasting offset, out of its
   /// reach, regenerates it there).
@@ -70,13 +71,13 @@ struct ParticleFilterOptions {
 
 /// The counts of a ParticleFilter since its last initialize.
 struct ParticleFilterSummary {
-  long particle_count = 0;  ///< the options' particle count.
+  long particle_count = 0;          ///< the options' particle count.
   double switch_probability = 0.0;  ///< P of a switch per step in the form used.
-  long steps = 0;  ///< step() calls.
-  long predict_only_steps = 0;     ///< no usable measurement
-  long rejected_measurements = 0;  ///< non-finite GPS/RSSI values dropped
-  long screened_rssi = 0;          ///< RSSI values dropped by the outlier screen (rssi_screen.hpp)
-  long resamples = 0;  ///< systematic resamplings.
+  long steps = 0;                   ///< step() calls.
+  long predict_only_steps = 0;      ///< no usable measurement
+  long rejected_measurements = 0;   ///< non-finite GPS/RSSI values dropped
+  long screened_rssi = 0;           ///< RSSI values dropped by the outlier screen (rssi_screen.hpp)
+  long resamples = 0;               ///< systematic resamplings.
   /// Updates where no particle of non-zero weight had a non-zero likelihood (all zero, or NaN predictions):
   /// the measurement was ignored and the weights kept. Weights are combined in logs, so no update underflows.
   long degenerate_updates = 0;

@@ -17,7 +17,8 @@
 
 namespace acda::estimation {
 
-/// Which of the remote's measurements an estimator may use (Table I's columns).  ///< kGps: the GPS fix only; kRssi: the RSSI only (GPS-denied); kFused: both.
+/// Which of the remote's measurements an estimator may use (Table I's columns): kGps, the GPS fix only;
+/// kRssi, the RSSI only (GPS-denied); kFused, both.
 enum class MeasurementMode { kGps, kRssi, kFused };
 /// "gps", "rssi", "fused".
 std::string to_string(MeasurementMode mode);

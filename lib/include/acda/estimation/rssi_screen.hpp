@@ -2,8 +2,8 @@
 // The outlier screen of an RSSI stream (a Hampel identifier): a value farther than `threshold_db` from the
 // median of the last `window` values received is not used. It needs no belief, so it holds where the
 // innovation gate (innovation_gate.hpp) cannot: an RSSI-only filter that has lost the remote predicts the
-// RSSI with a spread wide enough to take a 50-dB outlier for a real value. The median runs over every value received,
-// screened or not, so a lasting change of the RSSI (an obstacle, a new antenna) is followed after
+// RSSI with a spread wide enough to take a 50-dB outlier for a real value. The median runs over every value
+// received, screened or not, so a lasting change of the RSSI (an obstacle, a new antenna) is followed after
 // window / 2 + 1 values.
 #include <string>
 #include <vector>

@@ -23,7 +23,7 @@ struct SmoothTurnProcess {
   /// The state [x, y, heading].
   using Value = Vector<3>;
   model::Maneuver maneuver;  ///< the maneuver in force over the step.
-  double step_s = 1.0;  ///< delta (s), > 0.
+  double step_s = 1.0;       ///< delta (s), > 0.
   model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;  ///< how the step is integrated.
   /// f(state): the state one step later.
   Vector<3> operator()(const Vector<3>& state) const {
@@ -48,7 +48,7 @@ struct SmoothTurnProcess {
 
 /// Q = diag(position_std^2, position_std^2, heading_std^2), per step.
 struct ProcessNoise {
-  double position_std_m = 0.05;  ///< m per step, > 0.
+  double position_std_m = 0.05;    ///< m per step, > 0.
   double heading_std_rad = 0.005;  ///< rad per step, > 0.
   /// Q (m^2, rad^2).
   Matrix<3> covariance() const;

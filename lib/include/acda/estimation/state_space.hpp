@@ -35,7 +35,7 @@ struct AngleComponents {
 /// A Gaussian estimate of an N-vector.
 template <int N>
 struct Gaussian {
-  Vector<N> mean = Vector<N>::Zero();  ///< with angle components in (-pi, pi].
+  Vector<N> mean = Vector<N>::Zero();            ///< with angle components in (-pi, pi].
   Matrix<N> covariance = Matrix<N>::Identity();  ///< symmetric positive semi-definite.
 };
 
@@ -107,7 +107,7 @@ template <int N, int Count>
 struct AngleTrig {
   Eigen::Matrix<double, N, Count> sin;  ///< sines, in the rows `known`.
   Eigen::Matrix<double, N, Count> cos;  ///< cosines, in the rows `known`.
-  AngleComponents<N> known;  ///< the rows filled.
+  AngleComponents<N> known;             ///< the rows filled.
 };
 
 /// sum_j w_j x_j over the columns: linear for plain components, `angle_mean` for angles. Weights sum to 1 and

@@ -51,13 +51,15 @@ struct SwitchingEstimatorOptions {
   /// The remote UAV's maneuver pdfs (a proper pdf of each: validate_switching_model) and switch rate.
   model::MobilityModel mobility;
   double step_s = 1.0;  ///< delta, > 0; switch_rate * delta <= 1 with the paper's form
-  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;  ///< how each branch's state is advanced over a step.
+  /// How each branch's state is advanced over a step.
+  model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;
   /// The point set of the new maneuver; null: MPCM with 3 points per input (the paper's 3x3).
   std::shared_ptr<const uq::PointSetBackend> backend;
   /// The library's default is the moment-matched mixture; eq. (24) as printed (kPaper) is what the paper's
   /// estimator does (studies::ControlPreset::kPaper, Table I's "mpcm-ukf paper" row).
   CovarianceMixing covariance_mixing = CovarianceMixing::kMomentMatched;
-  model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kPaper;  ///< P of eq. (21), or the exact 1 - exp(-lambda delta).
+  /// P of eq. (21), or the exact 1 - exp(-lambda delta).
+  model::SwitchProbabilityForm switch_probability = model::SwitchProbabilityForm::kPaper;
   BranchWeighting branch_weighting = BranchWeighting::kPosterior;  ///< the paper: kPrior
   /// Remark 1's estimated maneuver is clamped to the pdfs' support: speed to the speed pdf's support,
   /// curvature to its mean +- 4 standard deviations (our addition: without it an RSSI-only track feeds its
@@ -67,7 +69,7 @@ struct SwitchingEstimatorOptions {
   ProcessNoise process_noise{0.3, 0.03};
   double gps_noise_std_m = 1.0;  ///< > 0
   RssiModel rssi;                ///< used when observations carry RSSI
-  UkfOptions ukf;  ///< the sigma points, gate and covariance repair of the UKF.
+  UkfOptions ukf;                ///< the sigma points, gate and covariance repair of the UKF.
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix = "switching_estimator.") const;
 };
@@ -77,12 +79,12 @@ struct SwitchingEstimatorSummary {
   std::string point_set;            ///< the backend's name, e.g. "mpcm 3x3"
   long new_maneuver_points = 0;     ///< size of Step 4's set
   double switch_probability = 0.0;  ///< P of Step 5
-  long steps = 0;  ///< step() calls.
-  long predict_only_steps = 0;     ///< no usable measurement
-  long branch_steps = 0;           ///< UKF steps over all branches
-  long rejected_measurements = 0;  ///< non-finite GPS/RSSI values dropped
-  long screened_rssi = 0;          ///< RSSI values dropped by the outlier screen (rssi_screen.hpp)
-  UkfSummary ukf;  ///< the counts of the UKF steps over all branches.
+  long steps = 0;                   ///< step() calls.
+  long predict_only_steps = 0;      ///< no usable measurement
+  long branch_steps = 0;            ///< UKF steps over all branches
+  long rejected_measurements = 0;   ///< non-finite GPS/RSSI values dropped
+  long screened_rssi = 0;           ///< RSSI values dropped by the outlier screen (rssi_screen.hpp)
+  UkfSummary ukf;                   ///< the counts of the UKF steps over all branches.
   /// Every count, one "name: value" per line.
   std::string report() const;
 };

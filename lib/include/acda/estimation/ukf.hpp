@@ -37,7 +37,7 @@ namespace acda::estimation {
 /// What one measurement update did. For a rejected update the estimate is unchanged.
 template <int M>
 struct UpdateOutcome {
-  bool accepted = false;  ///< the estimate was updated.
+  bool accepted = false;                                    ///< the estimate was updated.
   Vector<M> innovation = Vector<M>::Zero();                 ///< z - z_hat (angles wrapped)
   Matrix<M> innovation_covariance = Matrix<M>::Identity();  ///< P_zz
   double log_likelihood = 0.0;                              ///< log N(innovation; 0, P_zz)

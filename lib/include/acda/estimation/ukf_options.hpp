@@ -29,7 +29,7 @@ struct UkfOptions {
 
 /// What the filter did, counted since construction (or the last reset of the summary).
 struct UkfSummary {
-  long predictions = 0;  ///< predict steps
+  long predictions = 0;            ///< predict steps
   long updates = 0;                ///< accepted measurement updates
   long rejected_measurements = 0;  ///< a measurement with a NaN or Inf entry: not used
   long rejected_updates = 0;       ///< innovation covariance not positive definite, or non-finite result

@@ -18,7 +18,7 @@ namespace acda::learning {
 
 /// What every fitter needs, whatever its back-end.
 struct FitSetup {
-  RssiModel model;  ///< the RSSI model whose own-antenna parameters are learned.
+  RssiModel model;         ///< the RSSI model whose own-antenna parameters are learned.
   ParameterBounds bounds;  ///< the box the estimate stays in.
   /// The starting estimate (clamped into the bounds); the default is the datasheet pattern, no shift.
   EnvironmentParameters initial_guess;
@@ -31,11 +31,11 @@ struct FitSetup {
 
 /// Counts over the fitter's life (since construction or reset).
 struct FitterTotals {
-  long samples = 0;           ///< fed to update().
-  long rejected_samples = 0;  ///< non-finite, dropped.
-  long fits = 0;              ///< updates that ran the back-end.
+  long samples = 0;                ///< fed to update().
+  long rejected_samples = 0;       ///< non-finite, dropped.
+  long fits = 0;                   ///< updates that ran the back-end.
   long ill_conditioned_steps = 0;  ///< steps on a (near) singular system, over all updates.
-  long failures = 0;  ///< updates that ended ill_conditioned or failed.
+  long failures = 0;               ///< updates that ended ill_conditioned or failed.
 };
 
 /// The interface of every environment-parameter fitter (Section III-A2): fed one RssiSample per step, it

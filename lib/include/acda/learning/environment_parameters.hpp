@@ -25,9 +25,9 @@ struct EnvironmentParameters {
 /// the maximum gain given in the data sheet, and the environment-specific shift angle is no more than 20
 /// degrees"; the other limits are ours (wide, to keep G_min < G_max). Each bound is a parameter.
 struct ParameterBounds {
-  double gain_max_lower_dbi = 0.0;  ///< G_max >= this (dBi).
-  double gain_max_upper_dbi = 13.0;  ///< the datasheet value (NanoStation loco M5).
-  double gain_min_lower_dbi = -40.0;  ///< G_min >= this (dBi).
+  double gain_max_lower_dbi = 0.0;                         ///< G_max >= this (dBi).
+  double gain_max_upper_dbi = 13.0;                        ///< the datasheet value (NanoStation loco M5).
+  double gain_min_lower_dbi = -40.0;                       ///< G_min >= this (dBi).
   double gain_min_upper_dbi = -1.0;                        ///< below gain_max_lower_dbi, so G_min < G_max.
   double environment_shift_limit_rad = 0.349065850398866;  ///< 20 degrees: |theta_env| <= this.
 

@@ -27,9 +27,9 @@ struct FitSummary {
   FitTermination termination = FitTermination::waiting_for_samples;  ///< how the update ended.
   std::string message;               ///< the back-end's own words, when it has some.
   EnvironmentParameters parameters;  ///< the estimate after the update.
-  int iterations = 0;  ///< the back-end's iterations.
+  int iterations = 0;                ///< the back-end's iterations.
   int ill_conditioned_steps = 0;  ///< steps of this update on a (near) singular system (damped or skipped).
-  int samples_used = 0;  ///< samples of the window the fit saw.
+  int samples_used = 0;           ///< samples of the window the fit saw.
   double initial_rms_residual_db = 0.0;  ///< over the samples used, at the warm start.
   double final_rms_residual_db = 0.0;    ///< over the samples used, at the estimate.
   bool at_bound = false;                 ///< a parameter ends on a bound of ParameterBounds.

@@ -14,7 +14,7 @@ namespace acda::learning {
 
 /// What a fitter is made with. A back-end takes what applies to it and ignores the rest.
 struct FitterRequest {
-  FitSetup setup;  ///< the model, bounds, initial guess and noise.
+  FitSetup setup;                     ///< the model, bounds, initial guess and noise.
   std::size_t window_length = 20;     ///< samples of a sliding-window fit, >= 3
   double gain_min_prior_sd_db = 0.0;  ///< > 0: a prior on G_min at the setup's initial guess (dB, sd)
 };

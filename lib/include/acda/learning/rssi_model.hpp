@@ -51,7 +51,8 @@ struct RssiModel {
   model::LinkBudget link;  ///< the radio: transmit power, carrier frequency, distance clamp.
   /// The own antenna's element count and spacing (eq. 11); its gains are the learned parameters, not these.
   model::AntennaPattern own_pattern_shape;
-  RemoteAntennaModel remote_model = RemoteAntennaModel::same_type;  ///< whether the remote's gains are the learned ones or known.
+  /// Whether the remote's gains are the learned ones or known.
+  RemoteAntennaModel remote_model = RemoteAntennaModel::same_type;
   /// The remote antenna: its shift (used with a sample's remote heading), its shape, and for
   /// `known_pattern` its gains.
   model::AntennaInEnvironment remote_antenna;

@@ -20,17 +20,18 @@ namespace acda::learning {
 
 /// A synthetic link whose truth is known (see the header's comment for the geometry).
 struct SyntheticLinkOptions {
-  model::LinkBudget link;  ///< the radio.
+  model::LinkBudget link;                                                     ///< the radio.
   model::AntennaInEnvironment own_antenna{model::AntennaPattern{}, 0.3};      ///< the truth to learn.
   model::AntennaInEnvironment remote_antenna{model::AntennaPattern{}, -0.2};  ///< the remote's truth.
-  double step_s = 1.0;  ///< between samples (s), > 0.
-  double own_speed_mps = 12.5;  ///< the own UAV's speed along x (m/s).
-  double separation_m = 40.0;  ///< the mean distance to the remote (m), > 0.
+  double step_s = 1.0;                                                        ///< between samples (s), > 0.
+  double own_speed_mps = 12.5;            ///< the own UAV's speed along x (m/s).
+  double separation_m = 40.0;             ///< the mean distance to the remote (m), > 0.
   double separation_period_steps = 17.0;  ///< the period of the +-20 % change of the distance (steps).
-  double bearing_rate_radps = 0.05;  ///< the rate at which the remote's bearing turns (rad/s).
-  double aim_offset_rad = 0.0;  ///< the own antenna's aim off the line of sight (rad); theta_env: the optimum.
-  double sweep_amplitude_rad = 0.5;  ///< the sweep's amplitude (rad); 0: no sweep.
-  double sweep_period_steps = 7.0;  ///< the sweep's period (steps).
+  double bearing_rate_radps = 0.05;       ///< the rate at which the remote's bearing turns (rad/s).
+  /// The own antenna's aim off the line of sight (rad); theta_env: the optimum.
+  double aim_offset_rad = 0.0;
+  double sweep_amplitude_rad = 0.5;    ///< the sweep's amplitude (rad); 0: no sweep.
+  double sweep_period_steps = 7.0;     ///< the sweep's period (steps).
   bool record_remote_heading = false;  ///< false: samples leave it empty (remote assumed at its optimum).
   double rssi_noise_sigma_db = 0.0;    ///< Gaussian RSSI noise, >= 0.
   double outlier_probability = 0.0;    ///< each sample, in [0, 1]: add +-outlier_magnitude_db.

@@ -15,7 +15,7 @@ namespace acda::model {
 /// [begin_s, end_s): a half-open interval of time.
 struct TimeWindow {
   double begin_s = 0.0;  ///< the window's start (s).
-  double end_s = 0.0;  ///< its end (s), not included.
+  double end_s = 0.0;    ///< its end (s), not included.
   /// begin_s <= time_s < end_s.
   bool contains(double time_s) const { return time_s >= begin_s && time_s < end_s; }
 };

@@ -26,7 +26,7 @@ struct LinkBudget {
 /// One antenna in its environment: its pattern (G_max, G_min are environment-specific, Section II-B2) and
 /// theta_env, the shift of its best direction away from the line of sight.
 struct AntennaInEnvironment {
-  AntennaPattern pattern;  ///< the antenna's pattern.
+  AntennaPattern pattern;              ///< the antenna's pattern.
   double environment_shift_rad = 0.0;  ///< theta_env (rad).
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix) const;
@@ -39,8 +39,8 @@ double optimal_antenna_heading(const Eigen::Vector2d& own_position, const Eigen:
 
 /// The end of the link at one UAV: where it is, where its antenna points, and the antenna.
 struct LinkEnd {
-  Eigen::Vector2d position_m;  ///< the UAV's position (m).
-  double antenna_heading_rad;  ///< its antenna's heading in the world frame (rad).
+  Eigen::Vector2d position_m;           ///< the UAV's position (m).
+  double antenna_heading_rad;           ///< its antenna's heading in the world frame (rad).
   const AntennaInEnvironment* antenna;  ///< the antenna; must not be null.
 };
 

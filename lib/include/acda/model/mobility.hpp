@@ -29,7 +29,7 @@ inline constexpr int kStateHeading = 2;
 
 /// Type-1 random variables of one maneuver (eqs. 2, 3, 6, 7).
 struct Maneuver {
-  double speed_mps = 0.0;  ///< v (m/s).
+  double speed_mps = 0.0;                                                 ///< v (m/s).
   double curvature_per_m = 0.0;                                           ///< 1/r; 0 is straight flight.
   double turn_rate_radps() const { return speed_mps * curvature_per_m; }  ///< eq. (5): omega = v kappa.
 };
@@ -87,10 +87,10 @@ struct MobilityModel {
   /// The uniform speed pdf (eq. 2) and the normal curvature pdf (eq. 3), where speed_pdf and curvature_pdf
   /// are not given.
   double speed_min_mps = 10.0;
-  double speed_max_mps = 15.0;  ///< the uniform speed pdf's upper end (m/s).
+  double speed_max_mps = 15.0;        ///< the uniform speed pdf's upper end (m/s).
   double curvature_mean_per_m = 0.0;  ///< the normal curvature pdf's mean (1/m).
   double curvature_std_per_m = 0.01;  ///< its standard deviation (1/m).
-  double switch_rate_per_s = 0.5;  ///< lambda of eq. (1); the mean maneuver duration is 1 / lambda.
+  double switch_rate_per_s = 0.5;     ///< lambda of eq. (1); the mean maneuver duration is 1 / lambda.
   /// Any other pdf of a new maneuver's speed (m/s, support in [0, inf)) or curvature (1/m), e.g. a beta on
   /// an interval or a truncated normal; null: the uniform and normal above. Every draw and every expectation
   /// over a new maneuver (the simulator, the estimators, the value function) takes these.
@@ -134,7 +134,7 @@ Maneuver draw_maneuver(const MobilityModel& model, Rng& rng);
 /// are drawn in continuous time from Exp(switch_rate); a step takes the maneuver in force at its start.
 struct ManeuverSchedule {
   std::vector<Maneuver> maneuvers;  ///< maneuvers[k]: the maneuver in force over step k.
-  std::vector<char> switched;  ///< switched[k] != 0: a new maneuver starts at step k (never at k = 0).
+  std::vector<char> switched;       ///< switched[k] != 0: a new maneuver starts at step k (never at k = 0).
 };
 /// Draws the schedule of `steps` steps (>= 0) of `step_s` (> 0) from `model`'s pdfs and switch rate, every
 /// draw from `rng`.

@@ -31,17 +31,17 @@ struct LookAheadWindow {
 /// Everything eq. (26) needs but the remote UAV's uncertain maneuver: both UAVs, their antennas and the
 /// antennas' turn rates (the controls u_1, u_2), the radio. The local UAV flies its known maneuver.
 struct LinkLookAhead {
-  LinkBudget link;  ///< the radio.
-  LookAheadWindow window;  ///< N, alpha, delta.
-  UavState local_state = UavState::Zero();  ///< the local UAV's state now.
-  Maneuver local_maneuver;  ///< its own known maneuver.
-  double local_antenna_heading_rad = 0.0;  ///< its antenna's heading now (rad).
-  double local_antenna_rate_radps = 0.0;  ///< omega'_1 of eq. (8)
-  AntennaInEnvironment local_antenna;  ///< its antenna.
+  LinkBudget link;                           ///< the radio.
+  LookAheadWindow window;                    ///< N, alpha, delta.
+  UavState local_state = UavState::Zero();   ///< the local UAV's state now.
+  Maneuver local_maneuver;                   ///< its own known maneuver.
+  double local_antenna_heading_rad = 0.0;    ///< its antenna's heading now (rad).
+  double local_antenna_rate_radps = 0.0;     ///< omega'_1 of eq. (8)
+  AntennaInEnvironment local_antenna;        ///< its antenna.
   UavState remote_state = UavState::Zero();  ///< the remote UAV's state now.
-  double remote_antenna_heading_rad = 0.0;  ///< its antenna's heading now (rad).
-  double remote_antenna_rate_radps = 0.0;  ///< omega'_2 of eq. (8)
-  AntennaInEnvironment remote_antenna;  ///< its antenna.
+  double remote_antenna_heading_rad = 0.0;   ///< its antenna's heading now (rad).
+  double remote_antenna_rate_radps = 0.0;    ///< omega'_2 of eq. (8)
+  AntennaInEnvironment remote_antenna;       ///< its antenna.
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix) const;
 };
@@ -56,8 +56,8 @@ double discounted_rssi_sum(const LinkLookAhead& setting, double remote_speed_mps
 struct OneStepPrediction {
   /// The state.
   using Value = UavState;
-  UavState state = UavState::Zero();  ///< the state before the step.
-  double step_s = 1.0;  ///< delta (s).
+  UavState state = UavState::Zero();                            ///< the state before the step.
+  double step_s = 1.0;                                          ///< delta (s).
   MotionIntegrator integrator = MotionIntegrator::kPaperEuler;  ///< how the step is integrated.
   /// The state after one step of the maneuver m = (speed, curvature).
   template <class ManeuverInput>
@@ -71,9 +71,9 @@ struct OneStepPrediction {
 
 /// The N-step prediction as a callable of the maneuver.
 struct MultiStepPrediction {
-  UavState state = UavState::Zero();  ///< the state now.
-  double step_s = 1.0;  ///< delta (s).
-  int steps = 5;  ///< the number of steps, >= 0.
+  UavState state = UavState::Zero();                            ///< the state now.
+  double step_s = 1.0;                                          ///< delta (s).
+  int steps = 5;                                                ///< the number of steps, >= 0.
   MotionIntegrator integrator = MotionIntegrator::kPaperEuler;  ///< how the steps are integrated.
   /// The state after `steps` steps of the maneuver m = (speed, curvature).
   template <class ManeuverInput>

@@ -42,10 +42,10 @@ const std::vector<std::string>& table1_estimators();
 
 /// The options of the estimation study (Table I).
 struct EstimationStudyOptions {
-  std::uint64_t first_seed = 1;  ///< s: the realisations' seeds are s..s+R-1
-  int realizations = 10;       ///< R, >= 1 (the paper: 10)
-  int traced_realization = 0;  ///< in [0, R): the realisation whose per-step estimates are kept
-  int particle_count = 10000;  ///< of the particle filter, >= 1
+  std::uint64_t first_seed = 1;              ///< s: the realisations' seeds are s..s+R-1
+  int realizations = 10;                     ///< R, >= 1 (the paper: 10)
+  int traced_realization = 0;                ///< in [0, R): the realisation whose per-step estimates are kept
+  int particle_count = 10000;                ///< of the particle filter, >= 1
   double particle_resample_threshold = 0.5;  ///< ESS fraction, in [0, 1]
   int monte_carlo_points = 100;              ///< of the MPCM-UKF's Monte Carlo backend, >= 1
   double initial_position_std_m = 1.0;       ///< in ranges::kInitialPositionStdM
@@ -82,29 +82,29 @@ struct RowRealization {
 
 /// Every row's result on one realisation.
 struct RealizationEstimates {
-  std::uint64_t seed = 0;  ///< the realisation's seed
+  std::uint64_t seed = 0;            ///< the realisation's seed
   int steps = 0;                     ///< K
   std::vector<RowRealization> rows;  ///< in the order of estimation_rows()
 };
 
 /// One row of the table over all realisations.
 struct EstimationRow {
-  EstimationRowKey key;  ///< the estimator and mode
-  std::string description;  ///< the estimator's own name(), its settings
-  MeanWithError error_m;    ///< of the per-realisation mean distance errors
+  EstimationRowKey key;               ///< the estimator and mode
+  std::string description;            ///< the estimator's own name(), its settings
+  MeanWithError error_m;              ///< of the per-realisation mean distance errors
   double worst_relative_error = 0.0;  ///< the largest over the realisations
-  int diverged_realizations = 0;  ///< relative error >= 1
-  double seconds_per_step = 0.0;  ///< wall time over all realisations / steps run
+  int diverged_realizations = 0;      ///< relative error >= 1
+  double seconds_per_step = 0.0;      ///< wall time over all realisations / steps run
 };
 
 /// The estimation study's tables and the traced realisation.
 struct EstimationStudyResult {
-  std::vector<std::uint64_t> seeds;  ///< of the realisations, in order
-  std::vector<EstimationRow> rows;  ///< in the order of estimation_rows(options)
+  std::vector<std::uint64_t> seeds;           ///< of the realisations, in order
+  std::vector<EstimationRow> rows;            ///< in the order of estimation_rows(options)
   std::vector<std::vector<double>> errors_m;  ///< [row][realisation], paired across rows
   Realization traced;                         ///< the traced realisation (truth, measurements)
-  std::vector<std::vector<model::UavState>> traced_estimates;  ///< [row][step]
-  double time_s = 0.0;  ///< wall time of the study (s)
+  std::vector<std::vector<model::UavState>> traced_estimates;   ///< [row][step]
+  double time_s = 0.0;                                          ///< wall time of the study (s)
   const EstimationRow& row(const EstimationRowKey& key) const;  ///< throws std::out_of_range
   std::string report() const;                                   ///< one line per row
 };
@@ -127,7 +127,7 @@ struct EstimationInputs {
   std::array<double, 2> local_seconds{};  ///< wall time of each local_track
   /// The remote UAV's observations at steps 1..K-1, the RSSI geometry from local_track[i].
   std::array<std::vector<estimation::RemoteObservation>, 2> observations;
-  model::UavState initial_mean = model::UavState::Zero();  ///< of every remote estimator
+  model::UavState initial_mean = model::UavState::Zero();            ///< of every remote estimator
   Eigen::Matrix3d initial_covariance = Eigen::Matrix3d::Identity();  ///< of every remote estimator
 };
 /// The inputs of the realisation of `seed`: simulated with the oracle controllers on both UAVs, the
@@ -139,15 +139,16 @@ EstimationInputs make_estimation_inputs(const Scenario& scenario, const Estimati
 /// What a remote estimator of the study is made with, once per row per realisation: its models come from
 /// the scenario's remote UAV (UAV 2) and `believed_mobility`, its random draws from `seed`.
 struct RemoteEstimatorRequest {
-  const Scenario& scenario;  ///< the scenario (UAV 2 is the remote)
-  const EstimationStudyOptions& options;  ///< the study's options
+  const Scenario& scenario;                       ///< the scenario (UAV 2 is the remote)
+  const EstimationStudyOptions& options;          ///< the study's options
   std::uint64_t seed = 0;                         ///< the realisation's
   const model::MobilityModel& believed_mobility;  ///< the remote's pdfs the estimator assumes
 };
 
 /// A registered remote estimator: how it is made and the measurement modes it runs in (its rows).
 struct RemoteEstimatorFactory {
-  std::function<std::unique_ptr<estimation::RemoteEstimator>(const RemoteEstimatorRequest&)> make;  ///< makes the estimator
+  /// Makes the estimator.
+  std::function<std::unique_ptr<estimation::RemoteEstimator>(const RemoteEstimatorRequest&)> make;
   /// The modes it runs in (one row each); all three by default.
   std::vector<estimation::MeasurementMode> modes = {estimation::MeasurementMode::kGps,
                                                     estimation::MeasurementMode::kRssi,

@@ -24,16 +24,16 @@ using ControllerFactory =
 
 /// One controller design, run on both UAVs (each UAV its own instance).
 struct ExperimentArm {
-  std::string name;  ///< the arm's name in tables ("oracle", "learned-fused")
+  std::string name;        ///< the arm's name in tables ("oracle", "learned-fused")
   ControllerFactory make;  ///< makes each UAV's controller
 };
 
 /// The options of an experiment over many realisations.
 struct ExperimentOptions {
   std::uint64_t first_seed = 1;  ///< s: the seeds are s..s+R-1
-  int realizations = 10;      ///< R, >= 1 (the paper: 10).
-  int metrics_from_step = 0;  ///< the metrics average steps [from, K), >= 0.
-  int jobs = 1;               ///< threads (0: every core); the result does not depend on it.
+  int realizations = 10;         ///< R, >= 1 (the paper: 10).
+  int metrics_from_step = 0;     ///< the metrics average steps [from, K), >= 0.
+  int jobs = 1;                  ///< threads (0: every core); the result does not depend on it.
   /// Throws acda::InvalidArgument naming `prefix` + the field (the seeds must not pass 2^64 - 1).
   void validate(const std::string& prefix = "experiment.") const;
 };
@@ -48,7 +48,7 @@ RealizationRun run_realization(const Scenario& scenario, const ExperimentArm& ar
 
 /// A mean over realisations with its standard error.
 struct MeanWithError {
-  double mean = 0.0;  ///< the sample mean
+  double mean = 0.0;            ///< the sample mean
   double standard_error = 0.0;  ///< of the mean: sample standard deviation / sqrt(R); 0 for R = 1.
 };
 /// The mean of `values` and its standard error (both 0 for no values).
@@ -56,20 +56,20 @@ MeanWithError mean_with_error(const std::vector<double>& values);
 
 /// One arm's metrics over the realisations (Table II's row).
 struct ArmSummary {
-  std::string name;  ///< the arm's name
-  MeanWithError rssi_true_dbm;  ///< the noise-free RSSI (dBm)
+  std::string name;                                        ///< the arm's name
+  MeanWithError rssi_true_dbm;                             ///< the noise-free RSSI (dBm)
   std::array<MeanWithError, kUavCount> rssi_measured_dbm;  ///< at each receiver, with its noise (dBm)
   std::array<MeanWithError, kUavCount> antenna_error_rad;  ///< each UAV's mean antenna error (rad)
-  MeanWithError antenna_error_both_rad;  ///< of the per-realisation mean over both UAVs.
+  MeanWithError antenna_error_both_rad;                    ///< of the per-realisation mean over both UAVs.
 };
 
 /// An experiment's metrics: every arm on every realisation, and the arms' summaries.
 struct ExperimentResult {
-  std::vector<std::string> arms;  ///< the arms' names, in order
-  std::vector<std::uint64_t> seeds;  ///< of the realisations, in order
+  std::vector<std::string> arms;                         ///< the arms' names, in order
+  std::vector<std::uint64_t> seeds;                      ///< of the realisations, in order
   std::vector<std::vector<RealizationMetrics>> metrics;  ///< [arm][realisation]
   std::vector<ArmSummary> summaries;                     ///< [arm]
-  double time_s = 0.0;  ///< wall time (s)
+  double time_s = 0.0;                                   ///< wall time (s)
 
   /// The index of the arm named `name`; throws std::out_of_range when there is none.
   std::size_t arm_index(const std::string& name) const;

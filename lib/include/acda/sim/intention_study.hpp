@@ -20,9 +20,9 @@ namespace acda::sim {
 /// The options of the intention-estimation study (Table III).
 struct IntentionStudyOptions {
   std::uint64_t first_seed = 1;  ///< s: the seeds are s..s+R-1
-  int realizations = 10;       ///< R, >= 1
-  double duration_s = 600;     ///< T of Table III (10 min); the scenario's own duration is not used
-  int traced_realization = 0;  ///< in [0, R): the realisation whose trajectories are kept (Fig. 10)
+  int realizations = 10;         ///< R, >= 1
+  double duration_s = 600;       ///< T of Table III (10 min); the scenario's own duration is not used
+  int traced_realization = 0;    ///< in [0, R): the realisation whose trajectories are kept (Fig. 10)
   /// The paper smooths GPS by a moving average of unstated length and leaves the threshold unstated. Ours:
   /// 2 samples (longer windows average across the 2 s maneuvers and shrink the speed variance) and 0.1 rad/s,
   /// about 1.2 times the turn-rate noise that 1 m GPS noise gives at 12.5 m/s through a 2-sample average
@@ -49,18 +49,18 @@ inline constexpr std::size_t kIntentionQuantities = 7;
 
 /// One row of Table III: a pdf parameter of the remote UAV.
 struct IntentionRow {
-  std::string quantity;  ///< e.g. "speed mean"
-  std::string symbol;    ///< the paper's, e.g. "mu_v"
-  std::string unit;  ///< e.g. "m/s"
+  std::string quantity;     ///< e.g. "speed mean"
+  std::string symbol;       ///< the paper's, e.g. "mu_v"
+  std::string unit;         ///< e.g. "m/s"
   double true_value = 0.0;  ///< of the scenario's pdfs
   MeanWithError estimated;  ///< over realisations
 };
 
 /// One realisation's trajectories, step by step (Fig. 10): [uav][step].
 struct IntentionTrace {
-  std::uint64_t seed = 0;  ///< the realisation's seed
-  double step_s = 1.0;  ///< delta (s)
-  std::vector<std::vector<model::UavState>> truth;  ///< the true states
+  std::uint64_t seed = 0;                              ///< the realisation's seed
+  double step_s = 1.0;                                 ///< delta (s)
+  std::vector<std::vector<model::UavState>> truth;     ///< the true states
   std::vector<std::vector<Eigen::Vector2d>> gps;       ///< NaN where GPS was denied
   std::vector<std::vector<Eigen::Vector2d>> smoothed;  ///< the moving average; NaN before the first fix
 };
@@ -68,10 +68,11 @@ struct IntentionTrace {
 /// The intention study's table, each realisation's estimate and the traced flight.
 struct IntentionStudyResult {
   std::vector<std::uint64_t> seeds;  ///< of the realisations, in order
-  std::vector<estimation::IntentionEstimate> estimates;  ///< the remote UAV's, [realisation]  ///< the remote UAV's, [realisation]
-  std::vector<IntentionRow> rows;                        ///< one per IntentionQuantity, in its order
-  IntentionTrace traced;  ///< the traced realisation's trajectories
-  double time_s = 0.0;  ///< wall time (s)
+  /// The remote UAV's, [realisation]  ///< the remote UAV's, [realisation].
+  std::vector<estimation::IntentionEstimate> estimates;
+  std::vector<IntentionRow> rows;  ///< one per IntentionQuantity, in its order
+  IntentionTrace traced;           ///< the traced realisation's trajectories
+  double time_s = 0.0;             ///< wall time (s)
   /// The row of `quantity`.
   const IntentionRow& row(IntentionQuantity quantity) const {
     return rows.at(static_cast<std::size_t>(quantity));

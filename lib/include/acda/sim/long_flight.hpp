@@ -36,17 +36,17 @@ struct LongFlightOptions {
 
 /// One closed-loop arm over the flight.
 struct ArmHealth {
-  std::string arm;  ///< the arm's name
-  long steps = 0;  ///< steps flown
-  long non_finite_steps = 0;  ///< steps with a non-finite learned estimate or command (the flight is finite)
+  std::string arm;             ///< the arm's name
+  long steps = 0;              ///< steps flown
+  long non_finite_steps = 0;   ///< steps with a non-finite learned estimate or command (the flight is finite)
   RealizationMetrics metrics;  ///< the flight's metrics (Table II's, over all steps)
 };
 
 /// One estimator in one mode over the flight.
 struct EstimatorHealth {
-  EstimationRowKey key;  ///< the estimator and mode
-  std::string description;  ///< the estimator's name()
-  long steps = 0;  ///< steps estimated
+  EstimationRowKey key;                  ///< the estimator and mode
+  std::string description;               ///< the estimator's name()
+  long steps = 0;                        ///< steps estimated
   long non_finite_steps = 0;             ///< a non-finite state or covariance
   long not_positive_definite_steps = 0;  ///< smallest eigenvalue <= 0, or not finite
   /// Over every step's finite covariance (0 when none is: every step is then counted non-finite).
@@ -55,19 +55,19 @@ struct EstimatorHealth {
   /// The UKF's own counts of repairs and resets (0 for filters without).
   long covariance_repairs = 0, covariance_resets = 0;  ///< the UKF's own counts (0 for filters without)
   /// The innovation gate's counts of gated parts and recoveries (innovation_gate.hpp).
-  long gated_measurements = 0, gate_recoveries = 0;    ///< the innovation gate's (innovation_gate.hpp)
-  long screened_rssi = 0;                              ///< RSSI values the outlier screen dropped
+  long gated_measurements = 0, gate_recoveries = 0;  ///< the innovation gate's (innovation_gate.hpp)
+  long screened_rssi = 0;                            ///< RSSI values the outlier screen dropped
   double mean_error_m = 0.0;  ///< over the steps 1..K-1 with a finite estimate (0 when none has one)
 };
 
 /// The health of one long flight: every arm and every estimator.
 struct LongFlightHealth {
-  std::uint64_t seed = 0;  ///< the flight's seed
-  int steps = 0;  ///< K of the flight
-  std::vector<ArmHealth> arms;  ///< in the order of the arms given
-  std::vector<EstimatorHealth> estimators;  ///< in row order
-  long local_filter_non_finite_steps = 0;  ///< of the local UAV's own filter, with and without GPS
-  double time_s = 0.0;  ///< wall time (s)
+  std::uint64_t seed = 0;                    ///< the flight's seed
+  int steps = 0;                             ///< K of the flight
+  std::vector<ArmHealth> arms;               ///< in the order of the arms given
+  std::vector<EstimatorHealth> estimators;   ///< in row order
+  long local_filter_non_finite_steps = 0;    ///< of the local UAV's own filter, with and without GPS
+  double time_s = 0.0;                       ///< wall time (s)
   long non_finite_steps() const;             ///< over arms, estimators and the local filter
   long not_positive_definite_steps() const;  ///< over estimators
   /// No non-finite step and no covariance that is not positive definite.

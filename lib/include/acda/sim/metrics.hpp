@@ -14,7 +14,7 @@ struct RealizationMetrics {
   /// mean |antenna heading - gamma|, the difference wrapped to (-pi, pi] (Table II's angle error).
   std::array<double, kUavCount> antenna_error_mean_abs_rad{};
   std::array<int, kUavCount> gps_available_steps{};  ///< steps with a GPS fix, per UAV
-  int steps = 0;  ///< averaged over.
+  int steps = 0;                                     ///< averaged over.
 };
 
 /// The averages over steps [from_step, K) (from_step >= 0; none when from_step >= K: all zero, steps 0).

@@ -23,10 +23,10 @@ struct UavConfig {
   std::shared_ptr<const model::ManeuverProcess> maneuver_process =
       std::make_shared<const model::SmoothTurnProcess>();
   model::UavState initial_state = model::UavState::Zero();  ///< x (m), y (m), heading (rad).
-  model::AntennaInEnvironment antenna;  ///< its antenna's pattern and true theta_env
-  double antenna_initial_heading_rad = 0.0;  ///< the antenna's heading at step 0 (rad)
-  double antenna_max_rate_radps = 1.5707963267948966;  ///< gear-motor limit |omega'| (pi/2 rad/s).
-  model::GpsModel gps;  ///< its GPS noise and denied windows
+  model::AntennaInEnvironment antenna;                      ///< its antenna's pattern and true theta_env
+  double antenna_initial_heading_rad = 0.0;                 ///< the antenna's heading at step 0 (rad)
+  double antenna_max_rate_radps = 1.5707963267948966;       ///< gear-motor limit |omega'| (pi/2 rad/s).
+  model::GpsModel gps;                                      ///< its GPS noise and denied windows
 
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix) const;
@@ -34,11 +34,11 @@ struct UavConfig {
 
 /// Every parameter of one study; default-constructed, the paper's study of Section V.
 struct Scenario {
-  double duration_s = 45.0;  ///< T of Tables I-II.
-  double step_s = 1.0;       ///< delta, the sampling period.
+  double duration_s = 45.0;                                ///< T of Tables I-II.
+  double step_s = 1.0;                                     ///< delta, the sampling period.
   std::array<UavConfig, kUavCount> uavs = default_uavs();  ///< UAV 1 (the local one), UAV 2 (the remote one)
-  model::LinkBudget link;  ///< the radio
-  double rssi_noise_std_db = 2.0;  ///< RSSI measurement noise (typical Wi-Fi jitter).
+  model::LinkBudget link;                                  ///< the radio
+  double rssi_noise_std_db = 2.0;                          ///< RSSI measurement noise (typical Wi-Fi jitter).
 
   /// Number of sampled steps: round(duration / step); step k is at time k * step_s, k = 0..count-1.
   int step_count() const;

@@ -26,12 +26,13 @@ enum class RandomStream : std::uint64_t {
 
 /// Everything of one time step k (at time k * step_s), index [i] for UAV i+1.
 struct StepRecord {
-  double time_s = 0.0;  ///< k * step_s (s)
-  std::array<model::UavState, kUavCount> true_state;  ///< each UAV's true state
-  std::array<model::Maneuver, kUavCount> maneuver;  ///< in force from step k to k+1.
+  double time_s = 0.0;                                  ///< k * step_s (s)
+  std::array<model::UavState, kUavCount> true_state;    ///< each UAV's true state
+  std::array<model::Maneuver, kUavCount> maneuver;      ///< in force from step k to k+1.
   std::array<double, kUavCount> antenna_heading_rad{};  ///< each antenna's heading (rad)
   std::array<double, kUavCount> optimal_heading_rad{};  ///< gamma of eqs. (12)-(13), true shifts.
-  std::array<std::optional<Eigen::Vector2d>, kUavCount> gps_m;  ///< each UAV's GPS fix (m); nullopt when denied
+  /// Each UAV's GPS fix (m); nullopt when denied.
+  std::array<std::optional<Eigen::Vector2d>, kUavCount> gps_m;
   std::array<double, kUavCount> rssi_measured_dbm{};   ///< at UAV i's receiver, with its own noise.
   double rssi_true_dbm = 0.0;                          ///< noise-free, the same at both ends.
   std::array<double, kUavCount> control_rate_radps{};  ///< applied (after the motor limit).
@@ -39,7 +40,7 @@ struct StepRecord {
 
 /// One simulated realisation: its seed and every step.
 struct Realization {
-  std::uint64_t seed = 0;  ///< the seed
+  std::uint64_t seed = 0;         ///< the seed
   std::vector<StepRecord> steps;  ///< k = 0..K-1
 };
 

@@ -19,7 +19,7 @@ namespace acda::studies {
 
 /// A registered backend at one size (its meaning is the backend's: `acda list backends`).
 struct BackendChoice {
-  std::string name;  ///< a registered backend's name
+  std::string name;       ///< a registered backend's name
   Eigen::Index size = 3;  ///< its size parameter
 };
 
@@ -44,10 +44,10 @@ inline constexpr double kTargets[2] = {1e-3, 1e-6};
 
 /// The comparison's rows on one mapping.
 struct MappingResult {
-  std::string mapping;  ///< the mapping's name
+  std::string mapping;                  ///< the mapping's name
   std::vector<uq::ComparisonRow> rows;  ///< one per backend and size, in the order run
-  double largest_std = 0.0;         ///< of the mapping's outputs, from the reference rule
-  int mpcm_points_for[2] = {0, 0};  ///< n of the smallest n x n rule within kTargets (0: none up to 40)
+  double largest_std = 0.0;             ///< of the mapping's outputs, from the reference rule
+  int mpcm_points_for[2] = {0, 0};      ///< n of the smallest n x n rule within kTargets (0: none up to 40)
 };
 
 /// The backends a spec runs, in the order of the rows: the library's sweeps, then the spec's own.

@@ -102,7 +102,7 @@ struct ControlSettings {
   control::WindowPolicy window_policy = control::WindowPolicy::kTrackOptimum;
   double learning_duration_s = 15.0;  ///< the learning phase (GPS available, Section III-A), >= 0
   double probe_amplitude_rad = 0.0;   ///< probing sweep of the learning phase (0: off)
-  double probe_period_s = 7.0;  ///< the probing sweep's period (s), > 0
+  double probe_period_s = 7.0;        ///< the probing sweep's period (s), > 0
   /// Opening lobes (beyond the paper): the first opening_lobe_steps commands of the learning phase point
   /// the antenna opening_lobe_amplitude_rad (in [0, pi/2)) either side of the derived optimum, UAV 1 + - + -,
   /// UAV 2 + + - -, so that the first samples tell the fitter theta_env's sign (0 steps: off).

@@ -55,17 +55,17 @@ struct ThresholdSweepRow {
 
 /// Every table of the reproduction protocol.
 struct ReproduceResult {
-  sim::EstimationStudyResult table1;  ///< Table I
-  sim::ExperimentResult table2;  ///< Table II
-  sim::IntentionStudyResult table3;  ///< Table III
+  sim::EstimationStudyResult table1;               ///< Table I
+  sim::ExperimentResult table2;                    ///< Table II
+  sim::IntentionStudyResult table3;                ///< Table III
   std::vector<ThresholdSweepRow> threshold_sweep;  ///< in the order of spec.threshold_sweep_radps
   std::vector<MappingResult> backends;             ///< empty where the runner does not run unspread parts
   /// The loop of Fig. 3 closed: the remote pdfs the estimators and controllers assume are Table III's.
   model::MobilityModel estimated_mobility;
   sim::EstimationStudyResult table1_estimated_pdfs;  ///< Table I with the estimated remote pdfs
-  sim::ExperimentResult table2_estimated_pdfs;  ///< the learned arms, named "<arm> (estimated pdfs)"
-  sim::ExperimentResult table2_backends;        ///< backend_arms(spec.control)
-  sim::ExperimentResult table2_long_link;       ///< Table II's arms on the long link
+  sim::ExperimentResult table2_estimated_pdfs;       ///< the learned arms, named "<arm> (estimated pdfs)"
+  sim::ExperimentResult table2_backends;             ///< backend_arms(spec.control)
+  sim::ExperimentResult table2_long_link;            ///< Table II's arms on the long link
 };
 
 /// The parts of the protocol, in the order they run.

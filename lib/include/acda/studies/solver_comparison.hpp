@@ -22,10 +22,10 @@ namespace acda::studies {
 
 /// The settings of the solver comparison (`acda compare-solvers`).
 struct SolverComparisonSettings {
-  int samples = 60;      ///< per fitter run, >= 3
-  int repetitions = 20;  ///< seeds per data setting (fitters) and value functions (optimisers), >= 1
+  int samples = 60;       ///< per fitter run, >= 3
+  int repetitions = 20;   ///< seeds per data setting (fitters) and value functions (optimisers), >= 1
   int ceres_window = 20;  ///< samples of the Ceres fitters' sliding window (at least 3 are used)
-  int jobs = 0;  ///< threads (0: every core); the tables do not depend on it
+  int jobs = 0;           ///< threads (0: every core); the tables do not depend on it
   /// Throws acda::InvalidArgument naming `prefix` + the field (the command line's "--": --samples, ...).
   void validate(const std::string& prefix = "solver_comparison.") const;
 };

@@ -43,9 +43,9 @@ const std::vector<std::string>& table2_controllers();
 struct Table2Spec {
   ControlSettings control;                                      ///< the learned controllers' settings
   std::vector<std::string> controllers = table2_controllers();  ///< registered names, one row each, in order
-  std::uint64_t first_seed = 1;  ///< s: the seeds are s..s+R-1
-  int realizations = 10;  ///< R, >= 1 (the paper: 10)
-  int jobs = 1;           ///< threads (0: every core); the result does not depend on it
+  std::uint64_t first_seed = 1;                                 ///< s: the seeds are s..s+R-1
+  int realizations = 10;                                        ///< R, >= 1 (the paper: 10)
+  int jobs = 1;  ///< threads (0: every core); the result does not depend on it
   /// Throws InvalidArgument naming "table2.<field>" or "control.<field>" (the settings for `scenario`).
   void validate(const sim::Scenario& scenario) const;
 };

@@ -15,8 +15,8 @@ namespace acda::uq {
 
 /// One backend's row of a comparison of uncertainty backends.
 struct ComparisonRow {
-  std::string backend;  ///< its name
-  Eigen::Index evaluations = 0;  ///< of the function (the set's size)
+  std::string backend;              ///< its name
+  Eigen::Index evaluations = 0;     ///< of the function (the set's size)
   double absolute_error = 0.0;      ///< max over outputs of |mean - reference| (over replicates: their mean)
   double seconds = 0.0;             ///< generate + evaluate, averaged over repetitions
   int replicates = 1;               ///< independent runs of a random backend (different seeds)

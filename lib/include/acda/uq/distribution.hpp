@@ -19,7 +19,7 @@ using InputRow = Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>>;
 /// The interval a distribution lives on; either end may be infinite.
 struct Support {
   double lower = -std::numeric_limits<double>::infinity();  ///< -inf: unbounded below.
-  double upper = std::numeric_limits<double>::infinity();  ///< +inf: unbounded above.
+  double upper = std::numeric_limits<double>::infinity();   ///< +inf: unbounded above.
 };
 
 /// One uncertain input: a probability distribution on the real line, with its orthogonal polynomials'

@@ -93,8 +93,8 @@ class Beta final : public Distribution {
 /// mean + 40 std)], where all but a negligible part of the mass lies.
 class TruncatedNormal final : public Distribution {
  public:
-  /// `stieltjes`: the discretisation of its recurrence. Throws acda::InvalidArgument unless the mean is finite,
-  /// std > 0 (representable), lower < upper (not NaN), [lower, upper] holds positive probability and
+  /// `stieltjes`: the discretisation of its recurrence. Throws acda::InvalidArgument unless the mean is
+  /// finite, std > 0 (representable), lower < upper (not NaN), [lower, upper] holds positive probability and
   /// `stieltjes` is valid.
   TruncatedNormal(double mean, double std, double lower, double upper, StieltjesOptions stieltjes = {});
   std::string describe() const override;

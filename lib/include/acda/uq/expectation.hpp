@@ -54,7 +54,7 @@ concept BatchMapping = requires {
 /// A batch mapping of `Value` from a callable (points, values), e.g. a lambda.
 template <class V, class Callable>
 struct BatchFunction {
-  using Value = V;  ///< the value type
+  using Value = V;    ///< the value type
   Callable callable;  ///< (points, values) -> void
   /// Calls `callable`.
   void operator()(const Eigen::Ref<const Eigen::MatrixXd>& points, BatchValues<Value> values) const {
@@ -152,7 +152,7 @@ struct MeanEstimate {
 template <class Value>
 /// Mean, covariance and (for independent draws) the standard error of a function over a point set.
 struct MomentsEstimate {
-  Value mean;  ///< sum_j w_j g(x_j)
+  Value mean;                                             ///< sum_j w_j g(x_j)
   typename detail::CovarianceOf<Value>::type covariance;  ///< variance for a scalar function
   /// Standard error of the mean per component, for independent draws only (Monte Carlo):
   /// sqrt(sum w_j^2 (y_j - mean)^2 / (1 - sum w_j^2)), which is s / sqrt(M) for equal weights.

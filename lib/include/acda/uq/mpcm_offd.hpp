@@ -24,7 +24,7 @@ struct MpcmOffdOptions {
 /// A two-level design: runs x factors, entries -1 or +1.
 struct TwoLevelDesign {
   Eigen::MatrixXi levels;  ///< runs x factors
-  bool full = false;  ///< the full 2^m factorial
+  bool full = false;       ///< the full 2^m factorial
 };
 
 /// The design of MPCM-OFFD for `factors` inputs and interaction order tau: generators chosen so that every

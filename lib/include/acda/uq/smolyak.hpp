@@ -20,7 +20,7 @@ enum class SmolyakGrowth {
 
 /// The options of the Smolyak sparse grid (SmolyakBackend).
 struct SmolyakOptions {
-  int level = 3;  ///< L: level 1 is the one-point rule at the mean; [1, 20]
+  int level = 3;                                  ///< L: level 1 is the one-point rule at the mean; [1, 20]
   SmolyakGrowth growth = SmolyakGrowth::kLinear;  ///< n(i)
   /// Throws acda::InvalidArgument "smolyak.level" unless level is in [1, 20].
   void validate() const;

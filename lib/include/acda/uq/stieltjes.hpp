@@ -27,9 +27,9 @@ struct StieltjesOptions {
 /// are returned and `converged` says so.
 struct StieltjesSummary {
   Eigen::Index discretisation_nodes = 0;  ///< nodes of the finest discretisation
-  int refinements = 0;  ///< halvings of all panels
-  double last_change = 0.0;  ///< relative change at the last comparison
-  bool converged = false;  ///< the change fell below the tolerance
+  int refinements = 0;                    ///< halvings of all panels
+  double last_change = 0.0;               ///< relative change at the last comparison
+  bool converged = false;                 ///< the change fell below the tolerance
   bool stagnated =
       false;  ///< stopped because the change no longer halved: the rounding floor, above tolerance
   /// Every field, one "name: value" per line.
@@ -39,8 +39,8 @@ struct StieltjesSummary {
 /// A discrete measure: nodes and positive weights (not necessarily summing to one). When it comes from
 /// discretise_pdf, the nodes are grouped panel by panel (nodes_per_panel each) between `panel_edges`.
 struct DiscreteMeasure {
-  Eigen::VectorXd nodes;  ///< the nodes
-  Eigen::VectorXd weights;  ///< positive, one per node
+  Eigen::VectorXd nodes;        ///< the nodes
+  Eigen::VectorXd weights;      ///< positive, one per node
   Eigen::VectorXd panel_edges;  ///< from discretise_pdf: the panels' ends, increasing; else empty
 };
 

@@ -58,17 +58,17 @@ void register_ceres_fitters();
 
 /// The options of the Ceres fitter.
 struct CeresFitterOptions {
-  learning::FitSetup setup;  ///< the model, bounds, initial guess and noise.
-  std::size_t window_length = 20;  ///< the latest samples a fit sees, >= min_samples.
-  std::size_t min_samples = 3;     ///< the first fit waits for this many, >= 3.
+  learning::FitSetup setup;            ///< the model, bounds, initial guess and noise.
+  std::size_t window_length = 20;      ///< the latest samples a fit sees, >= min_samples.
+  std::size_t min_samples = 3;         ///< the first fit waits for this many, >= 3.
   RobustLoss loss = RobustLoss::none;  ///< the residuals' loss.
-  double loss_scale_db = 3.0;         ///< where the robust loss leaves the quadratic, > 0 (dB of residual).
-  double gain_min_prior_sd_db = 0.0;  ///< sd of the prior on G_min, >= 0 (0: no prior).
-  int max_iterations = 50;            ///< Ceres' max_num_iterations, >= 1.
-  double function_tolerance = 1e-10;  ///< Ceres' relative cost-change tolerance, > 0.
-  double gradient_tolerance = 1e-10;  ///< Ceres' projected-gradient tolerance, > 0.
-  double parameter_tolerance = 1e-8;  ///< Ceres' relative step tolerance, > 0.
-  void validate() const;              ///< throws InvalidArgument naming the field and its range.
+  double loss_scale_db = 3.0;          ///< where the robust loss leaves the quadratic, > 0 (dB of residual).
+  double gain_min_prior_sd_db = 0.0;   ///< sd of the prior on G_min, >= 0 (0: no prior).
+  int max_iterations = 50;             ///< Ceres' max_num_iterations, >= 1.
+  double function_tolerance = 1e-10;   ///< Ceres' relative cost-change tolerance, > 0.
+  double gradient_tolerance = 1e-10;   ///< Ceres' projected-gradient tolerance, > 0.
+  double parameter_tolerance = 1e-8;   ///< Ceres' relative step tolerance, > 0.
+  void validate() const;               ///< throws InvalidArgument naming the field and its range.
 };
 
 /// The environment fitter by Ceres Solver: bounded (robust) least squares over a sliding window of samples,

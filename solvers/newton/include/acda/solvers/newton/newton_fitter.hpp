@@ -27,7 +27,7 @@ const char* to_string(IllConditionedStep handling);
 
 /// The options of the Newton fitter.
 struct NewtonFitterOptions {
-  learning::FitSetup setup;  ///< the model, bounds, initial guess and noise.
+  learning::FitSetup setup;             ///< the model, bounds, initial guess and noise.
   int max_iterations = 20;              ///< Newton steps per update, >= 1.
   double step_tolerance = 1e-10;        ///< converged when |dp|_inf (dB and rad) is below this, > 0.
   double residual_tolerance_db = 1e-9;  ///< converged when |r|_inf is below this, > 0.

@@ -25,7 +25,7 @@ void register_nlopt_optimizers();
 /// The options of an NLopt policy optimiser.
 struct NloptPolicyOptions {
   control::PolicyOptimizerOptions common;  ///< the tolerance and evaluation budget every back-end shares.
-  std::string algorithm = "LN_BOBYQA";  ///< one of nlopt_algorithm_names().
+  std::string algorithm = "LN_BOBYQA";     ///< one of nlopt_algorithm_names().
   /// LN_* and LD_* only: NLopt's initial step, as a fraction of the rate range (0, 1].
   double initial_step_fraction = 0.1;
   void validate()
