@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(acda VERSION 0.1.0 DESCRIPTION "Directional antenna control for UAV-to-UAV links" LANGUAGES CXX)
+project(acda VERSION 0.3.0 DESCRIPTION "Directional antenna control for UAV-to-UAV links" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

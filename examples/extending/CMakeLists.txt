@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(acda_extending_examples LANGUAGES CXX)
 
-find_package(acda 0.1 REQUIRED)
+find_package(acda 0.3 REQUIRED)
 
 foreach(example backend estimator controller fitter optimizer maneuver_process)
   add_executable(extend_${example} ${example}.cpp)

@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(acda_framework_example LANGUAGES CXX)
 
-find_package(acda 0.1 REQUIRED)
+find_package(acda 0.3 REQUIRED)
 
 add_executable(acda_framework_example main.cpp)
 target_compile_features(acda_framework_example PRIVATE cxx_std_20)
