@@ -26,6 +26,23 @@ endif()
 
 include(GNUInstallDirs)
 
+# ccache (Debian's; scripts/setup installs it) when present: a build of a fresh clone reuses every object an
+# earlier build on this machine compiled from the same source and flags. The paths under the source tree are
+# hashed relative to it, so another clone's objects serve too; the precompiled headers are cached as well
+# (clang: without the PCH's timestamp).
+option(ACDA_CCACHE "Compile through ccache when it is installed" ON)
+if(ACDA_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(ACDA_CCACHE_PROGRAM ccache)
+  if(ACDA_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER
+        ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=true
+        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${ACDA_CCACHE_PROGRAM})
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+      add_compile_options("SHELL:-Xclang -fno-pch-timestamp")
+    endif()
+  endif()
+endif()
+
 # ASan + UBSan for every target of this build (scripts/build test turns it on, so the whole suite runs under
 # both). -fno-sanitize-recover=all: a UBSan report aborts the test like an ASan one instead of printing and going
 # on. The flags are not exported: a consumer of an installed sanitized tree passes them itself.

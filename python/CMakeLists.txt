@@ -63,6 +63,9 @@ set_target_properties(acda_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DI
 # position-independent for it (CMakeLists.txt).
 target_link_libraries(acda_python PRIVATE acda_app acda_warnings)
 target_compile_definitions(acda_python PRIVATE ACDA_VERSION="${PROJECT_VERSION}")
+# pybind11's headers, which every binding file includes, parsed once for the module instead of once per file.
+target_precompile_headers(acda_python PRIVATE <pybind11/pybind11.h> <pybind11/stl.h> <pybind11/numpy.h>
+                          <pybind11/eigen.h> <pybind11/functional.h>)
 # The package: the module, its __init__.py and its stubs (acda_python_package, what scripts/build builds).
 add_custom_command(OUTPUT ${package_dir}/__init__.py
                    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/acda/__init__.py ${package_dir}/__init__.py
