@@ -149,22 +149,39 @@ if(TARGET acda-reference)
   add_dependencies(acda_quick_tests acda-reference)
 endif()
 
-# examples/extending: a program per extension point of docs/extending.md, built against this tree's targets (as
-# an outside project builds them against the installed package) and run; each prints what
-# examples/extending/expected/<name>.txt matches (tests/run_example.cmake).
+# The programs of the documentation, built against this tree's targets (as an outside project builds them against
+# the installed package) and run (tests/run_example.cmake): examples/extending/, a program per extension point of
+# docs/extending.md, each printing what examples/extending/expected/<name>.txt matches; examples/tutorial/ and
+# examples/readme/, the programs of docs/tutorial.md and README.md (a program without an expected/ file is checked
+# by its exit status). Each page's ```cpp blocks are its programs' code, character for character
+# (tests/check_doc_excerpts.cmake): docs/library.md's are examples/framework's, which the consumer tests build.
 if(TARGET acda_solvers_ceres AND TARGET acda_solvers_nlopt AND TARGET acda_solvers_newton)
-  foreach(example backend estimator controller fitter optimizer maneuver_process)
-    add_executable(extend_${example} ${PROJECT_SOURCE_DIR}/examples/extending/${example}.cpp)
-    target_link_libraries(extend_${example} PRIVATE acda::core acda::solvers acda_warnings)
-    add_dependencies(acda_quick_tests extend_${example})
-    add_test(NAME extending_example_${example}
-             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:extend_${example}>
-                     -DEXPECTED=${PROJECT_SOURCE_DIR}/examples/extending/expected/${example}.txt
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
-    set_tests_properties(extending_example_${example} PROPERTIES LABELS examples)
+  set(documented_programs extending/backend extending/estimator extending/controller extending/fitter
+                          extending/optimizer extending/maneuver_process tutorial/first_flight readme/first_table)
+  foreach(program ${documented_programs})
+    get_filename_component(name ${program} NAME)
+    get_filename_component(folder ${program} DIRECTORY)
+    set(target example_${folder}_${name})
+    add_executable(${target} ${PROJECT_SOURCE_DIR}/examples/${program}.cpp)
+    target_link_libraries(${target} PRIVATE acda::core acda::solvers acda_warnings)
+    add_dependencies(acda_quick_tests ${target})
+    set(expected ${PROJECT_SOURCE_DIR}/examples/${folder}/expected/${name}.txt)
+    if(NOT EXISTS ${expected})
+      set(expected "")
+    endif()
+    add_test(NAME ${target} COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${target}> "-DEXPECTED=${expected}"
+                                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
+    set_tests_properties(${target} PROPERTIES LABELS examples)
   endforeach()
 endif()
-add_test(NAME extending_page_shows_the_examples_code
-         COMMAND ${CMAKE_COMMAND} -DPAGE=${PROJECT_SOURCE_DIR}/docs/extending.md
-                 -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples/extending -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_excerpts.cmake)
-set_tests_properties(extending_page_shows_the_examples_code PROPERTIES LABELS docs)
+foreach(page_and_programs docs/extending.md:extending docs/tutorial.md:tutorial README.md:readme
+                          docs/library.md:framework)
+  string(REPLACE ":" ";" page_and_programs ${page_and_programs})
+  list(GET page_and_programs 0 page)
+  list(GET page_and_programs 1 programs)
+  string(MAKE_C_IDENTIFIER ${page} page_name)
+  add_test(NAME ${page_name}_shows_its_programs_code
+           COMMAND ${CMAKE_COMMAND} -DPAGE=${PROJECT_SOURCE_DIR}/${page} -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples/${programs}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_excerpts.cmake)
+  set_tests_properties(${page_name}_shows_its_programs_code PROPERTIES LABELS docs)
+endforeach()

@@ -1,0 +1,85 @@
+"""docs/tutorial.md as a reader follows it: its config saved as my.toml, its `acda control` run, which prints
+the table the page shows; its plotting script on that run's files; its Python study, which prints the page's
+means. (Its C++ program is examples/tutorial/first_flight.cpp, built and run by ctest.)"""
+import os
+import pathlib
+import re
+import shlex
+import subprocess
+import sys
+
+import pytest
+
+import acda  # noqa: F401  (the module under test, as the page's Python block imports it)
+
+TUTORIAL = pathlib.Path(__file__).resolve().parents[2] / "docs" / "tutorial.md"
+
+
+def fenced_blocks():
+    """The page's fenced blocks in order, as (language, text)."""
+    return re.findall(r"```(\w*)\n(.*?)```", TUTORIAL.read_text(), re.S)
+
+
+def block_after(blocks, marker):
+    """The block that follows the first block containing `marker`."""
+    for index, (_, text) in enumerate(blocks):
+        if marker in text:
+            return blocks[index + 1][1]
+    raise AssertionError(f"docs/tutorial.md has no block with {marker!r}")
+
+
+def block_with(blocks, language, marker):
+    for block_language, text in blocks:
+        if block_language == language and marker in text:
+            return text
+    raise AssertionError(f"docs/tutorial.md has no {language} block with {marker!r}")
+
+
+def table_rows(text):
+    """{controller: [numbers...]} of a printed Table II."""
+    rows = {}
+    for line in text.splitlines():
+        fields = line.split()
+        if fields and fields[0] in ("oracle", "learned-rssi", "learned-fused", "gps-alignment"):
+            rows[fields[0]] = [float(field) for field in fields[1:] if field != "+-"]
+    return rows
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory):
+    """The page's config in a fresh directory, and the printed output of the page's `acda control` there."""
+    executable = os.environ.get("ACDA_EXECUTABLE")
+    if not executable:
+        pytest.skip("ACDA_EXECUTABLE (the acda command) not given")
+    blocks = fenced_blocks()
+    directory = tmp_path_factory.mktemp("tutorial")
+    (directory / "my.toml").write_text(block_with(blocks, "toml", "[uav2.mobility]"))
+    command = next(line for _, text in blocks for line in text.splitlines() if line.startswith("acda control"))
+    environment = {key: value for key, value in os.environ.items() if key != "LD_PRELOAD"}
+    printed = subprocess.run([executable, *shlex.split(command)[1:]], cwd=directory, check=True,
+                             capture_output=True, text=True, env=environment).stdout
+    return blocks, directory, command, printed
+
+
+def test_the_command_prints_the_table_the_page_shows(study):
+    blocks, _, command, printed = study
+    shown = table_rows(block_after(blocks, command))
+    assert len(shown) == 4
+    assert table_rows(printed) == shown
+
+
+def test_the_plotting_script_draws_the_figure_from_the_runs_files(study):
+    pytest.importorskip("matplotlib")
+    blocks, directory, _, _ = study
+    (directory / "plot_my.py").write_text(block_with(blocks, "python", "antenna_error.png"))
+    subprocess.run([sys.executable, "plot_my.py", "out/my-study"], cwd=directory, check=True)
+    assert (directory / "out" / "my-study" / "antenna_error.png").stat().st_size > 0
+
+
+def test_the_python_study_prints_the_commands_means(study, capsys, monkeypatch):
+    blocks, directory, command, _ = study
+    monkeypatch.chdir(directory)
+    exec(block_with(blocks, "python", "acda.load_config"), {})
+    printed = {line.split()[0]: float(line.split()[1]) for line in capsys.readouterr().out.splitlines()}
+    shown = table_rows(block_after(blocks, command))
+    assert printed == {name: numbers[0] for name, numbers in shown.items()}
