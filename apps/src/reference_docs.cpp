@@ -37,7 +37,7 @@ std::string command_path(const CLI::App& command) {
   return parent == nullptr ? std::string("acda") : command_path(*parent) + " " + command.get_name();
 }
 
-/// GitHub's anchor of a heading `acda uq rule`: lower case, spaces to dashes.
+/// GitHub's anchor of a heading `acda uq rule` (already lower case): spaces to dashes.
 std::string anchor_of(const std::string& heading) {
   std::string anchor;
   for (const char c : heading)

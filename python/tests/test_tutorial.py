@@ -1,6 +1,14 @@
 """docs/tutorial.md as a reader follows it: its config saved as my.toml, its `acda control` run, which prints
-the table the page shows; its plotting script on that run's files; its Python study, which prints the page's
-means. (Its C++ program is examples/tutorial/first_flight.cpp, built and run by ctest.)"""
+the table the page shows; its plotting script on that run's files; its Python study, which prints the command's
+means. (Its C++ program is examples/tutorial/first_flight.cpp, built and run by ctest.)
+
+The page's numbers are those of the build ./scripts/run makes (GCC, Release). Another compiler rounds some
+floating-point operations differently, and the learned controllers' closed loop (a fit and an optimisation
+each step) carries such differences into their rows: clang with the sanitizers prints learned-fused -48.011 dBm
+where the page has -48.020, every seed off by up to 0.1 dB, while the oracle and GPS alignment, which learn
+nothing, print the same digits. So in another build the learned rows' mean RSSI is held to the page's within
+its printed standard error, the other rows to every digit.
+"""
 import os
 import pathlib
 import re
@@ -61,11 +69,24 @@ def study(tmp_path_factory):
     return blocks, directory, command, printed
 
 
+PAGES_BUILD = "GNU Release"
+LEARNED = ("learned-rssi", "learned-fused")
+
+
 def test_the_command_prints_the_table_the_page_shows(study):
     blocks, _, command, printed = study
     shown = table_rows(block_after(blocks, command))
     assert len(shown) == 4
-    assert table_rows(printed) == shown
+    rows = table_rows(printed)
+    assert rows.keys() == shown.keys()
+    if os.environ.get("ACDA_BUILD") == PAGES_BUILD:
+        assert rows == shown
+        return
+    for name, numbers in shown.items():
+        if name in LEARNED:  # mean RSSI within the page's standard error of it
+            assert abs(rows[name][0] - numbers[0]) <= numbers[1], name
+        else:
+            assert rows[name] == numbers, name
 
 
 def test_the_plotting_script_draws_the_figure_from_the_runs_files(study):
@@ -77,9 +98,8 @@ def test_the_plotting_script_draws_the_figure_from_the_runs_files(study):
 
 
 def test_the_python_study_prints_the_commands_means(study, capsys, monkeypatch):
-    blocks, directory, command, _ = study
+    blocks, directory, _, printed = study
     monkeypatch.chdir(directory)
     exec(block_with(blocks, "python", "acda.load_config"), {})
-    printed = {line.split()[0]: float(line.split()[1]) for line in capsys.readouterr().out.splitlines()}
-    shown = table_rows(block_after(blocks, command))
-    assert printed == {name: numbers[0] for name, numbers in shown.items()}
+    means = {line.split()[0]: float(line.split()[1]) for line in capsys.readouterr().out.splitlines()}
+    assert means == {name: numbers[0] for name, numbers in table_rows(printed).items()}
