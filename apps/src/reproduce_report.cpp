@@ -295,11 +295,9 @@ std::string reproduce_report(const ReproduceResults& results) {
      << "Liu, Wan, Li, Lewis, Fu, *Learning and Uncertainty-Exploited Directional Antenna Control for Robust "
         "Long-Distance and Broad-Band Aerial Communication*, IEEE TVT 69(1), 2020. The paper's numbers are "
         "those of `papers/liu2020/published.toml` (each with its line in the text); the damaged equations "
-        "are "
-        "implemented as papers/liu2020/README.md corrects them, and the values the paper leaves out are our "
-        "defaults, "
-        "each "
-        "a parameter.\n\n";
+        "are implemented as papers/liu2020/README.md corrects them, and the values the paper leaves out are "
+        "our defaults, each a parameter. What the study shows, what was tried and not kept, and the command "
+        "behind each table and figure: papers/liu2020/FINDINGS.md (in acda's repository).\n\n";
   parameters_section(md, results);
   table1_section(md, results);
   table2_section(md, results);

@@ -107,8 +107,9 @@ TEST(ReproduceCommand, WritesEveryTableWithEveryRowBesideThePublishedValues) {
   EXPECT_NE(read_text(out / "report.md").find("## Table II on a 1000-m link"), std::string::npos);
 
   const std::string report = read_text(out / "report.md");
-  for (const char* section : {"## Table I", "## Table II", "## Table III", "## Uncertainty backends",
-                              "## The loop of Fig. 3 closed", "## Figures", "| 0.89 | 5.13 | 0.56 |"})
+  for (const char* section :
+       {"## Table I", "## Table II", "## Table III", "## Uncertainty backends",
+        "## The loop of Fig. 3 closed", "## Figures", "| 0.89 | 5.13 | 0.56 |", "papers/liu2020/FINDINGS.md"})
     EXPECT_THAT(report, HasSubstr(section));
   if (python_has_matplotlib()) {
     for (const char* figure :
