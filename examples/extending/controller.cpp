@@ -53,7 +53,8 @@ int main() {
   for (const sim::ArmSummary& arm : result.summaries)
     std::printf("controller %s: mean RSSI %.2f +- %.2f dBm, antenna error %.3f rad\n", arm.name.c_str(),
                 arm.rssi_true_dbm.mean, arm.rssi_true_dbm.standard_error, arm.antenna_error_both_rad.mean);
-  // The oracle points at the true optimum: no controller's RSSI can beat it, on any seed.
+  // The oracle turns each antenna onto the true optimum every step, as far as the motor's limit allows: on
+  // these seeds no other controller's RSSI beats it.
   for (std::size_t r = 0; r < result.seeds.size(); ++r)
     for (std::size_t arm = 1; arm < result.arms.size(); ++arm)
       if (result.metrics[arm][r].rssi_true_mean_dbm > result.metrics[0][r].rssi_true_mean_dbm + 1e-9)

@@ -21,18 +21,21 @@ class GpsDeadReckoning final : public acda::estimation::RemoteEstimator {
     state_ = mean;
     covariance_ = covariance;
     last_fix_.reset();
+    steps_since_fix_ = 0;
     velocity_mps_.setZero();
   }
   void step(const acda::estimation::RemoteObservation& observation) override {
     const bool fix = observation.gps_m && observation.gps_m->allFinite();  // a NaN fix is no fix
+    ++steps_since_fix_;
     if (!fix) {  // predict only: carry on at the last velocity, the position spread growing with it
       state_.head<2>() += step_s_ * velocity_mps_;
       covariance_.topLeftCorner<2, 2>() += Eigen::Matrix2d::Identity() * (4.0 * step_s_ * step_s_);
       return;
     }
-    if (last_fix_)
-      velocity_mps_ = (*observation.gps_m - *last_fix_) / step_s_;
+    if (last_fix_)  // over the steps since the last fix: a whole GPS-denied window after one
+      velocity_mps_ = (*observation.gps_m - *last_fix_) / (steps_since_fix_ * step_s_);
     last_fix_ = *observation.gps_m;
+    steps_since_fix_ = 0;
     state_.head<2>() = *observation.gps_m;
     if (velocity_mps_.squaredNorm() > 0.0)
       state_[2] = std::atan2(velocity_mps_.y(), velocity_mps_.x());
@@ -49,6 +52,7 @@ class GpsDeadReckoning final : public acda::estimation::RemoteEstimator {
   acda::model::UavState state_ = acda::model::UavState::Zero();
   Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Identity();
   std::optional<Eigen::Vector2d> last_fix_;
+  int steps_since_fix_ = 0;
   Eigen::Vector2d velocity_mps_ = Eigen::Vector2d::Zero();
 };
 

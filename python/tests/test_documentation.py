@@ -31,6 +31,12 @@ def test_the_python_guides_blocks_run_in_turn(tmp_path):
     assert len(blocks) == 3
     assert '# rssi equals flight["rssi_true_dbm"]' in blocks[0]
     checks = ('assert np.allclose(rssi, flight["rssi_true_dbm"], rtol=0, atol=1e-9)\n'
-              'assert set(table["arms"]) == {"hold", "py-hold", "oracle"}\n'
-              'assert cruising is not None\n')
+              # a Python controller commanding 0 is the library's hold, seed for seed
+              'assert np.array_equal(table["arms"]["py-hold"]["rssi_true_mean_dbm"],\n'
+              '                      table["arms"]["hold"]["rssi_true_mean_dbm"])\n'
+              # the Python process flies: one drawn speed in [10, 15] m/s, straight
+              'cruise = acda.sim.simulate(cruising, seed=4)\n'
+              'speeds = cruise["uav2_speed_mps"]\n'
+              'assert np.all(speeds == speeds[0]) and 10.0 <= speeds[0] <= 15.0\n'
+              'assert np.all(cruise["uav2_curvature_per_m"] == 0.0)\n')
     run_script("\n".join(blocks) + "\n" + checks, tmp_path)

@@ -6,8 +6,9 @@ The page's numbers are those of the build ./scripts/run makes (GCC, Release). An
 floating-point operations differently, and the learned controllers' closed loop (a fit and an optimisation
 each step) carries such differences into their rows: clang with the sanitizers prints learned-fused -48.011 dBm
 where the page has -48.020, every seed off by up to 0.1 dB, while the oracle and GPS alignment, which learn
-nothing, print the same digits. So in another build the learned rows' mean RSSI is held to the page's within
-its printed standard error, the other rows to every digit.
+nothing, print the same digits (a clang build without the sanitizers prints the sanitized one's numbers). So
+in another build the learned rows' mean RSSI is held to the page's within 0.1 dB, the bound measured on each
+seed's mean between the two compilers (hence on the mean of the seeds too), and the other rows to every digit.
 """
 import os
 import pathlib
@@ -71,6 +72,7 @@ def study(tmp_path_factory):
 
 PAGES_BUILD = "GNU Release"
 LEARNED = ("learned-rssi", "learned-fused")
+COMPILERS_PER_SEED_BOUND_DB = 0.1  # max over the 20 seeds of |GCC - clang| per seed: 0.096 dB
 
 
 def test_the_command_prints_the_table_the_page_shows(study):
@@ -83,8 +85,8 @@ def test_the_command_prints_the_table_the_page_shows(study):
         assert rows == shown
         return
     for name, numbers in shown.items():
-        if name in LEARNED:  # mean RSSI within the page's standard error of it
-            assert abs(rows[name][0] - numbers[0]) <= numbers[1], name
+        if name in LEARNED:
+            assert abs(rows[name][0] - numbers[0]) <= COMPILERS_PER_SEED_BOUND_DB, name
         else:
             assert rows[name] == numbers, name
 

@@ -3,16 +3,15 @@
 // can run on threads and on MPI ranks: repetition r (seed r + 1) of every environment fitter on every data
 // setting, and value function r of every policy optimiser. The tables' rows come from the runs of all
 // repetitions merged in repetition order: the same, bit for bit, whatever the threads and ranks (wall times
-// aside). The fitters and optimisers are those registered (the solver back-ends:
-// acda::solvers::register_solvers()).
-// - Fitters (Newton; Ceres with each loss): a stream of synthetic samples of UAV 1's link (its antenna in
-//   the config is the truth; the own antenna sweeps +-0.5 rad across its beam,
-//   learning/synthetic_samples.hpp) at RSSI noise 0..4 dB and at 2 dB with 10 % outliers of +-15 dB; per
-//   setting the same seeds for all fitters. Error against truth of the final estimate, iterations per update,
-//   time per update, failures.
-// - Policy optimisers (every NLopt algorithm; golden section, dense grid): the value function of eq. (25)
-//   (MPCM 3x3) on random geometries, against a reference maximiser (a 20001-point grid refined by golden
-//   section); rate error, value shortfall, evaluations and time per call, failures.
+// aside). The fitters and optimisers are those registered when it runs (the solver back-ends:
+// acda::solvers::register_solvers(); and any a user adds).
+// - Fitters: a stream of synthetic samples of UAV 1's link (its antenna in the config is the truth; the own
+//   antenna sweeps across its beam, learning/synthetic_samples.hpp) for each setting of data_settings(), the
+//   same seeds for every fitter. Reported: the final estimate's error against the truth, iterations and time
+//   per update, failures.
+// - Policy optimisers: value functions of eq. (25) on random geometries, each against a reference maximiser
+//   (a dense grid refined by golden section). Reported: rate error, value shortfall, evaluations and time per
+//   call, failures.
 #include <string>
 #include <vector>
 
