@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "acda/error.hpp"
 #include "acda/studies/reproduce.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
@@ -19,17 +20,20 @@
 #include "reproduce_results.hpp"
 #include "table3_output.hpp"
 #include "uq_comparison.hpp"
+#include "verdict_output.hpp"
 
 namespace acda::app {
 namespace {
 
 struct ReproduceOptions {
   StudyRunOptions study;
+  int verdict_realizations = studies::ReproduceSpec{}.verdict_realizations;
   bool plots = true;
 };
 
 /// The protocol's spec from the config and the command line.
-studies::ReproduceSpec reproduce_spec(const Config& config, const StudyRunOptions& options) {
+studies::ReproduceSpec reproduce_spec(const Config& config, const ReproduceOptions& reproduce) {
+  const StudyRunOptions& options = reproduce.study;
   studies::ReproduceSpec spec;
   spec.scenario = config.scenario;
   spec.control = config.control;
@@ -37,6 +41,7 @@ studies::ReproduceSpec reproduce_spec(const Config& config, const StudyRunOption
   spec.first_seed = options.seed;
   spec.realizations = options.realizations;
   spec.jobs = options.jobs;
+  spec.verdict_realizations = reproduce.verdict_realizations;
   return spec;
 }
 
@@ -89,6 +94,9 @@ class PartOutput final : public studies::ReproduceObserver {
       case Part::kTable2Backends:
       case Part::kTable2LongLink:
         break;  // in loop.csv, backends.csv and long_link.csv, written with report.md
+      case Part::kVerdicts:
+        out_->write({{"verdicts.csv", verdicts_csv(so_far.verdicts)}});
+        break;
     }
   }
 
@@ -100,11 +108,14 @@ class PartOutput final : public studies::ReproduceObserver {
 void run_reproduce(const ReproduceOptions& reproduce) {
   const StudyRunOptions& options = reproduce.study;
   options.validate();
+  if (reproduce.verdict_realizations < 1)
+    throw InvalidArgument("--verdict-realizations", std::to_string(reproduce.verdict_realizations),
+                          "must be >= 1");
   const Config config = load_config_or_defaults(options.config_file);
   ReproduceResults results;
   results.options = options;
   results.config_text = format_config(config);
-  results.spec = reproduce_spec(config, options);
+  results.spec = reproduce_spec(config, reproduce);
   std::optional<OutputDirectory> out = open_output_directory(options.out_dir, "reproduce");
   PartOutput output(config, results, out ? &*out : nullptr);
   ProcessRunner runner(options, "acda reproduce: ");  // every rank runs its blocks of the studies
@@ -146,6 +157,13 @@ void add_reproduce_command(CLI::App& app) {
       "closed, the data of Figs. 4-10, the figures (Python 3 with matplotlib) and report.md, ours beside the "
       "paper's");
   add_study_options(*command, options->study, "out/liu2020");
+  command
+      ->add_option(
+          "--verdict-realizations", options->verdict_realizations,
+          "The realisations the orderings of Tables I and II are judged on (paired differences, 95 % "
+          "intervals): the tables' own and the seeds after them (>= 1; at most --realizations: the "
+          "tables' own)")
+      ->capture_default_str();
   command->add_flag("!--no-plots", options->plots, "Write the tables and the report, skip the figures");
   command->callback([options] { run_reproduce(*options); });
 }

@@ -8,6 +8,7 @@
 #include "published_values.hpp"
 #include "reproduce_results.hpp"
 #include "table3_output.hpp"
+#include "verdict_output.hpp"
 
 namespace acda::app {
 
@@ -93,14 +94,19 @@ void table1_section(std::ostringstream& md, const ReproduceResults& r) {
      << with_error(t.row({sim::kLocalFilterLabel, MeasurementMode::kGps}).error_m) << " | | | "
      << paper_cell(published("I", "e1", "local")) << " | | |\n\n";
   const char* best = "mpcm-ukf moment-matched";
-  const double fused = error_m(t, best, MeasurementMode::kFused),
-               gps = error_m(t, best, MeasurementMode::kGps), rssi = error_m(t, best, MeasurementMode::kRssi),
+  const double gps = error_m(t, best, MeasurementMode::kGps),
                raw = error_m(t, "raw gps", MeasurementMode::kGps);
+  const auto verdict = [&](const char* claim) {
+    return verdict_phrase(find_verdict(r.tables.verdicts, claim));
+  };
   const double paper_gps = error_m(t, "mpcm-ukf paper", MeasurementMode::kGps);
   const double pf = error_m(t, "particle filter", MeasurementMode::kGps);
-  md << "- The paper's ordering fusion < GPS only < raw GPS < RSSI only, for the moment-matched MPCM-UKF: "
-     << holds(fused < gps && gps < raw && raw < rssi)
-     << format(" (%.3f, %.3f, %.3f, %.2f m).\n", fused, gps, raw, rssi)
+  md << "- The paper's ordering fusion < GPS only < raw GPS < RSSI only, for the moment-matched MPCM-UKF, "
+        "link by link on the paired realisations of the verdicts below (mean differences in m): fused < GPS "
+        "only "
+     << verdict("fused < GPS only (moment-matched MPCM-UKF)") << "; GPS only < raw GPS "
+     << verdict("GPS only < raw GPS (moment-matched MPCM-UKF)") << "; raw GPS < RSSI only "
+     << verdict("raw GPS < RSSI only (moment-matched MPCM-UKF)") << ".\n"
      << "- The paper's own form of eq. (24) mixes only the branch covariances and leaves out the spread of "
         "the "
         "branch means (papers/liu2020/README.md): "
@@ -137,15 +143,18 @@ void table2_section(std::ostringstream& md, const ReproduceResults& r) {
        << (row ? paper_cell(published("II", row, "angle_error")) : "-") << " |\n";
   }
   const sim::ArmSummary &oracle = arm(t, "oracle"), &fused = arm(t, "learned-fused"),
-                        &rssi = arm(t, "learned-rssi"), &gps = arm(t, "gps-alignment");
-  const auto beats = [&](const sim::ArmSummary& a) {
-    return a.rssi_true_dbm.mean > gps.rssi_true_dbm.mean &&
-           a.antenna_error_both_rad.mean < gps.antenna_error_both_rad.mean;
+                        &rssi = arm(t, "learned-rssi");
+  const auto beats = [&](const std::string& name) {
+    return "in RSSI " + verdict_phrase(find_verdict(r.tables.verdicts, name + " > gps-alignment")) +
+           ", in angle error " + verdict_phrase(find_verdict(r.tables.verdicts, name + " < gps-alignment"));
   };
-  md << "\n- Learned with fusion beats GPS alignment in RSSI and in angle error: " << holds(beats(fused))
-     << format("; it is %.2f dB below the oracle.\n", oracle.rssi_true_dbm.mean - fused.rssi_true_dbm.mean)
-     << "- Learned with RSSI only (GPS denied) beats GPS alignment: " << holds(beats(rssi))
-     << format("; %.2f dB below the oracle.\n", oracle.rssi_true_dbm.mean - rssi.rssi_true_dbm.mean)
+  md << "\n- Learned with fusion beats GPS alignment (paired realisations of the verdicts below): "
+     << beats("learned-fused")
+     << format("; on these seeds it is %.2f dB below the oracle.\n",
+               oracle.rssi_true_dbm.mean - fused.rssi_true_dbm.mean)
+     << "- Learned with RSSI only (GPS denied) beats GPS alignment: " << beats("learned-rssi")
+     << format("; on these seeds %.2f dB below the oracle.\n",
+               oracle.rssi_true_dbm.mean - rssi.rssi_true_dbm.mean)
      << "- After learning, our learned controllers go beyond the paper (each a config key of [control]): "
         "a particle filter tracks the remote (particle_filter_particles) and each UAV sends its antenna's "
         "aim over the link (remote_antenna = 'sent-aim'). The rows of the paper's tracker are in the "
@@ -270,15 +279,34 @@ void long_link_section(std::ostringstream& md, const ReproduceResults& r) {
        << (a == gps_index ? std::string("-") : with_error(t.paired_rssi_difference(a, gps_index), "%.2f"))
        << " |\n";
   }
-  const sim::ArmSummary &fused = arm(t, "learned-fused"), &rssi = arm(t, "learned-rssi"),
-                        &gps = arm(t, "gps-alignment");
-  md << "\n- The paper's ordering (RSSI: fusion > RSSI only > GPS alignment; angle error the reverse): "
-     << holds(fused.rssi_true_dbm.mean > rssi.rssi_true_dbm.mean &&
-              rssi.rssi_true_dbm.mean > gps.rssi_true_dbm.mean &&
-              fused.antenna_error_both_rad.mean < rssi.antenna_error_both_rad.mean &&
-              rssi.antenna_error_both_rad.mean < gps.antenna_error_both_rad.mean)
-     << ". With few realisations the standard errors are as large as these gaps: `--realizations 200` "
-        "settles them.\n\n";
+  const std::vector<studies::OrderingVerdict> verdicts = studies::table2_verdicts(t);
+  md << "\n- The paper's ordering (RSSI: fusion > RSSI only > GPS alignment; angle error the reverse), "
+        "judged "
+        "on these paired realisations: learned-fused > learned-rssi in RSSI "
+     << verdict_phrase(find_verdict(verdicts, "learned-fused > learned-rssi"))
+     << "; against GPS alignment:\n";
+  for (const char* name : {"learned-fused", "learned-rssi"})
+    md << "  - " << name << ": in RSSI "
+       << verdict_phrase(find_verdict(verdicts, std::string(name) + " > gps-alignment"))
+       << ", in angle error "
+       << verdict_phrase(find_verdict(verdicts, std::string(name) + " < gps-alignment")) << ".\n";
+  md << "\n";
+}
+
+void verdicts_section(std::ostringstream& md, const ReproduceResults& r) {
+  md << "## The orderings, judged on paired realisations\n\n"
+     << "Every ordering of Tables I and II as a claim on the differences between two rows on the same seeds, "
+        "with its 95 % interval (Student t): it **holds** when the interval lies on the claim's side of 0, "
+        "is "
+        "**reversed** when it lies on the other, and is **not resolved** when it covers 0; then the number "
+        "of "
+        "realisations that would resolve it at the measured spread. The tables above stand beside the "
+        "paper's on its "
+     << r.options.realizations << " realisations; these verdicts are on " << r.spec.verdict_run_realizations()
+     << " (seeds " << r.options.seed << ".."
+     << r.options.seed + static_cast<std::uint64_t>(r.spec.verdict_run_realizations()) - 1
+     << ", `--verdict-realizations`). `verdicts.csv`.\n\n"
+     << verdicts_markdown(r.tables.verdicts) << "\n";
 }
 
 void figures_section(std::ostringstream& md, const ReproduceResults& r) {
@@ -305,6 +333,7 @@ std::string reproduce_report(const ReproduceResults& results) {
   uq_section(md, results);
   loop_section(md, results);
   long_link_section(md, results);
+  verdicts_section(md, results);
   figures_section(md, results);
   return md.str();
 }

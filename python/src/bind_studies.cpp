@@ -85,7 +85,7 @@ studies::BackendComparisonSpec comparison_spec(
 }
 
 py::dict reproduce(const app::Config& config, int realizations, std::uint64_t seed, int jobs,
-                   std::optional<py::function> progress) {
+                   std::optional<py::function> progress, int verdict_realizations) {
   studies::ReproduceSpec spec;
   spec.scenario = config.scenario;
   spec.control = config.control;
@@ -93,6 +93,7 @@ py::dict reproduce(const app::Config& config, int realizations, std::uint64_t se
   spec.first_seed = seed;
   spec.realizations = realizations;
   spec.jobs = jobs;
+  spec.verdict_realizations = verdict_realizations;
   studies::InProcessRunner runner;
   ProgressObserver observer(std::move(progress));
   const studies::ReproduceResult result =
@@ -168,9 +169,12 @@ void bind_studies(py::module_ studies) {
       "'largest_std' and 'mpcm_points_for' (n of the smallest n x n rule within 1e-3 and 1e-6)}.");
   studies.def("reproduce", &reproduce, py::arg("config"), py::arg("realizations") = 10, py::arg("seed") = 1,
               py::arg("jobs") = 1, py::arg("progress") = py::none(),
+              py::arg("verdict_realizations") = studies::ReproduceSpec{}.verdict_realizations,
               "The reproduction protocol (acda reproduce): Tables I-III, the threshold sweep, the backend "
-              "comparison, the loop of Fig. 3 closed, Table II with other backends and on a long link. "
-              "progress(title, seconds) is called as each part ends. Returns a dict of the parts' tables.");
+              "comparison, the loop of Fig. 3 closed, Table II with other backends and on a long link, and "
+              "the orderings of Tables I and II judged on verdict_realizations paired realisations "
+              "(verdicts.csv's columns under 'verdicts'). progress(title, seconds) is called as each part "
+              "ends. Returns a dict of the parts' tables.");
 }
 
 }  // namespace acda::python

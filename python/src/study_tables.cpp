@@ -180,6 +180,42 @@ py::dict solver_comparison_arrays(const std::vector<studies::FitterRow>& fitters
   return d;
 }
 
+template <class T>
+py::array_t<T> array_of(const std::vector<T>& values) {
+  return py::array_t<T>(static_cast<py::ssize_t>(values.size()), values.data());
+}
+
+py::dict verdict_arrays(const std::vector<studies::OrderingVerdict>& verdicts) {
+  py::list table, claim, metric, verdict;
+  std::vector<int> realizations;
+  std::vector<long long> to_resolve;
+  std::vector<double> mean, deviation, low, high;
+  for (const studies::OrderingVerdict& o : verdicts) {
+    table.append(o.table);
+    claim.append(o.claim);
+    metric.append(o.metric);
+    verdict.append(sim::to_string(o.verdict.verdict));
+    realizations.push_back(o.verdict.realizations);
+    mean.push_back(o.verdict.mean_difference);
+    deviation.push_back(o.verdict.standard_deviation);
+    low.push_back(o.verdict.interval_low);
+    high.push_back(o.verdict.interval_high);
+    to_resolve.push_back(o.verdict.realizations_to_resolve);
+  }
+  py::dict d;
+  d["table"] = table;
+  d["claim"] = claim;
+  d["metric"] = metric;
+  d["realizations"] = array_of(realizations);
+  d["mean_difference"] = array_of(mean);
+  d["standard_deviation"] = array_of(deviation);
+  d["interval_low"] = array_of(low);
+  d["interval_high"] = array_of(high);
+  d["verdict"] = verdict;
+  d["realizations_to_resolve"] = array_of(to_resolve);
+  return d;
+}
+
 py::dict reproduce_arrays(const studies::ReproduceResult& result, const studies::ReproduceSpec& spec) {
   py::dict d;
   d["table1"] = table1_arrays(result.table1);
@@ -192,6 +228,7 @@ py::dict reproduce_arrays(const studies::ReproduceResult& result, const studies:
   d["table2_estimated_pdfs"] = table2_arrays(result.table2_estimated_pdfs);
   d["table2_backends"] = table2_arrays(result.table2_backends);
   d["table2_long_link"] = table2_arrays(result.table2_long_link);
+  d["verdicts"] = verdict_arrays(result.verdicts);
   return d;
 }
 

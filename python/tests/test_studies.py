@@ -21,11 +21,18 @@ def as_float(cell):
 
 
 def test_reproduce_equals_the_command_lines_tables(tmp_path, run_acda):
-    run_acda("reproduce", "--realizations", "1", "--seed", "3", "--no-plots", "--quiet", "--out", str(tmp_path))
+    run_acda("reproduce", "--realizations", "1", "--verdict-realizations", "3", "--seed", "3", "--no-plots",
+             "--quiet", "--out", str(tmp_path))
     parts = []
-    tables = acda.studies.reproduce(acda.Config(), realizations=1, seed=3,
+    tables = acda.studies.reproduce(acda.Config(), realizations=1, seed=3, verdict_realizations=3,
                                     progress=lambda title, seconds: parts.append((title, seconds)))
-    assert len(parts) == 7 and all(seconds >= 0.0 for _, seconds in parts)
+    assert len(parts) == 8 and all(seconds >= 0.0 for _, seconds in parts)
+    verdicts = tables["verdicts"]
+    for i, row in enumerate(read_csv(tmp_path / "verdicts.csv")):
+        assert (verdicts["claim"][i], verdicts["verdict"][i]) == (row["claim"], row["verdict"])
+        assert verdicts["realizations"][i] == int(row["realizations"]) == 3
+        for column in ("mean_difference", "interval_low", "interval_high"):
+            assert verdicts[column][i] == float(row[column])
     table3 = tables["table3"]
     for i, row in enumerate(read_csv(tmp_path / "table3.csv")):
         assert table3["quantity"][i] == row["quantity"] and table3["symbol"][i] == row["symbol"]

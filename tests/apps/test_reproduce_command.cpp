@@ -40,14 +40,14 @@ bool python_has_matplotlib() {
 
 TEST(ReproduceCommand, WritesEveryTableWithEveryRowBesideThePublishedValues) {
   AcdaSandbox sandbox;
-  const AcdaResult result = sandbox.run("reproduce --realizations 2 --out out");
+  const AcdaResult result = sandbox.run("reproduce --realizations 2 --verdict-realizations 3 --out out");
   ASSERT_EQ(result.exit_status, 0) << result.err;
   EXPECT_THAT(result.out, HasSubstr("reproduce: 2 realisations from seed 1"));
   const std::filesystem::path out = sandbox.work() / "out";
   for (const char* file :
        {"report.md", "parameters.toml", "table1.csv", "table1.md", "estimates.csv", "table2.csv", "table2.md",
         "realizations.csv", "steps.csv", "table3.csv", "intention_trajectory.csv", "uq_compare.csv",
-        "uq_compare.md", "loop.csv", "backends.csv", "long_link.csv", "plot_figures.py"})
+        "uq_compare.md", "loop.csv", "backends.csv", "long_link.csv", "verdicts.csv", "plot_figures.py"})
     EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
 
   const auto paper = published_values();
@@ -105,11 +105,19 @@ TEST(ReproduceCommand, WritesEveryTableWithEveryRowBesideThePublishedValues) {
             8u);  // 2 learned x 4 (3 backends, the paper's tracker)
   EXPECT_EQ(read_csv(read_text(out / "long_link.csv")).rows.size(), 4u);  // Table II's controllers
   EXPECT_NE(read_text(out / "report.md").find("## Table II on a 1000-m link"), std::string::npos);
+  const CsvTable verdicts = read_csv(read_text(out / "verdicts.csv"));
+  ASSERT_EQ(verdicts.rows.size(), 5u + 2u * 2u + 1u + 3u);  // Table I's 5 claims, Table II's 8
+  for (std::size_t r = 0; r < verdicts.rows.size(); ++r) {
+    EXPECT_EQ(verdicts.cell(r, "realizations"), "3");
+    EXPECT_THAT((std::vector<std::string>{"holds", "reversed", "not resolved"}),
+                ::testing::Contains(verdicts.cell(r, "verdict")));
+  }
 
   const std::string report = read_text(out / "report.md");
   for (const char* section :
        {"## Table I", "## Table II", "## Table III", "## Uncertainty backends",
-        "## The loop of Fig. 3 closed", "## Figures", "| 0.89 | 5.13 | 0.56 |", "papers/liu2020/FINDINGS.md"})
+        "## The loop of Fig. 3 closed", "## The orderings, judged on paired realisations", "## Figures",
+        "| 0.89 | 5.13 | 0.56 |", "papers/liu2020/FINDINGS.md"})
     EXPECT_THAT(report, HasSubstr(section));
   if (python_has_matplotlib()) {
     for (const char* figure :
@@ -128,8 +136,8 @@ TEST(ReproduceCommand, WritesEveryTableWithEveryRowBesideThePublishedValues) {
 TEST(ReproduceCommand, WithoutPlotsSaysHowToGetThem) {
   AcdaSandbox sandbox;
   write_text(sandbox.work() / "small.toml", "[estimation]\nparticle_count = 200\n");
-  const AcdaResult result =
-      sandbox.run("reproduce --config small.toml --realizations 1 --no-plots --out out");
+  const AcdaResult result = sandbox.run(
+      "reproduce --config small.toml --realizations 1 --verdict-realizations 1 --no-plots --out out");
   ASSERT_EQ(result.exit_status, 0) << result.err;
   EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out/figures"));
   EXPECT_THAT(read_text(sandbox.work() / "out/report.md"), HasSubstr("figures not made (--no-plots)"));
@@ -168,14 +176,14 @@ TEST(MpiRun, TablesOnTwoRanksEqualTheOneProcessRun) {
       "ASAN_OPTIONS=detect_leaks=0 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun "
       "--oversubscribe -np 2";
   const std::string common = " --config small.toml --realizations 3 --seed 2 --jobs 1";
-  for (const char* command : {"estimate", "control", "reproduce --no-plots"}) {
+  for (const char* command : {"estimate", "control", "reproduce --no-plots --verdict-realizations 5"}) {
     const AcdaResult serial = sandbox.run(std::string(command) + common + " --out serial");
     ASSERT_EQ(serial.exit_status, 0) << serial.err;
     const AcdaResult ranks = sandbox.run_under(mpirun, std::string(command) + common + " --out ranks");
     ASSERT_EQ(ranks.exit_status, 0) << ranks.err;
   }
   for (const char* file : {"table2.csv", "realizations.csv", "steps.csv", "estimates.csv", "table3.csv",
-                           "intention_trajectory.csv", "loop.csv", "backends.csv"})
+                           "intention_trajectory.csv", "loop.csv", "backends.csv", "verdicts.csv"})
     EXPECT_EQ(read_text(sandbox.work() / "serial" / file), read_text(sandbox.work() / "ranks" / file))
         << file;
   EXPECT_EQ(without_time_columns(read_text(sandbox.work() / "serial/table1.csv")),

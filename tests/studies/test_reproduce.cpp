@@ -3,6 +3,7 @@
 // and the tables equal to those of the studies run directly on the same seeds.
 #include <gtest/gtest.h>
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@ ReproduceSpec tiny_spec() {
   spec.backends.sobol_max_exponent = 4;
   spec.backends.monte_carlo_max_exponent = 2;
   spec.long_link_m = 500.0;
+  spec.verdict_realizations = 4;  // the tables' 2 seeds and 2 more
   return spec;
 }
 
@@ -123,10 +125,10 @@ const Runs& runs() {
 }
 
 const std::vector<ReproducePart> kAllParts = {
-    ReproducePart::kTable1,        ReproducePart::kTable2,
-    ReproducePart::kTable3,        ReproducePart::kBackendComparison,
-    ReproducePart::kEstimatedPdfs, ReproducePart::kTable2Backends,
-    ReproducePart::kTable2LongLink};
+    ReproducePart::kTable1,         ReproducePart::kTable2,
+    ReproducePart::kTable3,         ReproducePart::kBackendComparison,
+    ReproducePart::kEstimatedPdfs,  ReproducePart::kTable2Backends,
+    ReproducePart::kTable2LongLink, ReproducePart::kVerdicts};
 
 void expect_parts_in_order(const std::vector<PartEvent>& events, const std::vector<ReproducePart>& parts) {
   ASSERT_EQ(events.size(), 2 * parts.size());
@@ -215,10 +217,16 @@ TEST(ReproduceRun, TheTablesHoldTheArmsAndRowsOfEachPart) {
 TEST(ReproduceRun, TheRunnerIsAskedForEveryStudyOnTheSpecsSeeds) {
   const ReproduceSpec& spec = runs().spec;
   const CountingRunner& runner = runs().counting;
-  ASSERT_EQ(runner.estimations.size(), 2u);  // Table I, then with the estimated pdfs
-  ASSERT_EQ(runner.experiments.size(), 4u);  // Table II, estimated pdfs, backends, long link
+  ASSERT_EQ(runner.estimations.size(), 3u);  // Table I, with the estimated pdfs, the verdicts' seeds
+  ASSERT_EQ(runner.experiments.size(), 5u);  // Table II, estimated pdfs, backends, long link, verdicts
   ASSERT_EQ(runner.intentions.size(), 1u + spec.threshold_sweep_radps.size());
-  for (const auto& e : runner.estimations) {
+  const auto on_the_verdicts_seeds = [&](const auto& options) {
+    EXPECT_EQ(options.first_seed, spec.first_seed + 2);
+    EXPECT_EQ(options.realizations, spec.verdict_realizations - spec.realizations);
+  };
+  on_the_verdicts_seeds(runner.estimations.back().options);
+  on_the_verdicts_seeds(runner.experiments.back().options);
+  for (const auto& e : std::span(runner.estimations).first(2)) {
     EXPECT_EQ(e.options.first_seed, spec.first_seed);
     EXPECT_EQ(e.options.realizations, spec.realizations);
     EXPECT_EQ(e.options.particle_count, spec.estimation.particle_count);
@@ -228,7 +236,7 @@ TEST(ReproduceRun, TheRunnerIsAskedForEveryStudyOnTheSpecsSeeds) {
   ASSERT_TRUE(runner.estimations[1].options.remote_mobility_belief.has_value());
   EXPECT_EQ(runner.estimations[1].options.remote_mobility_belief->speed_max_mps,
             runs().counted.estimated_mobility.speed_max_mps);
-  for (const auto& e : runner.experiments) {
+  for (const auto& e : std::span(runner.experiments).first(4)) {
     EXPECT_EQ(e.options.first_seed, spec.first_seed);
     EXPECT_EQ(e.options.realizations, spec.realizations);
     EXPECT_EQ(e.options.metrics_from_step, spec.control.metrics_from_step);
@@ -274,6 +282,27 @@ TEST(ReproduceRun, TablesOneAndTwoAreThoseOfTheStudiesRunDirectlyOnTheSameSeeds)
   expect_same_estimation(r.table1, sim::run_estimation_study(spec.scenario, table1));
 }
 
+TEST(ReproduceRun, TheVerdictsAreThoseOfTablesOneAndTwoRunDirectlyOnAllTheirSeeds) {
+  const ReproduceSpec& spec = runs().spec;
+  Table2Spec table2 = table2_of(spec);
+  table2.realizations = spec.verdict_realizations;
+  sim::EstimationStudyOptions table1 = spec.estimation;
+  table1.first_seed = spec.first_seed;
+  table1.realizations = spec.verdict_realizations;
+  std::vector<OrderingVerdict> direct = table1_verdicts(sim::run_estimation_study(spec.scenario, table1));
+  for (OrderingVerdict& v : table2_verdicts(run_table2(spec.scenario, table2)))
+    direct.push_back(v);
+  for (const ReproduceResult* r : {&runs().in_process, &runs().counted}) {
+    ASSERT_EQ(r->verdicts.size(), direct.size());
+    for (std::size_t i = 0; i < direct.size(); ++i) {
+      EXPECT_EQ(r->verdicts[i].claim, direct[i].claim);
+      EXPECT_EQ(r->verdicts[i].verdict.realizations, spec.verdict_realizations);
+      EXPECT_EQ(r->verdicts[i].verdict.mean_difference, direct[i].verdict.mean_difference) << direct[i].claim;
+      EXPECT_EQ(r->verdicts[i].verdict.interval_low, direct[i].verdict.interval_low) << direct[i].claim;
+    }
+  }
+}
+
 TEST(ReproduceSpec, TitlesFollowTheFlightDurationAndTheLinkDistance) {
   ReproduceSpec spec;
   EXPECT_EQ(part_title(ReproducePart::kTable3, spec), "Table III (intention estimation, 10-min flights)");
@@ -295,6 +324,9 @@ TEST(ReproduceSpec, BadFieldsAreRefusedByNameBeforeAnythingRuns) {
   EXPECT_EQ(field_of(spec), "(accepted)");
   spec.realizations = 0;
   EXPECT_EQ(field_of(spec), "reproduce.realizations");
+  spec = tiny_spec();
+  spec.verdict_realizations = 0;
+  EXPECT_EQ(field_of(spec), "reproduce.verdict_realizations");
   spec = tiny_spec();
   spec.long_link_m = -1.0;
   EXPECT_EQ(field_of(spec), "reproduce.long_link_m");

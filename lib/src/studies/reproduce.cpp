@@ -1,11 +1,13 @@
 #include "acda/studies/reproduce.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 
 #include "acda/error.hpp"
+#include "acda/memory.hpp"
 #include "acda/studies/reproduce_protocol.hpp"
 #include "acda/studies/table2.hpp"
 
@@ -60,12 +62,43 @@ void run_part(ReproducePart part, const ReproduceSpec& spec, const ReproduceResu
   observer.part_finished(part, title, seconds, result);
 }
 
+/// Tables I and II on spec.verdict_run_realizations() seeds (those of `tables` and the next ones, run here
+/// and merged after them), and their orderings judged on them.
+std::vector<OrderingVerdict> verdicts_on_more_seeds(const ReproduceSpec& spec, StudyRunner& runner,
+                                                    const ReproduceResult& tables) {
+  sim::EstimationStudyResult table1 = tables.table1;
+  sim::ExperimentResult table2 = tables.table2;
+  const int more = spec.verdict_run_realizations() - spec.realizations;
+  if (more > 0) {
+    const std::uint64_t next_seed = spec.first_seed + static_cast<std::uint64_t>(spec.realizations);
+    sim::EstimationStudyOptions estimation = estimation_options_of(spec);
+    estimation.first_seed = next_seed;
+    estimation.realizations = more;
+    table1 = sim::merge_estimation_results(
+        {std::move(table1), runner.run_estimation_study(spec.scenario, estimation, "Table I, verdicts")});
+    sim::ExperimentOptions experiment = experiment_options_of(spec);
+    experiment.first_seed = next_seed;
+    experiment.realizations = more;
+    table2 = sim::merge_experiment_results(
+        {std::move(table2),
+         runner.run_experiment(spec.scenario, table2_arms(spec.control), experiment, "Table II, verdicts")});
+  }
+  std::vector<OrderingVerdict> verdicts = table1_verdicts(table1);
+  for (OrderingVerdict& v : table2_verdicts(table2))
+    verdicts.push_back(std::move(v));
+  return verdicts;
+}
+
 }  // namespace
 
 void ReproduceSpec::validate() const {
   control.validate(scenario);
   require_metrics_window(control, scenario);
   experiment_options_of(*this).validate("reproduce.");  // realizations, jobs
+  if (verdict_realizations < 1)
+    throw InvalidArgument("reproduce.verdict_realizations", std::to_string(verdict_realizations),
+                          "must be >= 1");
+  require_seed_range("reproduce.verdict_realizations", first_seed, verdict_run_realizations());
   if (!(long_link_m > 0.0) || !std::isfinite(long_link_m))
     throw InvalidArgument("reproduce.long_link_m", number(long_link_m), "must be finite and > 0");
   for (std::size_t i = 0; i < threshold_sweep_radps.size(); ++i)
@@ -75,6 +108,10 @@ void ReproduceSpec::validate() const {
   estimation_options_of(*this).validate();
   intention_options_of(*this).validate();
   backends.validate();
+}
+
+int ReproduceSpec::verdict_run_realizations() const {
+  return std::max(realizations, verdict_realizations);
 }
 
 std::string part_title(ReproducePart part, const ReproduceSpec& spec) {
@@ -96,6 +133,9 @@ std::string part_title(ReproducePart part, const ReproduceSpec& spec) {
              (spec.long_link_m >= 1000.0 ? number(spec.long_link_m / 1000.0) + "-km"
                                          : number(spec.long_link_m) + "-m") +
              " link";
+    case ReproducePart::kVerdicts:
+      return "Tables I and II on " + std::to_string(spec.verdict_run_realizations()) +
+             " realisations (the orderings' verdicts)";
   }
   return {};
 }
@@ -147,6 +187,7 @@ ReproduceResult run_reproduce(const ReproduceSpec& spec, StudyRunner& runner, Re
     r.table2_long_link = runner.run_experiment(with_separation(spec.scenario, spec.long_link_m),
                                                table2_arms(spec.control), experiment, "Table II, long link");
   });
+  part(ReproducePart::kVerdicts, [&] { r.verdicts = verdicts_on_more_seeds(spec, runner, r); });
   return r;
 }
 

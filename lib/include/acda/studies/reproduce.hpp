@@ -10,6 +10,9 @@
 //   Fig. 3 loop             Tables I and II's learned rows with Table III's estimated remote pdfs
 //   Table II backends       the learned controllers with other new-maneuver backends (backend_arms)
 //   Table II long link      Table II with UAV 2 starting spec.long_link_m from UAV 1 (with_separation)
+//   verdicts                Tables I and II on spec.verdict_realizations seeds (the tables' seeds and the
+//                           next ones), their orderings judged on the paired realisations
+//                           (ordering_verdicts.hpp)
 // Every study of realisations is asked of a StudyRunner (study_runner.hpp), on the same seeds.
 #include <cstdint>
 #include <string>
@@ -20,6 +23,7 @@
 #include "acda/sim/intention_study.hpp"
 #include "acda/studies/backend_comparison.hpp"
 #include "acda/studies/control_settings.hpp"
+#include "acda/studies/ordering_verdicts.hpp"
 #include "acda/studies/study_runner.hpp"
 
 namespace acda::studies {
@@ -39,9 +43,14 @@ struct ReproduceSpec {
   std::vector<double> threshold_sweep_radps = {0.05, 0.1, 0.2, 0.4};  ///< omega^thrd of the sweep, each > 0
   BackendComparisonSpec backends;                                     ///< the backend comparison
   double long_link_m = 1000.0;  ///< UAV 2's start from UAV 1 on the long link, m, > 0
+  /// The realisations the orderings of Tables I and II are judged on, >= 1: seeds first_seed.. on, the
+  /// tables' own and as many more as it exceeds `realizations` (at most `realizations`: the tables' own).
+  int verdict_realizations = 100;
   /// Throws InvalidArgument naming "reproduce.<field>", or the field of the settings it holds (the control
   /// settings for the scenario, so the solver back-ends they name must be registered).
   void validate() const;
+  /// The realisations of the verdicts: max(realizations, verdict_realizations).
+  int verdict_run_realizations() const;
 };
 
 /// One threshold of the sweep of Table III's omega^thrd: the detected switch rate (eq. 34) and mean duration.
@@ -66,6 +75,8 @@ struct ReproduceResult {
   sim::ExperimentResult table2_estimated_pdfs;       ///< the learned arms, named "<arm> (estimated pdfs)"
   sim::ExperimentResult table2_backends;             ///< backend_arms(spec.control)
   sim::ExperimentResult table2_long_link;            ///< Table II's arms on the long link
+  /// The orderings of Tables I and II (table1_verdicts, then table2_verdicts) on verdict_realizations().
+  std::vector<OrderingVerdict> verdicts;
 };
 
 /// The parts of the protocol, in the order they run.
@@ -77,6 +88,7 @@ enum class ReproducePart {
   kEstimatedPdfs,
   kTable2Backends,
   kTable2LongLink,
+  kVerdicts,
 };
 
 /// The part's title for people, e.g. "Table II on a 1-km link" (from the spec's duration and distance).
