@@ -18,7 +18,7 @@ control::ScalarObjective antenna_step(double offset_rad) {
   objective.value = [=](double u) { return pattern.gain_dbi(offset_rad - u); };
   objective.value_and_derivative = [=](double u, double& derivative) {
     derivative = -(pattern.gain_max_dbi - pattern.gain_min_dbi) *
-                 learning::array_factor_derivative(pattern, offset_rad - u);
+                 model::array_factor_derivative(pattern, offset_rad - u);
     return pattern.gain_dbi(offset_rad - u);
   };
   return objective;

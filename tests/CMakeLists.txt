@@ -6,7 +6,7 @@ include(GoogleTest)
 
 # Suites whose tests all read one study computed once per process (a function-local static): ctest runs
 # each of them as one test, one process, instead of one process per test computing the study again.
-set(ACDA_SHARED_STUDY_SUITES EstimationStudy TableOne TableTwo ReproduceRun)
+set(ACDA_SHARED_STUDY_SUITES EstimationStudy TableOne TableTwo ReproduceRun PositionBoundStudy)
 list(TRANSFORM ACDA_SHARED_STUDY_SUITES APPEND ".*" OUTPUT_VARIABLE shared_study_patterns)
 list(JOIN shared_study_patterns ":" shared_study_filter)
 # The quick tier (./scripts/test quick): the test executables, built by this target; ctest runs the unit tests

@@ -29,6 +29,25 @@ TEST(AntennaPattern, GainIsGainMaxOnTheBeamAxis) {
   EXPECT_NEAR(pattern.gain_dbi(0.0), 13.0, 1e-13);
 }
 
+TEST(AntennaPattern, ArrayFactorDerivativeMatchesCentralDifferences) {
+  for (const int elements : {1, 2, 5, 8, 13}) {
+    AntennaPattern shape;
+    shape.element_count = elements;
+    for (const double spacing : {0.1, 0.3}) {
+      shape.element_spacing_wavelengths = spacing;
+      for (double offset = -3.1; offset <= 3.1; offset += 0.173) {
+        const double h = 1e-6;
+        const double difference = (shape.array_factor(offset + h) - shape.array_factor(offset - h)) / (2 * h);
+        double derivative;
+        EXPECT_NEAR(array_factor_with_derivative(shape, offset, derivative), shape.array_factor(offset),
+                    1e-13);
+        EXPECT_NEAR(derivative, difference, 1e-7)
+            << "n " << elements << ", d " << spacing << ", offset " << offset;
+      }
+    }
+  }
+}
+
 TEST(AntennaPattern, IsSymmetricAndPeriodic) {
   AntennaPattern pattern;
   for (double a = 0.05; a < kPi; a += 0.1) {

@@ -37,7 +37,7 @@ Case antenna_step(const char* name, double offset_rad, double rate_limit_radps) 
   objective.value = [=](double u) { return pattern.gain_dbi(offset_rad - u); };
   objective.value_and_derivative = [=](double u, double& derivative) {
     derivative = -(pattern.gain_max_dbi - pattern.gain_min_dbi) *
-                 learning::array_factor_derivative(pattern, offset_rad - u);
+                 model::array_factor_derivative(pattern, offset_rad - u);
     return pattern.gain_dbi(offset_rad - u);
   };
   return {name, objective, rate_limit_radps, std::clamp(offset_rad, -rate_limit_radps, rate_limit_radps)};

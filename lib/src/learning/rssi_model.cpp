@@ -18,42 +18,6 @@ const char* to_string(RemoteAntennaModel model) {
   return model == RemoteAntennaModel::same_type ? "same_type" : "known_pattern";
 }
 
-double array_factor_with_derivative(const model::AntennaPattern& shape, double offset_rad,
-                                    double& derivative) {
-  // AF = sin(pi/2n) D(x), x = psi/2, D(x) = sin(n x)/sin(x) = sum_{m=0}^{n-1} cos(j_m x), j_m = n-1-2m, so
-  // dD/dx = -sum_m j_m sin(j_m x). Each |j| > 0 occurs twice (m and n-1-m), j = 0 once (n odd); cos(j x)
-  // and sin(j x) for j = 1, 2, ... come from the Chebyshev recurrence: two trigonometric calls in all.
-  const int n = shape.element_count;
-  const double ka_da = 2.0 * model::kPi * shape.element_spacing_wavelengths;
-  const double x = 0.5 * (ka_da * (std::cos(offset_rad) - 1.0) - model::kPi / n);
-  const double dx_da = -0.5 * ka_da * std::sin(offset_rad);
-  const double two_cos_x = 2.0 * std::cos(x);
-  double cos_previous = 1.0, cos_current = 0.5 * two_cos_x;  // cos(0 x), cos(1 x)
-  double sin_previous = 0.0, sin_current = std::sin(x);      // sin(0 x), sin(1 x)
-  double dirichlet = n % 2 == 1 ? 1.0 : 0.0, d_dirichlet = 0.0;
-  for (int j = 1; j <= n - 1; ++j) {
-    if ((n - 1 - j) % 2 == 0) {
-      dirichlet += 2.0 * cos_current;
-      d_dirichlet -= 2.0 * j * sin_current;
-    }
-    const double cos_next = two_cos_x * cos_current - cos_previous;
-    const double sin_next = two_cos_x * sin_current - sin_previous;
-    cos_previous = cos_current;
-    cos_current = cos_next;
-    sin_previous = sin_current;
-    sin_current = sin_next;
-  }
-  const double scale = std::sin(model::kPi / (2.0 * n));
-  derivative = scale * d_dirichlet * dx_da;
-  return scale * dirichlet;
-}
-
-double array_factor_derivative(const model::AntennaPattern& shape, double offset_rad) {
-  double derivative;
-  array_factor_with_derivative(shape, offset_rad, derivative);
-  return derivative;
-}
-
 namespace {
 
 /// AF of the remote antenna for `sample`: 1 when it is assumed at its optimum.
@@ -100,9 +64,9 @@ double RssiModel::predict_rssi_dbm(const EnvironmentParameters& parameters, cons
   const double own_offset =
       sample.line_of_sight_rad + parameters.environment_shift_rad - sample.own_antenna_heading_rad;
   double own_af_derivative = 0.0;
-  const double own_af = jacobian != nullptr
-                            ? array_factor_with_derivative(own_pattern_shape, own_offset, own_af_derivative)
-                            : own_pattern_shape.array_factor(own_offset);
+  const double own_af = jacobian != nullptr ? model::array_factor_with_derivative(
+                                                  own_pattern_shape, own_offset, own_af_derivative)
+                                            : own_pattern_shape.array_factor(own_offset);
   const bool same_type = remote_model == RemoteAntennaModel::same_type;
   const double remote_af = same_type ? sample.remote_array_factor : 0.0;  // known: already in fixed_dbm
   double gains_dbi = gain_span * own_af + parameters.gain_min_dbi;        // eq. (11), own half

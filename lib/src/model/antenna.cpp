@@ -24,6 +24,41 @@ double AntennaPattern::gain_dbi(double offset_rad) const {
   return (gain_max_dbi - gain_min_dbi) * array_factor(offset_rad) + gain_min_dbi;
 }
 
+double array_factor_with_derivative(const AntennaPattern& shape, double offset_rad, double& derivative) {
+  // AF = sin(pi/2n) D(x), x = psi/2, D(x) = sin(n x)/sin(x) = sum_{m=0}^{n-1} cos(j_m x), j_m = n-1-2m, so
+  // dD/dx = -sum_m j_m sin(j_m x). Each |j| > 0 occurs twice (m and n-1-m), j = 0 once (n odd); cos(j x)
+  // and sin(j x) for j = 1, 2, ... come from the Chebyshev recurrence: two trigonometric calls in all.
+  const int n = shape.element_count;
+  const double ka_da = 2.0 * kPi * shape.element_spacing_wavelengths;
+  const double x = 0.5 * (ka_da * (std::cos(offset_rad) - 1.0) - kPi / n);
+  const double dx_da = -0.5 * ka_da * std::sin(offset_rad);
+  const double two_cos_x = 2.0 * std::cos(x);
+  double cos_previous = 1.0, cos_current = 0.5 * two_cos_x;  // cos(0 x), cos(1 x)
+  double sin_previous = 0.0, sin_current = std::sin(x);      // sin(0 x), sin(1 x)
+  double dirichlet = n % 2 == 1 ? 1.0 : 0.0, d_dirichlet = 0.0;
+  for (int j = 1; j <= n - 1; ++j) {
+    if ((n - 1 - j) % 2 == 0) {
+      dirichlet += 2.0 * cos_current;
+      d_dirichlet -= 2.0 * j * sin_current;
+    }
+    const double cos_next = two_cos_x * cos_current - cos_previous;
+    const double sin_next = two_cos_x * sin_current - sin_previous;
+    cos_previous = cos_current;
+    cos_current = cos_next;
+    sin_previous = sin_current;
+    sin_current = sin_next;
+  }
+  const double scale = std::sin(kPi / (2.0 * n));
+  derivative = scale * d_dirichlet * dx_da;
+  return scale * dirichlet;
+}
+
+double array_factor_derivative(const AntennaPattern& shape, double offset_rad) {
+  double derivative;
+  array_factor_with_derivative(shape, offset_rad, derivative);
+  return derivative;
+}
+
 void AntennaPattern::validate(const std::string& prefix) const {
   require_in(prefix + "element_count", element_count, ranges::kElementCount);
   require_in(prefix + "element_spacing_wavelengths", element_spacing_wavelengths,

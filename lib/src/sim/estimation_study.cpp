@@ -30,16 +30,6 @@ constexpr const char* kLocalFilter = kLocalFilterLabel;
 constexpr int kLocalUav = 0;
 constexpr int kRemoteUav = 1;
 
-/// The RSSI model the estimators assume: the scenario's, with the true environment parameters ("given").
-estimation::RssiModel scenario_rssi(const Scenario& scenario) {
-  estimation::RssiModel rssi;
-  rssi.link = scenario.link;
-  rssi.local_antenna = scenario.uavs[kLocalUav].antenna;
-  rssi.remote_antenna = scenario.uavs[kRemoteUav].antenna;
-  rssi.noise_std_db = scenario.rssi_noise_std_db;
-  return rssi;
-}
-
 std::vector<model::UavState> uav_truth(const Realization& realization, int uav) {
   std::vector<model::UavState> truth;
   for (const StepRecord& record : realization.steps)
@@ -275,6 +265,15 @@ const std::vector<std::string>& table1_estimators() {
                                                  "particle filter",
                                                  "raw gps"};
   return names;
+}
+
+estimation::RssiModel scenario_rssi(const Scenario& scenario) {
+  estimation::RssiModel rssi;
+  rssi.link = scenario.link;
+  rssi.local_antenna = scenario.uavs[kLocalUav].antenna;
+  rssi.remote_antenna = scenario.uavs[kRemoteUav].antenna;
+  rssi.noise_std_db = scenario.rssi_noise_std_db;
+  return rssi;
 }
 
 RemoteEstimatorRegistry& remote_estimator_registry() {

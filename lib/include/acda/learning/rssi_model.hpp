@@ -73,12 +73,4 @@ struct RssiModel {
   void validate(const std::string& prefix) const;
 };
 
-/// AF of eq. (11) at offset a (rad), and dAF/da in `derivative`, from the Dirichlet-sum form of
-/// sin(n x)/sin(x): no removable singularity, two trigonometric calls (equal to AntennaPattern::array_factor
-/// to rounding).
-double array_factor_with_derivative(const model::AntennaPattern& shape, double offset_rad,
-                                    double& derivative);
-/// dAF/da alone.
-double array_factor_derivative(const model::AntennaPattern& shape, double offset_rad);
-
 }  // namespace acda::learning

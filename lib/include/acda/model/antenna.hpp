@@ -25,6 +25,13 @@ struct AntennaPattern {
   void validate(const std::string& prefix) const;
 };
 
+/// AF of eq. (11) at offset a (rad), and dAF/da in `derivative`, from the Dirichlet-sum form of
+/// sin(n x)/sin(x): no removable singularity, two trigonometric calls (equal to AntennaPattern::array_factor
+/// to rounding).
+double array_factor_with_derivative(const AntennaPattern& shape, double offset_rad, double& derivative);
+/// dAF/da alone.
+double array_factor_derivative(const AntennaPattern& shape, double offset_rad);
+
 /// eq. (8): theta[k+1] = theta[k] + (omega'[k] + omega[k]) delta, wrapped. `control_rate_radps` is the
 /// motor's rate omega' (already within its limit), `uav_turn_rate_radps` the UAV's own omega.
 double step_antenna_heading(double heading_rad, double control_rate_radps, double uav_turn_rate_radps,

@@ -167,6 +167,10 @@ using RemoteEstimatorRegistry = Registry<RemoteEstimatorFactory>;
 void validate_estimation_scenario(const Scenario& scenario, const EstimationStudyOptions& options,
                                   const std::string& prefix = "estimation.");
 
+/// The RSSI model the study's estimators assume: the scenario's link, both antennas with their true
+/// environment parameters ("given") and the scenario's RSSI noise; UAV 1 is the local end.
+estimation::RssiModel scenario_rssi(const Scenario& scenario);
+
 /// The one registry of remote estimators, with the library's own (table1_estimators()) registered.
 RemoteEstimatorRegistry& remote_estimator_registry();
 
