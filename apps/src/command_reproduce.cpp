@@ -15,6 +15,8 @@
 #include "acda/studies/reproduce.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
+#include "fusion_output.hpp"
+#include "gap_output.hpp"
 #include "output_directory.hpp"
 #include "processes.hpp"
 #include "reproduce_results.hpp"
@@ -94,6 +96,15 @@ class PartOutput final : public studies::ReproduceObserver {
       case Part::kTable2Backends:
       case Part::kTable2LongLink:
         break;  // in loop.csv, backends.csv and long_link.csv, written with report.md
+      case Part::kAlignmentGap:
+        out_->write({{"gap_sweep.csv", gap_sweep_csv(so_far.gap_sweep)},
+                     {"gap_grid.csv", gap_grid_csv(so_far.gap_sweep)}});
+        break;
+      case Part::kFusionBound:
+        out_->write({{"fusion_bound.csv", fusion_bound_csv(so_far.fusion_bound)},
+                     {"fusion_sweep.csv", fusion_sweep_csv(so_far.fusion_sweep)},
+                     {"fusion_grid.csv", fusion_grid_csv(so_far.fusion_sweep, results_.spec.fusion_sweep)}});
+        break;
       case Part::kVerdicts:
         out_->write({{"verdicts.csv", verdicts_csv(so_far.verdicts)}});
         break;

@@ -1,9 +1,10 @@
 // report.md of `acda reproduce`, and its small CSVs (loop.csv, backends.csv, long_link.csv).
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <sstream>
 
+#include "fusion_output.hpp"
+#include "gap_output.hpp"
 #include "output_number.hpp"
 #include "published_values.hpp"
 #include "reproduce_results.hpp"
@@ -16,17 +17,8 @@ namespace {
 
 using estimation::MeasurementMode;
 
-std::string format(const char* pattern, ...) {
-  char text[512];
-  va_list arguments;
-  va_start(arguments, pattern);
-  std::vsnprintf(text, sizeof text, pattern, arguments);
-  va_end(arguments);
-  return text;
-}
-
 std::string with_error(const sim::MeanWithError& value, const char* digits = "%.3f") {
-  return format((std::string(digits) + " +- " + digits).c_str(), value.mean, value.standard_error);
+  return format_text((std::string(digits) + " +- " + digits).c_str(), value.mean, value.standard_error);
 }
 
 std::string paper_cell(const std::optional<double>& value) {
@@ -58,10 +50,10 @@ void parameters_section(std::ostringstream& md, const ReproduceResults& r) {
      << "| part | time (s) |\n|---|---:|\n";
   double total = 0.0;
   for (const TimedPart& part : r.parts) {
-    md << "| " << part.name << " | " << format("%.1f", part.seconds) << " |\n";
+    md << "| " << part.name << " | " << format_text("%.1f", part.seconds) << " |\n";
     total += part.seconds;
   }
-  md << "| all | " << format("%.1f", total) << " |\n\n";
+  md << "| all | " << format_text("%.1f", total) << " |\n\n";
 }
 
 void table1_section(std::ostringstream& md, const ReproduceResults& r) {
@@ -110,11 +102,11 @@ void table1_section(std::ostringstream& md, const ReproduceResults& r) {
      << "- The paper's own form of eq. (24) mixes only the branch covariances and leaves out the spread of "
         "the "
         "branch means (papers/liu2020/README.md): "
-     << (paper_gps > raw
-             ? format("it ends over-confident and loses to raw GPS (%.3f m against %.3f m)", paper_gps, raw)
-             : format("here it beats raw GPS (%.3f m against %.3f m)", paper_gps, raw))
+     << (paper_gps > raw ? format_text("it ends over-confident and loses to raw GPS (%.3f m against %.3f m)",
+                                       paper_gps, raw)
+                         : format_text("here it beats raw GPS (%.3f m against %.3f m)", paper_gps, raw))
      << ". The moment-matched mixture is the form we recommend.\n"
-     << format(
+     << format_text(
             "- Against the particle filter's %.3f m (GPS only), the moment-matched MPCM-UKF is %+.1f %% "
             "off.\n",
             pf, 100.0 * (gps - pf) / pf)
@@ -150,11 +142,11 @@ void table2_section(std::ostringstream& md, const ReproduceResults& r) {
   };
   md << "\n- Learned with fusion beats GPS alignment (paired realisations of the verdicts below): "
      << beats("learned-fused")
-     << format("; on these seeds it is %.2f dB below the oracle.\n",
-               oracle.rssi_true_dbm.mean - fused.rssi_true_dbm.mean)
+     << format_text("; on these seeds it is %.2f dB below the oracle.\n",
+                    oracle.rssi_true_dbm.mean - fused.rssi_true_dbm.mean)
      << "- Learned with RSSI only (GPS denied) beats GPS alignment: " << beats("learned-rssi")
-     << format("; on these seeds %.2f dB below the oracle.\n",
-               oracle.rssi_true_dbm.mean - rssi.rssi_true_dbm.mean)
+     << format_text("; on these seeds %.2f dB below the oracle.\n",
+                    oracle.rssi_true_dbm.mean - rssi.rssi_true_dbm.mean)
      << "- After learning, our learned controllers go beyond the paper (each a config key of [control]): "
         "a particle filter tracks the remote (particle_filter_particles) and each UAV sends its antenna's "
         "aim over the link (remote_antenna = 'sent-aim'). The rows of the paper's tracker are in the "
@@ -214,10 +206,10 @@ void uq_section(std::ostringstream& md, const ReproduceResults& r) {
       const double monte_carlo = std::ceil(std::pow(m.largest_std / studies::kTargets[t], 2));
       const int n = m.mpcm_points_for[t];
       if (n == 0)
-        md << " | > 1600 | " << format("%.3g", monte_carlo) << " | -";
+        md << " | > 1600 | " << format_text("%.3g", monte_carlo) << " | -";
       else
-        md << " | " << n * n << " | " << format("%.3g", monte_carlo) << " | "
-           << format("%.2g", monte_carlo / (n * n));
+        md << " | " << n * n << " | " << format_text("%.3g", monte_carlo) << " | "
+           << format_text("%.2g", monte_carlo / (n * n));
     }
     md << " |\n";
   }
@@ -243,7 +235,7 @@ void uq_section(std::ostringstream& md, const ReproduceResults& r) {
 void loop_section(std::ostringstream& md, const ReproduceResults& r) {
   const model::MobilityModel& m = r.tables.estimated_mobility;
   md << "## The loop of Fig. 3 closed: estimated remote pdfs\n\n"
-     << format(
+     << format_text(
             "The estimators and controllers assume Table III's estimate instead of the true pdfs: speed "
             "U[%.2f, %.2f] m/s, curvature N(%.2g, %.3g^2) 1/m, switch rate %.3f /s (true: U[10, 15], "
             "N(0, 0.01^2), 0.5). `loop.csv`.\n\n",
@@ -265,7 +257,7 @@ void loop_section(std::ostringstream& md, const ReproduceResults& r) {
 
 void long_link_section(std::ostringstream& md, const ReproduceResults& r) {
   const sim::ExperimentResult& t = r.tables.table2_long_link;
-  md << format("## Table II on a %.0f-m link (ours)\n\n", r.spec.long_link_m)
+  md << format_text("## Table II on a %.0f-m link (ours)\n\n", r.spec.long_link_m)
      << "The same controllers and seeds with UAV 2 starting this far from UAV 1 instead of the default's "
         "distance: the long links of the paper's title, where the remote's bearing moves slowly. "
         "`long_link.csv`.\n\n"
@@ -328,7 +320,9 @@ std::string reproduce_report(const ReproduceResults& results) {
         "behind each table and figure: papers/liu2020/FINDINGS.md (in acda's repository).\n\n";
   parameters_section(md, results);
   table1_section(md, results);
+  fusion_bound_section(md, results.tables, results.spec.fusion_sweep);
   table2_section(md, results);
+  gap_section(md, results.tables.gap_sweep);
   table3_section(md, results);
   uq_section(md, results);
   loop_section(md, results);

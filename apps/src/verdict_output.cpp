@@ -12,9 +12,7 @@ namespace acda::app {
 namespace {
 
 std::string short_number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
+  return format_text("%.3g", value);
 }
 
 /// "would need about N" / "no count resolves it" for a verdict the interval leaves open.

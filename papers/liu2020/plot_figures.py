@@ -693,6 +693,132 @@ def uq_fig(out):
     return save(fig, out, "uq_error_vs_evaluations.png", t.name)
 
 
+PAPER_FUSION_RATIO = 0.56 / 0.89  # Table I of the paper: fused over GPS only
+
+
+def fusion_fig(out):
+    t = load(out, "fusion_sweep.csv")
+    t.need("parameter", "value", "mean_separation_m", "bound_ratio", "measured_ratio")
+    grid = None
+    try:
+        grid = load(out, "fusion_grid.csv")
+        grid.need("rssi_noise_db", "separation_m", "bound_ratio")
+    except Missing:
+        pass
+    panels = [("rssi_noise_db", "RSSI noise (dB)", "value"), ("separation_m", "mean separation (m)", "mean_separation_m"),
+              ("gps_noise_m", "GPS noise per axis (m)", "value")]
+    fig, axes = plt.subplots(1, 4 if grid is not None else 3, figsize=(17 if grid is not None else 13, 4.0))
+    for ax, (parameter, label, x_column) in zip(axes, panels):
+        s = t.where(parameter=parameter)
+        if len(s) == 0:
+            ax.axis("off")
+            continue
+        x = s.num(x_column)
+        ax.semilogx(x, s.num("bound_ratio"), "o-", color="tab:blue", label="bound")
+        ax.semilogx(x, s.num("measured_ratio"), "s--", color="tab:red", label="MPCM-UKF, measured")
+        if parameter == "separation_m" and grid is not None:
+            noise = sorted(set(grid.num("rssi_noise_db")))
+            chosen = 2.0 if 2.0 in noise else noise[len(noise) // 2]  # the study's RSSI noise when on the grid
+            held = grid.where(rssi_noise_db=[r["rssi_noise_db"] for r in grid.rows
+                                             if to_float(r["rssi_noise_db"]) == chosen])
+            ax.semilogx(held.num("separation_m"), held.num("bound_ratio"), "^:", color="tab:green",
+                        label="bound, separation held (%g dB)" % chosen)
+        ax.axhline(PAPER_FUSION_RATIO, color="k", linewidth=0.8, linestyle="--", label="paper (0.56 / 0.89)")
+        ax.axhspan(0.0, PAPER_FUSION_RATIO, color="0.9", zorder=0)
+        ax.axhline(1.0 / math.sqrt(2.0), color="0.5", linewidth=0.8, linestyle=":", label="1/sqrt(2): range only")
+        ax.set_ylim(0.55, 1.05)
+        ax.set_xlabel(label)
+        ax.set_ylabel("fused / GPS-only RMS error")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    if grid is not None:
+        ax = axes[3]
+        noise = sorted(set(grid.num("rssi_noise_db")))
+        distance = sorted(set(grid.num("separation_m")))
+        z = np.full((len(noise), len(distance)), np.nan)
+        for r in grid.rows:
+            z[noise.index(to_float(r["rssi_noise_db"])), distance.index(to_float(r["separation_m"]))] = to_float(r["bound_ratio"])
+        mesh = ax.pcolormesh(np.arange(len(distance) + 1), np.arange(len(noise) + 1), z, cmap="viridis",
+                             vmin=PAPER_FUSION_RATIO, vmax=1.0, shading="flat")
+        ax.set_xticks(np.arange(len(distance)) + 0.5, ["%g" % d for d in distance])
+        ax.set_yticks(np.arange(len(noise)) + 0.5, ["%g" % n for n in noise])
+        for i in range(len(noise)):
+            for j in range(len(distance)):
+                ax.text(j + 0.5, i + 0.5, "%.2f" % z[i, j], ha="center", va="center", fontsize=6, color="w")
+        ax.set_xlabel("separation held (m)")
+        ax.set_ylabel("RSSI noise (dB)")
+        ax.set_title("bound: fused / GPS only\n(the paper's %.2f is the colour scale's floor)" % PAPER_FUSION_RATIO,
+                     fontsize=9)
+        fig.colorbar(mesh, ax=ax)
+    fig.suptitle("Table I: what fusing the RSSI can gain over GPS alone (posterior Cramer-Rao bound and measured)")
+    fig.tight_layout()
+    return save(fig, out, "fusion_gain.png", t.name)
+
+
+PAPER_GAP_DB = (16.0, 18.0)  # Table II of the paper: learned over GPS alignment
+
+
+def gap_fig(out):
+    t = load(out, "gap_sweep.csv")
+    t.need("parameter", "value", "model_gap_db", "measured_gap_db", "measured_gap_se_db", "learned_angle_error_rad",
+           "gps_angle_error_rad")
+    grid = None
+    try:
+        grid = load(out, "gap_grid.csv")
+        grid.need("gain_min_dbi", "element_count", "element_spacing_wavelengths", "model_gap_db")
+    except Missing:
+        pass
+    parameters = t.unique("parameter")
+    gains = sorted(set(grid.num("gain_min_dbi")), reverse=True) if grid is not None else []
+    columns = max(len(parameters), len(gains))
+    fig, axes = plt.subplots(2 if gains else 1, columns, figsize=(4.2 * columns, 7.6 if gains else 3.8),
+                             squeeze=False)
+    for ax, parameter in zip(axes[0], parameters):
+        s = t.where(parameter=parameter)
+        x = s.num("value")
+        ax.plot(x, s.num("model_gap_db"), "o-", color="tab:blue", label="gain model alone")
+        ax.errorbar(x, s.num("measured_gap_db"), yerr=1.96 * s.num("measured_gap_se_db"), fmt="s--", color="tab:red",
+                    capsize=3, label="measured (learned-fused - GPS alignment)")
+        ax.axhspan(*PAPER_GAP_DB, color="0.85", zorder=0, label="paper's gap")
+        ax.set_xlabel(parameter)
+        ax.set_ylabel("gap (dB)")
+        ax.grid(True, alpha=0.3)
+        twin = ax.twinx()
+        twin.plot(x, s.num("learned_angle_error_rad"), "v:", color="tab:green", label="learned angle error")
+        twin.plot(x, s.num("gps_angle_error_rad"), "^:", color="tab:orange", label="GPS alignment angle error")
+        twin.set_ylabel("angle error (rad)")
+        if parameter == parameters[0]:
+            handles = ax.get_legend_handles_labels()[0] + twin.get_legend_handles_labels()[0]
+            ax.legend(handles, [h.get_label() for h in handles], fontsize=7, loc="upper left")
+    for ax in axes[0][len(parameters):]:
+        ax.axis("off")
+    for ax, gain in zip(axes[1] if gains else [], gains):
+        s = grid.where(gain_min_dbi=[r["gain_min_dbi"] for r in grid.rows if to_float(r["gain_min_dbi"]) == gain])
+        counts = sorted(set(s.num("element_count")))
+        spacings = sorted(set(s.num("element_spacing_wavelengths")))
+        z = np.full((len(counts), len(spacings)), np.nan)
+        for r in s.rows:
+            z[counts.index(to_float(r["element_count"])),
+              spacings.index(to_float(r["element_spacing_wavelengths"]))] = to_float(r["model_gap_db"])
+        mesh = ax.pcolormesh(np.arange(len(spacings) + 1), np.arange(len(counts) + 1), z, cmap="magma", shading="flat")
+        for i in range(len(counts)):
+            for j in range(len(spacings)):
+                inside = PAPER_GAP_DB[0] <= z[i, j] <= PAPER_GAP_DB[1]
+                ax.text(j + 0.5, i + 0.5, ("[%.1f]" if inside else "%.1f") % z[i, j], ha="center", va="center",
+                        fontsize=7, color="c" if inside else "w")
+        ax.set_xticks(np.arange(len(spacings)) + 0.5, ["%g" % d for d in spacings])
+        ax.set_yticks(np.arange(len(counts)) + 0.5, ["%g" % n for n in counts])
+        ax.set_xlabel("element spacing (wavelengths)")
+        ax.set_ylabel("element count")
+        ax.set_title("gain model's gap, G_min %g dBi ([..]: the paper's 16-18 dB)" % gain, fontsize=8)
+        fig.colorbar(mesh, ax=ax)
+    for ax in (axes[1][len(gains):] if gains else []):
+        ax.axis("off")
+    fig.suptitle("Table II: the learned controller's gain over GPS alignment, and what sets it")
+    fig.tight_layout()
+    return save(fig, out, "gap_sweep.png", t.name)
+
+
 # --------------------------------------------------------------------------------------------------------------
 
 FIGURES = [
@@ -705,6 +831,8 @@ FIGURES = [
     ("fig10_trajectories_10min.png", fig10),
     ("table3_intention.png", table3_fig),
     ("uq_error_vs_evaluations.png", uq_fig),
+    ("fusion_gain.png", fusion_fig),
+    ("gap_sweep.png", gap_fig),
 ]
 
 

@@ -26,7 +26,7 @@ def test_reproduce_equals_the_command_lines_tables(tmp_path, run_acda):
     parts = []
     tables = acda.studies.reproduce(acda.Config(), realizations=1, seed=3, verdict_realizations=3,
                                     progress=lambda title, seconds: parts.append((title, seconds)))
-    assert len(parts) == 8 and all(seconds >= 0.0 for _, seconds in parts)
+    assert len(parts) == 10 and all(seconds >= 0.0 for _, seconds in parts)
     verdicts = tables["verdicts"]
     for i, row in enumerate(read_csv(tmp_path / "verdicts.csv")):
         assert (verdicts["claim"][i], verdicts["verdict"][i]) == (row["claim"], row["verdict"])

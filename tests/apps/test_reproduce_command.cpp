@@ -44,10 +44,29 @@ TEST(ReproduceCommand, WritesEveryTableWithEveryRowBesideThePublishedValues) {
   ASSERT_EQ(result.exit_status, 0) << result.err;
   EXPECT_THAT(result.out, HasSubstr("reproduce: 2 realisations from seed 1"));
   const std::filesystem::path out = sandbox.work() / "out";
-  for (const char* file :
-       {"report.md", "parameters.toml", "table1.csv", "table1.md", "estimates.csv", "table2.csv", "table2.md",
-        "realizations.csv", "steps.csv", "table3.csv", "intention_trajectory.csv", "uq_compare.csv",
-        "uq_compare.md", "loop.csv", "backends.csv", "long_link.csv", "verdicts.csv", "plot_figures.py"})
+  for (const char* file : {"report.md",
+                           "parameters.toml",
+                           "table1.csv",
+                           "table1.md",
+                           "estimates.csv",
+                           "table2.csv",
+                           "table2.md",
+                           "realizations.csv",
+                           "steps.csv",
+                           "table3.csv",
+                           "intention_trajectory.csv",
+                           "uq_compare.csv",
+                           "uq_compare.md",
+                           "loop.csv",
+                           "backends.csv",
+                           "long_link.csv",
+                           "verdicts.csv",
+                           "fusion_bound.csv",
+                           "fusion_sweep.csv",
+                           "fusion_grid.csv",
+                           "gap_sweep.csv",
+                           "gap_grid.csv",
+                           "plot_figures.py"})
     EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
 
   const auto paper = published_values();
@@ -116,14 +135,15 @@ TEST(ReproduceCommand, WritesEveryTableWithEveryRowBesideThePublishedValues) {
   const std::string report = read_text(out / "report.md");
   for (const char* section :
        {"## Table I", "## Table II", "## Table III", "## Uncertainty backends",
-        "## The loop of Fig. 3 closed", "## The orderings, judged on paired realisations", "## Figures",
-        "| 0.89 | 5.13 | 0.56 |", "papers/liu2020/FINDINGS.md"})
+        "## The loop of Fig. 3 closed", "## The orderings, judged on paired realisations",
+        "## Table I: how much can one RSSI reading tell?", "## Table II: where a 16 dB gap can come from",
+        "## Figures", "| 0.89 | 5.13 | 0.56 |", "papers/liu2020/FINDINGS.md"})
     EXPECT_THAT(report, HasSubstr(section));
   if (python_has_matplotlib()) {
-    for (const char* figure :
-         {"fig4_trajectories.png", "fig5_learned_parameters.png", "fig6_headings_gps.png",
-          "fig7_trajectories_control.png", "fig8_headings_denied.png", "fig9_errors.png",
-          "fig10_trajectories_10min.png", "uq_error_vs_evaluations.png"}) {
+    for (const char* figure : {"fig4_trajectories.png", "fig5_learned_parameters.png",
+                               "fig6_headings_gps.png", "fig7_trajectories_control.png",
+                               "fig8_headings_denied.png", "fig9_errors.png", "fig10_trajectories_10min.png",
+                               "uq_error_vs_evaluations.png", "fusion_gain.png", "gap_sweep.png"}) {
       EXPECT_TRUE(std::filesystem::exists(out / "figures" / figure)) << figure;
       EXPECT_THAT(report, HasSubstr(std::string("(figures/") + figure + ")"));
     }

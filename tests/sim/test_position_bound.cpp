@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/rejected_field.hpp"
 #include "acda/error.hpp"
 
 namespace acda::sim {
@@ -73,16 +74,11 @@ TEST(PositionBound, AtTheOptimalAimsOnlyDistanceTimesRssiNoiseMatters) {
 
 TEST(PositionBound, BadOptionsAreRefusedByName) {
   const auto field_of = [](const PositionBoundOptions& options) {
-    try {
-      options.validate();
-    } catch (const InvalidArgument& error) {
-      return error.field();
-    }
-    return std::string("(accepted)");
+    return testing_support::rejected_field([&] { options.validate(); });
   };
   PositionBoundOptions options;
   options.estimation.remote_estimators = {"mpcm-ukf moment-matched"};
-  EXPECT_EQ(field_of(options), "(accepted)");
+  EXPECT_EQ(field_of(options), "");
   options.fixed_separation_m = -1.0;
   EXPECT_EQ(field_of(options), "estimation.fixed_separation_m");
   options.fixed_separation_m = std::nan("");

@@ -30,6 +30,13 @@ ReproduceSpec tiny_spec() {
   spec.backends.monte_carlo_max_exponent = 2;
   spec.long_link_m = 500.0;
   spec.verdict_realizations = 4;  // the tables' 2 seeds and 2 more
+  spec.fusion_sweep.rssi_noise_db = {0.5};
+  spec.fusion_sweep.separation_m = {20.0};
+  spec.fusion_sweep.gps_noise_m = {2.0};
+  spec.gap_sweep.environment_shift_scale = {2.0};
+  spec.gap_sweep.element_count = {4};
+  spec.gap_sweep.element_spacing = {0.2};
+  spec.gap_sweep.gain_min_dbi = {-20.0};
   return spec;
 }
 
@@ -128,7 +135,8 @@ const std::vector<ReproducePart> kAllParts = {
     ReproducePart::kTable1,         ReproducePart::kTable2,
     ReproducePart::kTable3,         ReproducePart::kBackendComparison,
     ReproducePart::kEstimatedPdfs,  ReproducePart::kTable2Backends,
-    ReproducePart::kTable2LongLink, ReproducePart::kVerdicts};
+    ReproducePart::kTable2LongLink, ReproducePart::kAlignmentGap,
+    ReproducePart::kFusionBound,    ReproducePart::kVerdicts};
 
 void expect_parts_in_order(const std::vector<PartEvent>& events, const std::vector<ReproducePart>& parts) {
   ASSERT_EQ(events.size(), 2 * parts.size());
@@ -186,8 +194,14 @@ TEST(ReproduceRun, EveryPartIsToldToTheObserverInOrder) {
 TEST(ReproduceRun, APartWithoutRealisationsRunsOnlyWhereTheRunnerSays) {
   std::vector<ReproducePart> spread = kAllParts;
   std::erase(spread, ReproducePart::kBackendComparison);
+  std::erase(spread, ReproducePart::kFusionBound);
+  std::erase(spread, ReproducePart::kAlignmentGap);
   expect_parts_in_order(runs().counting_observer.events, spread);
   EXPECT_TRUE(runs().counted.backends.empty());
+  EXPECT_TRUE(runs().counted.fusion_bound.seeds.empty());
+  EXPECT_TRUE(runs().counted.gap_sweep.points.empty());
+  EXPECT_EQ(runs().in_process.gap_sweep.points.size(), 4u);
+  EXPECT_EQ(runs().in_process.fusion_bound.seeds, (std::vector<std::uint64_t>{7, 8}));
   ASSERT_EQ(runs().in_process.backends.size(), 4u);  // the paper's four mappings
 }
 

@@ -15,6 +15,9 @@ namespace acda::studies {
 
 namespace {
 
+/// The estimators set beside the bound: the recommended MPCM-UKF and the accuracy ceiling.
+const std::vector<std::string> kBoundEstimators = {"mpcm-ukf moment-matched", "particle filter"};
+
 std::string number(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", value);
@@ -49,6 +52,33 @@ sim::EstimationStudyOptions estimation_options_of(const ReproduceSpec& spec) {
 
 sim::IntentionStudyOptions intention_options_of(const ReproduceSpec& spec) {
   return on_protocol_seeds(spec.intention, spec);
+}
+
+/// The fusion bound's study on Table I's seeds, beside `estimators`.
+sim::PositionBoundOptions bound_options_of(const ReproduceSpec& spec, std::vector<std::string> estimators) {
+  sim::PositionBoundOptions bound;
+  bound.estimation = estimation_options_of(spec);
+  bound.estimation.remote_estimators = std::move(estimators);
+  return bound;
+}
+
+/// The alignment-gap sweep of the spec on the protocol's scenario, settings and seeds.
+AlignmentGapSpec gap_sweep_of(const ReproduceSpec& spec) {
+  AlignmentGapSpec sweep = spec.gap_sweep;
+  sweep.scenario = spec.scenario;
+  sweep.control = spec.control;
+  sweep.first_seed = spec.first_seed;
+  sweep.realizations = spec.realizations;
+  sweep.jobs = spec.jobs;
+  return sweep;
+}
+
+/// The sweep of the spec on the protocol's scenario and seeds, measuring the moment-matched MPCM-UKF.
+FusionGainSweepSpec fusion_sweep_of(const ReproduceSpec& spec) {
+  FusionGainSweepSpec sweep = spec.fusion_sweep;
+  sweep.scenario = spec.scenario;
+  sweep.bound = bound_options_of(spec, {kBoundEstimators[0]});
+  return sweep;
 }
 
 /// Runs `part` between the observer's two calls, timing `run` alone.
@@ -108,6 +138,8 @@ void ReproduceSpec::validate() const {
   estimation_options_of(*this).validate();
   intention_options_of(*this).validate();
   backends.validate();
+  fusion_sweep_of(*this).validate();
+  gap_sweep_of(*this).validate();
 }
 
 int ReproduceSpec::verdict_run_realizations() const {
@@ -133,6 +165,10 @@ std::string part_title(ReproducePart part, const ReproduceSpec& spec) {
              (spec.long_link_m >= 1000.0 ? number(spec.long_link_m / 1000.0) + "-km"
                                          : number(spec.long_link_m) + "-m") +
              " link";
+    case ReproducePart::kAlignmentGap:
+      return "Table II's gap: what sets it (theta_env, beam width, G_min)";
+    case ReproducePart::kFusionBound:
+      return "Table I's bound: how much one RSSI reading can tell, and the fusion-gain sweep";
     case ReproducePart::kVerdicts:
       return "Tables I and II on " + std::to_string(spec.verdict_run_realizations()) +
              " realisations (the orderings' verdicts)";
@@ -187,6 +223,13 @@ ReproduceResult run_reproduce(const ReproduceSpec& spec, StudyRunner& runner, Re
     r.table2_long_link = runner.run_experiment(with_separation(spec.scenario, spec.long_link_m),
                                                table2_arms(spec.control), experiment, "Table II, long link");
   });
+  if (runner.runs_unspread_parts())
+    part(ReproducePart::kAlignmentGap, [&] { r.gap_sweep = run_alignment_gap_sweep(gap_sweep_of(spec)); });
+  if (runner.runs_unspread_parts())
+    part(ReproducePart::kFusionBound, [&] {
+      r.fusion_bound = sim::run_position_bound_study(spec.scenario, bound_options_of(spec, kBoundEstimators));
+      r.fusion_sweep = run_fusion_gain_sweep(fusion_sweep_of(spec));
+    });
   part(ReproducePart::kVerdicts, [&] { r.verdicts = verdicts_on_more_seeds(spec, runner, r); });
   return r;
 }

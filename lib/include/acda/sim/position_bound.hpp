@@ -57,7 +57,8 @@ struct MeasuredRmsRow {
   std::string estimator;           ///< its name in the registry
   std::vector<double> gps_only_m;  ///< [realisation]
   std::vector<double> fused_m;     ///< [realisation]
-  MeanWithError gps_only, fused;   ///< over the realisations
+  MeanWithError gps_only;          ///< gps_only_m over the realisations
+  MeanWithError fused;             ///< fused_m over the realisations
   /// mean fused / mean GPS-only RMS error: below 1 where fusion helps.
   double ratio = 0.0;
 };
@@ -69,10 +70,11 @@ struct PositionBoundResult {
   /// The bound's root-mean-square over steps 1..K-1 of each realisation (m), [realisation].
   std::vector<double> bound_gps_only_m, bound_fused_m;
   ///@}
-  MeanWithError bound_gps_only, bound_fused;  ///< over the realisations
-  MeanWithError mean_separation_m;            ///< the UAVs' mean distance over steps 1..K-1 (m)
-  double bound_ratio = 0.0;                   ///< mean fused / mean GPS-only bound
-  std::vector<MeasuredRmsRow> measured;       ///< in the order of options.estimation.remote_estimators
+  MeanWithError bound_gps_only;          ///< bound_gps_only_m over the realisations
+  MeanWithError bound_fused;             ///< bound_fused_m over the realisations
+  MeanWithError mean_separation_m;       ///< the UAVs' mean distance over steps 1..K-1 (m)
+  double bound_ratio = 0.0;              ///< mean fused / mean GPS-only bound
+  std::vector<MeasuredRmsRow> measured;  ///< in the order of options.estimation.remote_estimators
 };
 
 /// The bound and the estimators' errors on the seeds of options.estimation, on its jobs (the result does

@@ -10,6 +10,11 @@
 //   Fig. 3 loop             Tables I and II's learned rows with Table III's estimated remote pdfs
 //   Table II backends       the learned controllers with other new-maneuver backends (backend_arms)
 //   Table II long link      Table II with UAV 2 starting spec.long_link_m from UAV 1 (with_separation)
+//   alignment gap           Table II's gap between learned-fused and GPS alignment swept over what sets it
+//                           (alignment_gap_sweep.hpp); run only where the runner runs_unspread_parts()
+//   fusion bound            the posterior Cramer-Rao bound of Table I's flights beside the moment-matched
+//                           MPCM-UKF and the particle filter, and the fusion-gain sweep
+//                           (fusion_gain_sweep.hpp); run only where the runner runs_unspread_parts()
 //   verdicts                Tables I and II on spec.verdict_realizations seeds (the tables' seeds and the
 //                           next ones), their orderings judged on the paired realisations
 //                           (ordering_verdicts.hpp)
@@ -21,8 +26,10 @@
 #include "acda/sim/estimation_study.hpp"
 #include "acda/sim/experiment.hpp"
 #include "acda/sim/intention_study.hpp"
+#include "acda/studies/alignment_gap_sweep.hpp"
 #include "acda/studies/backend_comparison.hpp"
 #include "acda/studies/control_settings.hpp"
+#include "acda/studies/fusion_gain_sweep.hpp"
 #include "acda/studies/ordering_verdicts.hpp"
 #include "acda/studies/study_runner.hpp"
 
@@ -43,9 +50,14 @@ struct ReproduceSpec {
   std::vector<double> threshold_sweep_radps = {0.05, 0.1, 0.2, 0.4};  ///< omega^thrd of the sweep, each > 0
   BackendComparisonSpec backends;                                     ///< the backend comparison
   double long_link_m = 1000.0;  ///< UAV 2's start from UAV 1 on the long link, m, > 0
+  /// The alignment-gap sweep's values; its scenario, control settings, seeds, realisations and jobs are
+  /// the protocol's.
+  AlignmentGapSpec gap_sweep;
+  /// The fusion-gain sweep's values; its scenario, seeds, realisations and jobs are the protocol's.
+  FusionGainSweepSpec fusion_sweep;
   /// The realisations the orderings of Tables I and II are judged on, >= 1: seeds first_seed.. on, the
   /// tables' own and as many more as it exceeds `realizations` (at most `realizations`: the tables' own).
-  int verdict_realizations = 100;
+  int verdict_realizations = 60;
   /// Throws InvalidArgument naming "reproduce.<field>", or the field of the settings it holds (the control
   /// settings for the scenario, so the solver back-ends they name must be registered).
   void validate() const;
@@ -75,6 +87,11 @@ struct ReproduceResult {
   sim::ExperimentResult table2_estimated_pdfs;       ///< the learned arms, named "<arm> (estimated pdfs)"
   sim::ExperimentResult table2_backends;             ///< backend_arms(spec.control)
   sim::ExperimentResult table2_long_link;            ///< Table II's arms on the long link
+  /// The bound on Table I's seeds beside the moment-matched MPCM-UKF and the particle filter (empty where
+  /// the runner does not run unspread parts).
+  sim::PositionBoundResult fusion_bound;
+  AlignmentGapSweep gap_sweep;   ///< Table II's gap swept (empty likewise)
+  FusionGainSweep fusion_sweep;  ///< the sweep on Table I's seeds (empty likewise)
   /// The orderings of Tables I and II (table1_verdicts, then table2_verdicts) on verdict_realizations().
   std::vector<OrderingVerdict> verdicts;
 };
@@ -88,6 +105,8 @@ enum class ReproducePart {
   kEstimatedPdfs,
   kTable2Backends,
   kTable2LongLink,
+  kAlignmentGap,
+  kFusionBound,
   kVerdicts,
 };
 
