@@ -16,6 +16,7 @@
 #include "output_directory.hpp"
 #include "output_number.hpp"
 #include "processes.hpp"
+#include "progress_line.hpp"
 #include "study_runs.hpp"
 #include "study_serialization.hpp"
 
@@ -26,6 +27,7 @@ struct CompareSolversOptions {
   std::string config_file;
   std::string out_dir = "out/compare-solvers";
   studies::SolverComparisonSettings settings;
+  bool quiet = false;
 };
 
 std::string fitters_csv(const std::vector<studies::FitterRow>& rows) {
@@ -45,12 +47,12 @@ std::string optimizers_csv(const std::vector<studies::OptimizerRow>& rows) {
   std::ostringstream csv;
   csv << "optimizer,calls,mean_rate_error_radps,max_rate_error_radps,mean_value_shortfall,evaluations_per_"
          "call,"
-         "time_per_call_us,failures\n";
+         "time_per_call_us,failures,wrong_answers\n";
   for (const studies::OptimizerRow& r : rows)
     csv << r.optimizer << ',' << r.calls << ',' << number_text(r.mean_rate_error_radps) << ','
         << number_text(r.max_rate_error_radps) << ',' << number_text(r.mean_value_shortfall) << ','
         << number_text(r.evaluations_per_call) << ',' << number_text(r.time_per_call_us) << ',' << r.failures
-        << '\n';
+        << ',' << r.wrong_answers << '\n';
   return csv.str();
 }
 
@@ -76,12 +78,18 @@ std::string markdown(const std::vector<studies::FitterRow>& fitters,
      << settings.repetitions
      << " value functions of eq. (25) (MPCM 3x3, N = 5) on random geometries, against a 20001-point grid "
         "refined "
-        "by golden section.\n\n| optimiser | mean rate error (rad/s) | max rate error (rad/s) | mean value "
-        "shortfall | evaluations / call | us / call | failures |\n|---|---|---|---|---|---|---|\n";
+        "by golden section. Failures: the optimiser's own error codes; wrong answers: calls that returned a "
+        "value more than "
+     << format_text("%g", settings.value_tolerance)
+     << " x |maximum| below the reference's (`--value-tolerance`).\n\n| optimiser | mean rate error (rad/s) "
+        "| "
+        "max rate error (rad/s) | mean value shortfall | evaluations / call | us / call | failures | wrong "
+        "answers |\n|---|---|---|---|---|---|---|---|\n";
   for (const studies::OptimizerRow& r : optimizers) {
-    std::snprintf(line, sizeof line, "| %s | %.2e | %.2e | %.2e | %.1f | %.1f | %d |\n", r.optimizer.c_str(),
-                  r.mean_rate_error_radps, r.max_rate_error_radps, r.mean_value_shortfall,
-                  r.evaluations_per_call, r.time_per_call_us, r.failures);
+    std::snprintf(line, sizeof line, "| %s | %.2e | %.2e | %.2e | %.1f | %.1f | %d | %d |\n",
+                  r.optimizer.c_str(), r.mean_rate_error_radps, r.max_rate_error_radps,
+                  r.mean_value_shortfall, r.evaluations_per_call, r.time_per_call_us, r.failures,
+                  r.wrong_answers);
     md << line;
   }
   return md.str();
@@ -93,12 +101,13 @@ void run_compare_solvers(CompareSolversOptions options) {
   options.settings.ceres_window = config.control.ceres_window;
   const studies::SolverComparisonSettings& settings = options.settings;
   std::optional<OutputDirectory> out = open_output_directory(options.out_dir, "compare-solvers");
+  const ProgressLine progress("acda compare-solvers", options.quiet || !is_root_process());
   // Repetition r is "seed" r + 1 of the blocks spread over the processes.
   const studies::SolverComparisonRuns runs = spread_over_processes<studies::SolverComparisonRuns>(
       1, settings.repetitions,
       [&](std::uint64_t first_seed, int count) {
         return studies::run_solver_comparison(config.scenario, settings, static_cast<int>(first_seed - 1),
-                                              count);
+                                              count, progress);
       },
       [](const studies::SolverComparisonRuns& r) { return to_text(r); }, solver_comparison_from_text,
       studies::merge_solver_comparison_runs);
@@ -129,7 +138,13 @@ void add_compare_solvers_command(CLI::App& app) {
       ->add_option("--repetitions", options->settings.repetitions,
                    "Seeds per data setting and value functions, >= 1 (spread over the ranks of an MPI run)")
       ->capture_default_str();
+  command
+      ->add_option("--value-tolerance", options->settings.value_tolerance,
+                   "A policy optimiser's call is a wrong answer when its value falls this much (relative to "
+                   "|maximum|, at least 1 dBm) below the reference maximum; in (0, 1)")
+      ->capture_default_str();
   add_jobs_option(*command, options->settings.jobs);
+  command->add_flag("--quiet", options->quiet, "No progress line on standard error");
   command->add_option("--out", options->out_dir, kOutputDirectoryHelp)
       ->type_name("DIR")
       ->capture_default_str();

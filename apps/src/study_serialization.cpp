@@ -94,11 +94,17 @@ studies::FitterRun fitter_run_from(const json& j) {
 }
 
 json optimizer_call_json(const studies::OptimizerCall& c) {
-  return {bits(c.rate_error_radps), bits(c.value_shortfall), bits(c.seconds), c.evaluations, c.failed};
+  return {bits(c.rate_error_radps),
+          bits(c.value_shortfall),
+          bits(c.seconds),
+          c.evaluations,
+          c.failed,
+          c.wrong_answer};
 }
 
 studies::OptimizerCall optimizer_call_from(const json& j) {
-  return {from_bits(j[0]), from_bits(j[1]), from_bits(j[2]), j[3].get<long>(), j[4].get<bool>()};
+  return {from_bits(j[0]),  from_bits(j[1]),  from_bits(j[2]),
+          j[3].get<long>(), j[4].get<bool>(), j[5].get<bool>()};
 }
 
 /// A table [row][repetition] of runs, each run through `run_json` / `run_from`.

@@ -55,9 +55,13 @@ py::dict table3(const app::Config& config, int realizations, std::uint64_t seed,
   return table3_arrays(unlocked([&] { return sim::run_intention_study(config.scenario, study); }));
 }
 
-py::dict compare_solvers(const app::Config& config, int samples, int repetitions, int ceres_window,
-                         int jobs) {
-  const studies::SolverComparisonSettings settings{samples, repetitions, ceres_window, jobs};
+py::dict compare_solvers(const app::Config& config, int samples, int repetitions, int ceres_window, int jobs,
+                         double value_tolerance) {
+  const studies::SolverComparisonSettings settings{.samples = samples,
+                                                   .repetitions = repetitions,
+                                                   .ceres_window = ceres_window,
+                                                   .value_tolerance = value_tolerance,
+                                                   .jobs = jobs};
   settings.validate("");
   const studies::SolverComparisonRuns runs =
       unlocked([&] { return studies::run_solver_comparison(config.scenario, settings, 0, repetitions); });
@@ -145,9 +149,11 @@ void bind_studies(py::module_ studies) {
               "'paper_real'), 'seeds' and 'per_realization' estimates.");
   studies.def("compare_solvers", &compare_solvers, py::arg("config"), py::arg("samples") = 60,
               py::arg("repetitions") = 20, py::arg("ceres_window") = 20, py::arg("jobs") = 1,
+              py::arg("value_tolerance") = studies::SolverComparisonSettings{}.value_tolerance,
               "The solver comparison (acda compare-solvers): every registered environment fitter on the same "
-              "synthetic RSSI data, every policy optimiser on the same value functions. Returns {'fitters': "
-              "fitters.csv's columns, 'optimizers': optimizers.csv's}.");
+              "synthetic RSSI data, every policy optimiser on the same value functions (a call whose value "
+              "falls value_tolerance x |maximum| below the reference's is a wrong answer). Returns "
+              "{'fitters': fitters.csv's columns, 'optimizers': optimizers.csv's}.");
   studies.def(
       "compare_backends",
       [](const std::string& speed, const std::string& curvature, int steps, int mpcm_max_points,

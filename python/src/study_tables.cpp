@@ -174,6 +174,7 @@ py::dict solver_comparison_arrays(const std::vector<studies::FitterRow>& fitters
   o["evaluations_per_call"] = column(optimizers, [](const auto& r) { return r.evaluations_per_call; });
   o["time_per_call_us"] = column(optimizers, [](const auto& r) { return r.time_per_call_us; });
   o["failures"] = column(optimizers, [](const auto& r) { return r.failures; });
+  o["wrong_answers"] = column(optimizers, [](const auto& r) { return r.wrong_answers; });
   py::dict d;
   d["fitters"] = f;
   d["optimizers"] = o;

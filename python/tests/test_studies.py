@@ -72,6 +72,7 @@ def test_the_solver_comparison_equals_the_command_lines(tmp_path, run_acda):
     optimizers, rows = tables["optimizers"], read_csv(tmp_path / "optimizers.csv")
     assert optimizers["optimizer"] == [r["optimizer"] for r in rows]
     np.testing.assert_array_equal(optimizers["mean_rate_error_radps"], [float(r["mean_rate_error_radps"]) for r in rows])
+    assert list(optimizers["wrong_answers"]) == [int(r["wrong_answers"]) for r in rows]
     with pytest.raises(ValueError, match="samples"):
         acda.studies.compare_solvers(acda.Config(), samples=2)
 

@@ -88,14 +88,19 @@ TEST(ControlCommand, UnknownFitterInTheConfigIsNamed) {
 
 TEST(CompareSolversCommand, WritesFittersOptimizersAndMarkdown) {
   AcdaSandbox sandbox;
-  const AcdaResult result = sandbox.run("compare-solvers --repetitions 2 --samples 8 --out out");
+  const AcdaResult result = sandbox.run("compare-solvers --repetitions 2 --samples 8 --quiet --out out");
   ASSERT_EQ(result.exit_status, 0) << result.err;
+  EXPECT_EQ(result.err, "");
   const std::string fitters = read_text(sandbox.work() / "out/fitters.csv");
   EXPECT_NE(fitters.find("newton,noise 0 dB,"), std::string::npos);
   EXPECT_NE(fitters.find("ceres-huber,noise 2 dB + 10% outliers,"), std::string::npos);
   const std::string optimizers = read_text(sandbox.work() / "out/optimizers.csv");
   for (const char* name : {"LN_BOBYQA,", "GN_DIRECT_L,", "LD_MMA,", "golden_section,", "dense_grid,"})
     EXPECT_NE(optimizers.find(name), std::string::npos) << name;
+  EXPECT_NE(optimizers.find(",failures,wrong_answers\n"), std::string::npos);
+  const AcdaResult bad = sandbox.run("compare-solvers --value-tolerance 0 --out bad");
+  EXPECT_EQ(bad.exit_status, 2);
+  EXPECT_NE(bad.err.find("--value-tolerance"), std::string::npos) << bad.err;
   EXPECT_NE(read_text(sandbox.work() / "out/compare_solvers.md").find("## Policy optimisers"),
             std::string::npos);
 }

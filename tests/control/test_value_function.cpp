@@ -177,6 +177,35 @@ TEST(ValueFunction, DerivativeMatchesCentralDifference) {
   }
 }
 
+TEST(ValueFunction, DerivativeMatchesFiniteDifferencesAtEveryRateKinksOfTheMotorLimitIncluded) {
+  // 401 rates across and beyond the motor limit. The tracked window clamps the base policy's rate at the
+  // limit, so V has kinks: where the central difference straddles one, the analytic derivative is one of
+  // the one-sided differences. Each rate is one or the other, and kinks are rare.
+  for (const ValueFunctionOptions& options : {ValueFunctionOptions{}, tracking()}) {
+    const LookAheadValueFunction value(options, same_type_model(), model::MobilityModel{});
+    const PreparedValue prepared = value.prepare(some_inputs());
+    const double limit = options.motor_limit_radps, h = 1e-6;
+    int kinks = 0;
+    for (int i = -200; i <= 200; ++i) {
+      const double rate = 1.2 * limit * i / 200.0;
+      double derivative = 0.0;
+      prepared.value_and_derivative(rate, derivative);
+      const double centre = (prepared.value(rate + h) - prepared.value(rate - h)) / (2 * h);
+      const double right = (prepared.value(rate + h) - prepared.value(rate)) / h;
+      const double left = (prepared.value(rate) - prepared.value(rate - h)) / h;
+      const double tolerance = 1e-4 * (1.0 + std::abs(centre));
+      if (std::abs(derivative - centre) <= tolerance)
+        continue;
+      ++kinks;
+      EXPECT_TRUE(std::abs(derivative - right) <= 1e-3 * (1.0 + std::abs(right)) ||
+                  std::abs(derivative - left) <= 1e-3 * (1.0 + std::abs(left)))
+          << to_string(options.window_policy) << " rate " << rate << ": " << derivative << " against " << left
+          << " / " << right;
+    }
+    EXPECT_LE(kinks, 20) << to_string(options.window_policy);
+  }
+}
+
 TEST(ValueFunction, PointSetIsBuiltOnceWithTheChosenBackend) {
   ValueFunctionOptions options;
   uq::MpcmOptions mpcm;

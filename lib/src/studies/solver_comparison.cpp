@@ -27,6 +27,10 @@ void SolverComparisonSettings::validate(const std::string& prefix) const {
   if (repetitions < 1)
     throw InvalidArgument(prefix + "repetitions", std::to_string(repetitions), "must be >= 1");
   sim::resolve_jobs(jobs, prefix + "jobs");
+  if (!(value_tolerance > 0.0 && value_tolerance < 1.0))
+    // The command line's option is --value-tolerance; the field elsewhere is value_tolerance.
+    throw InvalidArgument(prefix + (prefix == "--" ? "value-tolerance" : "value_tolerance"),
+                          std::to_string(value_tolerance), "must be in (0, 1)");
 }
 
 std::vector<DataSetting> data_settings() {
@@ -128,41 +132,57 @@ ReferencedValues referenced_values(const control::LookAheadValueFunction& value,
 
 SolverComparisonRuns run_solver_comparison(const sim::Scenario& scenario,
                                            const SolverComparisonSettings& settings, int first_repetition,
-                                           int count) {
+                                           int count, const sim::IndexProgress& progress) {
   SolverComparisonRuns runs;
   const std::vector<DataSetting> settings_of_data = data_settings();
   const std::vector<std::string> fitters = learning::fitter_registry().names();
   runs.fitters.assign(settings_of_data.size() * fitters.size(),
                       std::vector<FitterRun>(static_cast<std::size_t>(count)));
+  const std::vector<std::string> optimizers = control::optimizer_registry().names();
+  const int fitter_tasks = static_cast<int>(runs.fitters.size()) * count;
+  const int total = fitter_tasks + static_cast<int>(optimizers.size()) * count;
+  const auto told = [&](int offset) -> sim::IndexProgress {
+    if (!progress)
+      return {};
+    return [&progress, offset, total](int completed, int) { progress(offset + completed, total); };
+  };
   // Task i: fitter row i / count on repetition first_repetition + i % count, each writing its own slot.
-  sim::for_each_index(static_cast<int>(runs.fitters.size()) * count, settings.jobs, [&](int i) {
-    const auto row = static_cast<std::size_t>(i / count);
-    const int r = i % count;
-    runs.fitters[row][static_cast<std::size_t>(r)] =
-        run_fitter(fitters[row % fitters.size()], settings_of_data[row / fitters.size()], scenario, settings,
-                   first_repetition + r);
-  });
+  sim::for_each_index(
+      static_cast<int>(runs.fitters.size()) * count, settings.jobs,
+      [&](int i) {
+        const auto row = static_cast<std::size_t>(i / count);
+        const int r = i % count;
+        runs.fitters[row][static_cast<std::size_t>(r)] =
+            run_fitter(fitters[row % fitters.size()], settings_of_data[row / fitters.size()], scenario,
+                       settings, first_repetition + r);
+      },
+      told(0));
 
   const double limit = scenario.uavs[0].antenna_max_rate_radps;
   const control::LookAheadValueFunction value(control::ValueFunctionOptions{}, fit_setup(scenario, 0).model,
                                               scenario.uavs[1].mobility);
   const ReferencedValues referenced = referenced_values(value, limit, first_repetition, count, settings.jobs);
-  const std::vector<std::string> optimizers = control::optimizer_registry().names();
   runs.optimizers.assign(optimizers.size(), std::vector<OptimizerCall>(static_cast<std::size_t>(count)));
-  sim::for_each_index(static_cast<int>(optimizers.size()) * count, settings.jobs, [&](int i) {
-    const auto o = static_cast<std::size_t>(i / count);
-    const auto r = static_cast<std::size_t>(i % count);
-    auto optimizer = control::make_optimizer(optimizers[o]);
-    const auto start = std::chrono::steady_clock::now();
-    const control::PolicyOptimizationSummary s =
-        optimizer->maximize(referenced.values[r].objective(), limit, 0.0);
-    OptimizerCall& call = runs.optimizers[o][r];
-    call.seconds = seconds_since(start);
-    call.evaluations = s.evaluations;
-    call.rate_error_radps = std::abs(s.rate_radps - referenced.references[r].rate_radps);
-    call.value_shortfall = std::max(referenced.references[r].value - s.value, 0.0);
-    call.failed = s.termination == control::PolicyTermination::failed;
-  });
+  sim::for_each_index(
+      static_cast<int>(optimizers.size()) * count, settings.jobs,
+      [&](int i) {
+        const auto o = static_cast<std::size_t>(i / count);
+        const auto r = static_cast<std::size_t>(i % count);
+        auto optimizer = control::make_optimizer(optimizers[o]);
+        const auto start = std::chrono::steady_clock::now();
+        const control::PolicyOptimizationSummary s =
+            optimizer->maximize(referenced.values[r].objective(), limit, 0.0);
+        OptimizerCall& call = runs.optimizers[o][r];
+        call.seconds = seconds_since(start);
+        call.evaluations = s.evaluations;
+        call.rate_error_radps = std::abs(s.rate_radps - referenced.references[r].rate_radps);
+        call.value_shortfall = std::max(referenced.references[r].value - s.value, 0.0);
+        call.failed = s.termination == control::PolicyTermination::failed;
+        const double reference = referenced.references[r].value;
+        call.wrong_answer = !call.failed && call.value_shortfall >
+                                                settings.value_tolerance * std::max(std::abs(reference), 1.0);
+      },
+      told(fitter_tasks));
   return runs;
 }
 
@@ -224,6 +244,7 @@ std::vector<OptimizerRow> optimizer_rows(const SolverComparisonRuns& runs) {
       seconds += call.seconds;
       evaluations += call.evaluations;
       row.failures += call.failed ? 1 : 0;
+      row.wrong_answers += call.wrong_answer ? 1 : 0;
       ++row.calls;
     }
     row.evaluations_per_call = static_cast<double>(evaluations) / row.calls;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "acda/sim/parallel.hpp"
 #include "acda/sim/scenario.hpp"
 
 namespace acda::studies {
@@ -24,8 +25,12 @@ struct SolverComparisonSettings {
   int samples = 60;       ///< per fitter run, >= 3
   int repetitions = 20;   ///< seeds per data setting (fitters) and value functions (optimisers), >= 1
   int ceres_window = 20;  ///< samples of the Ceres fitters' sliding window (at least 3 are used)
-  int jobs = 0;           ///< threads (0: every core); the tables do not depend on it
-  /// Throws acda::InvalidArgument naming `prefix` + the field (the command line's "--": --samples, ...).
+  /// A policy optimiser's call is a wrong answer when its value falls short of the reference maximum by more
+  /// than value_tolerance x max(|maximum|, 1 dBm): relative, > 0 and < 1.
+  double value_tolerance = 1e-6;
+  int jobs = 0;  ///< threads (0: every core); the tables do not depend on it
+  /// Throws acda::InvalidArgument naming `prefix` + the field (the command line's "--": --samples, ...,
+  /// --value-tolerance).
   void validate(const std::string& prefix = "solver_comparison.") const;
 };
 
@@ -58,8 +63,9 @@ struct OptimizerCall {
   /// |rate - the reference's| (rad/s), max(reference value - value, 0) (dBm), the call's wall time (s).
   double rate_error_radps = 0.0, value_shortfall = 0.0, seconds = 0.0;
   ///@}
-  long evaluations = 0;  ///< of the value function
-  bool failed = false;   ///< the optimiser reported failure
+  long evaluations = 0;       ///< of the value function
+  bool failed = false;        ///< the optimiser reported failure (its own error code)
+  bool wrong_answer = false;  ///< its value short of the reference's beyond settings.value_tolerance
 };
 
 /// Every run of some repetitions of the solver comparison.
@@ -69,10 +75,10 @@ struct SolverComparisonRuns {
 };
 
 /// Repetitions [first_repetition, first_repetition + count) of every fitter and optimiser, on
-/// settings.jobs threads.
+/// settings.jobs threads; `progress` (completed, total) after each fitter run and optimiser call.
 SolverComparisonRuns run_solver_comparison(const sim::Scenario& scenario,
                                            const SolverComparisonSettings& settings, int first_repetition,
-                                           int count);
+                                           int count, const sim::IndexProgress& progress = {});
 
 /// Consecutive blocks of repetitions run apart (e.g. on MPI ranks), as one: `parts` in repetition order.
 /// Throws std::invalid_argument for no parts or parts of different solvers.
@@ -110,9 +116,12 @@ struct OptimizerRow {
   double evaluations_per_call = 0.0, time_per_call_us = 0.0;
   ///@}
   ///@{
-  /// The calls that failed, and all calls.
+  /// The calls that failed (the optimiser's own error codes), and all calls.
   int failures = 0, calls = 0;
   ///@}
+  /// The calls that returned, without failing, a value short of the reference's
+  /// (OptimizerCall::wrong_answer).
+  int wrong_answers = 0;
 };
 
 /// The tables' rows from every repetition's runs, summed in repetition order.
