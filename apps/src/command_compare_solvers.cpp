@@ -1,6 +1,6 @@
 // `acda compare-solvers`: the same data through every solver (solver_comparison.hpp), written as
-// fitters.csv, optimizers.csv and compare_solvers.md. The repetitions run on --jobs threads and, in an MPI
-// run, over the ranks (processes.hpp); rank 0 writes the files.
+// fitters.csv, optimizers.csv, optimizer_profile.csv and compare_solvers.md. The repetitions run on --jobs
+// threads and, in an MPI run, over the ranks (processes.hpp); rank 0 writes the files.
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
@@ -56,6 +56,18 @@ std::string optimizers_csv(const std::vector<studies::OptimizerRow>& rows) {
   return csv.str();
 }
 
+/// optimizer,tau,fraction: the performance profile in evaluations, a row per optimiser per breakpoint.
+std::string optimizer_profile_csv(const std::vector<studies::OptimizerRow>& rows,
+                                  const studies::PerformanceProfile& profile) {
+  std::ostringstream csv;
+  csv << "optimizer,tau,fraction\n";
+  for (std::size_t s = 0; s < rows.size(); ++s)
+    for (std::size_t t = 0; t < profile.tau.size(); ++t)
+      csv << rows[s].optimizer << ',' << number_text(profile.tau[t]) << ','
+          << number_text(profile.fraction[s][t]) << '\n';
+  return csv.str();
+}
+
 std::string markdown(const std::vector<studies::FitterRow>& fitters,
                      const std::vector<studies::OptimizerRow>& optimizers,
                      const studies::SolverComparisonSettings& settings) {
@@ -81,7 +93,9 @@ std::string markdown(const std::vector<studies::FitterRow>& fitters,
         "by golden section. Failures: the optimiser's own error codes; wrong answers: calls that returned a "
         "value more than "
      << format_text("%g", settings.value_tolerance)
-     << " x |maximum| below the reference's (`--value-tolerance`).\n\n| optimiser | mean rate error (rad/s) "
+     << " x |maximum| below the reference's (`--value-tolerance`). The performance profile in evaluations "
+        "(Dolan and More: the fraction of value functions each solves within tau times the cheapest "
+        "solver's evaluations) is in `optimizer_profile.csv`.\n\n| optimiser | mean rate error (rad/s) "
         "| "
         "max rate error (rad/s) | mean value shortfall | evaluations / call | us / call | failures | wrong "
         "answers |\n|---|---|---|---|---|---|---|---|\n";
@@ -118,9 +132,11 @@ void run_compare_solvers(CompareSolversOptions options) {
   const std::string md = markdown(fitters, optimizers, settings);
   out->write({{"fitters.csv", fitters_csv(fitters)},
               {"optimizers.csv", optimizers_csv(optimizers)},
+              {"optimizer_profile.csv", optimizer_profile_csv(optimizers, studies::optimizer_profile(runs))},
               {"compare_solvers.md", md}});
   out->commit();
-  std::cout << md << "-> " << options.out_dir << "/{fitters.csv,optimizers.csv,compare_solvers.md}\n";
+  std::cout << md << "-> " << options.out_dir
+            << "/{fitters.csv,optimizers.csv,optimizer_profile.csv,compare_solvers.md}\n";
 }
 
 }  // namespace
@@ -130,7 +146,8 @@ void add_compare_solvers_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "compare-solvers",
       "Every environment fitter at RSSI noise 0-4 dB and with outliers, every policy optimiser on the value "
-      "function of eq. (25); write fitters.csv, optimizers.csv and compare_solvers.md");
+      "function of eq. (25); write fitters.csv, optimizers.csv, optimizer_profile.csv and "
+      "compare_solvers.md");
   add_config_option(*command, options->config_file);
   command->add_option("--samples", options->settings.samples, "Samples per fitter run, >= 3")
       ->capture_default_str();

@@ -98,6 +98,9 @@ TEST(CompareSolversCommand, WritesFittersOptimizersAndMarkdown) {
   for (const char* name : {"LN_BOBYQA,", "GN_DIRECT_L,", "LD_MMA,", "golden_section,", "dense_grid,"})
     EXPECT_NE(optimizers.find(name), std::string::npos) << name;
   EXPECT_NE(optimizers.find(",failures,wrong_answers\n"), std::string::npos);
+  const std::string profile = read_text(sandbox.work() / "out/optimizer_profile.csv");
+  EXPECT_EQ(profile.rfind("optimizer,tau,fraction\n", 0), 0u);
+  EXPECT_NE(profile.find("\ngolden_section,1,"), std::string::npos) << profile;
   const AcdaResult bad = sandbox.run("compare-solvers --value-tolerance 0 --out bad");
   EXPECT_EQ(bad.exit_status, 2);
   EXPECT_NE(bad.err.find("--value-tolerance"), std::string::npos) << bad.err;

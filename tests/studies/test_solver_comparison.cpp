@@ -49,6 +49,14 @@ TEST(SolverComparison, GradientMethodsFromTheSameStartEndInTheSameLocalMaximum) 
       EXPECT_EQ(row.wrong_answers, 0) << row.optimizer;
     }
   }
+  // The profile ends, for each optimiser, at the fraction of value functions it solved.
+  const PerformanceProfile profile = optimizer_profile(runs);
+  ASSERT_EQ(profile.fraction.size(), rows.size());
+  for (std::size_t o = 0; o < rows.size(); ++o)
+    EXPECT_DOUBLE_EQ(
+        profile.fraction[o].back(),
+        static_cast<double>(rows[o].calls - rows[o].failures - rows[o].wrong_answers) / rows[o].calls)
+        << rows[o].optimizer;
   if (gradient_methods == 0)
     GTEST_SKIP() << "built without NLopt: no gradient-based optimiser";
 }

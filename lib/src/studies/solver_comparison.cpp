@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 
 #include <boost/random/normal_distribution.hpp>
@@ -252,6 +253,18 @@ std::vector<OptimizerRow> optimizer_rows(const SolverComparisonRuns& runs) {
     rows.push_back(row);
   }
   return rows;
+}
+
+PerformanceProfile optimizer_profile(const SolverComparisonRuns& runs) {
+  std::vector<std::vector<double>> costs;
+  for (const std::vector<OptimizerCall>& calls : runs.optimizers) {
+    std::vector<double>& cost = costs.emplace_back();
+    for (const OptimizerCall& call : calls)
+      cost.push_back(call.failed || call.wrong_answer || call.evaluations < 1
+                         ? std::numeric_limits<double>::infinity()
+                         : static_cast<double>(call.evaluations));
+  }
+  return performance_profile(costs);
 }
 
 }  // namespace acda::studies

@@ -17,6 +17,7 @@
 
 #include "acda/sim/parallel.hpp"
 #include "acda/sim/scenario.hpp"
+#include "acda/studies/performance_profile.hpp"
 
 namespace acda::studies {
 
@@ -128,5 +129,9 @@ struct OptimizerRow {
 std::vector<FitterRow> fitter_rows(const SolverComparisonRuns& runs, int samples);
 /// The optimisers' rows from every repetition's runs, in repetition order.
 std::vector<OptimizerRow> optimizer_rows(const SolverComparisonRuns& runs);
+
+/// The optimisers' performance profile over the value functions, in evaluations: a call that failed or gave a
+/// wrong answer did not solve its problem. Solvers in the order of optimizer_rows.
+PerformanceProfile optimizer_profile(const SolverComparisonRuns& runs);
 
 }  // namespace acda::studies
