@@ -7,14 +7,6 @@
 
 namespace acda::app {
 
-namespace {
-
-std::string fixed(double value, const char* pattern) {
-  return format_text(pattern, value);
-}
-
-}  // namespace
-
 std::string gap_sweep_csv(const studies::AlignmentGapSweep& sweep) {
   std::ostringstream csv;
   csv << "parameter,value,model_gap_db,measured_gap_db,measured_gap_se_db,learned_angle_error_rad,"
@@ -50,10 +42,10 @@ void gap_section(std::ostringstream& md, const studies::AlignmentGapSweep& sweep
         "angle error |\n|---|---:|---:|---:|---:|---:|\n";
   for (const studies::AlignmentGapPoint& p : sweep.points)
     md << "| " << to_string(p.parameter) << " | " << number_text(p.value) << " | "
-       << fixed(p.model_gap_db, "%.2f") << " | " << fixed(p.measured_gap_db.mean, "%.2f") << " +- "
-       << fixed(p.measured_gap_db.standard_error, "%.2f") << " | "
-       << fixed(p.learned_angle_error_rad.mean, "%.3f") << " | " << fixed(p.gps_angle_error_rad.mean, "%.3f")
-       << " |\n";
+       << format_text("%.2f", p.model_gap_db) << " | " << format_text("%.2f", p.measured_gap_db.mean)
+       << " +- " << format_text("%.2f", p.measured_gap_db.standard_error) << " | "
+       << format_text("%.3f", p.learned_angle_error_rad.mean) << " | "
+       << format_text("%.3f", p.gps_angle_error_rad.mean) << " |\n";
   const auto widest = std::max_element(
       sweep.points.begin(), sweep.points.end(),
       [](const auto& a, const auto& b) { return a.measured_gap_db.mean < b.measured_gap_db.mean; });
@@ -70,15 +62,15 @@ void gap_section(std::ostringstream& md, const studies::AlignmentGapSweep& sweep
   md << "\n- " << (paper_like ? "Some" : "No") << " measured setting gives the paper's "
      << number_text(studies::kPaperGapLowDb) << "-" << number_text(studies::kPaperGapHighDb)
      << " dB gap with GPS alignment near " << number_text(studies::kPaperGpsAngleErrorRad)
-     << " rad: the widest measured gap is " << fixed(widest->measured_gap_db.mean, "%.2f") << " dB ("
+     << " rad: the widest measured gap is " << format_text("%.2f", widest->measured_gap_db.mean) << " dB ("
      << to_string(widest->parameter) << " " << number_text(widest->value) << ", GPS alignment at "
-     << fixed(widest->gps_angle_error_rad.mean, "%.2f")
+     << format_text("%.2f", widest->gps_angle_error_rad.mean)
      << " rad). The gain model alone gives the paper's gap at "
      << "theta_env in " << paper_cells << " of the grid's " << sweep.grid.size()
      << " beams (`gap_grid.csv`); as the beam narrows, the measured learned controller's own angle error "
         "grows "
         "(up to "
-     << fixed(worst_aim->learned_angle_error_rad.mean, "%.3f") << " rad at "
+     << format_text("%.3f", worst_aim->learned_angle_error_rad.mean) << " rad at "
      << to_string(worst_aim->parameter) << " " << number_text(worst_aim->value)
      << "), so the measured gap falls short of the model's.\n\n";
 }

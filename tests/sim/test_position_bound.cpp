@@ -105,12 +105,12 @@ TEST(PositionBound, TheStudyIsTheSameWhateverTheJobs) {
   EXPECT_EQ(one.seeds, (std::vector<std::uint64_t>{1, 2, 3}));
 }
 
-/// The study's flights (Table I's 10 seeds) with the particle filter and the moment-matched MPCM-UKF.
+/// The study's flights (Table I's 10 seeds) with the particle filter (the study's 10000 particles) and the
+/// moment-matched MPCM-UKF.
 const PositionBoundResult& study_flights() {
   static const PositionBoundResult result = [] {
     PositionBoundOptions options;
     options.estimation.remote_estimators = {"mpcm-ukf moment-matched", "particle filter"};
-    options.estimation.particle_count = 2000;
     options.estimation.jobs = 0;
     return run_position_bound_study(Scenario{}, options);
   }();

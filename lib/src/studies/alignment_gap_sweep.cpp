@@ -37,13 +37,6 @@ Table2Spec table2_spec_of(const AlignmentGapSpec& spec) {
   return table2;
 }
 
-sim::MeanWithError mean_angle_error(const std::vector<sim::RealizationMetrics>& metrics) {
-  std::vector<double> values;
-  for (const sim::RealizationMetrics& m : metrics)
-    values.push_back(0.5 * (m.antenna_error_mean_abs_rad[0] + m.antenna_error_mean_abs_rad[1]));
-  return sim::mean_with_error(values);
-}
-
 }  // namespace
 
 void AlignmentGapSpec::validate() const {
@@ -135,8 +128,8 @@ AlignmentGapSweep run_alignment_gap_sweep(const AlignmentGapSpec& spec) {
       p.value = value;
       p.model_gap_db = model_gap_db(scenario);
       p.measured_gap_db = result.paired_rssi_difference(0, 1);
-      p.learned_angle_error_rad = mean_angle_error(result.metrics[0]);
-      p.gps_angle_error_rad = mean_angle_error(result.metrics[1]);
+      p.learned_angle_error_rad = result.summaries[0].antenna_error_both_rad;
+      p.gps_angle_error_rad = result.summaries[1].antenna_error_both_rad;
       p.paper_like = p.measured_gap_db.mean >= kPaperGapLowDb && p.measured_gap_db.mean <= kPaperGapHighDb &&
                      std::abs(p.gps_angle_error_rad.mean - kPaperGpsAngleErrorRad) <= 0.05;
       sweep.points.push_back(p);

@@ -3,7 +3,7 @@
 // differences a_r - b_r of the same realisations r (same seeds) by the Student-t confidence interval of their
 // mean. Three outcomes: the claim holds (the interval lies on its side of 0), is reversed (on the other
 // side), or is not resolved at this many realisations (the interval covers 0), with the number of
-// realisations that would resolve it at the measured spread.
+// realisations that would resolve it at the sample's spread.
 #include <span>
 
 namespace acda::sim {
@@ -37,13 +37,13 @@ struct PairedVerdict {
   Verdict verdict = Verdict::kNotResolved;  ///< what the interval says of the claim
   /// The fewest realisations n >= 2 whose interval t_{n-1} s / sqrt(n) around this mean difference excludes
   /// 0 at this spread s (the planning count; R itself or fewer when already resolved). 0 when no count can
-  /// be said: a zero mean difference, or R < 2 (no spread measured).
+  /// be said: a zero mean difference, or R < 2 (no spread in the sample).
   long long realizations_to_resolve = 0;
 };
 
-/// Judges the claim `direction` on the pairs (first[r], second[r]) at `confidence` (in (0, 1); 0.95: a 95 %
-/// interval). Throws acda::InvalidArgument for samples of different sizes, an empty sample, a value that is
-/// not finite, or a confidence outside (0, 1).
+/// Judges the claim `direction` on the pairs (first[r], second[r]) with a two-sided interval of level
+/// `confidence`, in (0, 1). Throws acda::InvalidArgument for samples of different sizes, an empty sample, a
+/// value that is not finite, or a confidence outside (0, 1).
 PairedVerdict judge_paired(std::span<const double> first, std::span<const double> second,
                            ClaimDirection direction, double confidence = 0.95);
 
