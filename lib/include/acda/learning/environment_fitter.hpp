@@ -58,6 +58,9 @@ class EnvironmentFitter {
   const FitSetup& setup() const { return setup_; }
   /// The counts since construction or reset().
   const FitterTotals& totals() const { return totals_; }
+  /// The prepared samples the latest fit saw, or will see (chronological, at most the window's length; empty
+  /// after construction or reset()).
+  std::span<const PreparedSample> window() const { return window_; }
   /// The learned RSSI model's prediction for `sample` (eq. 10 with the current estimate).
   double predict_rssi_dbm(const RssiSample& sample) const;
 
