@@ -77,20 +77,49 @@ void visit_counts(Estimate& e, Visit&& visit) {
   visit(e.missing_steps);
 }
 
+/// The doubles of a FitterRun, in one order for writing and reading.
+template <class Run, class Visit>
+void visit_fitter_doubles(Run& r, Visit&& visit) {
+  for (auto* errors : {&r.error, &r.estimator_error, &r.solver_error}) {
+    visit(errors->gain_max_dbi);
+    visit(errors->gain_min_dbi);
+    visit(errors->shift_rad);
+  }
+  visit(r.rms_residual_db);
+  visit(r.reference_rms_residual_db);
+  visit(r.reciprocal_condition);
+  visit(r.seconds);
+}
+
 json fitter_run_json(const studies::FitterRun& r) {
-  return {bits(r.gain_max_error_dbi),
-          bits(r.gain_min_error_dbi),
-          bits(r.shift_error_rad),
-          bits(r.seconds),
-          r.iterations,
-          r.updates,
-          r.failures,
-          r.ill_conditioned_steps};
+  json values = json::array();
+  visit_fitter_doubles(r, [&](double v) { values.push_back(bits(v)); });
+  for (long n : {r.iterations, r.updates, r.failures, r.ill_conditioned_steps})
+    values.push_back(n);
+  values.push_back(r.solved);
+  values.push_back(r.ambiguous);
+  return values;
 }
 
 studies::FitterRun fitter_run_from(const json& j) {
-  return {from_bits(j[0]),  from_bits(j[1]),  from_bits(j[2]),  from_bits(j[3]),
-          j[4].get<long>(), j[5].get<long>(), j[6].get<long>(), j[7].get<long>()};
+  studies::FitterRun r;
+  std::size_t i = 0;
+  visit_fitter_doubles(r, [&](double& v) { v = from_bits(j[i++]); });
+  for (long* n : {&r.iterations, &r.updates, &r.failures, &r.ill_conditioned_steps})
+    *n = j[i++].get<long>();
+  r.solved = j[i++].get<bool>();
+  r.ambiguous = j[i].get<bool>();
+  return r;
+}
+
+json reference_json(const studies::PolicyReference& r) {
+  return {bits(r.rate_radps),       bits(r.value),       bits(r.grid_rate_radps), bits(r.grid_value),
+          bits(r.check_rate_radps), bits(r.check_value), r.local_maxima,          r.verified};
+}
+
+studies::PolicyReference reference_from(const json& j) {
+  return {from_bits(j[0]), from_bits(j[1]), from_bits(j[2]), from_bits(j[3]),
+          from_bits(j[4]), from_bits(j[5]), j[6].get<int>(), j[7].get<bool>()};
 }
 
 json optimizer_call_json(const studies::OptimizerCall& c) {
@@ -233,14 +262,19 @@ sim::IntentionStudyResult intention_from_text(const std::string& text) {
 }
 
 std::string to_text(const studies::SolverComparisonRuns& runs) {
-  return json{{"fitters", runs_json(runs.fitters, fitter_run_json)},
+  return json{{"problem_sets", runs.problem_sets},
+              {"starts", runs.starts},
+              {"fitters", runs_json(runs.fitters, fitter_run_json)},
+              {"references", runs_json(runs.references, reference_json)},
               {"optimizers", runs_json(runs.optimizers, optimizer_call_json)}}
       .dump();
 }
 
 studies::SolverComparisonRuns solver_comparison_from_text(const std::string& text) {
   const json j = json::parse(text);
-  return {runs_from<studies::FitterRun>(j["fitters"], fitter_run_from),
+  return {j["problem_sets"].get<std::vector<std::string>>(), j["starts"].get<int>(),
+          runs_from<studies::FitterRun>(j["fitters"], fitter_run_from),
+          runs_from<studies::PolicyReference>(j["references"], reference_from),
           runs_from<studies::OptimizerCall>(j["optimizers"], optimizer_call_from)};
 }
 

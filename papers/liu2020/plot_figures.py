@@ -3,7 +3,8 @@
 
 Usage: plot_figures.py OUT
 
-Reads the CSV files that `acda reproduce` (or `acda estimate`, `acda control`, `acda uq compare`) wrote into OUT
+Reads the CSV files that `acda reproduce` (or `acda estimate`, `acda control`, `acda uq compare`,
+`acda compare-solvers`) wrote into OUT
 and writes PNG files into OUT/figures/, printing one line per figure. A figure whose input file is missing is
 skipped with a message. Needs Python 3 with numpy and matplotlib only (Debian: python3-matplotlib).
 
@@ -819,6 +820,67 @@ def gap_fig(out):
     return save(fig, out, "gap_sweep.png", t.name)
 
 
+def solver_profiles_fig(out):
+    """acda compare-solvers: performance and data profiles of the optimisers and of the fitters."""
+    t = load(out, "profiles.csv")
+    t.need("solvers", "profile", "solver", "x", "fraction")
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8.5))
+    panels = [("optimizers", "performance", "tau (evaluations / cheapest solver's)"),
+              ("optimizers", "data", "budget (simplex gradients: 2 evaluations)"),
+              ("fitters", "performance", "tau (iterations / cheapest fitter's)"),
+              ("fitters", "data", "budget (simplex gradients: 4 iterations)")]
+    for ax, (solvers, profile, label) in zip(axes.flat, panels):
+        s = t.where(solvers=solvers, profile=profile)
+        for i, name in enumerate(s.unique("solver")):  # 20 colours, then the line style tells them apart
+            r = s.where(solver=name)
+            ax.step(r.num("x"), r.num("fraction"), where="post", label=name, color=plt.cm.tab20(i % 20),
+                    linestyle=("-", "--", ":")[(i // 20) % 3] if i >= 20 else ("-" if i % 2 == 0 else "--"))
+        ax.set_xscale("log")
+        ax.set_ylim(-0.02, 1.02)
+        ax.set_xlabel(label)
+        ax.set_ylabel("fraction of problems solved")
+        ax.set_title("%s: %s profile" % (solvers, profile))
+        ax.grid(True, which="both", alpha=0.3)
+        if len(s):
+            ax.legend(fontsize=6, ncol=2)
+    fig.suptitle("Solver comparison: Dolan-More performance and More-Wild data profiles (a wrong answer does not solve)")
+    fig.tight_layout()
+    return save(fig, out, "solver_profiles.png", t.name)
+
+
+def solver_accuracy_cost_fig(out):
+    """acda compare-solvers: accuracy against cost, optimisers and fitters."""
+    o = load(out, "optimizers.csv")
+    o.need("optimizer", "calls", "evaluations_per_call", "wrong_answers", "failures", "mean_value_shortfall")
+    f = load(out, "fitters.csv")
+    f.need("fitter", "data", "time_per_update_us", "solver_gain_min_error_dbi", "estimator_gain_min_error_dbi")
+    fig, (a, b) = plt.subplots(1, 2, figsize=(13, 5))
+    solved = 1.0 - (o.num("wrong_answers") + o.num("failures")) / o.num("calls")
+    for i, (name, x, y) in enumerate(zip(o.values("optimizer"), o.num("evaluations_per_call"), solved)):
+        a.semilogx(x, y, "o", color=plt.cm.tab20(i % 20))
+        a.annotate(name, (x, y), fontsize=7, xytext=(3, 3), textcoords="offset points")
+    a.set_xlabel("evaluations per call")
+    a.set_ylabel("fraction of calls within the tolerance of the reference")
+    a.set_ylim(-0.02, 1.05)
+    a.set_title("policy optimisers: accuracy against cost")
+    a.grid(True, which="both", alpha=0.3)
+    markers = "osd^v<>p*h"
+    for i, data in enumerate(f.unique("data")):
+        s = f.where(data=data)
+        b.loglog(s.num("time_per_update_us"), np.maximum(s.num("solver_gain_min_error_dbi"), 1e-6),
+                 markers[i % len(markers)], label=data)
+        for name, x, y in zip(s.values("fitter"), s.num("time_per_update_us"), s.num("solver_gain_min_error_dbi")):
+            b.annotate(name, (x, max(y, 1e-6)), fontsize=5, xytext=(2, 2), textcoords="offset points")
+    b.set_xlabel("us per update")
+    b.set_ylabel("solver error of G_min: |estimate - least-squares minimum| (dB)")
+    b.set_title("environment fitters: the solver's error against cost\n(the estimator's own error is apart: fitters.csv)")
+    b.grid(True, which="both", alpha=0.3)
+    b.legend(fontsize=6)
+    fig.suptitle("Solver comparison: accuracy against cost")
+    fig.tight_layout()
+    return save(fig, out, "solver_accuracy_cost.png", o.name)
+
+
 # --------------------------------------------------------------------------------------------------------------
 
 FIGURES = [
@@ -833,6 +895,8 @@ FIGURES = [
     ("uq_error_vs_evaluations.png", uq_fig),
     ("fusion_gain.png", fusion_fig),
     ("gap_sweep.png", gap_fig),
+    ("solver_profiles.png", solver_profiles_fig),
+    ("solver_accuracy_cost.png", solver_accuracy_cost_fig),
 ]
 
 

@@ -2,6 +2,9 @@
 // whatever --jobs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+
 #include "acda_process.hpp"
 #include "csv_table.hpp"
 
@@ -86,36 +89,60 @@ TEST(ControlCommand, UnknownFitterInTheConfigIsNamed) {
   EXPECT_NE(result.err.find("control.fitter"), std::string::npos) << result.err;
 }
 
-TEST(CompareSolversCommand, WritesFittersOptimizersAndMarkdown) {
+TEST(CompareSolversCommand, WritesFittersOptimizersProfilesFiguresAndMarkdown) {
   AcdaSandbox sandbox;
-  const AcdaResult result = sandbox.run("compare-solvers --repetitions 2 --samples 8 --quiet --out out");
+  const AcdaResult result = sandbox.run(
+      "compare-solvers --repetitions 2 --samples 8 --look-ahead-steps 1,5 --backends mpcm --start-fractions "
+      "0,0.5 --quiet --out out");
   ASSERT_EQ(result.exit_status, 0) << result.err;
   EXPECT_EQ(result.err, "");
   const std::string fitters = read_text(sandbox.work() / "out/fitters.csv");
   EXPECT_NE(fitters.find("newton,noise 0 dB,"), std::string::npos);
   EXPECT_NE(fitters.find("ceres-huber,noise 2 dB + 10% outliers,"), std::string::npos);
+  EXPECT_NE(fitters.find("ceres,noise 2 dB; steady at the line of sight,"), std::string::npos);
+  EXPECT_NE(fitters.find(",runs,solved,ambiguous,median_reciprocal_condition\n"), std::string::npos);
   const std::string optimizers = read_text(sandbox.work() / "out/optimizers.csv");
   for (const char* name : {"LN_BOBYQA,", "GN_DIRECT_L,", "LD_MMA,", "golden_section,", "dense_grid,"})
     EXPECT_NE(optimizers.find(name), std::string::npos) << name;
   EXPECT_NE(optimizers.find(",failures,wrong_answers\n"), std::string::npos);
-  const std::string profile = read_text(sandbox.work() / "out/optimizer_profile.csv");
-  EXPECT_EQ(profile.rfind("optimizer,tau,fraction\n", 0), 0u);
-  EXPECT_NE(profile.find("\ngolden_section,1,"), std::string::npos) << profile;
+  // 4 problem sets (2 sources x 2 look-aheads x 1 backend) x 2 problems x 2 starts = 16 calls each.
+  EXPECT_NE(optimizers.find("\ngolden_section,16,"), std::string::npos) << optimizers;
+  const std::string by_set = read_text(sandbox.work() / "out/optimizers_by_set.csv");
+  EXPECT_NE(by_set.find("\nstudy flight; N = 1; mpcm,LN_BOBYQA,4,"), std::string::npos) << by_set;
+  const std::string references = read_text(sandbox.work() / "out/references.csv");
+  EXPECT_EQ(std::count(references.begin(), references.end(), '\n'), 1 + 4 * 2) << references;
+  const std::string profiles = read_text(sandbox.work() / "out/profiles.csv");
+  EXPECT_EQ(profiles.rfind("solvers,profile,solver,x,fraction\n", 0), 0u);
+  for (const char* row : {"\noptimizers,performance,golden_section,1,", "\noptimizers,data,golden_section,",
+                          "\nfitters,performance,ceres,1,", "\nfitters,data,ceres,"})
+    EXPECT_NE(profiles.find(row), std::string::npos) << row;
+  const std::string md = read_text(sandbox.work() / "out/compare_solvers.md");
+  EXPECT_NE(md.find("## Policy optimisers"), std::string::npos);
+  EXPECT_NE(md.find("references verified"), std::string::npos);
+  // With a Python that has matplotlib the report links the figures it drew, and they exist.
+  for (const char* figure : {"solver_profiles.png", "solver_accuracy_cost.png"})
+    if (md.find(std::string("](figures/") + figure + ")") != std::string::npos) {
+      EXPECT_TRUE(std::filesystem::exists(sandbox.work() / "out/figures" / figure)) << figure;
+    }
   const AcdaResult bad = sandbox.run("compare-solvers --value-tolerance 0 --out bad");
   EXPECT_EQ(bad.exit_status, 2);
   EXPECT_NE(bad.err.find("--value-tolerance"), std::string::npos) << bad.err;
-  EXPECT_NE(read_text(sandbox.work() / "out/compare_solvers.md").find("## Policy optimisers"),
-            std::string::npos);
+  const AcdaResult bad_backend = sandbox.run("compare-solvers --backends mpcm,nope --out bad");
+  EXPECT_EQ(bad_backend.exit_status, 2);
+  EXPECT_NE(bad_backend.err.find("--backends"), std::string::npos) << bad_backend.err;
 }
 
 TEST(CompareSolversCommand, TablesAreTheSameWhateverTheJobs) {
   AcdaSandbox sandbox;
   for (const char* jobs : {"1", "2"}) {
-    const AcdaResult result = sandbox.run(std::string("compare-solvers --repetitions 3 --samples 8 --jobs ") +
-                                          jobs + " --out j" + jobs);
+    const AcdaResult result =
+        sandbox.run(std::string("compare-solvers --repetitions 3 --samples 8 --look-ahead-steps 5 --no-plots "
+                                "--jobs ") +
+                    jobs + " --out j" + jobs);
     ASSERT_EQ(result.exit_status, 0) << result.err;
   }
-  for (const char* file : {"fitters.csv", "optimizers.csv"})
+  for (const char* file :
+       {"fitters.csv", "optimizers.csv", "optimizers_by_set.csv", "references.csv", "profiles.csv"})
     EXPECT_EQ(without_time_columns(read_text(sandbox.work() / "j1" / file)),
               without_time_columns(read_text(sandbox.work() / "j2" / file)))
         << file;

@@ -62,7 +62,7 @@ TEST(LeastSquaresMinimum, NoiseFreeSweepingDataGiveTheTruthWithNoResidual) {
   EXPECT_NEAR(minimum.parameters.gain_min_dbi, kTruth.gain_min_dbi, 1e-6);
   EXPECT_NEAR(minimum.parameters.environment_shift_rad, kTruth.environment_shift_rad, 1e-7);
   EXPECT_LT(minimum.rms_residual_db, 1e-6);
-  EXPECT_GT(minimum.runner_up_cost_db2, 1.0);  // no second basin fits noise-free data
+  EXPECT_GT(minimum.runner_up_cost_db2, 1.0);  // no shift 0.05 rad away fits noise-free data
 }
 
 TEST(LeastSquaresMinimum, NoPointOfTheBoxFitsNoisyDataBetter) {
@@ -83,9 +83,8 @@ TEST(LeastSquaresMinimum, ASteadyAimLeavesOtherShiftsAsGoodAFit) {
   const Problem p = problem(kTruth, 0.0, 0.0, 0.0, 10, 1);
   const LeastSquaresMinimum minimum = least_squares_minimum(p.model, p.samples, ParameterBounds{});
   EXPECT_LT(minimum.rms_residual_db, 1e-6);
-  EXPECT_GE(minimum.local_minima, 2);
   EXPECT_LT(minimum.runner_up_cost_db2, 1e-9);
-  EXPECT_GT(std::abs(minimum.runner_up_shift_rad - minimum.parameters.environment_shift_rad), 1e-3);
+  EXPECT_GE(std::abs(minimum.runner_up_shift_rad - minimum.parameters.environment_shift_rad), 0.05);
 }
 
 TEST(LeastSquaresMinimum, AGainBeyondItsBoundEndsOnTheBound) {
@@ -109,6 +108,8 @@ TEST(LeastSquaresMinimum, BadInputIsRefusedByName) {
   EXPECT_EQ(testing_support::rejected_field([&] { least_squares_minimum(model, broken, {}); }), "samples");
   EXPECT_EQ(testing_support::rejected_field([&] { least_squares_minimum(model, p.samples, {}, 2); }),
             "shift_grid_points");
+  EXPECT_EQ(testing_support::rejected_field([&] { least_squares_minimum(model, p.samples, {}, 721, 0.0); }),
+            "distinct_shift_rad");
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Performance profiles against a hand-counted example: the fraction cheapest at tau = 1, the steps at each
-// ratio, monotone in tau and ending at the fraction solved; unsolved problems and bad costs.
+// ratio, monotone in tau and ending at the fraction solved; unsolved problems and bad costs. Data profiles
+// against a hand-counted example in simplex gradients (cost / (variables + 1)).
 #include "acda/studies/performance_profile.hpp"
 
 #include <cmath>
@@ -45,6 +46,23 @@ TEST(PerformanceProfile, BadCostsAreRefused) {
   EXPECT_THROW(performance_profile({{1, 2}, {1}}), InvalidArgument);
   EXPECT_THROW(performance_profile({{1, 0}}), InvalidArgument);
   EXPECT_THROW(performance_profile({{1, std::nan("")}}), InvalidArgument);
+}
+
+TEST(DataProfile, CountsTheProblemsSolvedWithinEachBudgetOfSimplexGradients) {
+  // Problems of 1, 1, 3 variables (a gradient: 2, 2, 4 evaluations). A costs 4, 10, 8; B 2, not solved, 40.
+  // In gradients: A 2, 5, 2; B 1, inf, 10.
+  const DataProfile d = data_profile({{4, 10, 8}, {2, kNotSolved, 40}}, {1, 1, 3});
+  ASSERT_EQ(d.budget, (std::vector<double>{1.0, 2.0, 5.0, 10.0}));
+  EXPECT_EQ(d.fraction[0], (std::vector<double>{0.0, 2.0 / 3.0, 1.0, 1.0}));
+  EXPECT_EQ(d.fraction[1], (std::vector<double>{1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0, 2.0 / 3.0}));
+  const DataProfile none = data_profile({{kNotSolved}}, {2});
+  EXPECT_TRUE(none.budget.empty());
+}
+
+TEST(DataProfile, BadVariablesAreRefused) {
+  EXPECT_THROW(data_profile({{1, 2}}, {1}), InvalidArgument);
+  EXPECT_THROW(data_profile({{1, 2}}, {1, 0}), InvalidArgument);
+  EXPECT_THROW(data_profile({{1, -2}}, {1, 1}), InvalidArgument);
 }
 
 }  // namespace

@@ -96,7 +96,8 @@ struct ProfilePoint {
 }  // namespace
 
 LeastSquaresMinimum least_squares_minimum(const RssiModel& model, std::span<const PreparedSample> samples,
-                                          const ParameterBounds& bounds, int shift_grid_points) {
+                                          const ParameterBounds& bounds, int shift_grid_points,
+                                          double distinct_shift_rad) {
   if (samples.empty())
     throw InvalidArgument("samples", "0", "at least one sample");
   for (const PreparedSample& s : samples)
@@ -105,6 +106,8 @@ LeastSquaresMinimum least_squares_minimum(const RssiModel& model, std::span<cons
       throw InvalidArgument("samples", "a non-finite value", "finite samples");
   if (shift_grid_points < 3)
     throw InvalidArgument("shift_grid_points", std::to_string(shift_grid_points), "must be >= 3");
+  if (!(distinct_shift_rad > 0.0))
+    throw InvalidArgument("distinct_shift_rad", std::to_string(distinct_shift_rad), "must be > 0");
   const auto profile = [&](double shift_rad) {
     return ProfilePoint{shift_rad, best_gains(affine_gains(model, samples, shift_rad), samples, bounds)};
   };
@@ -136,9 +139,14 @@ LeastSquaresMinimum least_squares_minimum(const RssiModel& model, std::span<cons
   result.cost_db2 = best.gains.cost;
   result.rms_residual_db = std::sqrt(best.gains.cost / static_cast<double>(samples.size()));
   result.local_minima = static_cast<int>(minima.size());
-  result.runner_up_cost_db2 =
-      minima.size() > 1 ? minima[1].gains.cost : std::numeric_limits<double>::infinity();
-  result.runner_up_shift_rad = minima.size() > 1 ? minima[1].shift_rad : 0.0;
+  result.runner_up_cost_db2 = std::numeric_limits<double>::infinity();
+  for (const std::vector<ProfilePoint>* points : {&grid, &minima})
+    for (const ProfilePoint& point : *points)
+      if (std::abs(point.shift_rad - best.shift_rad) >= distinct_shift_rad &&
+          point.gains.cost < result.runner_up_cost_db2) {
+        result.runner_up_cost_db2 = point.gains.cost;
+        result.runner_up_shift_rad = point.shift_rad;
+      }
   return result;
 }
 

@@ -21,16 +21,18 @@ struct LeastSquaresMinimum {
   double cost_db2 = 0.0;             ///< S at it (dB^2).
   double rms_residual_db = 0.0;      ///< sqrt(S / samples) (dB).
   int local_minima = 0;              ///< local minima of the profile over theta_env on the grid, >= 1.
-  /// The lowest S of the profile's other local minima (a second basin; +inf when there is one basin):
-  /// close to cost_db2, the data do not tell the two shifts apart (e.g. +theta_env and -theta_env).
+  /// The lowest S at a shift at least `distinct_shift_rad` from the minimiser's (+inf when the box has
+  /// none): close to cost_db2, the data do not tell the shifts apart (a second basin such as -theta_env, or
+  /// a flat profile).
   double runner_up_cost_db2 = 0.0;
-  double runner_up_shift_rad = 0.0;  ///< theta_env of that minimum (0 when there is none).
+  double runner_up_shift_rad = 0.0;  ///< theta_env of that point (0 when there is none).
 };
 
 /// The least-squares minimum of `model` over `samples` (at least one) inside `bounds`, with the profile
 /// searched on `shift_grid_points` (>= 3) points. Throws acda::InvalidArgument for no samples, a sample that
-/// is not finite, or fewer than 3 grid points.
+/// is not finite, fewer than 3 grid points or a distinct_shift_rad that is not > 0.
 LeastSquaresMinimum least_squares_minimum(const RssiModel& model, std::span<const PreparedSample> samples,
-                                          const ParameterBounds& bounds, int shift_grid_points = 721);
+                                          const ParameterBounds& bounds, int shift_grid_points = 721,
+                                          double distinct_shift_rad = 0.05);
 
 }  // namespace acda::learning
