@@ -56,16 +56,24 @@ py::dict table3(const app::Config& config, int realizations, std::uint64_t seed,
 }
 
 py::dict compare_solvers(const app::Config& config, int samples, int repetitions, int ceres_window, int jobs,
-                         double value_tolerance) {
+                         double value_tolerance, double fit_tolerance_db,
+                         const std::vector<int>& look_ahead_steps, const std::vector<std::string>& backends,
+                         const std::vector<double>& start_fractions, const std::string& reference_check) {
   const studies::SolverComparisonSettings settings{.samples = samples,
                                                    .repetitions = repetitions,
                                                    .ceres_window = ceres_window,
                                                    .value_tolerance = value_tolerance,
+                                                   .fit_tolerance_db = fit_tolerance_db,
+                                                   .look_ahead_steps = look_ahead_steps,
+                                                   .backends = backends,
+                                                   .start_fractions = start_fractions,
+                                                   .reference_check = reference_check,
                                                    .jobs = jobs};
   settings.validate("");
   const studies::SolverComparisonRuns runs =
       unlocked([&] { return studies::run_solver_comparison(config.scenario, settings, 0, repetitions); });
-  return solver_comparison_arrays(studies::fitter_rows(runs, samples), studies::optimizer_rows(runs));
+  return solver_comparison_arrays(studies::fitter_rows(runs, samples), studies::optimizer_rows(runs),
+                                  studies::optimizer_rows_by_set(runs));
 }
 
 studies::BackendComparisonSpec comparison_spec(
@@ -147,13 +155,23 @@ void bind_studies(py::module_ studies) {
               "estimated from its smoothed GPS. Returns table3.csv's columns ('quantity', 'symbol', 'unit', "
               "'true_value', 'estimated_value', 'standard_error', 'relative_error', 'paper_estimated', "
               "'paper_real'), 'seeds' and 'per_realization' estimates.");
-  studies.def("compare_solvers", &compare_solvers, py::arg("config"), py::arg("samples") = 60,
-              py::arg("repetitions") = 20, py::arg("ceres_window") = 20, py::arg("jobs") = 1,
-              py::arg("value_tolerance") = studies::SolverComparisonSettings{}.value_tolerance,
-              "The solver comparison (acda compare-solvers): every registered environment fitter on the same "
-              "synthetic RSSI data, every policy optimiser on the same value functions (a call whose value "
-              "falls value_tolerance x |maximum| below the reference's is a wrong answer). Returns "
-              "{'fitters': fitters.csv's columns, 'optimizers': optimizers.csv's}.");
+  const studies::SolverComparisonSettings defaults;
+  studies.def(
+      "compare_solvers", &compare_solvers, py::arg("config"), py::arg("samples") = 60,
+      py::arg("repetitions") = 20, py::arg("ceres_window") = 20, py::arg("jobs") = 1,
+      py::arg("value_tolerance") = defaults.value_tolerance,
+      py::arg("fit_tolerance_db") = defaults.fit_tolerance_db,
+      py::arg("look_ahead_steps") = defaults.look_ahead_steps, py::arg("backends") = defaults.backends,
+      py::arg("start_fractions") = defaults.start_fractions,
+      py::arg("reference_check") = defaults.reference_check,
+      "The solver comparison (acda compare-solvers): every registered environment fitter on the same "
+      "synthetic RSSI data, judged against each window's global least-squares minimum (solved within "
+      "fit_tolerance_db); every policy optimiser from each of start_fractions x the motor limit on the "
+      "value functions of the problem sets (random geometries and the scenario's flights, at "
+      "look_ahead_steps and backends), against references checked by reference_check (a call whose "
+      "value falls value_tolerance x |maximum| below the reference's is a wrong answer). Returns "
+      "{'fitters': fitters.csv's columns, 'optimizers': optimizers.csv's, 'optimizers_by_set': "
+      "optimizers_by_set.csv's}.");
   studies.def(
       "compare_backends",
       [](const std::string& speed, const std::string& curvature, int steps, int mpcm_max_points,

@@ -151,8 +151,28 @@ py::dict backend_comparison_arrays(const std::vector<studies::MappingResult>& re
   return d;
 }
 
+namespace {
+
+py::dict optimizer_arrays(const std::vector<studies::OptimizerRow>& optimizers) {
+  py::dict o;
+  o["problems"] = column(optimizers, [](const auto& r) { return r.problems; });
+  o["optimizer"] = column(optimizers, [](const auto& r) { return r.optimizer; });
+  o["calls"] = column(optimizers, [](const auto& r) { return r.calls; });
+  o["mean_rate_error_radps"] = column(optimizers, [](const auto& r) { return r.mean_rate_error_radps; });
+  o["max_rate_error_radps"] = column(optimizers, [](const auto& r) { return r.max_rate_error_radps; });
+  o["mean_value_shortfall"] = column(optimizers, [](const auto& r) { return r.mean_value_shortfall; });
+  o["evaluations_per_call"] = column(optimizers, [](const auto& r) { return r.evaluations_per_call; });
+  o["time_per_call_us"] = column(optimizers, [](const auto& r) { return r.time_per_call_us; });
+  o["failures"] = column(optimizers, [](const auto& r) { return r.failures; });
+  o["wrong_answers"] = column(optimizers, [](const auto& r) { return r.wrong_answers; });
+  return o;
+}
+
+}  // namespace
+
 py::dict solver_comparison_arrays(const std::vector<studies::FitterRow>& fitters,
-                                  const std::vector<studies::OptimizerRow>& optimizers) {
+                                  const std::vector<studies::OptimizerRow>& optimizers,
+                                  const std::vector<studies::OptimizerRow>& optimizers_by_set) {
   py::dict f;
   f["fitter"] = column(fitters, [](const auto& r) { return r.fitter; });
   f["data"] = column(fitters, [](const auto& r) { return r.data; });
@@ -165,19 +185,23 @@ py::dict solver_comparison_arrays(const std::vector<studies::FitterRow>& fitters
   f["failures"] = column(fitters, [](const auto& r) { return std::int64_t{r.failures}; });
   f["ill_conditioned_steps"] =
       column(fitters, [](const auto& r) { return std::int64_t{r.ill_conditioned_steps}; });
-  py::dict o;
-  o["optimizer"] = column(optimizers, [](const auto& r) { return r.optimizer; });
-  o["calls"] = column(optimizers, [](const auto& r) { return r.calls; });
-  o["mean_rate_error_radps"] = column(optimizers, [](const auto& r) { return r.mean_rate_error_radps; });
-  o["max_rate_error_radps"] = column(optimizers, [](const auto& r) { return r.max_rate_error_radps; });
-  o["mean_value_shortfall"] = column(optimizers, [](const auto& r) { return r.mean_value_shortfall; });
-  o["evaluations_per_call"] = column(optimizers, [](const auto& r) { return r.evaluations_per_call; });
-  o["time_per_call_us"] = column(optimizers, [](const auto& r) { return r.time_per_call_us; });
-  o["failures"] = column(optimizers, [](const auto& r) { return r.failures; });
-  o["wrong_answers"] = column(optimizers, [](const auto& r) { return r.wrong_answers; });
+  f["estimator_gain_max_error_dbi"] =
+      column(fitters, [](const auto& r) { return r.estimator_error.gain_max_dbi; });
+  f["estimator_gain_min_error_dbi"] =
+      column(fitters, [](const auto& r) { return r.estimator_error.gain_min_dbi; });
+  f["estimator_shift_error_rad"] = column(fitters, [](const auto& r) { return r.estimator_error.shift_rad; });
+  f["solver_gain_max_error_dbi"] = column(fitters, [](const auto& r) { return r.solver_error.gain_max_dbi; });
+  f["solver_gain_min_error_dbi"] = column(fitters, [](const auto& r) { return r.solver_error.gain_min_dbi; });
+  f["solver_shift_error_rad"] = column(fitters, [](const auto& r) { return r.solver_error.shift_rad; });
+  f["runs"] = column(fitters, [](const auto& r) { return r.runs; });
+  f["solved"] = column(fitters, [](const auto& r) { return r.solved; });
+  f["ambiguous"] = column(fitters, [](const auto& r) { return r.ambiguous; });
+  f["median_reciprocal_condition"] =
+      column(fitters, [](const auto& r) { return r.median_reciprocal_condition; });
   py::dict d;
   d["fitters"] = f;
-  d["optimizers"] = o;
+  d["optimizers"] = optimizer_arrays(optimizers);
+  d["optimizers_by_set"] = optimizer_arrays(optimizers_by_set);
   return d;
 }
 

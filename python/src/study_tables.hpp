@@ -54,9 +54,11 @@ pybind11::dict backend_comparison_arrays(const std::vector<studies::MappingResul
 /// One mapping's rows as above.
 pybind11::dict comparison_rows_arrays(const std::vector<uq::ComparisonRow>& rows,
                                       const std::vector<studies::BackendChoice>& backends);
-/// The solver comparison: {'fitters': fitters.csv's columns, 'optimizers': optimizers.csv's}.
+/// The solver comparison: {'fitters': fitters.csv's columns, 'optimizers': optimizers.csv's,
+/// 'optimizers_by_set': optimizers_by_set.csv's}.
 pybind11::dict solver_comparison_arrays(const std::vector<studies::FitterRow>& fitters,
-                                        const std::vector<studies::OptimizerRow>& optimizers);
+                                        const std::vector<studies::OptimizerRow>& optimizers,
+                                        const std::vector<studies::OptimizerRow>& optimizers_by_set);
 /// Every part of `acda reproduce`: {'table1', 'table2', 'table3', 'threshold_sweep', 'backends',
 /// 'estimated_mobility', 'table1_estimated_pdfs', 'table2_estimated_pdfs', 'table2_backends',
 /// 'table2_long_link'}, each as the functions above give it.

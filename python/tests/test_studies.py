@@ -63,18 +63,27 @@ def test_table3_has_the_closed_form_truth_and_one_estimate_per_realisation():
 
 
 def test_the_solver_comparison_equals_the_command_lines(tmp_path, run_acda):
-    run_acda("compare-solvers", "--samples", "20", "--repetitions", "2", "--out", str(tmp_path))
-    tables = acda.studies.compare_solvers(acda.Config(), samples=20, repetitions=2, jobs=2)
+    run_acda("compare-solvers", "--samples", "20", "--repetitions", "2", "--look-ahead-steps", "1,5", "--backends",
+             "mpcm", "--start-fractions", "0,0.5", "--no-plots", "--out", str(tmp_path))
+    tables = acda.studies.compare_solvers(acda.Config(), samples=20, repetitions=2, jobs=2, look_ahead_steps=[1, 5],
+                                          backends=["mpcm"], start_fractions=[0.0, 0.5])
     fitters, rows = tables["fitters"], read_csv(tmp_path / "fitters.csv")
     assert fitters["fitter"] == [r["fitter"] for r in rows] and fitters["data"] == [r["data"] for r in rows]
-    for column in ("gain_max_error_dbi", "environment_shift_error_rad", "iterations_per_update"):
+    for column in ("gain_max_error_dbi", "environment_shift_error_rad", "iterations_per_update",
+                   "estimator_gain_min_error_dbi", "solver_gain_min_error_dbi", "median_reciprocal_condition"):
         np.testing.assert_array_equal(fitters[column], [float(r[column]) for r in rows])
-    optimizers, rows = tables["optimizers"], read_csv(tmp_path / "optimizers.csv")
-    assert optimizers["optimizer"] == [r["optimizer"] for r in rows]
-    np.testing.assert_array_equal(optimizers["mean_rate_error_radps"], [float(r["mean_rate_error_radps"]) for r in rows])
-    assert list(optimizers["wrong_answers"]) == [int(r["wrong_answers"]) for r in rows]
+    assert list(fitters["solved"]) == [int(r["solved"]) for r in rows]
+    for name in ("optimizers", "optimizers_by_set"):
+        optimizers, rows = tables[name], read_csv(tmp_path / (name + ".csv"))
+        assert optimizers["optimizer"] == [r["optimizer"] for r in rows]
+        np.testing.assert_array_equal(optimizers["mean_rate_error_radps"],
+                                      [float(r["mean_rate_error_radps"]) for r in rows])
+        assert list(optimizers["wrong_answers"]) == [int(r["wrong_answers"]) for r in rows]
+    assert tables["optimizers_by_set"]["problems"][0] == "random geometry; N = 1; mpcm"
     with pytest.raises(ValueError, match="samples"):
         acda.studies.compare_solvers(acda.Config(), samples=2)
+    with pytest.raises(ValueError, match="look_ahead_steps"):
+        acda.studies.compare_solvers(acda.Config(), look_ahead_steps=[0])
 
 
 def test_a_python_backend_in_the_paper_mappings_comparison_is_mpcm_there():
