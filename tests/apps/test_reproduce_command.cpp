@@ -210,13 +210,17 @@ TEST(MpiRun, TablesOnTwoRanksEqualTheOneProcessRun) {
             without_time_columns(read_text(sandbox.work() / "ranks/table1.csv")));
 }
 
-// compare-solvers' repetitions over two ranks (3 repetitions: one rank runs one, the other two).
+// compare-solvers' repetitions over two ranks (3 repetitions: one rank runs one, the other two; the merge of
+// the references and of the calls of every problem set and start).
 TEST(MpiRun, SolverTablesOnTwoRanksEqualTheOneProcessRun) {
   AcdaSandbox sandbox;
   const std::string mpirun =
       "ASAN_OPTIONS=detect_leaks=0 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun "
       "--oversubscribe -np 2";
-  const std::string command = "compare-solvers --repetitions 3 --samples 8 --jobs 1";
+  const std::string command =
+      "compare-solvers --repetitions 3 --samples 8 --look-ahead-steps 5 --backends mpcm --start-fractions "
+      "0,0.5 "
+      "--no-plots --jobs 1";
   const AcdaResult serial = sandbox.run(command + " --out serial");
   ASSERT_EQ(serial.exit_status, 0) << serial.err;
   const AcdaResult ranks = sandbox.run_under(mpirun, command + " --out ranks");
@@ -226,8 +230,10 @@ TEST(MpiRun, SolverTablesOnTwoRanksEqualTheOneProcessRun) {
   const CsvTable optimizers = read_csv(read_text(sandbox.work() / "ranks/optimizers.csv"));
   ASSERT_FALSE(optimizers.rows.empty());
   for (std::size_t row = 0; row < optimizers.rows.size(); ++row)
-    EXPECT_EQ(optimizers.cell(row, "calls"), "3") << "every repetition's call counted once";
-  for (const char* file : {"fitters.csv", "optimizers.csv"})
+    EXPECT_EQ(optimizers.cell(row, "calls"), "12")  // 3 problems x 2 sets (random, flight) x 2 starts
+        << "every repetition's call counted once";
+  for (const char* file :
+       {"fitters.csv", "optimizers.csv", "optimizers_by_set.csv", "references.csv", "profiles.csv"})
     EXPECT_EQ(without_time_columns(read_text(sandbox.work() / "serial" / file)),
               without_time_columns(read_text(sandbox.work() / "ranks" / file)))
         << file;
