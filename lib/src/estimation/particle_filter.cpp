@@ -4,6 +4,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <type_traits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -15,6 +16,7 @@
 #include "acda/memory.hpp"
 #include "acda/model/angles.hpp"
 #include "acda/require.hpp"
+#include "acda/uq/batch_math.hpp"
 
 namespace acda::estimation {
 
@@ -57,7 +59,10 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options)
       weights_(Eigen::VectorXd::Constant(options.particle_count, 1.0 / options.particle_count)),
       log_likelihood_(options.particle_count),
       residuals_(3, options.particle_count),
-      resampled_(5, options.particle_count) {
+      resampled_(5, options.particle_count),
+      roughening_draws_(5, options.particle_count),
+      heading_cos_sin_(2, options.particle_count),
+      predicted_rssi_(options.particle_count) {
   particles_.setZero();
   reset_summary();
 }
@@ -104,22 +109,58 @@ void ParticleFilter::propagate() {
                                  roughening.heading_std_rad, roughening.speed_std_mps,
                                  roughening.curvature_std_per_m);
   const bool roughen = (roughening_std.array() > 0.0).any();
-  for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
-    auto particle = particles_.col(i);
+  const Eigen::Index count = particles_.cols();
+  // The draws, particle by particle in one order (the switch, its maneuver, the roughening), so that a run
+  // depends on the seed alone; the motion between them draws nothing.
+  for (Eigen::Index i = 0; i < count; ++i) {
     if (may_switch && uniform(rng_) < switch_probability_) {
       const model::Maneuver fresh = model::draw_maneuver(options_.mobility, rng_);
-      particle[kSpeedRow] = fresh.speed_mps;
-      particle[kCurvatureRow] = fresh.curvature_per_m;
+      particles_(kSpeedRow, i) = fresh.speed_mps;
+      particles_(kCurvatureRow, i) = fresh.curvature_per_m;
     }
-    const model::Maneuver maneuver{particle[kSpeedRow], particle[kCurvatureRow]};
-    particle.head<3>() =
-        model::step_smooth_turn(particle.head<3>(), maneuver, options_.step_s, options_.integrator);
-    if (roughen) {
+    if (roughen)
       for (int row = 0; row < 5; ++row)
-        if (roughening_std[row] > 0.0)
-          particle[row] += roughening_std[row] * normal(rng_);
-      particle[model::kStateHeading] = wrapped(particle[model::kStateHeading]);
-    }
+        roughening_draws_(row, i) = roughening_std[row] > 0.0 ? roughening_std[row] * normal(rng_) : 0.0;
+  }
+  // The smooth turn of eq. (4) over the whole cloud, the headings' cosines and sines in one batch.
+  uq::batch_sincos(particles_.row(model::kStateHeading).data(), heading_cos_sin_.row(1).data(),
+                   heading_cos_sin_.row(0).data(), count);
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const model::UavState moved = model::step_smooth_turn(
+        model::UavState(particles_(0, i), particles_(1, i), particles_(2, i)), heading_cos_sin_(0, i),
+        heading_cos_sin_(1, i), {particles_(kSpeedRow, i), particles_(kCurvatureRow, i)}, options_.step_s,
+        options_.integrator);
+    for (int row = 0; row < 3; ++row)
+      particles_(row, i) = moved[row];
+  }
+  if (!roughen)
+    return;
+  particles_ += roughening_draws_;
+  for (Eigen::Index i = 0; i < count; ++i)
+    particles_(model::kStateHeading, i) = wrapped(particles_(model::kStateHeading, i));
+}
+
+template <class Model>
+void ParticleFilter::cloud_residuals(const Model& model, const Vector<Model::kSize>& z) {
+  const Eigen::Index count = particles_.cols();
+  // The RSSI row of an RSSI or a fused measurement, over the whole cloud (model/batch_link.hpp).
+  const auto rssi_row = [&](const RssiMeasurement<5>& rssi, double measured, int row) {
+    const model::LinkEnd local{rssi.geometry.local_position_m, rssi.geometry.local_antenna_heading_rad,
+                               &rssi.rssi->local_antenna};
+    model::batch_rssi_dbm(rssi.rssi->link, local, rssi.rssi->remote_antenna,
+                          rssi.geometry.remote_antenna_heading_rad, particles_.row(0).data(),
+                          particles_.row(1).data(), predicted_rssi_.data(), count, link_scratch_);
+    residuals_.row(row) = (measured - predicted_rssi_.array()).matrix().transpose();
+  };
+  if constexpr (std::is_same_v<Model, RssiMeasurement<5>>) {
+    rssi_row(model, z[0], 0);
+  } else if constexpr (std::is_same_v<Model, FusedMeasurement<5>>) {
+    residuals_.row(0) = (z[0] - particles_.row(0).array()).matrix();
+    residuals_.row(1) = (z[1] - particles_.row(1).array()).matrix();
+    rssi_row(model.rssi, z[2], 2);
+  } else {
+    for (Eigen::Index i = 0; i < count; ++i)
+      residuals_.col(i).template head<Model::kSize>() = z - model.predict(Vector<5>(particles_.col(i)));
   }
 }
 
@@ -131,9 +172,9 @@ void ParticleFilter::reweight(const Model& model, const Vector<Model::kSize>& z)
   // innovation is their weighted mean, its covariance their weighted covariance + R, as the UKF's P_zz.
   Vector<kSize> innovation = Vector<kSize>::Zero();
   double finite_weight = 0.0;
+  cloud_residuals(model, z);
   for (Eigen::Index i = 0; i < count; ++i) {
-    const Vector<kSize> residual = z - model.predict(Vector<5>(particles_.col(i)));
-    residuals_.col(i).head<kSize>() = residual;
+    const Vector<kSize> residual = residuals_.col(i).head<kSize>();
     if (residual.allFinite()) {
       innovation += weights_[i] * residual;
       finite_weight += weights_[i];
@@ -164,10 +205,11 @@ void ParticleFilter::reweight(const Model& model, const Vector<Model::kSize>& z)
     if (decision.admitted[i])
       select(row++, i) = 1.0;
   const Eigen::LLT<Sub> noise(Sub(select * model.noise_covariance() * select.transpose()));
+  const Rows whiten = noise.matrixL().solve(select);  // L^-1 S: the admitted rows, whitened
   constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 0; i < count; ++i) {
     const Vector<kSize> residual = residuals_.col(i).head<kSize>();
-    double log_likelihood = -0.5 * noise.matrixL().solve(select * residual).squaredNorm();
+    double log_likelihood = -0.5 * (whiten * residual).squaredNorm();
     if (std::isnan(log_likelihood)) {
       log_likelihood = kMinusInfinity;
       ++summary_.nonfinite_likelihoods;
@@ -253,8 +295,12 @@ void ParticleFilter::step(const RemoteObservation& observation) {
 
 void ParticleFilter::compute_estimate() {
   mean_.head<2>() = particles_.topRows<2>() * weights_;
+  // The circular mean, the headings' sines and cosines in one batch.
+  uq::batch_sincos(particles_.row(model::kStateHeading).data(), heading_cos_sin_.row(1).data(),
+                   heading_cos_sin_.row(0).data(), particles_.cols());
   mean_[model::kStateHeading] =
-      model::circular_mean(particles_.row(model::kStateHeading).transpose(), weights_);
+      model::circular_mean_of_sums(heading_cos_sin_.row(1).dot(weights_.transpose()),
+                                   heading_cos_sin_.row(0).dot(weights_.transpose()), particles_(2, 0));
   // The covariance of the cloud as the mixture it stands for: each particle a kernel of the roughening's
   // spread, so sum_i w_i r_i r_i^T + K. Positive definite when roughening is on, even when the weights have
   // all gone to one particle (its sample covariance alone is then 0).

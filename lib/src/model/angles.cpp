@@ -22,8 +22,12 @@ double circular_mean(const Eigen::Ref<const Eigen::VectorXd>& angles_rad,
     sin_sum += weights[i] * std::sin(angles_rad[i]);
     cos_sum += weights[i] * std::cos(angles_rad[i]);
   }
+  return circular_mean_of_sums(sin_sum, cos_sum, angles_rad.size() > 0 ? angles_rad[0] : 0.0);
+}
+
+double circular_mean_of_sums(double sin_sum, double cos_sum, double first_angle_rad) {
   if (sin_sum == 0.0 && cos_sum == 0.0)
-    return angles_rad.size() > 0 ? wrap_angle(angles_rad[0]) : 0.0;
+    return wrap_angle(first_angle_rad);
   return wrap_angle(std::atan2(sin_sum, cos_sum));
 }
 

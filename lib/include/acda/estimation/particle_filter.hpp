@@ -25,6 +25,7 @@
 #include "acda/estimation/measurement_models.hpp"
 #include "acda/estimation/remote_estimator.hpp"
 #include "acda/estimation/switching_estimator.hpp"
+#include "acda/model/batch_link.hpp"
 #include "acda/random.hpp"
 
 namespace acda::estimation {
@@ -96,15 +97,17 @@ class ParticleFilter final : public RemoteEstimator {
  public:
   /// The roughening's standard deviations.
   using Roughening = ParticleFilterOptions::Roughening;
-  /// The particles, one per column: x, y, heading, speed, curvature.
-  using Particles = Eigen::Matrix<double, 5, Eigen::Dynamic>;  // rows: x, y, heading, speed, curvature
+  /// The particles, one per column: x, y, heading, speed, curvature; stored row by row (each component of
+  /// the cloud contiguous, for the batch arithmetic of a step).
+  using Particles = Eigen::Matrix<double, 5, Eigen::Dynamic, Eigen::RowMajor>;
   /// The row of the particles' speed.
   static constexpr int kSpeedRow = 3;
   /// The row of the particles' curvature.
   static constexpr int kCurvatureRow = 4;
-  /// What one particle holds: its state and the resampling copy (5 + 5), its weight, its log-likelihood and
-  /// its residual (1 + 1 + 3) doubles.
-  static constexpr double kBytesPerParticle = 15 * sizeof(double);
+  /// What one particle holds: its state, the resampling copy and the roughening's draws (5 + 5 + 5), its
+  /// weight, its log-likelihood, its residual (1 + 1 + 3), its heading's cosine and sine (2) and the batch
+  /// RSSI's working arrays (5) doubles.
+  static constexpr double kBytesPerParticle = 27 * sizeof(double);
 
   /// Throws acda::InvalidArgument naming the field when the options are out of range.
   explicit ParticleFilter(const ParticleFilterOptions& options = {});
@@ -135,6 +138,9 @@ class ParticleFilter final : public RemoteEstimator {
 
  private:
   void propagate();
+  /// residuals_'s top rows: z - h(x_i) for every particle (the RSSI over the whole cloud at once).
+  template <class Model>
+  void cloud_residuals(const Model& model, const Vector<Model::kSize>& z);
   template <class Model>
   void reweight(const Model& model, const Vector<Model::kSize>& z);
   void resample_if_needed(double effective_sample_size);
@@ -152,6 +158,10 @@ class ParticleFilter final : public RemoteEstimator {
   Eigen::VectorXd log_likelihood_;                      // scratch, one per particle
   Eigen::Matrix<double, 3, Eigen::Dynamic> residuals_;  // scratch: z - h(particle), the top rows used
   Particles resampled_;                                 // scratch
+  Particles roughening_draws_;                          // scratch: the step's draws, then added
+  Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::RowMajor> heading_cos_sin_;  // scratch
+  Eigen::VectorXd predicted_rssi_;                                             // scratch
+  model::BatchLinkScratch link_scratch_;                                       // scratch
   model::UavState mean_ = model::UavState::Zero();
   Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Identity();
   ParticleFilterSummary summary_;

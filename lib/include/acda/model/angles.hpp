@@ -19,5 +19,8 @@ inline double angle_difference(double to_rad, double from_rad) {
 /// weights are); if the resultant vector vanishes the first angle is returned.
 double circular_mean(const Eigen::Ref<const Eigen::VectorXd>& angles_rad,
                      const Eigen::Ref<const Eigen::VectorXd>& weights);
+/// The same from the weighted sums of the sines and the cosines (a caller that has them, e.g. from a batch
+/// sincos); `first_angle_rad` is returned when both vanish.
+double circular_mean_of_sums(double sin_sum, double cos_sum, double first_angle_rad);
 
 }  // namespace acda::model
