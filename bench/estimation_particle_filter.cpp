@@ -4,6 +4,8 @@
 //   us_per_step: CPU time of one step in microseconds (printed with an "s" suffix by Google Benchmark's
 //   inverted rate); error_m: mean over the 50 realisations of the mean distance error.
 // The particle filter's count is the argument (error vs count: where it flattens is its ceiling).
+// BM_ParticleFilterStep times the step alone (the filter built and initialised outside the timed loop), the
+// figure to set beside ../shared/anchors/pf_numpy.py's step in one run.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -61,8 +63,46 @@ void fixed(benchmark::internal::Benchmark* b) {
   b->Arg(0)->Iterations(kRealisations)->Unit(benchmark::kMillisecond);
 }
 
+/// One step of the particle filter on realisation 1's observations, in order; at the track's end the filter
+/// is initialised again with the timer paused.
+void BM_ParticleFilterStep(benchmark::State& state, MeasurementMode mode) {
+  acda::sim::EstimationStudyOptions options;
+  options.particle_count = static_cast<int>(state.range(0));
+  const acda::sim::EstimationInputs& inputs = study_inputs().front();
+  const std::size_t with_gps = mode != MeasurementMode::kRssi ? 1 : 0;
+  std::vector<acda::estimation::RemoteObservation> observations;
+  for (const auto& observation : inputs.observations[with_gps])
+    observations.push_back(acda::estimation::restrict_to(observation, mode));
+  const auto filter =
+      acda::sim::make_study_estimator("particle filter", {}, options, inputs.realization.seed);
+  filter->initialize(inputs.initial_mean, inputs.initial_covariance);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    if (k == observations.size()) {
+      state.PauseTiming();
+      filter->initialize(inputs.initial_mean, inputs.initial_covariance);
+      k = 0;
+      state.ResumeTiming();
+    }
+    filter->step(observations[k++]);
+    benchmark::DoNotOptimize(filter->state());
+  }
+  state.counters["us_per_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_ParticleFilterStep, rssi, MeasurementMode::kRssi)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ParticleFilterStep, gps, MeasurementMode::kGps)
+    ->Arg(2000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Estimator, mpcm_ukf_mpcm_gps, "mpcm-ukf moment-matched", MeasurementMode::kGps)
     ->Apply(fixed);
 BENCHMARK_CAPTURE(BM_Estimator, mpcm_ukf_monte_carlo_gps, "mpcm-ukf moment-matched monte carlo",

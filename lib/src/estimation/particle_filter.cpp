@@ -111,17 +111,21 @@ void ParticleFilter::propagate() {
   const bool roughen = (roughening_std.array() > 0.0).any();
   const Eigen::Index count = particles_.cols();
   // The draws, particle by particle in one order (the switch, its maneuver, the roughening), so that a run
-  // depends on the seed alone; the motion between them draws nothing.
+  // depends on the seed alone; the motion between them draws nothing. On a local copy of the engine: behind
+  // the member, GCC reloads and stores its 128-bit state around every store to the particles
+  // (lib/src/uq/fill_with_draws.hpp).
+  Rng rng = rng_;
   for (Eigen::Index i = 0; i < count; ++i) {
-    if (may_switch && uniform(rng_) < switch_probability_) {
-      const model::Maneuver fresh = model::draw_maneuver(options_.mobility, rng_);
+    if (may_switch && uniform(rng) < switch_probability_) {
+      const model::Maneuver fresh = model::draw_maneuver(options_.mobility, rng);
       particles_(kSpeedRow, i) = fresh.speed_mps;
       particles_(kCurvatureRow, i) = fresh.curvature_per_m;
     }
     if (roughen)
       for (int row = 0; row < 5; ++row)
-        roughening_draws_(row, i) = roughening_std[row] > 0.0 ? roughening_std[row] * normal(rng_) : 0.0;
+        roughening_draws_(row, i) = roughening_std[row] > 0.0 ? roughening_std[row] * normal(rng) : 0.0;
   }
+  rng_ = rng;
   // The smooth turn of eq. (4) over the whole cloud, the headings' cosines and sines in one batch.
   uq::batch_sincos(particles_.row(model::kStateHeading).data(), heading_cos_sin_.row(1).data(),
                    heading_cos_sin_.row(0).data(), count);
