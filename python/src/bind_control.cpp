@@ -1,5 +1,6 @@
 // Antenna controllers from Python: their input, one written in Python registered by name beside the
-// library's, and the learned controller's trace.
+// library's, a policy optimiser written in Python registered the same way, and the learned controller's
+// trace.
 #include <array>
 #include <memory>
 #include <optional>
@@ -14,6 +15,7 @@
 
 #include "acda/control/antenna_controller.hpp"
 #include "acda/control/learned_controller.hpp"
+#include "acda/control/optimizer_registry.hpp"
 #include "acda/learning/fit_summary.hpp"
 #include "acda/sim/experiment.hpp"
 #include "acda/studies/table2.hpp"
@@ -56,6 +58,48 @@ void register_controller(const std::string& name, const std::string& description
       [name, make = python_factory("controller", name, factory, "command")](
           const studies::ControllerRequest& request) -> std::unique_ptr<control::AntennaController> {
         return std::make_unique<PythonController>(name, make(request.uav));
+      });
+}
+
+/// A policy optimiser whose search is a Python object's maximize(value, rate_limit, initial_rate): it calls
+/// value(u) as often as it likes; the best rate evaluated is the answer (PolicyOptimizer). The studies call
+/// it from their worker threads: each search takes the interpreter's lock.
+class PythonOptimizer final : public control::PolicyOptimizer {
+ public:
+  PythonOptimizer(std::string name, const control::PolicyOptimizerOptions& options, py::object object)
+      : PolicyOptimizer(options), name_(std::move(name)), object_(std::move(object)) {}
+  std::string name() const override { return name_; }
+
+ private:
+  void search(control::CountedObjective& objective, double rate_limit_radps, double initial_rate_radps,
+              control::PolicyOptimizationSummary& summary) override {
+    py::gil_scoped_acquire gil;
+    const py::cpp_function value([&objective](double rate_radps) { return objective.value(rate_radps); });
+    object_.get().attr("maximize")(value, rate_limit_radps, initial_rate_radps);
+    summary.termination = control::PolicyTermination::converged;
+    summary.iterations = objective.evaluations();
+    summary.message = "Python optimiser " + name_;
+  }
+
+  std::string name_;
+  HeldObject object_;
+};
+
+void register_optimizer(const std::string& name, const std::string& description,
+                        const py::function& factory) {
+  control::optimizer_registry().add(
+      name, description,
+      [name, make = python_factory("optimizer", name, factory, "maximize")](
+          const control::PolicyOptimizerOptions& options) -> std::unique_ptr<control::PolicyOptimizer> {
+        py::object made;
+        {
+          py::gil_scoped_acquire gil;
+          py::dict given;
+          given["rate_tolerance_radps"] = options.rate_tolerance_radps;
+          given["max_evaluations"] = options.max_evaluations;
+          made = make(given);
+        }
+        return std::make_unique<PythonOptimizer>(name, options, std::move(made));
       });
 }
 
@@ -139,6 +183,14 @@ void bind_control(py::module_ control) {
               "Registers a controller written in Python: factory(uav) (uav 0 or 1) returns an object with "
               "command(input: ControllerInput) -> float, the commanded antenna rate (rad/s), and optionally "
               "reset(). Every study can then name it (acda.studies.table2).");
+  control.def(
+      "register_optimizer", &register_optimizer, py::arg("name"), py::arg("description"), py::arg("factory"),
+      "Registers a policy optimiser written in Python: factory(options) (a dict: rate_tolerance_radps, "
+      "max_evaluations) returns an object with maximize(value, rate_limit, initial_rate), which calls "
+      "value(u) -> float (the value of eq. 25 at the antenna rate u, rad/s) at rates in [-rate_limit, "
+      "rate_limit]; the best rate it evaluated is its answer. The solver comparison "
+      "(acda.studies.compare_solvers) and the learned controllers (control.optimizer) can then name "
+      "it.");
   control.def(
       "learned_trace", &learned_traces, py::arg("config"), py::arg("seed") = 1,
       py::arg("controller") = "learned-rssi",

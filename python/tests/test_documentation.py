@@ -38,5 +38,8 @@ def test_the_python_guides_blocks_run_in_turn(tmp_path):
               'cruise = acda.sim.simulate(cruising, seed=4)\n'
               'speeds = cruise["uav2_speed_mps"]\n'
               'assert np.all(speeds == speeds[0]) and 10.0 <= speeds[0] <= 15.0\n'
-              'assert np.all(cruise["uav2_curvature_per_m"] == 0.0)\n')
+              'assert np.all(cruise["uav2_curvature_per_m"] == 0.0)\n'
+              # the Python optimiser is a row of the solver comparison, 401 evaluations a call
+              'row = solvers["optimizers"]["optimizer"].index("py-grid")\n'
+              'assert solvers["optimizers"]["evaluations_per_call"][row] == 401\n')
     run_script("\n".join(blocks) + "\n" + checks, tmp_path)

@@ -74,16 +74,56 @@ def test_the_solver_comparison_equals_the_command_lines(tmp_path, run_acda):
         np.testing.assert_array_equal(fitters[column], [float(r[column]) for r in rows])
     assert list(fitters["solved"]) == [int(r["solved"]) for r in rows]
     for name in ("optimizers", "optimizers_by_set"):
+        # The command line's optimisers: a test may have registered Python ones in this process besides.
         optimizers, rows = tables[name], read_csv(tmp_path / (name + ".csv"))
-        assert optimizers["optimizer"] == [r["optimizer"] for r in rows]
-        np.testing.assert_array_equal(optimizers["mean_rate_error_radps"],
+        known = {r["optimizer"] for r in rows}
+        kept = [i for i, o in enumerate(optimizers["optimizer"]) if o in known]
+        assert [optimizers["optimizer"][i] for i in kept] == [r["optimizer"] for r in rows]
+        np.testing.assert_array_equal(np.asarray(optimizers["mean_rate_error_radps"])[kept],
                                       [float(r["mean_rate_error_radps"]) for r in rows])
-        assert list(optimizers["wrong_answers"]) == [int(r["wrong_answers"]) for r in rows]
+        assert [optimizers["wrong_answers"][i] for i in kept] == [int(r["wrong_answers"]) for r in rows]
     assert tables["optimizers_by_set"]["problems"][0] == "random geometry; N = 1; mpcm"
     with pytest.raises(ValueError, match="samples"):
         acda.studies.compare_solvers(acda.Config(), samples=2)
     with pytest.raises(ValueError, match="look_ahead_steps"):
         acda.studies.compare_solvers(acda.Config(), look_ahead_steps=[0])
+
+
+class GridOptimizer:
+    """A policy optimiser in Python: the value on 401 evenly spaced rates, nothing else."""
+
+    def __init__(self, options):
+        self.options = options
+
+    def maximize(self, value, rate_limit, initial_rate):
+        for i in range(401):
+            value(-rate_limit + 2.0 * rate_limit * i / 400)
+
+
+class BrokenOptimizer:
+    def __init__(self, options):
+        pass
+
+    def maximize(self, value, rate_limit, initial_rate):
+        raise RuntimeError("broken on purpose")
+
+
+def test_a_python_optimizer_runs_in_the_solver_comparison_beside_the_librarys():
+    acda.control.register_optimizer("py-grid", "Python: 401 rates", GridOptimizer)
+    tables = acda.studies.compare_solvers(acda.Config(), samples=8, repetitions=2, look_ahead_steps=[1],
+                                          backends=["mpcm"], start_fractions=[0.0, 0.5], jobs=2)
+    rows = tables["optimizers"]
+    grid, library = rows["optimizer"].index("py-grid"), rows["optimizer"].index("dense_grid")
+    assert rows["calls"][grid] == rows["calls"][library] == 2 * 2 * 2  # 2 problems x 2 sets x 2 starts
+    assert rows["evaluations_per_call"][grid] == 401 and rows["failures"][grid] == 0
+    by_set = tables["optimizers_by_set"]
+    assert sum(c for o, c in zip(by_set["optimizer"], by_set["calls"]) if o == "py-grid") == 8
+    acda.control.register_optimizer("py-broken", "Python: raises", BrokenOptimizer)
+    with pytest.raises(RuntimeError, match="broken on purpose"):
+        acda.studies.compare_solvers(acda.Config(), samples=8, repetitions=1, look_ahead_steps=[1],
+                                     backends=["mpcm"], start_fractions=[0.0])
+    with pytest.raises(ValueError):
+        acda.control.register_optimizer("py-grid", "again", GridOptimizer)
 
 
 def test_a_python_backend_in_the_paper_mappings_comparison_is_mpcm_there():
