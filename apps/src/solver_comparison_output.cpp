@@ -139,7 +139,8 @@ void references_section(std::ostringstream& md, const studies::SolverComparisonR
         "backends; `problem_set` in the CSVs), each optimiser from "
      << runs.starts
      << " starts (fractions of the motor limit: `--start-fractions`). Each reference maximum is a "
-     << "2001-point grid with every local maximum refined by golden section, checked by "
+     << studies::ReferenceOptions{}.grid_points
+     << "-point grid with every local maximum refined by golden section, checked by "
      << (settings.reference_check.empty() ? std::string("no global method")
                                           : "`" + settings.reference_check + "`")
      << ": " << verified << " of " << problems << " references verified (grid and check within "

@@ -85,8 +85,6 @@ void visit_fitter_doubles(Run& r, Visit&& visit) {
     visit(errors->gain_min_dbi);
     visit(errors->shift_rad);
   }
-  visit(r.rms_residual_db);
-  visit(r.reference_rms_residual_db);
   visit(r.reciprocal_condition);
   visit(r.seconds);
 }

@@ -138,7 +138,6 @@ LeastSquaresMinimum least_squares_minimum(const RssiModel& model, std::span<cons
   result.parameters = {best.gains.gain_max, best.gains.gain_min, best.shift_rad};
   result.cost_db2 = best.gains.cost;
   result.rms_residual_db = std::sqrt(best.gains.cost / static_cast<double>(samples.size()));
-  result.local_minima = static_cast<int>(minima.size());
   result.runner_up_cost_db2 = std::numeric_limits<double>::infinity();
   for (const std::vector<ProfilePoint>* points : {&grid, &minima})
     for (const ProfilePoint& point : *points)

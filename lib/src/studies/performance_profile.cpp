@@ -12,18 +12,19 @@ namespace acda::studies {
 
 namespace {
 
-void check_costs(const std::vector<std::vector<double>>& costs) {
+/// `what`: the profile, for the messages ("performance profile", "data profile").
+void check_costs(const std::vector<std::vector<double>>& costs, const std::string& what) {
   if (costs.empty() || costs.front().empty())
-    throw InvalidArgument("performance profile costs", "empty", "must hold at least one solver and problem");
+    throw InvalidArgument(what + " costs", "empty", "must hold at least one solver and problem");
   const std::size_t problems = costs.front().size();
   for (std::size_t s = 0; s < costs.size(); ++s) {
     if (costs[s].size() != problems)
-      throw InvalidArgument("performance profile costs[" + std::to_string(s) + "]",
+      throw InvalidArgument(what + " costs[" + std::to_string(s) + "]",
                             std::to_string(costs[s].size()) + " problems",
                             "must hold " + std::to_string(problems) + " (every solver the same problems)");
     for (double c : costs[s])
       if (!(c > 0.0))
-        throw InvalidArgument("performance profile costs[" + std::to_string(s) + "]", std::to_string(c),
+        throw InvalidArgument(what + " costs[" + std::to_string(s) + "]", std::to_string(c),
                               "must be > 0 (+inf: not solved)");
   }
 }
@@ -54,7 +55,7 @@ std::pair<std::vector<double>, std::vector<std::vector<double>>> cumulative_frac
 }  // namespace
 
 PerformanceProfile performance_profile(const std::vector<std::vector<double>>& costs) {
-  check_costs(costs);
+  check_costs(costs, "performance profile");
   const std::size_t problems = costs.front().size();
   // ratios[s][p] = t_{p,s} / min_s' t_{p,s'}: +inf where s did not solve p or nobody did.
   std::vector<std::vector<double>> ratios(costs.size(), std::vector<double>(problems));
@@ -70,7 +71,7 @@ PerformanceProfile performance_profile(const std::vector<std::vector<double>>& c
 }
 
 DataProfile data_profile(const std::vector<std::vector<double>>& costs, const std::vector<int>& variables) {
-  check_costs(costs);
+  check_costs(costs, "data profile");
   if (variables.size() != costs.front().size())
     throw InvalidArgument("data profile variables", std::to_string(variables.size()) + " problems",
                           "must hold " + std::to_string(costs.front().size()));

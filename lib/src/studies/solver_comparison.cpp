@@ -119,9 +119,8 @@ FitterRun run_fitter(const std::string& name, const DataSetting& data, const sim
       learning::least_squares_minimum(setup.model, window, setup.bounds);
   run.estimator_error = errors_between(minimum.parameters, truth);
   run.solver_error = errors_between(p, minimum.parameters);
-  run.rms_residual_db = learning::rms_residual_db(setup.model, p, window);
-  run.reference_rms_residual_db = minimum.rms_residual_db;
-  run.solved = run.rms_residual_db <= minimum.rms_residual_db + settings.fit_tolerance_db;
+  run.solved = learning::rms_residual_db(setup.model, p, window) <=
+               minimum.rms_residual_db + settings.fit_tolerance_db;
   const double runner_up_rms = std::sqrt(minimum.runner_up_cost_db2 / static_cast<double>(window.size()));
   run.ambiguous = runner_up_rms <= minimum.rms_residual_db + settings.fit_tolerance_db;
   run.reciprocal_condition =

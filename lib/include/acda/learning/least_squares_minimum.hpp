@@ -20,7 +20,6 @@ struct LeastSquaresMinimum {
   EnvironmentParameters parameters;  ///< the minimiser, inside the bounds.
   double cost_db2 = 0.0;             ///< S at it (dB^2).
   double rms_residual_db = 0.0;      ///< sqrt(S / samples) (dB).
-  int local_minima = 0;              ///< local minima of the profile over theta_env on the grid, >= 1.
   /// The lowest S at a shift at least `distinct_shift_rad` from the minimiser's (+inf when the box has
   /// none): close to cost_db2, the data do not tell the shifts apart (a second basin such as -theta_env, or
   /// a flat profile).

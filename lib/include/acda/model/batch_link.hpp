@@ -3,7 +3,7 @@
 // the remote antenna's heading and both antennas shared: rssi_dbm of link.hpp evaluated over arrays. The
 // bearing is not formed: cos(bearing + c) comes from the direction vector (dx cos c - dy sin c) / r, and the
 // array factor's two sines come from the batch sin of uq/batch_math.hpp (SLEEF where the CPU has it), so a
-// value differs from rssi_dbm's by rounding only (1e-9 dB here; tests/model). Coincident positions and the
+// value differs from rssi_dbm's by rounding only (tests/model compare the two). Coincident positions and the
 // array factor's removable singularity (sin(psi/2) = 0) are evaluated by rssi_dbm itself.
 #include <cstddef>
 #include <vector>

@@ -78,11 +78,9 @@ struct FitterRun {
   ParameterErrors error;            ///< the final estimate against the truth
   ParameterErrors estimator_error;  ///< the last window's least-squares minimum against the truth
   ParameterErrors solver_error;     ///< the final estimate against that minimum
-  ///@{
-  /// The RMS residual on the last window (dB) of the final estimate and of the least-squares minimum.
-  double rms_residual_db = 0.0, reference_rms_residual_db = 0.0;
-  ///@}
-  bool solved = false;  ///< rms_residual_db within settings.fit_tolerance_db of the minimum's
+  /// The final estimate's RMS residual on the last window is within settings.fit_tolerance_db of the
+  /// least-squares minimum's.
+  bool solved = false;
   /// Another basin of the window's least-squares problem fits within the tolerance as well (ambiguous).
   bool ambiguous = false;
   /// The identifiability of the last window at the truth (identifiability.hpp), in [0, 1].
