@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -55,6 +56,34 @@ TEST(CircularMean, OpposedAnglesWithNoResultantReturnTheFirst) {
   Eigen::Vector2d weights(1.0, 1.0);
   EXPECT_DOUBLE_EQ(circular_mean(angles.head<1>(), weights.head<1>()), 0.0);
   EXPECT_TRUE(std::isfinite(circular_mean(angles, weights)));
+}
+
+// The batch wrap against wrap_angle bit for bit: within a turn of the range (its exact one-turn pass),
+// the boundaries +-pi and +-3 pi, and beyond a turn, NaN and infinity (wrap_angle itself).
+TEST(WrapAngles, IsWrapAngleBitForBit) {
+  std::vector<double> within, beyond;
+  for (int i = -3000; i <= 3000; ++i)
+    within.push_back(i * (2.999 * kPi / 3000.0));
+  for (const double edge : {kPi, -kPi, 2.0 * kPi, -2.0 * kPi}) {
+    within.push_back(edge);
+    within.push_back(std::nextafter(edge, 0.0));
+    within.push_back(std::nextafter(edge, 2.0 * edge));
+  }
+  beyond = within;
+  for (const double far : {3.0 * kPi, -3.0 * kPi, 1e6, -1e300, std::numeric_limits<double>::quiet_NaN(),
+                           std::numeric_limits<double>::infinity()})
+    beyond.push_back(far);
+  for (std::vector<double>* angles : {&within, &beyond}) {
+    std::vector<double> wrapped = *angles;
+    wrap_angles(wrapped.data(), static_cast<std::ptrdiff_t>(wrapped.size()));
+    for (std::size_t i = 0; i < wrapped.size(); ++i) {
+      const double expected = wrap_angle((*angles)[i]);
+      if (std::isnan(expected))
+        EXPECT_TRUE(std::isnan(wrapped[i])) << (*angles)[i];
+      else
+        EXPECT_EQ(wrapped[i], expected) << (*angles)[i];
+    }
+  }
 }
 
 }  // namespace

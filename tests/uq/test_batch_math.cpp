@@ -1,5 +1,6 @@
-// Vectorised cos / sin (batch_math.hpp): every kernel this CPU runs is within SLEEF's 1.0 ULP of a long
-// double reference on ordinary, large, tiny and special arguments, at every tail length, in place too.
+// Vectorised cos / sin / log / exp (batch_math.hpp): every kernel this CPU runs is within SLEEF's 1.0 ULP of
+// a long double reference on ordinary, large, tiny and special arguments, at every tail length, in place
+// too; log and exp keep the C library's special values.
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -73,6 +74,64 @@ TEST(BatchMath, EveryKernelIsWithinOneUlpOfALongDoubleReference) {
       EXPECT_LE(ulp_error(c2[i], std::cos(a)), 1.0) << "sincos(" << angles[i] << ")";
       EXPECT_LE(ulp_error(s2[i], std::sin(a)), 1.0) << "sincos(" << angles[i] << ")";
     }
+  }
+}
+
+TEST(BatchMath, LogAndExpAreWithinOneUlpOfALongDoubleReference) {
+  std::vector<double> positives = {std::numeric_limits<double>::denorm_min(),
+                                   1e-300,
+                                   1e-20,
+                                   0.5,
+                                   1.0,
+                                   1.0 + 1e-15,
+                                   2.0,
+                                   10.0,
+                                   1e20,
+                                   1e300};
+  std::vector<double> exponents = {-700.0, -300.0, -1.0, -1e-12, 0.0, 1e-12, 0.5, 1.0, 30.0, 700.0};
+  Rng rng = make_stream(4, 0);
+  for (int i = 0; i < 300; ++i) {
+    positives.push_back(std::exp(80.0 * (open_unit_uniform(rng) - 0.5)));
+    exponents.push_back(60.0 * (open_unit_uniform(rng) - 0.5));
+  }
+  for (BatchMathKernel kernel : kKernels) {
+    if (!batch_math_supported(kernel))
+      continue;
+    SCOPED_TRACE(to_string(kernel));
+    std::vector<double> logs(positives.size()), exps(exponents.size());
+    batch_log(kernel, positives.data(), logs.data(), static_cast<std::ptrdiff_t>(positives.size()));
+    batch_exp(kernel, exponents.data(), exps.data(), static_cast<std::ptrdiff_t>(exponents.size()));
+    for (size_t i = 0; i < positives.size(); ++i)
+      EXPECT_LE(ulp_error(logs[i], std::log(static_cast<long double>(positives[i]))), 1.0)
+          << "log(" << positives[i] << ")";
+    for (size_t i = 0; i < exponents.size(); ++i)
+      EXPECT_LE(ulp_error(exps[i], std::exp(static_cast<long double>(exponents[i]))), 1.0)
+          << "exp(" << exponents[i] << ")";
+  }
+}
+
+TEST(BatchMath, LogAndExpKeepTheCLibrarysSpecialValues) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double log_in[] = {0.0, -0.0, -1.0, kInf, nan};
+  const double exp_in[] = {-kInf, -800.0, 800.0, kInf, nan};
+  for (BatchMathKernel kernel : kKernels) {
+    if (!batch_math_supported(kernel))
+      continue;
+    SCOPED_TRACE(to_string(kernel));
+    double logs[5], exps[5];
+    batch_log(kernel, log_in, logs, 5);
+    batch_exp(kernel, exp_in, exps, 5);
+    EXPECT_EQ(logs[0], -kInf);
+    EXPECT_EQ(logs[1], -kInf);
+    EXPECT_TRUE(std::isnan(logs[2]));
+    EXPECT_EQ(logs[3], kInf);
+    EXPECT_TRUE(std::isnan(logs[4]));
+    EXPECT_EQ(exps[0], 0.0);
+    EXPECT_EQ(exps[1], 0.0);  // underflow
+    EXPECT_EQ(exps[2], kInf);
+    EXPECT_EQ(exps[3], kInf);
+    EXPECT_TRUE(std::isnan(exps[4]));
   }
 }
 

@@ -14,6 +14,22 @@ double wrap_angle(double angle_rad) {
   return wrapped;
 }
 
+void wrap_angles(double* angles_rad, std::ptrdiff_t count) {
+  bool beyond_a_turn = false;
+  for (std::ptrdiff_t i = 0; i < count; ++i)
+    beyond_a_turn |= !(std::abs(angles_rad[i]) < 3.0 * kPi);
+  if (beyond_a_turn) {
+    for (std::ptrdiff_t i = 0; i < count; ++i)
+      angles_rad[i] = wrap_angle(angles_rad[i]);
+    return;
+  }
+  // Within a turn, remainder(a, 2 pi) is a -+ 2 pi, and that subtraction is exact (Sterbenz): the same bits.
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
+    const double a = angles_rad[i];
+    angles_rad[i] = a > kPi ? a - 2.0 * kPi : (a <= -kPi ? a + 2.0 * kPi : a);
+  }
+}
+
 double circular_mean(const Eigen::Ref<const Eigen::VectorXd>& angles_rad,
                      const Eigen::Ref<const Eigen::VectorXd>& weights) {
   double sin_sum = 0.0;

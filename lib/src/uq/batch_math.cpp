@@ -21,6 +21,8 @@ struct Kernels {
   Map cos;
   Map sin;
   MapTwo sincos;
+  Map log;
+  Map exp;
 };
 
 void cos_scalar(const double* angles, double* out, std::ptrdiff_t count) {
@@ -30,6 +32,14 @@ void cos_scalar(const double* angles, double* out, std::ptrdiff_t count) {
 void sin_scalar(const double* angles, double* out, std::ptrdiff_t count) {
   for (std::ptrdiff_t i = 0; i < count; ++i)
     out[i] = std::sin(angles[i]);
+}
+void log_scalar(const double* values, double* out, std::ptrdiff_t count) {
+  for (std::ptrdiff_t i = 0; i < count; ++i)
+    out[i] = std::log(values[i]);
+}
+void exp_scalar(const double* values, double* out, std::ptrdiff_t count) {
+  for (std::ptrdiff_t i = 0; i < count; ++i)
+    out[i] = std::exp(values[i]);
 }
 void sincos_scalar(const double* angles, double* sin_out, double* cos_out, std::ptrdiff_t count) {
   for (std::ptrdiff_t i = 0; i < count; ++i) {
@@ -53,6 +63,12 @@ void cos_sse2(const double* angles, double* out, std::ptrdiff_t count) {
 }
 void sin_sse2(const double* angles, double* out, std::ptrdiff_t count) {
   map_sse2(angles, out, count, [](__m128d x) { return Sleef_sind2_u10sse2(x); });
+}
+void log_sse2(const double* values, double* out, std::ptrdiff_t count) {
+  map_sse2(values, out, count, [](__m128d x) { return Sleef_logd2_u10sse2(x); });
+}
+void exp_sse2(const double* values, double* out, std::ptrdiff_t count) {
+  map_sse2(values, out, count, [](__m128d x) { return Sleef_expd2_u10sse2(x); });
 }
 void sincos_sse2(const double* angles, double* sin_out, double* cos_out, std::ptrdiff_t count) {
   std::ptrdiff_t i = 0;
@@ -90,14 +106,15 @@ Kernels kernels_of(BatchMathKernel kernel) {
   switch (kernel) {
 #ifdef ACDA_SLEEF_X86
     case BatchMathKernel::kSse2:
-      return {cos_sse2, sin_sse2, sincos_sse2};
+      return {cos_sse2, sin_sse2, sincos_sse2, log_sse2, exp_sse2};
     case BatchMathKernel::kAvx2:
-      return {detail::cos_avx2, detail::sin_avx2, detail::sincos_avx2};
+      return {detail::cos_avx2, detail::sin_avx2, detail::sincos_avx2, detail::log_avx2, detail::exp_avx2};
     case BatchMathKernel::kAvx512:
-      return {detail::cos_avx512, detail::sin_avx512, detail::sincos_avx512};
+      return {detail::cos_avx512, detail::sin_avx512, detail::sincos_avx512, detail::log_avx512,
+              detail::exp_avx512};
 #endif
     default:
-      return {cos_scalar, sin_scalar, sincos_scalar};
+      return {cos_scalar, sin_scalar, sincos_scalar, log_scalar, exp_scalar};
   }
 }
 
@@ -154,6 +171,13 @@ void batch_sincos(const double* angles, double* sin_out, double* cos_out, std::p
   active().sincos(angles, sin_out, cos_out, count);
 }
 
+void batch_log(const double* values, double* out, std::ptrdiff_t count) {
+  active().log(values, out, count);
+}
+void batch_exp(const double* values, double* out, std::ptrdiff_t count) {
+  active().exp(values, out, count);
+}
+
 void batch_cos(BatchMathKernel kernel, const double* angles, double* out, std::ptrdiff_t count) {
   checked(kernel).cos(angles, out, count);
 }
@@ -163,6 +187,13 @@ void batch_sin(BatchMathKernel kernel, const double* angles, double* out, std::p
 void batch_sincos(BatchMathKernel kernel, const double* angles, double* sin_out, double* cos_out,
                   std::ptrdiff_t count) {
   checked(kernel).sincos(angles, sin_out, cos_out, count);
+}
+
+void batch_log(BatchMathKernel kernel, const double* values, double* out, std::ptrdiff_t count) {
+  checked(kernel).log(values, out, count);
+}
+void batch_exp(BatchMathKernel kernel, const double* values, double* out, std::ptrdiff_t count) {
+  checked(kernel).exp(values, out, count);
 }
 
 }  // namespace acda::uq

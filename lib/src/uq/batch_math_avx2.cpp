@@ -42,6 +42,14 @@ void sin_avx2(const double* angles, double* out, std::ptrdiff_t count) {
   map(angles, out, count, [](__m256d x) { return Sleef_sind4_u10avx2(x); });
 }
 
+void log_avx2(const double* values, double* out, std::ptrdiff_t count) {
+  map(values, out, count, [](__m256d x) { return Sleef_logd4_u10avx2(x); });
+}
+
+void exp_avx2(const double* values, double* out, std::ptrdiff_t count) {
+  map(values, out, count, [](__m256d x) { return Sleef_expd4_u10avx2(x); });
+}
+
 void sincos_avx2(const double* angles, double* sin_out, double* cos_out, std::ptrdiff_t count) {
   std::ptrdiff_t i = 0;
   for (; i + 4 <= count; i += 4) {

@@ -41,6 +41,14 @@ void sin_avx512(const double* angles, double* out, std::ptrdiff_t count) {
   map(angles, out, count, [](__m512d x) { return Sleef_sind8_u10avx512f(x); });
 }
 
+void log_avx512(const double* values, double* out, std::ptrdiff_t count) {
+  map(values, out, count, [](__m512d x) { return Sleef_logd8_u10avx512f(x); });
+}
+
+void exp_avx512(const double* values, double* out, std::ptrdiff_t count) {
+  map(values, out, count, [](__m512d x) { return Sleef_expd8_u10avx512f(x); });
+}
+
 void sincos_avx512(const double* angles, double* sin_out, double* cos_out, std::ptrdiff_t count) {
   std::ptrdiff_t i = 0;
   for (; i + 8 <= count; i += 8) {

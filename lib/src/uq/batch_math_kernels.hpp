@@ -9,9 +9,13 @@ namespace acda::uq::detail {
 void cos_avx2(const double* angles, double* out, std::ptrdiff_t count);
 void sin_avx2(const double* angles, double* out, std::ptrdiff_t count);
 void sincos_avx2(const double* angles, double* sin_out, double* cos_out, std::ptrdiff_t count);
+void log_avx2(const double* values, double* out, std::ptrdiff_t count);
+void exp_avx2(const double* values, double* out, std::ptrdiff_t count);
 
 void cos_avx512(const double* angles, double* out, std::ptrdiff_t count);
 void sin_avx512(const double* angles, double* out, std::ptrdiff_t count);
 void sincos_avx512(const double* angles, double* sin_out, double* cos_out, std::ptrdiff_t count);
+void log_avx512(const double* values, double* out, std::ptrdiff_t count);
+void exp_avx512(const double* values, double* out, std::ptrdiff_t count);
 
 }  // namespace acda::uq::detail

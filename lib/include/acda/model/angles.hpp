@@ -9,6 +9,10 @@ inline constexpr double kPi = 3.14159265358979323846;
 
 /// `angle_rad` wrapped to (-pi, pi]. NaN stays NaN; +-Inf gives NaN.
 double wrap_angle(double angle_rad);
+/// angles_rad[i] = wrap_angle(angles_rad[i]) for i < count, bit for bit, in place: one vectorisable pass
+/// when every angle is within a turn of the range (|a| < 3 pi, a single exact +-2 pi), wrap_angle itself
+/// otherwise (a NaN stays NaN).
+void wrap_angles(double* angles_rad, std::ptrdiff_t count);
 
 /// The signed smallest rotation from `from_rad` to `to_rad`, in (-pi, pi].
 inline double angle_difference(double to_rad, double from_rad) {
