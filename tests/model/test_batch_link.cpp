@@ -1,6 +1,7 @@
 // The batch RSSI of a particle cloud against rssi_dbm point by point: random geometries (bearings all round,
-// headings across +-pi, distances below the clamp), coincident positions, and the array factor's removable
-// singularity; an empty batch; scratch arrays that shrink and grow between calls.
+// headings across +-pi, distances below the clamp), coincident positions, the array factor's removable
+// singularity, the element counts at both ends of their range; an empty batch; scratch arrays that shrink
+// and grow between calls.
 #include "acda/model/batch_link.hpp"
 
 #include "acda/model/angles.hpp"
@@ -56,7 +57,7 @@ TEST(BatchLink, EqualsRssiDbmPointByPoint) {
   }
 }
 
-TEST(BatchLink, CoincidentPositionsAndTheSingularPhaseAreRssiDbmsOwn) {
+TEST(BatchLink, CoincidentPositionsAndTheSingularPhaseEqualRssiDbm) {
   const LinkBudget link;
   const AntennaInEnvironment antenna{AntennaPattern{}, 0.0};
   const LinkEnd local{Eigen::Vector2d(5.0, -3.0), 0.7, &antenna};
@@ -69,6 +70,20 @@ TEST(BatchLink, CoincidentPositionsAndTheSingularPhaseAreRssiDbmsOwn) {
   quarter.pattern.element_spacing_wavelengths = 0.375;
   const LinkEnd facing{Eigen::Vector2d(0.0, 0.0), kPi, &quarter};  // the remote straight behind: cos a = -1
   expect_as_rssi_dbm(link, facing, quarter, 0.0, Cloud{{50.0, 60.0}, {0.0, 1.0}}, scratch);
+}
+
+// The Chebyshev recurrence of the array factor at its shortest (n = 1: no step) and longest (n = 256: its
+// rounding grows as n^2, within the tolerance's 1e-9).
+TEST(BatchLink, EqualsRssiDbmAtTheEndsOfTheElementCountRange) {
+  std::mt19937_64 rng(11);
+  const LinkBudget link;
+  for (const int n : {1, 2, 256}) {
+    AntennaInEnvironment antenna{AntennaPattern{}, 0.1};
+    antenna.pattern.element_count = n;
+    const LinkEnd local{Eigen::Vector2d(3.0, 4.0), 0.5, &antenna};
+    BatchLinkScratch scratch;
+    expect_as_rssi_dbm(link, local, antenna, -1.0, random_cloud(rng, 500, local.position_m), scratch);
+  }
 }
 
 TEST(BatchLink, AnEmptyBatchWritesNothing) {

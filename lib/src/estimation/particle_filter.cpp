@@ -19,6 +19,21 @@
 #include "acda/uq/batch_math.hpp"
 
 namespace acda::estimation {
+namespace {
+
+/// sum_i w_i s_i s_i^T over the columns s_i of `spread` (K rows), entry by entry: no temporary of the
+/// cloud's size.
+template <int K, class Spread>
+Matrix<K> weighted_outer_sum(const Spread& spread, const Eigen::VectorXd& weights) {
+  Matrix<K> sum;
+  for (int a = 0; a < K; ++a)
+    for (int b = 0; b <= a; ++b)
+      sum(a, b) = sum(b, a) =
+          (spread.row(a).array() * spread.row(b).array() * weights.transpose().array()).sum();
+  return sum;
+}
+
+}  // namespace
 
 void ParticleFilterOptions::validate(const std::string& prefix) const {
   validate_switching_model(prefix, mobility, step_s, switch_probability);
@@ -60,10 +75,15 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options)
       log_likelihood_(options.particle_count),
       residuals_(3, options.particle_count),
       resampled_(5, options.particle_count),
-      roughening_draws_(5, options.particle_count),
+      draws_(options.seed, 1),
+      draws_row_(options.particle_count),
+      log_weights_(Eigen::VectorXd::Constant(options.particle_count, -std::log(options.particle_count))),
+      masked_weights_(options.particle_count),
+      whitened_(3, options.particle_count),
       heading_cos_sin_(2, options.particle_count),
       predicted_rssi_(options.particle_count) {
   particles_.setZero();
+  switching_.reserve(static_cast<std::size_t>(options.particle_count));
   reset_summary();
 }
 
@@ -92,7 +112,8 @@ void ParticleFilter::initialize(const model::UavState& mean, const Eigen::Matrix
     const model::Maneuver maneuver = model::draw_maneuver(options_.mobility, rng_);
     particles_.col(i) << state, maneuver.speed_mps, maneuver.curvature_per_m;
   }
-  weights_.setConstant(1.0 / static_cast<double>(particles_.cols()));
+  set_equal_weights();
+  draws_ = uq::BlockDraws(options_.seed, 1);
   gate_ = InnovationGate(options_.gate);
   rssi_screen_ = RssiScreen(options_.rssi.screen);
   reset_summary();
@@ -100,32 +121,10 @@ void ParticleFilter::initialize(const model::UavState& mean, const Eigen::Matrix
 }
 
 void ParticleFilter::propagate() {
-  // Step 0's maneuver is in force over the first step; a switch can start a maneuver from step 1 on.
-  const bool may_switch = summary_.steps > 1 && switch_probability_ > 0.0;
-  boost::random::uniform_01<double> uniform;
-  boost::random::normal_distribution<double> normal;
-  const Roughening& roughening = options_.roughening;
-  const Vector<5> roughening_std(roughening.position_std_m, roughening.position_std_m,
-                                 roughening.heading_std_rad, roughening.speed_std_mps,
-                                 roughening.curvature_std_per_m);
-  const bool roughen = (roughening_std.array() > 0.0).any();
   const Eigen::Index count = particles_.cols();
-  // The draws, particle by particle in one order (the switch, its maneuver, the roughening), so that a run
-  // depends on the seed alone; the motion between them draws nothing. On a local copy of the engine: behind
-  // the member, GCC reloads and stores its 128-bit state around every store to the particles
-  // (lib/src/uq/fill_with_draws.hpp).
-  Rng rng = rng_;
-  for (Eigen::Index i = 0; i < count; ++i) {
-    if (may_switch && uniform(rng) < switch_probability_) {
-      const model::Maneuver fresh = model::draw_maneuver(options_.mobility, rng);
-      particles_(kSpeedRow, i) = fresh.speed_mps;
-      particles_(kCurvatureRow, i) = fresh.curvature_per_m;
-    }
-    if (roughen)
-      for (int row = 0; row < 5; ++row)
-        roughening_draws_(row, i) = roughening_std[row] > 0.0 ? roughening_std[row] * normal(rng) : 0.0;
-  }
-  rng_ = rng;
+  // Step 0's maneuver is in force over the first step; a switch can start a maneuver from step 1 on.
+  if (summary_.steps > 1 && switch_probability_ > 0.0)
+    switch_maneuvers();
   // The smooth turn of eq. (4) over the whole cloud, the headings' cosines and sines in one batch.
   uq::batch_sincos(particles_.row(model::kStateHeading).data(), heading_cos_sin_.row(1).data(),
                    heading_cos_sin_.row(0).data(), count);
@@ -137,11 +136,51 @@ void ParticleFilter::propagate() {
     for (int row = 0; row < 3; ++row)
       particles_(row, i) = moved[row];
   }
-  if (!roughen)
+  // The roughening, component by component in blocks of draws.
+  const Roughening& roughening = options_.roughening;
+  const Vector<5> roughening_std(roughening.position_std_m, roughening.position_std_m,
+                                 roughening.heading_std_rad, roughening.speed_std_mps,
+                                 roughening.curvature_std_per_m);
+  for (int row = 0; row < 5; ++row) {
+    if (!(roughening_std[row] > 0.0))
+      continue;
+    draws_.fill_standard_normal(draws_row_.data(), count);
+    particles_.row(row) += roughening_std[row] * draws_row_.transpose();
+  }
+  if (roughening.heading_std_rad > 0.0)
+    model::wrap_angles(particles_.row(model::kStateHeading).data(), count);
+}
+
+void ParticleFilter::switch_maneuvers() {
+  const Eigen::Index count = particles_.cols();
+  draws_.fill_uniform(draws_row_.data(), count);
+  // The indices of the switching particles, appended without a branch (a switch is no rarer than 1 in 3).
+  switching_.resize(static_cast<std::size_t>(count));
+  std::size_t switches = 0;
+  for (Eigen::Index i = 0; i < count; ++i) {
+    switching_[switches] = i;
+    switches += draws_row_[i] < switch_probability_ ? 1 : 0;
+  }
+  switching_.resize(switches);
+  const model::MobilityModel& mobility = options_.mobility;
+  if (mobility.speed_pdf || mobility.curvature_pdf) {  // a caller's pdfs: their own draws, one at a time
+    for (const Eigen::Index i : switching_) {
+      const model::Maneuver fresh = model::draw_maneuver(mobility, rng_);
+      particles_(kSpeedRow, i) = fresh.speed_mps;
+      particles_(kCurvatureRow, i) = fresh.curvature_per_m;
+    }
     return;
-  particles_ += roughening_draws_;
-  for (Eigen::Index i = 0; i < count; ++i)
-    particles_(model::kStateHeading, i) = wrapped(particles_(model::kStateHeading, i));
+  }
+  // The paper's pdfs in blocks: speed ~ U[min, max] (eq. 2), curvature ~ N(mean, std^2) (eq. 3).
+  const auto fresh = static_cast<Eigen::Index>(switching_.size());
+  draws_.fill_uniform(draws_row_.data(), fresh);
+  for (Eigen::Index k = 0; k < fresh; ++k)
+    particles_(kSpeedRow, switching_[static_cast<std::size_t>(k)]) =
+        mobility.speed_min_mps + (mobility.speed_max_mps - mobility.speed_min_mps) * draws_row_[k];
+  draws_.fill_standard_normal(draws_row_.data(), fresh);
+  for (Eigen::Index k = 0; k < fresh; ++k)
+    particles_(kCurvatureRow, switching_[static_cast<std::size_t>(k)]) =
+        mobility.curvature_mean_per_m + mobility.curvature_std_per_m * draws_row_[k];
 }
 
 template <class Model>
@@ -171,29 +210,23 @@ void ParticleFilter::cloud_residuals(const Model& model, const Vector<Model::kSi
 template <class Model>
 void ParticleFilter::reweight(const Model& model, const Vector<Model::kSize>& z) {
   constexpr int kSize = Model::kSize;
-  const Eigen::Index count = particles_.cols();
   // The residuals z - h(x_i), and the gate (innovation_gate.hpp) on the cloud's predicted measurement: the
-  // innovation is their weighted mean, its covariance their weighted covariance + R, as the UKF's P_zz.
-  Vector<kSize> innovation = Vector<kSize>::Zero();
-  double finite_weight = 0.0;
+  // innovation is their weighted mean, its covariance their weighted covariance + R, as the UKF's P_zz. A
+  // particle with a non-finite residual takes no part in either (its weight masked to 0).
   cloud_residuals(model, z);
-  for (Eigen::Index i = 0; i < count; ++i) {
-    const Vector<kSize> residual = residuals_.col(i).head<kSize>();
-    if (residual.allFinite()) {
-      innovation += weights_[i] * residual;
-      finite_weight += weights_[i];
-    }
-  }
+  const auto residuals = residuals_.topRows<kSize>();
+  masked_weights_ =
+      residuals.array().isFinite().colwise().all().transpose().select(weights_.array(), 0.0).matrix();
+  const double finite_weight = masked_weights_.sum();
   const GateParts<kSize> parts = gate_parts_of(model);
   GateDecision<kSize> decision;
   if (finite_weight > 0.0) {
-    innovation /= finite_weight;
-    Matrix<kSize> innovation_covariance = model.noise_covariance();
-    for (Eigen::Index i = 0; i < count; ++i) {
-      const Vector<kSize> spread = residuals_.col(i).head<kSize>() - innovation;
-      if (spread.allFinite())
-        innovation_covariance.noalias() += (weights_[i] / finite_weight) * spread * spread.transpose();
-    }
+    auto spread = whitened_.topRows<kSize>();
+    spread = residuals.array().isFinite().select(residuals.array(), 0.0).matrix();
+    const Vector<kSize> innovation = spread * masked_weights_ / finite_weight;
+    spread.colwise() -= innovation;
+    const Matrix<kSize> innovation_covariance =
+        model.noise_covariance() + weighted_outer_sum<kSize>(spread, masked_weights_) / finite_weight;
     const Matrix<kSize> tested =
         gate_.tested_covariance<kSize>(innovation_covariance, model.noise_covariance(), parts);
     decision = gate_.decide<kSize>(part_innovation_squares<kSize>(innovation, tested, parts), parts,
@@ -201,29 +234,30 @@ void ParticleFilter::reweight(const Model& model, const Vector<Model::kSize>& z)
   }
   if (!decision.admitted.any())
     return;  // gated: the weights are kept
-  // The likelihood of the admitted rows: N(selected residual; 0, selected R).
+  // The likelihood of the admitted rows: N(selected residual; 0, selected R), the whitening padded with zero
+  // rows to K x K so that the cloud's products have fixed sizes.
   using Rows = Eigen::Matrix<double, Eigen::Dynamic, kSize, 0, kSize, kSize>;
   using Sub = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kSize, kSize>;
-  Rows select = Rows::Zero(decision.admitted.count(), kSize);
+  const Eigen::Index admitted = decision.admitted.count();
+  Rows select = Rows::Zero(admitted, kSize);
   for (int i = 0, row = 0; i < kSize; ++i)
     if (decision.admitted[i])
       select(row++, i) = 1.0;
   const Eigen::LLT<Sub> noise(Sub(select * model.noise_covariance() * select.transpose()));
-  const Rows whiten = noise.matrixL().solve(select);  // L^-1 S: the admitted rows, whitened
+  const Rows admitted_whiten = noise.matrixL().solve(select);  // L^-1 S: the admitted rows, whitened
+  Matrix<kSize> whiten = Matrix<kSize>::Zero();
+  for (Eigen::Index row = 0; row < admitted; ++row)
+    for (int column = 0; column < kSize; ++column)
+      whiten(row, column) = admitted_whiten(row, column);
+  whitened_.topRows<kSize>().noalias() = whiten * residuals;
+  log_likelihood_ = -0.5 * whitened_.topRows<kSize>().colwise().squaredNorm().transpose();
+  const auto nonfinite = log_likelihood_.array().isNaN();
+  summary_.nonfinite_likelihoods += nonfinite.count();
   constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < count; ++i) {
-    const Vector<kSize> residual = residuals_.col(i).head<kSize>();
-    double log_likelihood = -0.5 * (whiten * residual).squaredNorm();
-    if (std::isnan(log_likelihood)) {
-      log_likelihood = kMinusInfinity;
-      ++summary_.nonfinite_likelihoods;
-    }
-    log_likelihood_[i] = log_likelihood;
-  }
-  // In logs: Eigen's vectorised exp clamps its argument at about -708, so products of linear-domain weights
-  // and likelihoods would neither underflow cleanly nor keep their ratios.
-  const Eigen::ArrayXd log_weight = weights_.array().log() + log_likelihood_.array();
-  const double log_top = log_weight.maxCoeff();
+  // In logs, so that no product of small weights and likelihoods underflows before it is normalised; the
+  // log-weights are kept beside the weights, so that no log is taken here.
+  log_likelihood_ = nonfinite.select(kMinusInfinity, log_likelihood_.array() + log_weights_.array());
+  const double log_top = log_likelihood_.maxCoeff();
   // The GPS rows (the first two of the GPS and fused models), when admitted: what a regeneration centres on.
   std::optional<Eigen::Vector2d> fix;
   if constexpr (kSize >= 2)
@@ -234,14 +268,22 @@ void ParticleFilter::reweight(const Model& model, const Vector<Model::kSize>& z)
       ++summary_.degenerate_updates;  // the weights are kept
     return;
   }
-  const Eigen::ArrayXd updated = (log_weight - log_top).exp();
-  const double total = updated.sum();
-  weights_ = updated / total;
+  log_likelihood_.array() -= log_top;
+  uq::batch_exp(log_likelihood_.data(), weights_.data(), weights_.size());
+  const double total = weights_.sum();
+  weights_ /= total;
+  log_weights_ = log_likelihood_.array() - std::log(total);
   if (fix && regenerate_if_unreachable(*fix, false))
     return;
   const double effective_sample_size = 1.0 / weights_.squaredNorm();
   summary_.min_effective_sample_size = std::min(summary_.min_effective_sample_size, effective_sample_size);
   resample_if_needed(effective_sample_size);
+}
+
+void ParticleFilter::set_equal_weights() {
+  const auto count = static_cast<double>(particles_.cols());
+  weights_.setConstant(1.0 / count);
+  log_weights_.setConstant(-std::log(count));
 }
 
 void ParticleFilter::resample_if_needed(double effective_sample_size) {
@@ -261,7 +303,7 @@ void ParticleFilter::resample_if_needed(double effective_sample_size) {
     resampled_.col(i) = particles_.col(source);
   }
   particles_.swap(resampled_);
-  weights_.setConstant(spacing);
+  set_equal_weights();
   ++summary_.resamples;
 }
 
@@ -280,7 +322,7 @@ bool ParticleFilter::regenerate_if_unreachable(const Eigen::Vector2d& fix, bool 
         fix.y() + options_.gps_noise_std_m * normal(rng_), model::wrap_angle(heading(rng_)),
         maneuver.speed_mps, maneuver.curvature_per_m;
   }
-  weights_.setConstant(1.0 / static_cast<double>(particles_.cols()));
+  set_equal_weights();
   ++summary_.regenerations;
   return true;
 }
@@ -307,19 +349,19 @@ void ParticleFilter::compute_estimate() {
                                    heading_cos_sin_.row(0).dot(weights_.transpose()), particles_(2, 0));
   // The covariance of the cloud as the mixture it stands for: each particle a kernel of the roughening's
   // spread, so sum_i w_i r_i r_i^T + K. Positive definite when roughening is on, even when the weights have
-  // all gone to one particle (its sample covariance alone is then 0).
+  // all gone to one particle (its sample covariance alone is then 0). The residuals r_i, heading wrapped,
+  // in the resampling copy's rows (scratch here).
   const Roughening& roughening = options_.roughening;
+  auto spread = resampled_.topRows<3>();
+  spread = particles_.topRows<3>().colwise() - mean_;
+  model::wrap_angles(spread.row(model::kStateHeading).data(), spread.cols());
   covariance_ =
       Eigen::Vector3d(roughening.position_std_m, roughening.position_std_m, roughening.heading_std_rad)
           .array()
           .square()
           .matrix()
           .asDiagonal();
-  for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
-    Eigen::Vector3d r = particles_.col(i).head<3>() - mean_;
-    r[model::kStateHeading] = wrapped(r[model::kStateHeading]);
-    covariance_.noalias() += weights_[i] * r * r.transpose();
-  }
+  covariance_ += weighted_outer_sum<3>(spread, weights_);
 }
 
 void ParticleFilter::set_rssi_model(const RssiModel& rssi) {

@@ -13,11 +13,14 @@
 // recovery onto a lasting offset), the cloud is drawn again around the fix. Roughening (below) is on by
 // default. Systematic resampling when the effective sample size 1 / sum w^2 falls
 // below a fraction of the count. The estimate is the weighted mean, the heading by the circular mean; its
-// covariance uses wrapped heading residuals, plus the roughening's kernel (compute_estimate). All draws come
-// from the filter's own generator, re-seeded from the options at initialize, so a run depends on its options
-// (seed included) and its data alone.
+// covariance uses wrapped heading residuals, plus the roughening's kernel (compute_estimate). A step's
+// switches, fresh maneuvers (from the paper's pdfs) and roughening are drawn in blocks over the cloud
+// (uq/block_draws.hpp, streams 1 and 2 of the seed); the initial cloud, a caller's maneuver pdfs, the
+// resampling offset and a regeneration from the filter's own generator (stream 0). All are re-seeded from
+// the options at initialize, so a run depends on its options (seed included) and its data alone.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -27,6 +30,7 @@
 #include "acda/estimation/switching_estimator.hpp"
 #include "acda/model/batch_link.hpp"
 #include "acda/random.hpp"
+#include "acda/uq/block_draws.hpp"
 
 namespace acda::estimation {
 
@@ -104,10 +108,11 @@ class ParticleFilter final : public RemoteEstimator {
   static constexpr int kSpeedRow = 3;
   /// The row of the particles' curvature.
   static constexpr int kCurvatureRow = 4;
-  /// What one particle holds: its state, the resampling copy and the roughening's draws (5 + 5 + 5), its
-  /// weight, its log-likelihood, its residual (1 + 1 + 3), its heading's cosine and sine (2) and the batch
-  /// RSSI's working arrays (5) doubles.
-  static constexpr double kBytesPerParticle = 27 * sizeof(double);
+  /// What one particle holds, in doubles: its state and the resampling copy (5 + 5); its weight, log-weight,
+  /// masked weight and log-likelihood (4); its residual and whitened residual (3 + 3); a block draw, its
+  /// heading's cosine and sine, its predicted RSSI (1 + 2 + 1); the batch RSSI's working arrays (5 and a
+  /// byte); its index when it switches (1) and a normal draw's pending bits (2).
+  static constexpr double kBytesPerParticle = 32 * sizeof(double) + 1;
 
   /// Throws acda::InvalidArgument naming the field when the options are out of range.
   explicit ParticleFilter(const ParticleFilterOptions& options = {});
@@ -138,6 +143,10 @@ class ParticleFilter final : public RemoteEstimator {
 
  private:
   void propagate();
+  /// Draws which particles switch maneuver this step, and their fresh maneuvers.
+  void switch_maneuvers();
+  /// Weights 1 / count, log-weights -log(count).
+  void set_equal_weights();
   /// residuals_'s top rows: z - h(x_i) for every particle (the RSSI over the whole cloud at once).
   template <class Model>
   void cloud_residuals(const Model& model, const Vector<Model::kSize>& z);
@@ -155,13 +164,18 @@ class ParticleFilter final : public RemoteEstimator {
   Rng rng_;
   Particles particles_;
   Eigen::VectorXd weights_;
-  Eigen::VectorXd log_likelihood_;                      // scratch, one per particle
-  Eigen::Matrix<double, 3, Eigen::Dynamic> residuals_;  // scratch: z - h(particle), the top rows used
-  Particles resampled_;                                 // scratch
-  Particles roughening_draws_;                          // scratch: the step's draws, then added
+  Eigen::VectorXd log_likelihood_;                                       // scratch, one per particle
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> residuals_;  // scratch: z - h(x_i), top rows
+  Particles resampled_;             // scratch: the resampling copy; the estimate's spread
+  uq::BlockDraws draws_;            // a step's switches, maneuvers and roughening
+  Eigen::VectorXd draws_row_;       // scratch: one block of draws
+  Eigen::VectorXd log_weights_;     // log of weights_, kept beside them
+  Eigen::VectorXd masked_weights_;  // scratch: weights_, 0 where a residual is not finite
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> whitened_;         // scratch: spread, whitened
   Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::RowMajor> heading_cos_sin_;  // scratch
   Eigen::VectorXd predicted_rssi_;                                             // scratch
   model::BatchLinkScratch link_scratch_;                                       // scratch
+  std::vector<Eigen::Index> switching_;  // scratch: the particles that switch maneuver this step
   model::UavState mean_ = model::UavState::Zero();
   Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Identity();
   ParticleFilterSummary summary_;
