@@ -4,7 +4,6 @@
 // is the backend's overhead baseline; and the draws alone.
 #include <cmath>
 #include <memory>
-#include <random>
 
 #include <boost/random/normal_distribution.hpp>
 
@@ -36,9 +35,11 @@ void BM_MonteCarlo1000(benchmark::State& state) {
 }
 BENCHMARK(BM_MonteCarlo1000);
 
+/// The same draws (Boost's ziggurat normal, as the backend; std::normal_distribution would be another
+/// algorithm, not the backend's overhead) and evaluations, point by point in a bare loop.
 void BM_MonteCarlo1000BareLoop(benchmark::State& state) {
   Rng rng = make_stream(1, 0);
-  std::normal_distribution<double> curvature(0.0, 0.01);
+  boost::random::normal_distribution<double> curvature(0.0, 0.01);
   for (auto _ : state) {
     double sum = 0.0;
     for (int j = 0; j < 1000; ++j) {

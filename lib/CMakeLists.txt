@@ -45,6 +45,11 @@ foreach(module ${ACDA_MODULES})
   if(sources)
     add_library(acda_${module} STATIC ${sources})
     target_link_libraries(acda_${module} PUBLIC ${ACDA_DEPS_${module}} Eigen3::Eigen PRIVATE acda_warnings)
+    # acda never reads errno: without it, loops over std::sqrt vectorise (otherwise GCC and Clang keep a
+    # scalar call for a negative argument's errno). The values are the same.
+    if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+      target_compile_options(acda_${module} PRIVATE -fno-math-errno)
+    endif()
     set_target_properties(acda_${module} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${module})
     set(scope PUBLIC)
   else()

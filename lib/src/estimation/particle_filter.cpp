@@ -83,6 +83,8 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options)
       heading_cos_sin_(2, options.particle_count),
       predicted_rssi_(options.particle_count) {
   particles_.setZero();
+  heading_cos_sin_.row(0).setOnes();  // cos and sin of the zero headings
+  heading_cos_sin_.row(1).setZero();
   switching_.reserve(static_cast<std::size_t>(options.particle_count));
   reset_summary();
 }
@@ -125,9 +127,8 @@ void ParticleFilter::propagate() {
   // Step 0's maneuver is in force over the first step; a switch can start a maneuver from step 1 on.
   if (summary_.steps > 1 && switch_probability_ > 0.0)
     switch_maneuvers();
-  // The smooth turn of eq. (4) over the whole cloud, the headings' cosines and sines in one batch.
-  uq::batch_sincos(particles_.row(model::kStateHeading).data(), heading_cos_sin_.row(1).data(),
-                   heading_cos_sin_.row(0).data(), count);
+  // The smooth turn of eq. (4) over the whole cloud, with the headings' cosines and sines of the last
+  // estimate (the particles have not changed since).
   for (Eigen::Index i = 0; i < count; ++i) {
     const model::UavState moved = model::step_smooth_turn(
         model::UavState(particles_(0, i), particles_(1, i), particles_(2, i)), heading_cos_sin_(0, i),
@@ -341,7 +342,7 @@ void ParticleFilter::step(const RemoteObservation& observation) {
 
 void ParticleFilter::compute_estimate() {
   mean_.head<2>() = particles_.topRows<2>() * weights_;
-  // The circular mean, the headings' sines and cosines in one batch.
+  // The circular mean, the headings' sines and cosines in one batch (kept for the next step's motion).
   uq::batch_sincos(particles_.row(model::kStateHeading).data(), heading_cos_sin_.row(1).data(),
                    heading_cos_sin_.row(0).data(), particles_.cols());
   mean_[model::kStateHeading] =

@@ -171,11 +171,13 @@ class ParticleFilter final : public RemoteEstimator {
   Eigen::VectorXd draws_row_;       // scratch: one block of draws
   Eigen::VectorXd log_weights_;     // log of weights_, kept beside them
   Eigen::VectorXd masked_weights_;  // scratch: weights_, 0 where a residual is not finite
-  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> whitened_;         // scratch: spread, whitened
-  Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::RowMajor> heading_cos_sin_;  // scratch
-  Eigen::VectorXd predicted_rssi_;                                             // scratch
-  model::BatchLinkScratch link_scratch_;                                       // scratch
-  std::vector<Eigen::Index> switching_;  // scratch: the particles that switch maneuver this step
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> whitened_;  // scratch: spread, whitened
+  // The cosines and sines of the particles' headings as of the last compute_estimate, which ends every
+  // change of the particles (initialize, step): the next step's motion uses them.
+  Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::RowMajor> heading_cos_sin_;
+  Eigen::VectorXd predicted_rssi_;        // scratch
+  model::BatchLinkScratch link_scratch_;  // scratch
+  std::vector<Eigen::Index> switching_;   // scratch: the particles that switch maneuver this step
   model::UavState mean_ = model::UavState::Zero();
   Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Identity();
   ParticleFilterSummary summary_;
