@@ -4,8 +4,8 @@ means. (Its C++ program is examples/tutorial/first_flight.cpp, built and run by 
 
 The page's numbers are those of the build ./scripts/run makes (GCC, Release). Another compiler rounds some
 floating-point operations differently, and the learned controllers' closed loop (a fit and an optimisation
-each step) carries such differences into their rows: clang with the sanitizers prints learned-fused -48.011 dBm
-where the page has -48.020, every seed off by up to 0.1 dB, while the oracle and GPS alignment, which learn
+each step) carries such differences into their rows: clang with the sanitizers printed learned-fused 0.009 dB
+from the page's value (papers/liu2020/FINDINGS.md), every seed off by up to 0.1 dB, while the oracle and GPS alignment, which learn
 nothing, print the same digits (a clang build without the sanitizers prints the sanitized one's numbers). So
 in another build the learned rows' mean RSSI is held to the page's within 0.1 dB, the bound measured on each
 seed's mean between the two compilers (hence on the mean of the seeds too), and the other rows to every digit.
