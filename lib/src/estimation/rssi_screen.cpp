@@ -15,15 +15,16 @@ void RssiScreenOptions::validate(const std::string& prefix) const {
 
 RssiScreen::RssiScreen(const RssiScreenOptions& options) : options_(options) {
   recent_.reserve(static_cast<std::size_t>(options_.window));
+  sorted_.reserve(static_cast<std::size_t>(options_.window));
 }
 
 bool RssiScreen::admit(double rssi_dbm) {
   constexpr std::size_t kSmallestWindow = 3;
   bool used = true;
   if (recent_.size() >= kSmallestWindow) {
-    std::vector<double> sorted = recent_;
-    const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-    std::nth_element(sorted.begin(), middle, sorted.end());
+    sorted_.assign(recent_.begin(), recent_.end());  // within its reserved capacity: no allocation
+    const auto middle = sorted_.begin() + static_cast<std::ptrdiff_t>(sorted_.size() / 2);
+    std::nth_element(sorted_.begin(), middle, sorted_.end());
     used = std::abs(rssi_dbm - *middle) <= options_.threshold_db;
   }
   if (recent_.size() < static_cast<std::size_t>(options_.window))

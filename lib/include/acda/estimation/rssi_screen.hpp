@@ -36,6 +36,7 @@ class RssiScreen {
  private:
   RssiScreenOptions options_;
   std::vector<double> recent_;  ///< a ring of the last `window` values
+  std::vector<double> sorted_;  ///< scratch: their copy for the median
   std::size_t next_ = 0;
   long screened_ = 0;
 };
