@@ -78,12 +78,12 @@ class SmallCholesky {
   Vector<N> inverse_pivots_ = Vector<N>::Ones();
 };
 
-/// The lower Cholesky factor of `covariance`, which is repaired in place when needed (counted in `summary`).
+namespace detail {
+/// cholesky_with_repair for a `covariance` that failed its factorisation or is not finite: out of line, so
+/// that the common case stays small enough to inline.
 template <int N>
-Matrix<N> cholesky_with_repair(Matrix<N>& covariance, const UkfOptions& options, UkfSummary& summary) {
-  SmallCholesky<N> factor;
-  if (factor.compute(covariance) && covariance.allFinite())
-    return factor.lower();
+[[gnu::noinline]] Matrix<N> repaired_cholesky(Matrix<N>& covariance, const UkfOptions& options,
+                                              UkfSummary& summary) {
   Eigen::LLT<Matrix<N>> llt;
   if (!covariance.allFinite()) {
     covariance = options.covariance_floor * Matrix<N>::Identity();
@@ -112,6 +112,16 @@ Matrix<N> cholesky_with_repair(Matrix<N>& covariance, const UkfOptions& options,
     return llt.matrixL();
   covariance = options.covariance_floor * Matrix<N>::Identity();  // only for pathological rounding
   return std::sqrt(options.covariance_floor) * Matrix<N>::Identity();
+}
+}  // namespace detail
+
+/// The lower Cholesky factor of `covariance`, which is repaired in place when needed (counted in `summary`).
+template <int N>
+Matrix<N> cholesky_with_repair(Matrix<N>& covariance, const UkfOptions& options, UkfSummary& summary) {
+  SmallCholesky<N> factor;
+  if (factor.compute(covariance) && covariance.allFinite()) [[likely]]
+    return factor.lower();
+  return detail::repaired_cholesky<N>(covariance, options, summary);
 }
 
 }  // namespace acda::estimation

@@ -30,7 +30,7 @@ class UnscentedSigmaPoints {
     options.validate(N);
     const uq::WeightedPoints unit =
         uq::unscented_points(Eigen::VectorXd::Zero(N), Eigen::MatrixXd::Identity(N, N), options);
-    unit_points_ = unit.points;
+    scale_ = unit.points(0, 1);
     mean_weights_ = unit.weights;
     covariance_weights_ = unit.weights_of_covariance();
   }
@@ -42,7 +42,15 @@ class UnscentedSigmaPoints {
 
   /// The points of N(mean, L L^T), angle components wrapped.
   Points place(const Vector<N>& mean, const Matrix<N>& lower_factor, const AngleComponents<N>& angles) const {
-    Points points = (lower_factor * unit_points_).colwise() + mean;
+    // The unit points are 0 and +-scale e_i, so L times them is +-scale L_i: the product's numbers, without
+    // its multiplications by zero.
+    Points points;
+    points.col(0) = mean;
+    for (int i = 0; i < N; ++i) {
+      const Vector<N> offset = scale_ * lower_factor.col(i);
+      points.col(1 + i) = mean + offset;
+      points.col(1 + N + i) = mean - offset;
+    }
     for (int i = 0; i < N; ++i)
       if (angles.is_angle[static_cast<std::size_t>(i)])
         for (int j = 0; j < kCount; ++j)
@@ -51,7 +59,7 @@ class UnscentedSigmaPoints {
   }
 
  private:
-  Points unit_points_;
+  double scale_ = 0.0;  ///< sqrt(n + lambda): uq's points of N(0, I) are 0 and +-scale e_i
   Weights mean_weights_;
   Weights covariance_weights_;
 };
