@@ -21,7 +21,6 @@
 #include <limits>
 #include <string>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "acda/estimation/state_space.hpp"
@@ -88,12 +87,50 @@ struct GateOptions {
 /// The largest part dimension the gate has a quantile for.
 inline constexpr int kMaxGateDimension = 8;
 
+/// nu^T S^-1 nu for the `size` x `size` matrix S and `size`-vector nu leading `covariance` and `innovation`
+/// (size <= M), by S = L L^T and two triangular solves in the order of Eigen's unblocked LLT (the same
+/// numbers as Eigen::LLT up to size 2, without its dynamic-size loops); +inf when S is not positive definite
+/// or the result is not finite.
+template <int M>
+double innovation_square(const Matrix<M>& covariance, Vector<M> innovation, int size) {
+  Matrix<M> lower;
+  for (int k = 0; k < size; ++k) {
+    double squares = 0.0;
+    for (int j = 0; j < k; ++j)
+      squares += lower(k, j) * lower(k, j);
+    const double pivot = covariance(k, k) - squares;
+    if (!(pivot > 0.0))
+      return std::numeric_limits<double>::infinity();
+    lower(k, k) = std::sqrt(pivot);
+    for (int i = k + 1; i < size; ++i) {
+      double products = 0.0;
+      for (int j = 0; j < k; ++j)
+        products += lower(i, j) * lower(k, j);
+      lower(i, k) = (covariance(i, k) - products) / lower(k, k);
+    }
+  }
+  Vector<M> solved = innovation;
+  for (int i = 0; i < size; ++i) {  // L y = nu
+    solved[i] /= lower(i, i);
+    for (int r = i + 1; r < size; ++r)
+      solved[r] -= solved[i] * lower(r, i);
+  }
+  for (int i = size - 1; i >= 0; --i) {  // L^T x = y
+    double products = 0.0;
+    for (int j = i + 1; j < size; ++j)
+      products += lower(j, i) * solved[j];
+    solved[i] = (solved[i] - products) / lower(i, i);
+  }
+  double square = 0.0;
+  for (int i = 0; i < size; ++i)
+    square += innovation[i] * solved[i];
+  return std::isfinite(square) ? square : std::numeric_limits<double>::infinity();
+}
+
 /// d^2 of each part; +inf for a part whose covariance is not positive definite or whose d^2 is not finite.
 template <int M>
 PartSquares part_innovation_squares(const Vector<M>& innovation, const Matrix<M>& covariance,
                                     const GateParts<M>& parts) {
-  using Sub = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, M, M>;
-  using SubVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, M, 1>;
   PartSquares squares{};
   for (int part = 0; part < kGatePartCount; ++part) {
     std::array<int, M> rows{};
@@ -103,18 +140,14 @@ PartSquares part_innovation_squares(const Vector<M>& innovation, const Matrix<M>
         rows[static_cast<std::size_t>(size++)] = i;
     if (size == 0)
       continue;
-    Sub s(size, size);
-    SubVector nu(size);
+    Matrix<M> s;  // the part's rows and columns, leading
+    Vector<M> nu;
     for (int i = 0; i < size; ++i) {
       nu[i] = innovation[rows[static_cast<std::size_t>(i)]];
       for (int j = 0; j < size; ++j)
         s(i, j) = covariance(rows[static_cast<std::size_t>(i)], rows[static_cast<std::size_t>(j)]);
     }
-    const Eigen::LLT<Sub> factor(s);
-    const double square = factor.info() == Eigen::Success ? nu.dot(factor.solve(nu)) : 0.0;
-    squares[static_cast<std::size_t>(part)] = factor.info() == Eigen::Success && std::isfinite(square)
-                                                  ? square
-                                                  : std::numeric_limits<double>::infinity();
+    squares[static_cast<std::size_t>(part)] = innovation_square<M>(s, nu, size);
   }
   return squares;
 }
