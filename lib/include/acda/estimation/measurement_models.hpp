@@ -61,6 +61,8 @@ struct GpsMeasurement {
   Matrix<2> noise_covariance() const { return noise_std_m * noise_std_m * Matrix<2>::Identity(); }
   /// No angle components in z.
   AngleComponents<2> angles() const { return {}; }
+  /// H of h(x) = H x: the first two rows of the identity.
+  Eigen::Matrix<double, 2, N> linear_map() const { return Eigen::Matrix<double, 2, N>::Identity(); }
 };
 
 /// The RSSI at the local UAV (eqs. 10-13), z in dBm, as a function of the remote position in the state.

@@ -6,7 +6,7 @@
 // unit points.
 //
 // A sigma-point rule is any class with the members of UnscentedSigmaPoints (kCount, Points, Weights,
-// mean_weights(), covariance_weights(), place()); the UKF takes it as a template parameter.
+// mean_weights(), covariance_weights(), place(); scale() optional); the UKF takes it as a template parameter.
 #include <Eigen/Core>
 
 #include "acda/estimation/state_space.hpp"
@@ -40,6 +40,9 @@ class UnscentedSigmaPoints {
   /// The weights of the covariance (the mean weights unless the scheme gives its own, as Merwe's does).
   const Weights& covariance_weights() const { return covariance_weights_; }
 
+  /// sqrt(n + lambda): the points are mean +- scale() L_i.
+  double scale() const { return scale_; }
+
   /// The points of N(mean, L L^T), angle components wrapped.
   Points place(const Vector<N>& mean, const Matrix<N>& lower_factor, const AngleComponents<N>& angles) const {
     // The unit points are 0 and +-scale e_i, so L times them is +-scale L_i: the product's numbers, without
@@ -59,7 +62,7 @@ class UnscentedSigmaPoints {
   }
 
  private:
-  double scale_ = 0.0;  ///< sqrt(n + lambda): uq's points of N(0, I) are 0 and +-scale e_i
+  double scale_ = 0.0;  // uq's points of N(0, I) are 0 and +-scale e_i
   Weights mean_weights_;
   Weights covariance_weights_;
 };

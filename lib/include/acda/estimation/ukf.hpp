@@ -15,6 +15,12 @@
 //   Matrix<M> noise_covariance() const;                           // R (additive)
 //   AngleComponents<M> angles() const;                            // which entries of z are angles
 //   GateParts<M> gate_parts() const;                              // optional: its parts for the gate
+//   Eigen::Matrix<double, M, N> linear_map() const;               // optional: H when h(x) = H x
+// A linear model (linear_map(), no angle components in z, zero columns of H at the state's angles) is
+// updated in closed form from the moments, which the sigma points reproduce up to rounding:
+//   z_hat = H x, P_zz = H P H^T + R, P_xz = P H^T;
+// unless an angle's spread could wrap a sigma point's residual (scale() sigma > pi / 2) or the rule has no
+// scale(): then through the sigma points like any other model.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -168,6 +174,13 @@ class UnscentedKalmanFilter {
       ++summary_.rejected_measurements;
       return prediction;
     }
+    if constexpr (requires {
+                    model.linear_map();
+                    rule_.scale();
+                  }) {
+      if (predict_linear_measurement(estimate, model, z, prediction))
+        return prediction;
+    }
     const Points points = sigma_points_of(estimate);
     Eigen::Matrix<double, M, kCount> predicted;
     for (int j = 0; j < kCount; ++j)
@@ -299,6 +312,40 @@ class UnscentedKalmanFilter {
   }
 
  private:
+  /// predict_measurement in closed form for a linear `model` (see the header's comment): true when it
+  /// applies and `prediction` is filled, false (nothing changed) when the sigma points must be used.
+  template <class Model>
+  bool predict_linear_measurement(const Gaussian<N>& estimate, const Model& model,
+                                  const Vector<Model::kSize>& z,
+                                  MeasurementPrediction<Model::kSize>& prediction) {
+    constexpr int M = Model::kSize;
+    const Eigen::Matrix<double, M, N> map = model.linear_map();
+    const AngleComponents<M> z_angles = model.angles();
+    const double reach = 0.5 * model::kPi / rule_.scale();  // the largest angle sigma without wrapping
+    for (int i = 0; i < M; ++i)
+      if (z_angles.is_angle[static_cast<std::size_t>(i)])
+        return false;
+    for (int i = 0; i < N; ++i)
+      if (angles_.is_angle[static_cast<std::size_t>(i)] &&
+          (!(estimate.covariance(i, i) <= reach * reach) || !map.col(i).isZero(0.0)))
+        return false;
+    // The sigma points' test of the covariance (they would repair it in place: left to them).
+    SmallCholesky<N> covariance_factor;
+    if (!covariance_factor.compute(estimate.covariance) || !estimate.covariance.allFinite())
+      return false;
+    const Vector<M> z_mean = map * estimate.mean;
+    prediction.noise_covariance = model.noise_covariance();
+    prediction.cross_covariance = estimate.covariance * map.transpose();
+    prediction.innovation_covariance = map * prediction.cross_covariance + prediction.noise_covariance;
+    if (!z_mean.allFinite() || !prediction.factor.compute(prediction.innovation_covariance)) {
+      ++summary_.rejected_updates;
+      return true;
+    }
+    prediction.innovation = z - z_mean;
+    prediction.valid = true;
+    return true;
+  }
+
   /// x = x + K nu, P = P - K P_zz K^T (symmetrised) unless non-finite; `log_density` = d^2 + log det P_zz of
   /// the `used` components.
   template <int M>
