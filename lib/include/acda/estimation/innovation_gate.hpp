@@ -23,6 +23,7 @@
 
 #include <Eigen/Core>
 
+#include "acda/estimation/small_cholesky.hpp"
 #include "acda/estimation/state_space.hpp"
 
 namespace acda::estimation {
@@ -87,43 +88,27 @@ struct GateOptions {
 /// The largest part dimension the gate has a quantile for.
 inline constexpr int kMaxGateDimension = 8;
 
-/// nu^T S^-1 nu for the `size` x `size` matrix S and `size`-vector nu leading `covariance` and `innovation`
-/// (size <= M), by S = L L^T and two triangular solves in the order of Eigen's unblocked LLT (the same
-/// numbers as Eigen::LLT up to size 2, without its dynamic-size loops); +inf when S is not positive definite
-/// or the result is not finite.
-template <int M>
-double innovation_square(const Matrix<M>& covariance, Vector<M> innovation, int size) {
-  Matrix<M> lower;
-  for (int k = 0; k < size; ++k) {
-    double squares = 0.0;
-    for (int j = 0; j < k; ++j)
-      squares += lower(k, j) * lower(k, j);
-    const double pivot = covariance(k, k) - squares;
-    if (!(pivot > 0.0))
-      return std::numeric_limits<double>::infinity();
-    lower(k, k) = std::sqrt(pivot);
-    for (int i = k + 1; i < size; ++i) {
-      double products = 0.0;
-      for (int j = 0; j < k; ++j)
-        products += lower(i, j) * lower(k, j);
-      lower(i, k) = (covariance(i, k) - products) / lower(k, k);
-    }
+/// d^2 = nu^T S^-1 nu of the components rows[0], ..., rows[size - 1] (size <= M) of `innovation` and
+/// `covariance`, by a factorisation of the part's own size K; +inf when S is not positive definite or d^2 is
+/// not finite.
+template <int M, int K = M>
+double part_innovation_square(const Vector<M>& innovation, const Matrix<M>& covariance,
+                              const std::array<int, M>& rows, int size) {
+  if constexpr (K > 1) {
+    if (size < K)
+      return part_innovation_square<M, K - 1>(innovation, covariance, rows, size);
   }
-  Vector<M> solved = innovation;
-  for (int i = 0; i < size; ++i) {  // L y = nu
-    solved[i] /= lower(i, i);
-    for (int r = i + 1; r < size; ++r)
-      solved[r] -= solved[i] * lower(r, i);
+  Vector<K> nu;
+  Matrix<K> s;
+  for (int i = 0; i < K; ++i) {
+    nu[i] = innovation[rows[static_cast<std::size_t>(i)]];
+    for (int j = 0; j < K; ++j)
+      s(i, j) = covariance(rows[static_cast<std::size_t>(i)], rows[static_cast<std::size_t>(j)]);
   }
-  for (int i = size - 1; i >= 0; --i) {  // L^T x = y
-    double products = 0.0;
-    for (int j = i + 1; j < size; ++j)
-      products += lower(j, i) * solved[j];
-    solved[i] = (solved[i] - products) / lower(i, i);
-  }
-  double square = 0.0;
-  for (int i = 0; i < size; ++i)
-    square += innovation[i] * solved[i];
+  SmallCholesky<K> factor;
+  if (!factor.compute(s))
+    return std::numeric_limits<double>::infinity();
+  const double square = factor.inverse_quadratic_form(nu);
   return std::isfinite(square) ? square : std::numeric_limits<double>::infinity();
 }
 
@@ -138,16 +123,8 @@ PartSquares part_innovation_squares(const Vector<M>& innovation, const Matrix<M>
     for (int i = 0; i < M; ++i)
       if (static_cast<int>(parts[static_cast<std::size_t>(i)]) == part)
         rows[static_cast<std::size_t>(size++)] = i;
-    if (size == 0)
-      continue;
-    Matrix<M> s;  // the part's rows and columns, leading
-    Vector<M> nu;
-    for (int i = 0; i < size; ++i) {
-      nu[i] = innovation[rows[static_cast<std::size_t>(i)]];
-      for (int j = 0; j < size; ++j)
-        s(i, j) = covariance(rows[static_cast<std::size_t>(i)], rows[static_cast<std::size_t>(j)]);
-    }
-    squares[static_cast<std::size_t>(part)] = innovation_square<M>(s, nu, size);
+    if (size > 0)
+      squares[static_cast<std::size_t>(part)] = part_innovation_square<M>(innovation, covariance, rows, size);
   }
   return squares;
 }
