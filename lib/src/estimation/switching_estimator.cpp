@@ -3,12 +3,15 @@
 #include "acda/estimation/maneuver_uncertainty.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <span>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 #include "acda/require.hpp"
+#include "acda/uq/batch_math.hpp"
 #include "acda/uq/distributions.hpp"
 #include "acda/uq/mpcm.hpp"
 
@@ -116,17 +119,37 @@ void RandomSwitchingEstimator::advance(const Model* model, const Vector<Model::k
   previous_maneuver_ = given_maneuver_ ? *given_maneuver_ : remark1_maneuver();
   Gaussian<3> prior = estimate_;
   const auto points = ukf_.sigma_points_of(prior);
-  const auto predict = [&](const model::Maneuver& maneuver) {
+  const bool switching = switch_probability_ > 0.0;
+  // Every branch steps the same points: the trig of their headings is taken once, that of the branches'
+  // turns in one call (the unchanged branch's first).
+  constexpr Eigen::Index kCount = std::decay_t<decltype(points)>::ColsAtCompileTime;
+  std::array<double, kCount> headings, heading_sines, heading_cosines;
+  for (Eigen::Index j = 0; j < kCount; ++j)
+    headings[static_cast<std::size_t>(j)] = points(model::kStateHeading, j);
+  uq::batch_sincos(headings.data(), heading_sines.data(), heading_cosines.data(), kCount);
+  const Eigen::Index branch_count = 1 + (switching ? new_maneuvers_.size() : 0);
+  turns_.resize(branch_count);
+  turns_[0] = previous_maneuver_.turn_rate_radps() * options_.step_s;
+  for (Eigen::Index j = 1; j < branch_count; ++j)
+    turns_[j] =
+        model::Maneuver{new_maneuvers_.points(0, j - 1), new_maneuvers_.points(1, j - 1)}.turn_rate_radps() *
+        options_.step_s;
+  turn_sines_.resize(branch_count);
+  turn_cosines_.resize(branch_count);
+  uq::batch_sincos(turns_.data(), turn_sines_.data(), turn_cosines_.data(), branch_count);
+  const auto predict = [&](const model::Maneuver& maneuver, Eigen::Index branch) {
     ++branch_steps_;
-    return ukf_.propagate(prior, points, SmoothTurnProcess{maneuver, options_.step_s, options_.integrator},
+    const SmoothTurnTrig trig{heading_sines.data(), heading_cosines.data(), turn_sines_[branch],
+                              turn_cosines_[branch]};
+    return ukf_.propagate(prior, points,
+                          SmoothTurnProcess{maneuver, options_.step_s, options_.integrator, &trig},
                           process_noise_);
   };
-  Gaussian<3> unchanged = predict(previous_maneuver_);  // Step 3
-  const bool switching = switch_probability_ > 0.0;
+  Gaussian<3> unchanged = predict(previous_maneuver_, 0);  // Step 3
   if (switching)
     for (Eigen::Index j = 0; j < new_maneuvers_.size(); ++j)  // Step 4 (a)
       switched_branches_[static_cast<std::size_t>(j)] =
-          predict({new_maneuvers_.points(0, j), new_maneuvers_.points(1, j)});
+          predict({new_maneuvers_.points(0, j), new_maneuvers_.points(1, j)}, 1 + j);
   // The measurement update of every branch, gated together: log_likelihood[0] is the unchanged branch's.
   std::vector<Gaussian<3>*>& branches = branch_pointers_;  // a member: its capacity is kept
   branches.assign(1, &unchanged);

@@ -16,15 +16,28 @@ inline AngleComponents<3> uav_state_angles() {
   return AngleComponents<3>::only(model::kStateHeading);
 }
 
+/// The sines and cosines a batch step of SmoothTurnProcess takes, when its caller has them: several
+/// maneuvers stepping one set of states (the switching estimator's branches, from one prior's sigma points)
+/// share those of the headings.
+struct SmoothTurnTrig {
+  const double* heading_sines = nullptr;    ///< of each state's heading, in the order of the states
+  const double* heading_cosines = nullptr;  ///< of each state's heading, in the order of the states
+  double turn_sine = 0.0;                   ///< sin(turn_rate * step_s)
+  double turn_cosine = 1.0;                 ///< cos(turn_rate * step_s)
+};
+
 /// f(x) = step_smooth_turn(x, maneuver, step_s, integrator). It is also a batch mapping of uq (Value, and the
 /// call on many states at once), which the UKF uses: the sines and cosines of all headings then come from
-/// one vectorised call (uq::batch_sincos).
+/// one vectorised call (uq::batch_sincos), or from `trig`.
 struct SmoothTurnProcess {
   /// The state [x, y, heading].
   using Value = Vector<3>;
   model::Maneuver maneuver;  ///< the maneuver in force over the step.
   double step_s = 1.0;       ///< delta (s), > 0.
   model::MotionIntegrator integrator = model::MotionIntegrator::kPaperEuler;  ///< how the step is integrated.
+  /// Null, or the trig of the states every batch call is given (uq::batch_sincos's values) and of the turn:
+  /// then no trig of its own.
+  const SmoothTurnTrig* trig = nullptr;
   /// f(state): the state one step later.
   Vector<3> operator()(const Vector<3>& state) const {
     return model::step_smooth_turn(state, maneuver, step_s, integrator);

@@ -142,6 +142,7 @@ class RandomSwitchingEstimator final : public RemoteEstimator {
   std::vector<Gaussian<3>*> branch_pointers_;
   Eigen::VectorXd branch_log_likelihood_;
   Eigen::VectorXd switched_log_likelihood_;
+  Eigen::VectorXd turns_, turn_sines_, turn_cosines_;  // of every branch's turn (rad)
   long steps_ = 0, predict_only_steps_ = 0, branch_steps_ = 0, rejected_measurements_ = 0;
   RssiScreen rssi_screen_{options_.rssi.screen};
 };
