@@ -168,16 +168,20 @@ void RandomSwitchingEstimator::advance(const Model* model, const Vector<Model::k
     const Eigen::VectorXd point_weights = branch_weights(new_maneuvers_.weights, switched_log_likelihood_);
     const Gaussian<3> switched = mix_gaussians<3>(switched_branches_, point_weights, angles,
                                                   options_.covariance_mixing);  // Step 4 (b)-(c)
-    // The switched hypothesis' likelihood: the point set's mean of its branches' likelihoods.
-    const Eigen::VectorXd prior_weights = new_maneuvers_.weights / new_maneuvers_.weights.sum();
-    const double switched_log_likelihood =
-        (prior_weights.array() > 0.0).all()
-            ? log_sum_exp(prior_weights.array().log().matrix() + switched_log_likelihood_)
-            : 0.0;
+    // The switched hypothesis' likelihood: the point set's mean of its branches' likelihoods (prior weights
+    // do not read it).
+    double switched_log_likelihood = 0.0;
+    if (options_.branch_weighting == BranchWeighting::kPosterior) {
+      const Eigen::VectorXd prior_weights = new_maneuvers_.weights / new_maneuvers_.weights.sum();
+      if ((prior_weights.array() > 0.0).all())
+        switched_log_likelihood =
+            log_sum_exp(prior_weights.array().log().matrix() + switched_log_likelihood_);
+    }
     const Eigen::VectorXd step_weights =
         branch_weights(Eigen::Vector2d(1.0 - switch_probability_, switch_probability_),
                        Eigen::Vector2d(unchanged_log_likelihood, switched_log_likelihood));
-    estimate_ = mix_gaussians<3>({unchanged, switched}, step_weights, angles,
+    const std::array<Gaussian<3>, 2> hypotheses{unchanged, switched};
+    estimate_ = mix_gaussians<3>(hypotheses, step_weights, angles,
                                  options_.covariance_mixing);  // Step 5, eqs. (23)-(24)
   } else {
     estimate_ = unchanged;

@@ -3,8 +3,8 @@
 // mixing): the mean is the weighted mean (circular for angle components); the covariance is either the
 // paper's eq. (24), sum_s p_s P_s, or the moment-matched mixture sum_s p_s (P_s + d_s d_s^T) with
 // d_s = residual(x_s, x) (papers/liu2020/README.md), which accounts for the spread of the means.
+#include <span>
 #include <string>
-#include <vector>
 
 #include <Eigen/Core>
 
@@ -38,7 +38,7 @@ namespace acda::estimation {
 
 /// The mixture of `components` with `weights` (same size, summing to 1).
 template <int N>
-Gaussian<N> mix_gaussians(const std::vector<Gaussian<N>>& components, const Eigen::VectorXd& weights,
+Gaussian<N> mix_gaussians(std::span<const Gaussian<N>> components, const Eigen::VectorXd& weights,
                           const AngleComponents<N>& angles, CovarianceMixing mixing) {
   const Eigen::Index count = weights.size();
   Eigen::Matrix<double, N, Eigen::Dynamic> means(N, count);
