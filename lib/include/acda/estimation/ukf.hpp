@@ -329,15 +329,21 @@ class UnscentedKalmanFilter {
       if (angles_.is_angle[static_cast<std::size_t>(i)] &&
           (!(estimate.covariance(i, i) <= reach * reach) || !map.col(i).isZero(0.0)))
         return false;
-    // The sigma points' test of the covariance (they would repair it in place: left to them).
+    // The sigma points' test of the covariance (they would repair it in place: left to them), its result
+    // read after the products, which do not wait for it.
     SmallCholesky<N> covariance_factor;
-    if (!covariance_factor.compute(estimate.covariance) || !estimate.covariance.allFinite())
-      return false;
+    const bool positive_definite =
+        covariance_factor.compute(estimate.covariance) && estimate.covariance.allFinite();
     const Vector<M> z_mean = map * estimate.mean;
-    prediction.noise_covariance = model.noise_covariance();
-    prediction.cross_covariance = estimate.covariance * map.transpose();
-    prediction.innovation_covariance = map * prediction.cross_covariance + prediction.noise_covariance;
-    if (!z_mean.allFinite() || !prediction.factor.compute(prediction.innovation_covariance)) {
+    const Eigen::Matrix<double, N, M> cross_covariance = estimate.covariance * map.transpose();
+    const Matrix<M> noise_covariance = model.noise_covariance();
+    const Matrix<M> innovation_covariance = map * cross_covariance + noise_covariance;
+    if (!positive_definite)
+      return false;
+    prediction.noise_covariance = noise_covariance;
+    prediction.cross_covariance = cross_covariance;
+    prediction.innovation_covariance = innovation_covariance;
+    if (!z_mean.allFinite() || !prediction.factor.compute(innovation_covariance)) {
       ++summary_.rejected_updates;
       return true;
     }
