@@ -21,9 +21,9 @@
 #include <limits>
 #include <string>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "acda/estimation/small_cholesky.hpp"
 #include "acda/estimation/state_space.hpp"
 
 namespace acda::estimation {
@@ -88,12 +88,34 @@ struct GateOptions {
 /// The largest part dimension the gate has a quantile for.
 inline constexpr int kMaxGateDimension = 8;
 
+/// d^2 = nu^T S^-1 nu of the components rows[0], ..., rows[size - 1] (size <= M) of `innovation` and
+/// `covariance`, by a factorisation of the part's own size K; +inf when S is not positive definite or d^2 is
+/// not finite.
+template <int M, int K = M>
+double part_innovation_square(const Vector<M>& innovation, const Matrix<M>& covariance,
+                              const std::array<int, M>& rows, int size) {
+  if constexpr (K > 1) {
+    if (size < K)
+      return part_innovation_square<M, K - 1>(innovation, covariance, rows, size);
+  }
+  Vector<K> nu;
+  Matrix<K> s;
+  for (int i = 0; i < K; ++i) {
+    nu[i] = innovation[rows[static_cast<std::size_t>(i)]];
+    for (int j = 0; j < K; ++j)
+      s(i, j) = covariance(rows[static_cast<std::size_t>(i)], rows[static_cast<std::size_t>(j)]);
+  }
+  SmallCholesky<K> factor;
+  if (!factor.compute(s))
+    return std::numeric_limits<double>::infinity();
+  const double square = factor.inverse_quadratic_form(nu);
+  return std::isfinite(square) ? square : std::numeric_limits<double>::infinity();
+}
+
 /// d^2 of each part; +inf for a part whose covariance is not positive definite or whose d^2 is not finite.
 template <int M>
 PartSquares part_innovation_squares(const Vector<M>& innovation, const Matrix<M>& covariance,
                                     const GateParts<M>& parts) {
-  using Sub = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, M, M>;
-  using SubVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, M, 1>;
   PartSquares squares{};
   for (int part = 0; part < kGatePartCount; ++part) {
     std::array<int, M> rows{};
@@ -101,20 +123,8 @@ PartSquares part_innovation_squares(const Vector<M>& innovation, const Matrix<M>
     for (int i = 0; i < M; ++i)
       if (static_cast<int>(parts[static_cast<std::size_t>(i)]) == part)
         rows[static_cast<std::size_t>(size++)] = i;
-    if (size == 0)
-      continue;
-    Sub s(size, size);
-    SubVector nu(size);
-    for (int i = 0; i < size; ++i) {
-      nu[i] = innovation[rows[static_cast<std::size_t>(i)]];
-      for (int j = 0; j < size; ++j)
-        s(i, j) = covariance(rows[static_cast<std::size_t>(i)], rows[static_cast<std::size_t>(j)]);
-    }
-    const Eigen::LLT<Sub> factor(s);
-    const double square = factor.info() == Eigen::Success ? nu.dot(factor.solve(nu)) : 0.0;
-    squares[static_cast<std::size_t>(part)] = factor.info() == Eigen::Success && std::isfinite(square)
-                                                  ? square
-                                                  : std::numeric_limits<double>::infinity();
+    if (size > 0)
+      squares[static_cast<std::size_t>(part)] = part_innovation_square<M>(innovation, covariance, rows, size);
   }
   return squares;
 }
