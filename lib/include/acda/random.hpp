@@ -5,9 +5,8 @@
 //
 // The engine is PCG64 (O'Neill 2014, Debian's libpcg-cpp-dev): 32 bytes of state, cheap to construct for each
 // realisation and stream (unlike a Mersenne Twister's 2.5 KB), with 2^127 selectable streams.
-// Inside acda, draws use Boost.Random's distributions (ziggurat normal), or uq::BlockDraws for many draws at
-// once (its own ziggurat, uq/block_draws.hpp); both give the same numbers on every standard library, unlike
-// std::normal_distribution.
+// Inside acda, draws use Boost.Random's distributions (ziggurat normal) or uq::BlockDraws (blocks of draws):
+// both give the same numbers on every standard library, unlike std::normal_distribution.
 #include <cstdint>
 
 #include <pcg_random.hpp>
