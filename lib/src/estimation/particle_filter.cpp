@@ -108,7 +108,12 @@ void ParticleFilter::initialize(const model::UavState& mean, const Eigen::Matrix
       eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
   boost::random::normal_distribution<double> normal;
   for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
-    const Eigen::Vector3d draw(normal(rng_), normal(rng_), normal(rng_));
+    // One statement per draw: a constructor's arguments are evaluated in an unspecified order (GCC the last
+    // first, clang the first first), and the draws must not depend on the compiler. GCC's order is kept.
+    const double heading_draw = normal(rng_);
+    const double y_draw = normal(rng_);
+    const double x_draw = normal(rng_);
+    const Eigen::Vector3d draw(x_draw, y_draw, heading_draw);
     model::UavState state = mean + root * draw;
     state[model::kStateHeading] = model::wrap_angle(state[model::kStateHeading]);
     const model::Maneuver maneuver = model::draw_maneuver(options_.mobility, rng_);
