@@ -137,6 +137,33 @@ TEST(ParticleFilter, ResultsDependOnTheSeedAlone) {
   EXPECT_NE(first.back(), other.back());
 }
 
+// The initial cloud in its documented order, the same under every compiler: per particle three normals of
+// stream 0 (the vector's last first), then its maneuver. A diagonal covariance in ascending order is its own
+// eigen basis, so each normal is one component's.
+TEST(ParticleFilter, DrawsTheInitialCloudInItsDocumentedOrder) {
+  ParticleFilterOptions options;
+  options.particle_count = 50;
+  options.seed = 11;
+  ParticleFilter pf(options);
+  const model::UavState mean(40.0, -3.0, 0.5);
+  const Eigen::Vector3d variance(0.25, 1.0, 2.25);
+  pf.initialize(mean, variance.asDiagonal());
+  Rng rng = make_stream(options.seed, 0);
+  boost::random::normal_distribution<double> normal;
+  for (Eigen::Index i = 0; i < options.particle_count; ++i) {
+    const double heading = normal(rng);
+    const double y = normal(rng);
+    const double x = normal(rng);
+    const model::Maneuver maneuver = model::draw_maneuver(options.mobility, rng);
+    const auto particle = pf.particles().col(i);
+    EXPECT_NEAR(particle[0], mean[0] + 0.5 * x, 1e-12) << i;
+    EXPECT_NEAR(particle[1], mean[1] + 1.0 * y, 1e-12) << i;
+    EXPECT_NEAR(particle[2], model::wrap_angle(mean[2] + 1.5 * heading), 1e-12) << i;
+    EXPECT_EQ(particle[ParticleFilter::kSpeedRow], maneuver.speed_mps) << i;
+    EXPECT_EQ(particle[ParticleFilter::kCurvatureRow], maneuver.curvature_per_m) << i;
+  }
+}
+
 TEST(ParticleFilter, RejectsAndCountsNonFiniteMeasurements) {
   ParticleFilterOptions options;
   options.particle_count = 200;

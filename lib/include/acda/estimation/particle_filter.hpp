@@ -120,7 +120,9 @@ class ParticleFilter final : public RemoteEstimator {
   /// "particle filter (<count> particles)".
   std::string name() const override;
   /// Draws [x, y, heading] from N(mean, covariance) (covariance positive semi-definite) and the maneuvers
-  /// from the pdfs; equal weights; re-seeds the generator.
+  /// from the pdfs; equal weights; re-seeds the generator. Particle by particle from stream 0 of the seed: a
+  /// vector of three standard normals, its last component drawn first whatever the compiler, times the
+  /// covariance's eigen square root; then the particle's maneuver.
   void initialize(const model::UavState& mean, const Eigen::Matrix3d& covariance) override;
   void step(const RemoteObservation& observation) override;
   model::UavState state() const override { return mean_; }
