@@ -5,12 +5,15 @@
 //   inverted rate); error_m: mean over the 50 realisations of the mean distance error.
 // The particle filter's count is the argument (error vs count: where it flattens is its ceiling).
 // BM_ParticleFilterStep times the step alone (the filter built and initialised outside the timed loop), the
-// figure to set beside ../shared/anchors/pf_numpy.py's step in one run.
+// figure to set beside ../shared/anchors/pf_numpy.py's step in one run: rssi_anchor_model is the anchor's
+// model (noise on the heading alone), rssi the study's filter (roughening on all five components).
 #include <benchmark/benchmark.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "acda/estimation/particle_filter.hpp"
 #include "acda/sim/estimation_study.hpp"
 
 namespace {
@@ -63,18 +66,40 @@ void fixed(benchmark::internal::Benchmark* b) {
   b->Arg(0)->Iterations(kRealisations)->Unit(benchmark::kMillisecond);
 }
 
+/// The particle filter as the study makes it (its roughening on all five components).
+std::unique_ptr<acda::estimation::RemoteEstimator> study_filter(int particles, std::uint64_t seed) {
+  acda::sim::EstimationStudyOptions options;
+  options.particle_count = particles;
+  return acda::sim::make_study_estimator("particle filter", {}, options, seed);
+}
+
+/// The particle filter of ../shared/anchors/pf_numpy.py's model: the study's scenario, with noise on the
+/// heading alone (0.01 rad a step, the anchor's), so that both draw the same random numbers per particle.
+std::unique_ptr<acda::estimation::RemoteEstimator> anchor_model_filter(int particles, std::uint64_t seed) {
+  const acda::sim::Scenario scenario;
+  const acda::sim::UavConfig& remote = scenario.uavs[1];  // UAV 2
+  acda::estimation::ParticleFilterOptions options;
+  options.mobility = remote.mobility;
+  options.step_s = scenario.step_s;
+  options.particle_count = particles;
+  options.gps_noise_std_m = remote.gps.noise_std_m;
+  options.rssi = acda::sim::scenario_rssi(scenario);
+  options.roughening = {0.0, 0.01, 0.0, 0.0};
+  options.seed = seed;
+  return std::make_unique<acda::estimation::ParticleFilter>(options);
+}
+
+using FilterFactory = std::unique_ptr<acda::estimation::RemoteEstimator> (*)(int, std::uint64_t);
+
 /// One step of the particle filter on realisation 1's observations, in order; at the track's end the filter
 /// is initialised again with the timer paused.
-void BM_ParticleFilterStep(benchmark::State& state, MeasurementMode mode) {
-  acda::sim::EstimationStudyOptions options;
-  options.particle_count = static_cast<int>(state.range(0));
+void BM_ParticleFilterStep(benchmark::State& state, MeasurementMode mode, FilterFactory make_filter) {
   const acda::sim::EstimationInputs& inputs = study_inputs().front();
   const std::size_t with_gps = mode != MeasurementMode::kRssi ? 1 : 0;
   std::vector<acda::estimation::RemoteObservation> observations;
   for (const auto& observation : inputs.observations[with_gps])
     observations.push_back(acda::estimation::restrict_to(observation, mode));
-  const auto filter =
-      acda::sim::make_study_estimator("particle filter", {}, options, inputs.realization.seed);
+  const auto filter = make_filter(static_cast<int>(state.range(0)), inputs.realization.seed);
   filter->initialize(inputs.initial_mean, inputs.initial_covariance);
   std::size_t k = 0;
   for (auto _ : state) {
@@ -94,12 +119,16 @@ void BM_ParticleFilterStep(benchmark::State& state, MeasurementMode mode) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_ParticleFilterStep, rssi, MeasurementMode::kRssi)
+BENCHMARK_CAPTURE(BM_ParticleFilterStep, rssi, MeasurementMode::kRssi, study_filter)
     ->Arg(1000)
     ->Arg(2000)
     ->Arg(10000)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ParticleFilterStep, gps, MeasurementMode::kGps)
+BENCHMARK_CAPTURE(BM_ParticleFilterStep, rssi_anchor_model, MeasurementMode::kRssi, anchor_model_filter)
+    ->Arg(2000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ParticleFilterStep, gps, MeasurementMode::kGps, study_filter)
     ->Arg(2000)
     ->Arg(10000)
     ->Unit(benchmark::kMicrosecond);

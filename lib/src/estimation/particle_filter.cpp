@@ -198,7 +198,7 @@ void ParticleFilter::cloud_residuals(const Model& model, const Vector<Model::kSi
                                &rssi.rssi->local_antenna};
     model::batch_rssi_dbm(rssi.rssi->link, local, rssi.rssi->remote_antenna,
                           rssi.geometry.remote_antenna_heading_rad, particles_.row(0).data(),
-                          particles_.row(1).data(), predicted_rssi_.data(), count, link_scratch_);
+                          particles_.row(1).data(), predicted_rssi_.data(), count);
     residuals_.row(row) = (measured - predicted_rssi_.array()).matrix().transpose();
   };
   if constexpr (std::is_same_v<Model, RssiMeasurement<5>>) {

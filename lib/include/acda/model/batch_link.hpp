@@ -6,27 +6,24 @@
 // the cosine from the batch cos of uq/batch_math.hpp (SLEEF where the CPU has it): a value differs from
 // rssi_dbm's by rounding only, which the recurrence grows as n^2 (tests/model compare the two), and the
 // ratio's removable singularity (sin(psi / 2) = 0) needs no special case. Coincident positions are
-// evaluated by rssi_dbm itself.
+// evaluated by rssi_dbm itself. Block by block on the stack: a call allocates nothing. Where uq's batch
+// functions run SLEEF's AVX2 kernels, the loops run 4 doubles wide, to the same bits.
 #include <cstddef>
-#include <vector>
 
 #include "acda/model/link.hpp"
+#include "acda/uq/batch_math.hpp"
 
 namespace acda::model {
-
-/// The working arrays of batch_rssi_dbm, kept by the caller: once they have grown, a call allocates nothing.
-struct BatchLinkScratch {
-  std::vector<double> local_cos;           ///< cos of the local antenna's offset, then its gain
-  std::vector<double> remote_cos;          ///< the same for the remote antenna
-  std::vector<double> distance;            ///< the separation, clamped at the link's minimum distance
-  std::vector<double> two_cos_half_phase;  ///< psi / 2, then 2 cos(psi / 2)
-  std::vector<char> coincident;  ///< 1 where the positions coincide: rssi_dbm itself gives the value
-};
 
 /// out[i] = rssi_dbm(link, local, {(x[i], y[i]), remote_antenna_heading_rad, &remote_antenna}) for
 /// i < count. `out` must not overlap `x` or `y`; local.antenna must not be null.
 void batch_rssi_dbm(const LinkBudget& link, const LinkEnd& local, const AntennaInEnvironment& remote_antenna,
                     double remote_antenna_heading_rad, const double* x, const double* y, double* out,
-                    std::ptrdiff_t count, BatchLinkScratch& scratch);
+                    std::ptrdiff_t count);
+/// The same with the batch functions of a given kernel (tests and benchmarks compare them); throws
+/// acda::InvalidArgument when it is not supported.
+void batch_rssi_dbm(uq::BatchMathKernel kernel, const LinkBudget& link, const LinkEnd& local,
+                    const AntennaInEnvironment& remote_antenna, double remote_antenna_heading_rad,
+                    const double* x, const double* y, double* out, std::ptrdiff_t count);
 
 }  // namespace acda::model
