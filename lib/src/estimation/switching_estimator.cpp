@@ -100,12 +100,15 @@ model::Maneuver RandomSwitchingEstimator::remark1_maneuver() const {
   return maneuver;
 }
 
-Eigen::VectorXd RandomSwitchingEstimator::branch_weights(const Eigen::VectorXd& prior,
-                                                         const Eigen::VectorXd& log_likelihood) const {
-  if (options_.branch_weighting == BranchWeighting::kPrior || (prior.array() < 0.0).any())
-    return prior / prior.sum();  // negative (unscented) weights are no probabilities: kept as they are
-  const Eigen::VectorXd log_weight = prior.array().log().matrix() + log_likelihood;
-  return (log_weight.array() - log_sum_exp(log_weight)).exp().matrix();
+void RandomSwitchingEstimator::branch_weights(const Eigen::VectorXd& prior,
+                                              const Eigen::VectorXd& log_likelihood,
+                                              Eigen::VectorXd& log_weight, Eigen::VectorXd& weights) const {
+  if (options_.branch_weighting == BranchWeighting::kPrior || (prior.array() < 0.0).any()) {
+    weights = prior / prior.sum();  // negative (unscented) weights are no probabilities: kept as they are
+    return;
+  }
+  log_weight = prior.array().log().matrix() + log_likelihood;
+  weights = (log_weight.array() - log_sum_exp(log_weight)).exp().matrix();
 }
 
 void RandomSwitchingEstimator::step(const RemoteObservation& observation) {
@@ -165,23 +168,26 @@ void RandomSwitchingEstimator::advance(const Model* model, const Vector<Model::k
   if (switching) {
     switched_log_likelihood_ = log_likelihood.tail(new_maneuvers_.size());
     const AngleComponents<3> angles = uav_state_angles();
-    const Eigen::VectorXd point_weights = branch_weights(new_maneuvers_.weights, switched_log_likelihood_);
-    const Gaussian<3> switched = mix_gaussians<3>(switched_branches_, point_weights, angles,
+    branch_weights(new_maneuvers_.weights, switched_log_likelihood_, log_weights_, point_weights_);
+    const Gaussian<3> switched = mix_gaussians<3>(switched_branches_, point_weights_, angles,
                                                   options_.covariance_mixing);  // Step 4 (b)-(c)
     // The switched hypothesis' likelihood: the point set's mean of its branches' likelihoods (prior weights
     // do not read it).
     double switched_log_likelihood = 0.0;
     if (options_.branch_weighting == BranchWeighting::kPosterior) {
-      const Eigen::VectorXd prior_weights = new_maneuvers_.weights / new_maneuvers_.weights.sum();
-      if ((prior_weights.array() > 0.0).all())
-        switched_log_likelihood =
-            log_sum_exp(prior_weights.array().log().matrix() + switched_log_likelihood_);
+      prior_point_weights_ = new_maneuvers_.weights / new_maneuvers_.weights.sum();
+      if ((prior_point_weights_.array() > 0.0).all()) {
+        log_terms_ = prior_point_weights_.array().log().matrix() + switched_log_likelihood_;
+        switched_log_likelihood = log_sum_exp(log_terms_);
+      }
     }
-    const Eigen::VectorXd step_weights =
-        branch_weights(Eigen::Vector2d(1.0 - switch_probability_, switch_probability_),
-                       Eigen::Vector2d(unchanged_log_likelihood, switched_log_likelihood));
+    hypothesis_prior_.resize(2);
+    hypothesis_prior_ << 1.0 - switch_probability_, switch_probability_;
+    hypothesis_log_likelihood_.resize(2);
+    hypothesis_log_likelihood_ << unchanged_log_likelihood, switched_log_likelihood;
+    branch_weights(hypothesis_prior_, hypothesis_log_likelihood_, log_weights_, hypothesis_weights_);
     const std::array<Gaussian<3>, 2> hypotheses{unchanged, switched};
-    estimate_ = mix_gaussians<3>(hypotheses, step_weights, angles,
+    estimate_ = mix_gaussians<3>(hypotheses, hypothesis_weights_, angles,
                                  options_.covariance_mixing);  // Step 5, eqs. (23)-(24)
   } else {
     estimate_ = unchanged;

@@ -124,8 +124,10 @@ class RandomSwitchingEstimator final : public RemoteEstimator {
   template <class Model>
   void advance(const Model* model, const Vector<Model::kSize>* z);
   model::Maneuver remark1_maneuver() const;
-  /// `prior` times the likelihoods exp(log_likelihood) (kPosterior) or `prior` alone, normalised.
-  Eigen::VectorXd branch_weights(const Eigen::VectorXd& prior, const Eigen::VectorXd& log_likelihood) const;
+  /// weights = `prior` times the likelihoods exp(log_likelihood) (kPosterior) or `prior` alone, normalised;
+  /// `log_weight` is its scratch. Neither may be an argument.
+  void branch_weights(const Eigen::VectorXd& prior, const Eigen::VectorXd& log_likelihood,
+                      Eigen::VectorXd& log_weight, Eigen::VectorXd& weights) const;
 
   SwitchingEstimatorOptions options_;
   UnscentedKalmanFilter<3> ukf_;
@@ -143,6 +145,10 @@ class RandomSwitchingEstimator final : public RemoteEstimator {
   Eigen::VectorXd branch_log_likelihood_;
   Eigen::VectorXd switched_log_likelihood_;
   Eigen::VectorXd turns_, turn_sines_, turn_cosines_;  // of every branch's turn (rad)
+  // The branches' weights and the two hypotheses' (unchanged, switched), with their priors, likelihoods and
+  // log-weights.
+  Eigen::VectorXd point_weights_, prior_point_weights_, log_weights_, log_terms_;
+  Eigen::VectorXd hypothesis_prior_, hypothesis_log_likelihood_, hypothesis_weights_;
   long steps_ = 0, predict_only_steps_ = 0, branch_steps_ = 0, rejected_measurements_ = 0;
   RssiScreen rssi_screen_{options_.rssi.screen};
 };
