@@ -81,13 +81,17 @@ foreach(module ${ACDA_MODULES})
       set_source_files_properties(src/uq/batch_math_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
     endif()
   endif()
-  # The batch RSSI's AVX2 loops (src/model/batch_link_avx2.cpp) with SLEEF's AVX2 cos and log: -mavx2 without
-  # -mfma, so that they round as the portable loops do.
-  if(module STREQUAL "model" AND x86_kernels)
-    target_compile_definitions(acda_model PRIVATE ACDA_BATCH_LINK_AVX2)
-    target_include_directories(acda_model SYSTEM PRIVATE ${SLEEF_INCLUDE_DIR})
-    target_link_libraries(acda_model PRIVATE $<BUILD_INTERFACE:${SLEEF_LIBRARY}> $<INSTALL_INTERFACE:sleef>)
-    set_source_files_properties(src/model/batch_link_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  # Loops compiled a second time for AVX2 (src/model/*_avx2.cpp: the batch RSSI with SLEEF's AVX2 cos and log;
+  # src/estimation/*_avx2.cpp: the particle filter's motion), chosen at run time where uq runs SLEEF's AVX2
+  # kernel: -mavx2 without -mfma, so that they round as the portable loops do.
+  if(x86_kernels AND module MATCHES "^(model|estimation)$")
+    file(GLOB avx2_loops CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/*_avx2.cpp)
+    set_source_files_properties(${avx2_loops} PROPERTIES COMPILE_OPTIONS "-mavx2")
+    target_compile_definitions(acda_${module} PRIVATE ACDA_AVX2_LOOPS)
+    if(module STREQUAL "model")
+      target_include_directories(acda_model SYSTEM PRIVATE ${SLEEF_INCLUDE_DIR})
+      target_link_libraries(acda_model PRIVATE $<BUILD_INTERFACE:${SLEEF_LIBRARY}> $<INSTALL_INTERFACE:sleef>)
+    endif()
   endif()
   target_link_libraries(acda_core INTERFACE acda_${module})
 endforeach()

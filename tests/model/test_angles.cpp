@@ -1,5 +1,8 @@
 #include "acda/model/angles.hpp"
 
+#include "../../lib/src/model/angles_kernel.hpp"
+#include "acda/uq/batch_math.hpp"
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -73,17 +76,42 @@ TEST(WrapAngles, IsWrapAngleBitForBit) {
   for (const double far : {3.0 * kPi, -3.0 * kPi, 1e6, -1e300, std::numeric_limits<double>::quiet_NaN(),
                            std::numeric_limits<double>::infinity()})
     beyond.push_back(far);
-  for (std::vector<double>* angles : {&within, &beyond}) {
-    std::vector<double> wrapped = *angles;
-    wrap_angles(wrapped.data(), static_cast<std::ptrdiff_t>(wrapped.size()));
-    for (std::size_t i = 0; i < wrapped.size(); ++i) {
-      const double expected = wrap_angle((*angles)[i]);
-      if (std::isnan(expected))
-        EXPECT_TRUE(std::isnan(wrapped[i])) << (*angles)[i];
+  // wrap_angles, and its one-turn pass in both of its builds (the portable loop, the one compiled for AVX2,
+  // which wrap_angles runs where the CPU has it); the pass leaves a batch with an angle beyond a turn as it
+  // is.
+  const auto portable = [](double* a, std::ptrdiff_t n) {
+    if (!detail::wrap_within_a_turn(a, n))
+      for (std::ptrdiff_t i = 0; i < n; ++i)
+        a[i] = wrap_angle(a[i]);
+  };
+  const auto wide = [](double* a, std::ptrdiff_t n) {
+    if (!detail::wrap_within_a_turn_avx2(a, n))
+      for (std::ptrdiff_t i = 0; i < n; ++i)
+        a[i] = wrap_angle(a[i]);
+  };
+  const bool avx2 = uq::batch_math_supported(uq::BatchMathKernel::kAvx2);
+  std::vector<double> untouched = beyond;
+  EXPECT_FALSE(detail::wrap_within_a_turn(untouched.data(), static_cast<std::ptrdiff_t>(untouched.size())));
+  for (std::size_t i = 0; i < beyond.size(); ++i)
+    EXPECT_TRUE(untouched[i] == beyond[i] || std::isnan(beyond[i])) << i;
+  for (std::vector<double>* angles : {&within, &beyond})
+    for (int build = 0; build < (avx2 ? 3 : 2); ++build) {
+      std::vector<double> wrapped = *angles;
+      const auto n = static_cast<std::ptrdiff_t>(wrapped.size());
+      if (build == 0)
+        wrap_angles(wrapped.data(), n);
+      else if (build == 1)
+        portable(wrapped.data(), n);
       else
-        EXPECT_EQ(wrapped[i], expected) << (*angles)[i];
+        wide(wrapped.data(), n);
+      for (std::size_t i = 0; i < wrapped.size(); ++i) {
+        const double expected = wrap_angle((*angles)[i]);
+        if (std::isnan(expected))
+          EXPECT_TRUE(std::isnan(wrapped[i])) << (*angles)[i];
+        else
+          EXPECT_EQ(wrapped[i], expected) << (*angles)[i] << " build " << build;
+      }
     }
-  }
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "acda/model/angles.hpp"
 #include "acda/require.hpp"
 #include "acda/uq/batch_math.hpp"
+#include "particle_motion_kernel.hpp"
 
 namespace acda::estimation {
 namespace {
@@ -31,6 +32,13 @@ Matrix<K> weighted_outer_sum(const Spread& spread, const Eigen::VectorXd& weight
       sum(a, b) = sum(b, a) =
           (spread.row(a).array() * spread.row(b).array() * weights.transpose().array()).sum();
   return sum;
+}
+
+/// Whether the CPU has AVX2 (uq's AVX2 kernel runs on it): then the loops compiled for AVX2 run, to the
+/// portable loops' bits.
+bool wide_loops() {
+  static const bool avx2 = uq::batch_math_supported(uq::BatchMathKernel::kAvx2);
+  return avx2;
 }
 
 }  // namespace
@@ -134,13 +142,28 @@ void ParticleFilter::propagate() {
     switch_maneuvers();
   // The smooth turn of eq. (4) over the whole cloud, with the headings' cosines and sines of the last
   // estimate (the particles have not changed since).
-  for (Eigen::Index i = 0; i < count; ++i) {
-    const model::UavState moved = model::step_smooth_turn(
-        model::UavState(particles_(0, i), particles_(1, i), particles_(2, i)), heading_cos_sin_(0, i),
-        heading_cos_sin_(1, i), {particles_(kSpeedRow, i), particles_(kCurvatureRow, i)}, options_.step_s,
-        options_.integrator);
-    for (int row = 0; row < 3; ++row)
-      particles_(row, i) = moved[row];
+  if (options_.integrator == model::MotionIntegrator::kPaperEuler) {
+    const detail::CloudRows cloud{particles_.row(0).data(),
+                                  particles_.row(1).data(),
+                                  particles_.row(2).data(),
+                                  particles_.row(kSpeedRow).data(),
+                                  particles_.row(kCurvatureRow).data(),
+                                  heading_cos_sin_.row(0).data(),
+                                  heading_cos_sin_.row(1).data()};
+    const std::ptrdiff_t beyond_a_turn = wide_loops()
+                                             ? detail::euler_motion_avx2(cloud, options_.step_s, count)
+                                             : detail::euler_motion(cloud, options_.step_s, count);
+    if (beyond_a_turn > 0)
+      model::wrap_angles(cloud.heading, count);
+  } else {
+    for (Eigen::Index i = 0; i < count; ++i) {
+      const model::UavState moved = model::step_smooth_turn(
+          model::UavState(particles_(0, i), particles_(1, i), particles_(2, i)), heading_cos_sin_(0, i),
+          heading_cos_sin_(1, i), {particles_(kSpeedRow, i), particles_(kCurvatureRow, i)}, options_.step_s,
+          options_.integrator);
+      for (int row = 0; row < 3; ++row)
+        particles_(row, i) = moved[row];
+    }
   }
   // The roughening, component by component in blocks of draws.
   const Roughening& roughening = options_.roughening;

@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "acda/uq/batch_math.hpp"
+#include "angles_kernel.hpp"
+
 namespace acda::model {
 
 double wrap_angle(double angle_rad) {
@@ -15,19 +18,13 @@ double wrap_angle(double angle_rad) {
 }
 
 void wrap_angles(double* angles_rad, std::ptrdiff_t count) {
-  bool beyond_a_turn = false;
-  for (std::ptrdiff_t i = 0; i < count; ++i)
-    beyond_a_turn |= !(std::abs(angles_rad[i]) < 3.0 * kPi);
-  if (beyond_a_turn) {
-    for (std::ptrdiff_t i = 0; i < count; ++i)
-      angles_rad[i] = wrap_angle(angles_rad[i]);
-    return;
-  }
   // Within a turn, remainder(a, 2 pi) is a -+ 2 pi, and that subtraction is exact (Sterbenz): the same bits.
-  for (std::ptrdiff_t i = 0; i < count; ++i) {
-    const double a = angles_rad[i];
-    angles_rad[i] = a > kPi ? a - 2.0 * kPi : (a <= -kPi ? a + 2.0 * kPi : a);
-  }
+  static const bool avx2 = uq::batch_math_supported(uq::BatchMathKernel::kAvx2);  // the CPU has AVX2
+  if (avx2 ? detail::wrap_within_a_turn_avx2(angles_rad, count)
+           : detail::wrap_within_a_turn(angles_rad, count))
+    return;
+  for (std::ptrdiff_t i = 0; i < count; ++i)
+    angles_rad[i] = wrap_angle(angles_rad[i]);
 }
 
 double circular_mean(const Eigen::Ref<const Eigen::VectorXd>& angles_rad,

@@ -61,7 +61,7 @@ void batch_rssi_dbm(uq::BatchMathKernel kernel, const LinkBudget& link, const Li
   const detail::RssiConstants constants =
       detail::rssi_constants(link, local, remote_antenna, remote_antenna_heading_rad);
   std::ptrdiff_t coincident = 0;
-#ifdef ACDA_BATCH_LINK_AVX2
+#ifdef ACDA_AVX2_LOOPS
   if (kernel == uq::BatchMathKernel::kAvx2)
     coincident = detail::rssi_avx2(constants, x, y, out, count);
   else

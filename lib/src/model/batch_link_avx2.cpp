@@ -1,7 +1,7 @@
 // The batch RSSI compiled for AVX2 (-mavx2, no -mfma: lib/CMakeLists.txt), its cos and log SLEEF's AVX2
 // kernels, 4 doubles a call, a block's tail through a padded buffer as uq's AVX2 kernels do. Called only
 // where the CPU has AVX2 and FMA (batch_link.cpp).
-#if defined(ACDA_BATCH_LINK_AVX2) && defined(__AVX2__)
+#if defined(ACDA_AVX2_LOOPS) && defined(__AVX2__)
 #include <sleef.h>
 
 #include "batch_link_kernel.hpp"
