@@ -10,9 +10,13 @@
 namespace acda::model {
 
 double AntennaPattern::array_factor(double offset_rad) const {
+  return array_factor_at_cosine(std::cos(offset_rad));
+}
+
+double AntennaPattern::array_factor_at_cosine(double cos_offset) const {
   const double n = element_count;
   const double ka_da = 2.0 * kPi * element_spacing_wavelengths;
-  const double psi = ka_da * (std::cos(offset_rad) - 1.0) - kPi / n;  // Hansen-Woodyard phase, eq. (11)
+  const double psi = ka_da * (cos_offset - 1.0) - kPi / n;  // Hansen-Woodyard phase, eq. (11)
   const double denominator = std::sin(psi / 2.0);
   // Where sin(psi/2) vanishes the ratio tends to n cos(n psi/2) / cos(psi/2) (l'Hopital).
   const double ratio = std::abs(denominator) > 1e-12 ? std::sin(n * psi / 2.0) / denominator
@@ -21,7 +25,11 @@ double AntennaPattern::array_factor(double offset_rad) const {
 }
 
 double AntennaPattern::gain_dbi(double offset_rad) const {
-  return (gain_max_dbi - gain_min_dbi) * array_factor(offset_rad) + gain_min_dbi;
+  return gain_dbi_at_cosine(std::cos(offset_rad));
+}
+
+double AntennaPattern::gain_dbi_at_cosine(double cos_offset) const {
+  return (gain_max_dbi - gain_min_dbi) * array_factor_at_cosine(cos_offset) + gain_min_dbi;
 }
 
 double array_factor_with_derivative(const AntennaPattern& shape, double offset_rad, double& derivative) {

@@ -21,6 +21,10 @@ struct AntennaPattern {
   double array_factor(double offset_rad) const;
   /// Gain in dBi at `offset_rad` from the beam axis.
   double gain_dbi(double offset_rad) const;
+  /// AF and the gain (dBi) at the offset whose cosine is `cos_offset` (in [-1, 1]): the pattern depends on
+  /// the offset through its cosine alone, so in 3-D it is that of the angle off the array axis.
+  double array_factor_at_cosine(double cos_offset) const;
+  double gain_dbi_at_cosine(double cos_offset) const;  ///< the gain, as array_factor_at_cosine
   /// Throws acda::InvalidArgument naming `prefix` + the field when a value is out of its physical range.
   void validate(const std::string& prefix) const;
 };
