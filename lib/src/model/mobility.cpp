@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include <boost/random/exponential_distribution.hpp>
 #include <boost/random/normal_distribution.hpp>
 #include <boost/random/uniform_real_distribution.hpp>
 
@@ -10,6 +9,7 @@
 #include "acda/parameter_ranges.hpp"
 #include "acda/require.hpp"
 #include "acda/uq/distributions.hpp"
+#include "switching_draws.hpp"
 
 namespace acda::model {
 
@@ -109,28 +109,17 @@ double MobilityModel::curvature_variance() const {
   return curvature_pdf ? curvature_pdf->variance() : curvature_std_per_m * curvature_std_per_m;
 }
 
-namespace {
-
-double draw_one(const uq::Distribution& pdf, Rng& rng) {
-  double value = 0.0;
-  Eigen::Map<Eigen::RowVectorXd> row(&value, 1);
-  pdf.sample(rng, row);
-  return value;
-}
-
-}  // namespace
-
 Maneuver draw_maneuver(const MobilityModel& model, Rng& rng) {
   Maneuver maneuver;
   if (model.speed_pdf) {
-    maneuver.speed_mps = draw_one(*model.speed_pdf, rng);
+    maneuver.speed_mps = detail::draw_one(*model.speed_pdf, rng);
   } else {
     // Boost's draw on [a, b) never returns when a == b: a fixed speed is taken as it is.
     boost::random::uniform_real_distribution<double> speed(model.speed_min_mps, model.speed_max_mps);
     maneuver.speed_mps = model.speed_min_mps < model.speed_max_mps ? speed(rng) : model.speed_min_mps;
   }
   if (model.curvature_pdf) {
-    maneuver.curvature_per_m = draw_one(*model.curvature_pdf, rng);
+    maneuver.curvature_per_m = detail::draw_one(*model.curvature_pdf, rng);
   } else {
     boost::random::normal_distribution<double> curvature(model.curvature_mean_per_m,
                                                          model.curvature_std_per_m);
@@ -141,26 +130,9 @@ Maneuver draw_maneuver(const MobilityModel& model, Rng& rng) {
 
 ManeuverSchedule sample_maneuver_schedule(const MobilityModel& model, int steps, double step_s, Rng& rng) {
   ManeuverSchedule schedule;
-  schedule.maneuvers.resize(static_cast<std::size_t>(steps));
-  schedule.switched.assign(static_cast<std::size_t>(steps), 0);
-  if (steps <= 0)
-    return schedule;
-  boost::random::exponential_distribution<double> duration(
-      model.switch_rate_per_s > 0.0 ? model.switch_rate_per_s : 1.0);
-  Maneuver current = draw_maneuver(model, rng);
-  double next_switch_s = model.switch_rate_per_s > 0.0 ? duration(rng) : INFINITY;
-  for (int k = 0; k < steps; ++k) {
-    const double time_s = k * step_s;
-    bool switched = false;
-    // Every switch up to the start of step k draws a new maneuver; the last one drawn is in force (eq. 6-7).
-    while (next_switch_s <= time_s) {
-      current = draw_maneuver(model, rng);
-      next_switch_s += duration(rng);
-      switched = true;
-    }
-    schedule.maneuvers[static_cast<std::size_t>(k)] = current;
-    schedule.switched[static_cast<std::size_t>(k)] = (switched && k > 0) ? 1 : 0;
-  }
+  detail::sample_switching(
+      model.switch_rate_per_s, steps, step_s, rng,
+      [&model](Rng& engine) { return draw_maneuver(model, engine); }, schedule.maneuvers, schedule.switched);
   return schedule;
 }
 

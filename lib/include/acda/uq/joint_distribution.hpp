@@ -24,6 +24,10 @@ class JointDistribution {
   const Distribution& marginal(Eigen::Index input) const { return *marginals_[static_cast<size_t>(input)]; }
   /// The label of `input`, in [0, dimension()) (not checked).
   const std::string& name(Eigen::Index input) const { return names_[static_cast<size_t>(input)]; }
+  /// Every marginal, in input order.
+  const std::vector<std::shared_ptr<const Distribution>>& marginals() const { return marginals_; }
+  /// Every label, in input order.
+  const std::vector<std::string>& names() const { return names_; }
   /// The marginals' means.
   Eigen::VectorXd mean() const;
   /// Diagonal: the inputs are independent.
