@@ -20,6 +20,16 @@ Eigen::Vector3d unit_vector(const Pointing& p) {
           std::cos(p.elevation_rad) * std::sin(p.azimuth_rad), std::sin(p.elevation_rad)};
 }
 
+/// Motors slower than the defaults, the tilt's travel from -0.3 to 1 rad.
+PanTiltLimits test_limits() {
+  PanTiltLimits limits;
+  limits.max_pan_rate_radps = 0.5;
+  limits.max_tilt_rate_radps = 0.2;
+  limits.tilt_min_rad = -0.3;
+  limits.tilt_max_rad = 1.0;
+  return limits;
+}
+
 // Both UAVs at one altitude, tilt 0, no elevation shift: the 2-D model's RSSI of the same geometry.
 TEST(PanTilt, TheTwoDimensionalLinkIsItsHorizontalCut) {
   std::mt19937_64 rng(21);
@@ -107,11 +117,7 @@ TEST(PanTilt, CoincidentEndsAndNanPositions) {
 }
 
 TEST(PanTilt, StepHonoursTheMotorLimits) {
-  PanTiltLimits limits;
-  limits.max_pan_rate_radps = 0.5;
-  limits.max_tilt_rate_radps = 0.2;
-  limits.tilt_min_rad = -0.3;
-  limits.tilt_max_rad = 1.0;
+  const PanTiltLimits limits = test_limits();
   // Rates beyond the limits are clamped; the UAV's turn adds to the pan (eq. 8); the pan wraps across pi.
   Pointing axis = step_pan_tilt({3.0, 0.0}, {5.0, 5.0}, 0.1, limits, 1.0);
   EXPECT_NEAR(axis.azimuth_rad, wrap_angle(3.0 + 0.5 + 0.1), 1e-15);
@@ -130,11 +136,7 @@ TEST(PanTilt, StepHonoursTheMotorLimits) {
 }
 
 TEST(PanTilt, RatesTowardATargetReachItWithinTheLimitsAndTheShortWay) {
-  PanTiltLimits limits;
-  limits.max_pan_rate_radps = 0.5;
-  limits.max_tilt_rate_radps = 0.2;
-  limits.tilt_min_rad = -0.3;
-  limits.tilt_max_rad = 1.0;
+  const PanTiltLimits limits = test_limits();
   // Within reach in one step: reached, the UAV's turn made up for.
   const Pointing near_target{0.3, 0.1};
   PanTiltRates rates = rates_toward({0.0, 0.0}, near_target, 0.2, limits, 1.0);

@@ -177,8 +177,8 @@ class ParticleFilter final : public RemoteEstimator {
   // The cosines and sines of the particles' headings as of the last compute_estimate, which ends every
   // change of the particles (initialize, step): the next step's motion uses them.
   Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::RowMajor> heading_cos_sin_;
-  Eigen::VectorXd predicted_rssi_;        // scratch
-  std::vector<Eigen::Index> switching_;   // scratch: the particles that switch maneuver this step
+  Eigen::VectorXd predicted_rssi_;       // scratch
+  std::vector<Eigen::Index> switching_;  // scratch: the particles that switch maneuver this step
   model::UavState mean_ = model::UavState::Zero();
   Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Identity();
   ParticleFilterSummary summary_;
