@@ -20,6 +20,9 @@
 #include "particle_motion_kernel.hpp"
 
 namespace acda::estimation {
+
+static_assert(detail::kPiForMotion == model::kPi);
+
 namespace {
 
 /// sum_i w_i s_i s_i^T over the columns s_i of `spread` (K rows), entry by entry: no temporary of the

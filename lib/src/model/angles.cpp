@@ -7,6 +7,8 @@
 
 namespace acda::model {
 
+static_assert(detail::kPiForWraps == kPi);
+
 double wrap_angle(double angle_rad) {
   if (angle_rad > -kPi && angle_rad <= kPi)
     return angle_rad;

@@ -9,6 +9,9 @@
 #include "batch_link_constants.hpp"
 
 namespace acda::model {
+
+static_assert(detail::kSmallestNormal == std::numeric_limits<double>::min());
+
 namespace detail {
 
 namespace {
@@ -34,7 +37,6 @@ RssiConstants rssi_constants(const LinkBudget& link, const LinkEnd& local,
           std::cos(remote_turn),
           std::sin(remote_turn),
           link.min_distance_m * link.min_distance_m,
-          std::numeric_limits<double>::min(),
           link.tx_power_dbm + 20.0 * std::log10(link.wavelength_m() / (4.0 * kPi)),
           10.0 / std::log(10.0),
           gain_constants(local.antenna->pattern),
@@ -43,19 +45,13 @@ RssiConstants rssi_constants(const LinkBudget& link, const LinkEnd& local,
 
 }  // namespace detail
 
-void batch_rssi_dbm(const LinkBudget& link, const LinkEnd& local, const AntennaInEnvironment& remote_antenna,
-                    double remote_antenna_heading_rad, const double* x, const double* y, double* out,
-                    std::ptrdiff_t count) {
-  batch_rssi_dbm(uq::batch_math_kernel(), link, local, remote_antenna, remote_antenna_heading_rad, x, y, out,
-                 count);
-}
+namespace {
 
-void batch_rssi_dbm(uq::BatchMathKernel kernel, const LinkBudget& link, const LinkEnd& local,
-                    const AntennaInEnvironment& remote_antenna, double remote_antenna_heading_rad,
-                    const double* x, const double* y, double* out, std::ptrdiff_t count) {
-  if (!uq::batch_math_supported(kernel))
-    throw InvalidArgument("batch_rssi_dbm.kernel", uq::to_string(kernel),
-                          "is not built in or not supported by this CPU");
+/// batch_rssi_dbm with `kernel`'s batch functions `cos` and `log` (its AVX2 loops for kAvx2, where built).
+template <class Cos, class Log>
+void evaluate(uq::BatchMathKernel kernel, const LinkBudget& link, const LinkEnd& local,
+              const AntennaInEnvironment& remote_antenna, double remote_antenna_heading_rad, const double* x,
+              const double* y, double* out, std::ptrdiff_t count, Cos cos, Log log) {
   if (count <= 0)
     return;
   const detail::RssiConstants constants =
@@ -66,14 +62,7 @@ void batch_rssi_dbm(uq::BatchMathKernel kernel, const LinkBudget& link, const Li
     coincident = detail::rssi_avx2(constants, x, y, out, count);
   else
 #endif
-    coincident = detail::rssi_blocks(
-        constants, x, y, out, count,
-        [kernel](const double* in, double* result, std::ptrdiff_t n) {
-          uq::batch_cos(kernel, in, result, n);
-        },
-        [kernel](const double* in, double* result, std::ptrdiff_t n) {
-          uq::batch_log(kernel, in, result, n);
-        });
+    coincident = detail::rssi_blocks(constants, x, y, out, count, cos, log);
   if (coincident == 0)
     return;
   for (std::ptrdiff_t i = 0; i < count; ++i) {
@@ -82,6 +71,30 @@ void batch_rssi_dbm(uq::BatchMathKernel kernel, const LinkBudget& link, const Li
       out[i] =
           rssi_dbm(link, local, {Eigen::Vector2d(x[i], y[i]), remote_antenna_heading_rad, &remote_antenna});
   }
+}
+
+}  // namespace
+
+void batch_rssi_dbm(const LinkBudget& link, const LinkEnd& local, const AntennaInEnvironment& remote_antenna,
+                    double remote_antenna_heading_rad, const double* x, const double* y, double* out,
+                    std::ptrdiff_t count) {
+  // The kernel in use: its batch functions without a support check per block.
+  evaluate(
+      uq::batch_math_kernel(), link, local, remote_antenna, remote_antenna_heading_rad, x, y, out, count,
+      [](const double* in, double* result, std::ptrdiff_t n) { uq::batch_cos(in, result, n); },
+      [](const double* in, double* result, std::ptrdiff_t n) { uq::batch_log(in, result, n); });
+}
+
+void batch_rssi_dbm(uq::BatchMathKernel kernel, const LinkBudget& link, const LinkEnd& local,
+                    const AntennaInEnvironment& remote_antenna, double remote_antenna_heading_rad,
+                    const double* x, const double* y, double* out, std::ptrdiff_t count) {
+  if (!uq::batch_math_supported(kernel))
+    throw InvalidArgument("batch_rssi_dbm.kernel", uq::to_string(kernel),
+                          "is not built in or not supported by this CPU");
+  evaluate(
+      kernel, link, local, remote_antenna, remote_antenna_heading_rad, x, y, out, count,
+      [kernel](const double* in, double* result, std::ptrdiff_t n) { uq::batch_cos(kernel, in, result, n); },
+      [kernel](const double* in, double* result, std::ptrdiff_t n) { uq::batch_log(kernel, in, result, n); });
 }
 
 }  // namespace acda::model

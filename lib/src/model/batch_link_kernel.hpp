@@ -24,7 +24,6 @@ struct RssiConstants {
   double cos_local, sin_local;    // of the local antenna's turn: shift - heading
   double cos_remote, sin_remote;  // of the remote antenna's turn
   double min_squared;             // the clamp's squared distance (m^2)
-  double smallest_normal;         // DBL_MIN: the floor under the square root
   double at_one_metre;            // P_t + 20 log10(lambda / 4 pi) (dBm)
   double per_log;                 // 10 / ln 10
   GainConstants local_gain, remote_gain;
@@ -40,6 +39,8 @@ std::ptrdiff_t rssi_avx2(const RssiConstants& c, const double* x, const double* 
                          std::ptrdiff_t count);
 
 namespace {
+
+constexpr double kSmallestNormal = 0x1p-1022;  // DBL_MIN: the floor under the square root
 
 /// U_{n-1}(two_cos / 2) for `Chunk` values at a time: n - 2 steps of U_{k+1} = 2 c U_k - U_{k-1} from
 /// U_0 = 1, U_1 = 2 c, side by side.
@@ -99,7 +100,7 @@ inline std::ptrdiff_t rssi_blocks(const RssiConstants& c, const double* x, const
       const double dx = bx[i] - c.local_x, dy = by[i] - c.local_y;
       const double squared = dx * dx + dy * dy;
       coincident += squared > 0.0 ? 0 : 1;
-      const double floored = squared < c.smallest_normal ? c.smallest_normal : squared;
+      const double floored = squared < kSmallestNormal ? kSmallestNormal : squared;
       const double inverse = 1.0 / __builtin_sqrt(floored);
       const double cb = dx * inverse, sb = dy * inverse;
       local[i] = cb * c.cos_local - sb * c.sin_local;
