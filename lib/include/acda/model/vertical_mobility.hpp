@@ -19,6 +19,10 @@ namespace acda::model {
 /// A 3-D state: x, y (m), heading (rad), altitude (m). Its head<3>() is the 2-D UavState.
 using UavState3d = Eigen::Vector4d;
 inline constexpr int kStateAltitude = 3;  ///< the altitude's index in UavState3d
+/// The position (x, y, altitude) of a 3-D state (m).
+inline Eigen::Vector3d position_of(const UavState3d& state) {
+  return {state[0], state[1], state[kStateAltitude]};
+}
 
 /// The vertical process: climb rates (m/s, up positive) switching at Exp(switch_rate_per_s) times.
 struct VerticalMobility {

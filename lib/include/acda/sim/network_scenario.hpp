@@ -1,0 +1,71 @@
+#pragma once
+// A swarm with a link per pair (beyond the paper, its Remark 3 and future work): N UAVs flying in 3-D, each
+// with K pan-tilt antennas, every pair of UAVs a link. Every parameter of one network study, with its
+// documented default: four UAVs with three antennas each (every link served), the paper's horizontal
+// maneuver pdfs, climb rates N(0, 1 m/s) switching at 0.2 /s, T = 45 s at delta = 1 s.
+#include <cstdint>
+#include <string>
+
+#include "acda/model/gps_3d.hpp"
+#include "acda/model/link.hpp"
+#include "acda/model/mobility.hpp"
+#include "acda/model/pan_tilt.hpp"
+#include "acda/model/vertical_mobility.hpp"
+
+namespace acda::sim {
+
+/// The largest swarm a network study takes (4032 directed links).
+inline constexpr int kMaxNetworkUavs = 64;
+/// The most antennas a UAV of a network carries.
+inline constexpr int kMaxAntennasPerUav = 8;
+
+/// Every parameter of one network study (see the header's comment).
+struct NetworkScenario {
+  int uav_count = 4;         ///< N, in [2, kMaxNetworkUavs]
+  int antennas_per_uav = 3;  ///< K, in [1, kMaxAntennasPerUav]; K >= N - 1 serves every link
+  double duration_s = 45.0;  ///< T (s)
+  double step_s = 1.0;       ///< delta (s)
+  /// The start: the UAVs evenly on a horizontal circle, neighbours on it this far apart (m, > 0), all at
+  /// initial_altitude_m and heading +x; UAV i at angle 2 pi i / N from +x.
+  double formation_spacing_m = 40.0;
+  double initial_altitude_m = 100.0;  ///< (m), within the vertical process's limits
+  model::MobilityModel mobility;      ///< every UAV's horizontal maneuver pdfs and switch rate (eqs. 1-3)
+  model::VerticalMobility vertical = default_vertical();  ///< every UAV's climb-rate process
+  /// Every antenna's pattern and motors; its shifts are not used: each antenna's are drawn (below).
+  model::PanTiltAntenna antenna;
+  /// Each antenna's environment shift is drawn once per realisation, uniform in [-max, max] (rad), in
+  /// azimuth (in [0, pi]) and in elevation (in [0, pi/2)).
+  double max_azimuth_shift_rad = 0.3;
+  double max_elevation_shift_rad = 0.1;  ///< as max_azimuth_shift_rad
+  model::GpsModel3d gps;                 ///< every UAV's GPS; a fix reaches every other UAV over the links
+  model::LinkBudget link;                ///< the radio of every link
+  /// A link is up while its noise-free RSSI is at least this (dBm; our choice, a rate a Wi-Fi link keeps).
+  double link_threshold_dbm = -65.0;
+
+  /// The climb rates N(0, 1 m/s) switching at 0.2 /s between 20 and 400 m.
+  static model::VerticalMobility default_vertical();
+  /// round(duration_s / step_s); step k is at k step_s.
+  int step_count() const;
+  /// The directed links N (N - 1).
+  int directed_link_count() const { return uav_count * (uav_count - 1); }
+  /// The UAV pairs N (N - 1) / 2.
+  int pair_count() const { return uav_count * (uav_count - 1) / 2; }
+  /// Throws acda::InvalidArgument naming the field ("network.uav_count", "network.vertical.altitude_max_m")
+  /// when a value is out of range or the values contradict each other.
+  void validate(const std::string& prefix = "network.") const;
+};
+
+/// The index of the pair (i, j), i != j, in [0, N (N - 1) / 2): pairs ordered (0,1), (0,2), ..., (1,2), ...
+int pair_index(int uav_count, int i, int j);
+
+/// Stream ids of a network realisation's draws, for make_stream(seed, id): each UAV's own.
+enum class NetworkStream : std::uint64_t {
+  kManeuvers = 0,      ///< its horizontal maneuver schedule
+  kClimbs = 1,         ///< its climb-rate schedule
+  kGps = 2,            ///< its GPS noise
+  kAntennaShifts = 3,  ///< its antennas' environment shifts
+};
+/// The stream id of `purpose` for UAV `uav` (from 0): distinct from every RandomStream of simulator.hpp.
+std::uint64_t network_stream(int uav, NetworkStream purpose);
+
+}  // namespace acda::sim

@@ -1,0 +1,61 @@
+#include "acda/sim/network_predictor.hpp"
+
+#include "acda/error.hpp"
+#include "acda/sim/tracking_network_predictor.hpp"
+
+namespace acda::sim {
+
+void OracleNetworkPredictor::reset(const NetworkScenario& scenario, int, std::span<const model::UavState3d>) {
+  vertical_ = scenario.vertical;
+  step_s_ = scenario.step_s;
+}
+
+void OracleNetworkPredictor::predict(const NetworkObservation&, const NetworkTruth* truth,
+                                     NetworkPrediction& prediction) {
+  if (truth == nullptr)
+    throw InvalidArgument("oracle", "no truth", "a reference predictor must be handed the truth");
+  for (std::size_t u = 0; u < prediction.positions.size(); ++u)
+    prediction.positions[u] = model::position_of(model::step_flight_3d(
+        truth->states[u], truth->maneuvers[u], truth->climb_rates_mps[u], vertical_, step_s_));
+  for (std::size_t a = 0; a < prediction.antenna_shifts.size(); ++a)
+    prediction.antenna_shifts[a] = truth->own_antenna_shifts[a];
+}
+
+void GpsAlignmentNetworkPredictor::reset(const NetworkScenario&, int,
+                                         std::span<const model::UavState3d> initial_states) {
+  last_fix_.clear();
+  for (const model::UavState3d& state : initial_states)
+    last_fix_.push_back(model::position_of(state));
+}
+
+void GpsAlignmentNetworkPredictor::predict(const NetworkObservation& observation, const NetworkTruth*,
+                                           NetworkPrediction& prediction) {
+  for (std::size_t u = 0; u < last_fix_.size(); ++u) {
+    const std::optional<Eigen::Vector3d>& fix = observation.gps_m[u];
+    if (fix && fix->allFinite())
+      last_fix_[u] = *fix;
+    prediction.positions[u] = last_fix_[u];
+  }
+}
+
+NetworkPredictorRegistry& network_predictor_registry() {
+  static NetworkPredictorRegistry registry("network predictor", [](NetworkPredictorRegistry& r) {
+    r.add("oracle", "the true states and maneuvers stepped on, the antennas' true shifts (the upper limit)",
+          [] { return std::make_unique<OracleNetworkPredictor>(); });
+    r.add("gps-alignment", "every UAV at its last GPS fix, no shift (an AntennaTracker's pointing)",
+          [] { return std::make_unique<GpsAlignmentNetworkPredictor>(); });
+    r.add("tracking",
+          "a filter per UAV (the local UKF, the MPCM-UKF per neighbour, a climb filter each) stepped on",
+          [] { return std::make_unique<TrackingNetworkPredictor>(); });
+  });
+  return registry;
+}
+
+std::unique_ptr<NetworkPredictor> make_network_predictor(const std::string& field, const std::string& name) {
+  std::unique_ptr<NetworkPredictor> predictor = network_predictor_registry().factory(field, name)();
+  if (!predictor)
+    throw InvalidArgument(field, "\"" + name + "\"", "its factory made no network predictor");
+  return predictor;
+}
+
+}  // namespace acda::sim

@@ -1,0 +1,184 @@
+// The swarm: pair indices; a 3-UAV network whose every assignment is valid and every link's RSSI is the
+// pairwise 3-D model's; the pan-tilt motors' limits honoured; the oracle with one antenna each holds both
+// ends' best gain (a closed form); level flight stays in its horizontal plane; the metrics of a realisation
+// written by hand; bad values refused.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "../support/rejected_field.hpp"
+#include "acda/error.hpp"
+#include "acda/model/angles.hpp"
+#include "acda/sim/link_assignment.hpp"
+#include "acda/sim/network_metrics.hpp"
+#include "acda/sim/network_simulator.hpp"
+
+namespace acda::sim {
+namespace {
+
+using testing_support::rejected_field;
+
+NetworkPredictorFactory registered(const std::string& name) {
+  return network_predictor_registry().factory("predictor", name);
+}
+
+TEST(Network, PairIndicesCoverThePairsOnceEach) {
+  for (int n = 2; n <= kMaxNetworkUavs; ++n) {
+    std::set<int> seen;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        ASSERT_EQ(pair_index(n, i, j), pair_index(n, j, i));
+        seen.insert(pair_index(n, i, j));
+      }
+    ASSERT_EQ(static_cast<int>(seen.size()), n * (n - 1) / 2);
+    ASSERT_EQ(*seen.begin(), 0);
+    ASSERT_EQ(*seen.rbegin(), n * (n - 1) / 2 - 1);
+  }
+}
+
+TEST(Network, ThreeUavsEveryAssignmentValidEveryLinkThePairwiseModel) {
+  NetworkScenario scenario;
+  scenario.uav_count = 3;
+  scenario.antennas_per_uav = 2;
+  for (const std::string predictor : {"tracking", "gps-alignment", "oracle"}) {
+    const NetworkRealization r = simulate_network(scenario, 7, registered(predictor));
+    ASSERT_EQ(r.steps, 45);
+    for (int k = 0; k < r.steps; ++k) {
+      for (int u = 0; u < 3; ++u) {
+        // Two antennas, two neighbours: each antenna serves a different neighbour, never itself.
+        const int first = r.assignment[(k * 3 + u) * 2], second = r.assignment[(k * 3 + u) * 2 + 1];
+        ASSERT_NE(first, second) << predictor << " step " << k;
+        for (int target : {first, second})
+          ASSERT_TRUE(target >= 0 && target < 3 && target != u) << predictor << " step " << k;
+      }
+      for (int i = 0; i < 3; ++i)
+        for (int j = i + 1; j < 3; ++j) {
+          // The pairwise model (pan_tilt.hpp's 3-D RSSI) with each end's antenna of the best gain.
+          const auto best_end = [&](int own, int other) {
+            const Eigen::Vector3d here = model::position_of(r.states[k * 3 + own]);
+            const Eigen::Vector3d there = model::position_of(r.states[k * 3 + other]);
+            int best = 0;
+            double best_gain = -INFINITY;
+            for (int a = 0; a < 2; ++a) {
+              const double gain = model::pan_tilt_gain_dbi(r.antennas[own * 2 + a],
+                                                           r.axes[(k * 3 + own) * 2 + a], here, there);
+              if (gain > best_gain) {
+                best_gain = gain;
+                best = a;
+              }
+            }
+            return model::LinkEnd3d{here, r.axes[(k * 3 + own) * 2 + best], &r.antennas[own * 2 + best]};
+          };
+          const double pairwise = model::rssi_dbm(scenario.link, best_end(i, j), best_end(j, i));
+          ASSERT_NEAR(r.rssi_true_dbm[k * 3 + pair_index(3, i, j)], pairwise, 1e-9)
+              << predictor << " step " << k;
+          ASSERT_TRUE(r.served[k * 3 + pair_index(3, i, j)]);
+        }
+    }
+  }
+}
+
+TEST(Network, ThePanTiltMotorsStayWithinTheirLimits) {
+  NetworkScenario scenario;
+  scenario.uav_count = 6;
+  scenario.antennas_per_uav = 2;
+  scenario.antenna.limits.max_pan_rate_radps = 0.2;
+  scenario.antenna.limits.max_tilt_rate_radps = 0.05;
+  scenario.antenna.limits.tilt_min_rad = 0.01;  // above the start's line of sight: the start is clamped
+  scenario.antenna.limits.tilt_max_rad = 0.3;
+  scenario.vertical.climb_rate_std_mps = 5.0;
+  const NetworkRealization r = simulate_network(scenario, 3, registered("oracle"));
+  for (int k = 0; k + 1 < r.steps; ++k)
+    for (int u = 0; u < 6; ++u) {
+      // The pan turns by its rate plus the UAV's turn (eq. 8): the part the motor turned within its limit.
+      const model::UavState3d& before = r.states[k * 6 + u];
+      const double uav_turn = model::wrap_angle(r.states[(k + 1) * 6 + u][2] - before[2]);
+      for (int a = 0; a < 2; ++a) {
+        const model::Pointing& axis = r.axes[(k * 6 + u) * 2 + a];
+        const model::Pointing& next = r.axes[((k + 1) * 6 + u) * 2 + a];
+        const double pan = model::wrap_angle(next.azimuth_rad - axis.azimuth_rad - uav_turn);
+        ASSERT_LE(std::abs(pan), 0.2 + 1e-12) << "step " << k;
+        ASSERT_LE(std::abs(next.elevation_rad - axis.elevation_rad), 0.05 + 1e-12) << "step " << k;
+        ASSERT_GE(next.elevation_rad, 0.01 - 1e-15);
+        ASSERT_LE(next.elevation_rad, 0.3 + 1e-15);
+      }
+    }
+}
+
+TEST(Network, TheOracleWithOneAntennaEachHoldsBothBestGains) {
+  NetworkScenario scenario;
+  scenario.uav_count = 2;
+  scenario.antennas_per_uav = 1;
+  const NetworkRealization r = simulate_network(scenario, 11, registered("oracle"));
+  const double g_max = scenario.antenna.pattern.gain_max_dbi;
+  for (int k = 1; k < r.steps; ++k) {
+    const double distance =
+        (model::position_of(r.states[2 * k]) - model::position_of(r.states[2 * k + 1])).norm();
+    // eq. (10) with both antennas on their best axes: P_t + 20 log10(lambda / (4 pi d)) + 2 G_max.
+    const double closed_form = scenario.link.tx_power_dbm +
+                               20.0 * std::log10(scenario.link.wavelength_m() / (4.0 * M_PI * distance)) +
+                               2.0 * g_max;
+    ASSERT_NEAR(r.rssi_true_dbm[k], closed_form, 1e-9) << "step " << k;
+  }
+}
+
+TEST(Network, LevelFlightStaysInItsHorizontalPlane) {
+  NetworkScenario scenario;
+  scenario.vertical = model::VerticalMobility{};  // level
+  scenario.max_elevation_shift_rad = 0.0;
+  for (const std::string predictor : {"oracle", "gps-alignment"}) {
+    const NetworkRealization r = simulate_network(scenario, 5, registered(predictor));
+    for (const model::UavState3d& state : r.states)
+      ASSERT_EQ(state[model::kStateAltitude], scenario.initial_altitude_m);
+    if (predictor == "oracle") {  // (GPS's altitude errors tilt the other's antennas)
+      for (const model::Pointing& axis : r.axes)
+        ASSERT_EQ(axis.elevation_rad, 0.0);
+    }
+  }
+}
+
+TEST(Network, TheMetricsOfARealisationWrittenByHand) {
+  NetworkRealization r;
+  r.uav_count = 3;
+  r.steps = 3;
+  // Pairs (0,1), (0,2), (1,2); step 0 is not scored.
+  r.rssi_true_dbm = {0, 0, 0, /*1*/ -50, -70, -60, /*2*/ -40, -62, -80};
+  r.served = {0, 0, 0, 1, 1, 0, 1, 0, 0};
+  const NetworkMetrics m = network_metrics(r, -65.0);
+  EXPECT_EQ(m.pair_mean_rssi_dbm, (std::vector<double>{-45.0, -66.0, -70.0}));
+  EXPECT_DOUBLE_EQ(m.mean_rssi_dbm, -181.0 / 3.0);
+  EXPECT_EQ(m.worst_pair_mean_rssi_dbm, -70.0);
+  EXPECT_EQ(m.all_links_up_fraction, 0.0);  // step 1: (0,2) down; step 2: (1,2) down
+  EXPECT_EQ(m.connected_fraction, 1.0);     // a path over the two links up each step
+  EXPECT_EQ(m.served_fraction, 0.5);
+  r.rssi_true_dbm[7] = -70.0;  // step 2: only (0,1) up: UAV 2 cut off
+  EXPECT_EQ(network_metrics(r, -65.0).connected_fraction, 0.5);
+  r.steps = 1;
+  EXPECT_THROW(network_metrics(r, -65.0), InvalidArgument);
+}
+
+TEST(Network, BadValuesAreRefused) {
+  const auto field = [](auto&& change) {
+    NetworkScenario scenario;
+    change(scenario);
+    return rejected_field([&] { scenario.validate(); });
+  };
+  EXPECT_EQ(field([](NetworkScenario& s) { s.uav_count = 1; }), "network.uav_count");
+  EXPECT_EQ(field([](NetworkScenario& s) { s.uav_count = 65; }), "network.uav_count");
+  EXPECT_EQ(field([](NetworkScenario& s) { s.antennas_per_uav = 0; }), "network.antennas_per_uav");
+  EXPECT_EQ(field([](NetworkScenario& s) { s.antennas_per_uav = 9; }), "network.antennas_per_uav");
+  EXPECT_EQ(field([](NetworkScenario& s) { s.duration_s = 1.0; }), "network.duration_s");
+  EXPECT_EQ(field([](NetworkScenario& s) { s.formation_spacing_m = NAN; }), "network.formation_spacing_m");
+  EXPECT_EQ(field([](NetworkScenario& s) { s.initial_altitude_m = 500.0; }), "network.initial_altitude_m");
+  EXPECT_EQ(field([](NetworkScenario& s) { s.max_elevation_shift_rad = M_PI / 2; }),
+            "network.max_elevation_shift_rad");
+  EXPECT_EQ(field([](NetworkScenario& s) { s.vertical.altitude_min_m = 1e4; }),
+            "network.vertical.altitude_max_m");
+  EXPECT_THROW(NetworkSimulation(NetworkScenario{}, 1, [] { return std::unique_ptr<NetworkPredictor>(); }),
+               InvalidArgument);
+}
+
+}  // namespace
+}  // namespace acda::sim

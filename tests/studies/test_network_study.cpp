@@ -1,0 +1,107 @@
+// The swarm's study: bit-identical across jobs; tracking beats GPS alignment and the oracle beats tracking
+// over paired realisations (Student-t intervals of the paired differences); a user's predictor runs in the
+// study and is handed no truth; bad specs refused.
+#include "acda/studies/network_study.hpp"
+
+#include <gtest/gtest.h>
+
+#include "../support/rejected_field.hpp"
+#include "acda/sim/paired_verdict.hpp"
+
+namespace acda::studies {
+namespace {
+
+using namespace acda::sim;
+using testing_support::rejected_field;
+
+TEST(NetworkStudy, TheStudyIsTheSameBitForBitWhateverTheJobs) {
+  NetworkScenario scenario;
+  scenario.uav_count = 5;
+  scenario.antennas_per_uav = 2;
+  NetworkStudySpec spec;
+  spec.realizations = 4;
+  spec.jobs = 1;
+  const NetworkStudyResult one = run_network_study(scenario, spec);
+  spec.jobs = 2;
+  const NetworkStudyResult two = run_network_study(scenario, spec);
+  for (std::size_t p = 0; p < one.predictors.size(); ++p) {
+    for (std::size_t r = 0; r < one.seeds.size(); ++r) {
+      EXPECT_EQ(one.metrics[p][r].pair_mean_rssi_dbm, two.metrics[p][r].pair_mean_rssi_dbm);
+      EXPECT_EQ(one.metrics[p][r].connected_fraction, two.metrics[p][r].connected_fraction);
+      EXPECT_EQ(one.metrics[p][r].served_fraction, two.metrics[p][r].served_fraction);
+    }
+    EXPECT_EQ(one.first_realizations[p].rssi_true_dbm, two.first_realizations[p].rssi_true_dbm);
+  }
+}
+
+std::vector<double> mean_rssi(const std::vector<NetworkMetrics>& metrics) {
+  std::vector<double> values;
+  for (const NetworkMetrics& m : metrics)
+    values.push_back(m.mean_rssi_dbm);
+  return values;
+}
+
+TEST(NetworkStudy, TrackingBeatsGpsAlignmentAndTheOracleBeatsTracking) {
+  NetworkStudySpec spec;  // tracking, gps-alignment, oracle
+  spec.realizations = 12;
+  spec.jobs = 2;
+  const NetworkStudyResult result = run_network_study(NetworkScenario{}, spec);
+  const PairedVerdict over_gps =
+      judge_paired(mean_rssi(result.metrics[0]), mean_rssi(result.metrics[1]), ClaimDirection::kFirstLarger);
+  EXPECT_EQ(over_gps.verdict, Verdict::kHolds) << over_gps.mean_difference << " dB";
+  const PairedVerdict under_oracle =
+      judge_paired(mean_rssi(result.metrics[2]), mean_rssi(result.metrics[0]), ClaimDirection::kFirstLarger);
+  EXPECT_EQ(under_oracle.verdict, Verdict::kHolds) << under_oracle.mean_difference << " dB";
+}
+
+/// A user's predictor: every UAV where the formation started; counts the truth it was handed.
+class StartingPointPredictor final : public NetworkPredictor {
+ public:
+  static inline int truths_handed = 0;
+  std::string name() const override { return "starting-point"; }
+  void reset(const NetworkScenario&, int, std::span<const model::UavState3d> initial) override {
+    start_.clear();
+    for (const model::UavState3d& state : initial)
+      start_.push_back(model::position_of(state));
+  }
+  void predict(const NetworkObservation&, const NetworkTruth* truth, NetworkPrediction& prediction) override {
+    truths_handed += truth != nullptr ? 1 : 0;
+    prediction.positions = start_;
+  }
+
+ private:
+  std::vector<Eigen::Vector3d> start_;
+};
+
+TEST(NetworkStudy, AUsersPredictorRunsInTheStudyAndIsHandedNoTruth) {
+  if (!network_predictor_registry().contains("starting-point"))
+    network_predictor_registry().add("starting-point", "a test's",
+                                     [] { return std::make_unique<StartingPointPredictor>(); });
+  NetworkStudySpec spec;
+  spec.predictors = {"starting-point", "gps-alignment"};
+  spec.realizations = 3;
+  const NetworkStudyResult result = run_network_study(NetworkScenario{}, spec);
+  EXPECT_EQ(StartingPointPredictor::truths_handed, 0);
+  // Pointing where the swarm was loses to pointing where it is, on every seed.
+  for (std::size_t r = 0; r < 3; ++r)
+    EXPECT_LT(result.metrics[0][r].mean_rssi_dbm, result.metrics[1][r].mean_rssi_dbm) << r;
+}
+
+TEST(NetworkStudy, BadSpecsAreRefused) {
+  NetworkStudySpec spec;
+  spec.predictors = {"oracle", "oracle"};
+  EXPECT_EQ(rejected_field([&] { spec.validate(); }), "network.predictors");
+  spec.predictors = {"no-such"};
+  EXPECT_EQ(rejected_field([&] { spec.validate(); }), "network.predictors");
+  spec.predictors = {};
+  EXPECT_EQ(rejected_field([&] { spec.validate(); }), "network.predictors");
+  spec.predictors = {"oracle"};
+  spec.realizations = 0;
+  EXPECT_EQ(rejected_field([&] { spec.validate(); }), "network.realizations");
+  spec.realizations = 1;
+  spec.jobs = -1;
+  EXPECT_EQ(rejected_field([&] { spec.validate(); }), "network.jobs");
+}
+
+}  // namespace
+}  // namespace acda::studies
