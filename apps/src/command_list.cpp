@@ -11,6 +11,7 @@
 #include "acda/learning/fitter_registry.hpp"
 #include "acda/model/maneuver_process.hpp"
 #include "acda/sim/estimation_study.hpp"
+#include "acda/sim/network_predictor.hpp"
 #include "acda/studies/table2.hpp"
 #include "acda/uq/backend_registry.hpp"
 #include "commands.hpp"
@@ -67,6 +68,10 @@ const std::vector<ListedKind>& listed_kinds() {
        [](std::ostream& out) {
          print_registry(out, model::maneuver_process_registry(), "uavN.mobility.process");
        }},
+      {"network-predictors",
+       [](std::ostream& out) {
+         print_registry(out, sim::network_predictor_registry(), "acda network --predictors");
+       }},
   };
   return kinds;
 }
@@ -78,7 +83,8 @@ void add_list_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "list",
       "List every registered component by kind (uncertainty backends, environment fitters, policy "
-      "optimizers, remote estimators, antenna controllers, maneuver processes), one line each: the names a "
+      "optimizers, remote estimators, antenna controllers, maneuver processes, network predictors), one line "
+      "each: the names a "
       "config file or a "
       "study can use");
   std::vector<std::string> names;

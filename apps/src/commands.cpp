@@ -14,6 +14,7 @@ void add_commands(CLI::App& app) {
   add_compare_solvers_command(app);
   add_reproduce_command(app);
   add_long_flight_command(app);
+  add_network_command(app);
   add_list_command(app);
 }
 

@@ -99,6 +99,7 @@ Config parse_config(std::string_view text, const std::string& source_name) {
     config.scenario.validate();
     config.estimation.validate("estimation.");
     config.control.validate(config.scenario);
+    config.network.validate("network.");
   } catch (const InvalidArgument& error) {
     throw ConfigFileError(source_name, line_of(document, error.field()), error);
   }

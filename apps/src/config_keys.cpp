@@ -13,6 +13,76 @@ std::string ranged(const std::string& doc, const ValueRange& range) {
   return doc + "; in " + range.text();
 }
 
+// Adds the keys of one table, each named `prefix` + its name.
+struct TableKeys {
+  std::vector<ConfigKey>& keys;
+  std::string prefix;
+  void operator()(const std::string& name, const std::string& doc,
+                  std::function<ConfigField(Config&)> field) const {
+    keys.push_back({prefix + name, doc, std::move(field)});
+  }
+};
+
+// The keys of a radio's link budget (eq. 10) under `prefix` ("link."), `link` its field.
+void add_link_keys(std::vector<ConfigKey>& keys, const std::string& prefix,
+                   const std::function<model::LinkBudget&(Config&)>& link) {
+  const TableKeys add{keys, prefix};
+  add("tx_power_dbm", ranged("dBm: P_t, the transmit power (eq. 10)", ranges::kTxPowerDbm),
+      [link](Config& c) { return &link(c).tx_power_dbm; });
+  add("carrier_frequency_hz",
+      ranged("Hz: carrier frequency; sets the wavelength of eqs. (10)-(11)", ranges::kCarrierFrequencyHz),
+      [link](Config& c) { return &link(c).carrier_frequency_hz; });
+  add("min_distance_m",
+      ranged("m: distances below this are clamped in the Friis term (far field only)", ranges::kMinDistanceM),
+      [link](Config& c) { return &link(c).min_distance_m; });
+}
+
+// The keys of a maneuver model's pdfs (eqs. 2-3) under `prefix` ("uav1.mobility."), `model` its field.
+void add_maneuver_pdf_keys(std::vector<ConfigKey>& keys, const std::string& prefix,
+                           const std::function<model::MobilityModel&(Config&)>& model) {
+  const TableKeys add{keys, prefix};
+  add("speed_min_mps", ranged("m/s: lower bound of the uniform speed pdf (eq. 2)", ranges::kSpeedMps),
+      [model](Config& c) { return &model(c).speed_min_mps; });
+  add("speed_max_mps", ranged("m/s: upper bound of the uniform speed pdf (eq. 2)", ranges::kSpeedMps),
+      [model](Config& c) { return &model(c).speed_max_mps; });
+  add("curvature_mean_per_m",
+      ranged("1/m: mean of the Gaussian curvature pdf (eq. 3; 0 = straight on average)",
+             ranges::kCurvatureMeanPerM),
+      [model](Config& c) { return &model(c).curvature_mean_per_m; });
+  add("curvature_std_per_m",
+      ranged("1/m: standard deviation of the Gaussian curvature pdf (eq. 3; > 0 for the remote estimators)",
+             ranges::kCurvatureStdPerM),
+      [model](Config& c) { return &model(c).curvature_std_per_m; });
+  add("speed_pdf",
+      "any other pdf of a new maneuver's speed (m/s): uniform:LO,HI, beta:A,B,LO,HI, "
+      "truncated_normal:MU,SIGMA,LO,HI, "
+      "...; \"\": U[speed_min_mps, speed_max_mps]; its mean in " +
+          ranges::kSpeedMps.text() + ", its standard deviation at most " + to_text(ranges::kSpeedMps.hi),
+      [model](Config& c) { return &model(c).speed_pdf; });
+  add("curvature_pdf",
+      "any other pdf of a new maneuver's curvature (1/m), as speed_pdf; \"\": N(curvature_mean_per_m, "
+      "curvature_std_per_m^2); its mean in " +
+          ranges::kCurvatureMeanPerM.text() + ", its standard deviation at most " +
+          to_text(ranges::kCurvatureStdPerM.hi),
+      [model](Config& c) { return &model(c).curvature_pdf; });
+}
+
+// The keys of an antenna's pattern (eq. 11) under `prefix` ("uav1.antenna."), `pattern` its field.
+void add_pattern_keys(std::vector<ConfigKey>& keys, const std::string& prefix,
+                      const std::function<model::AntennaPattern&(Config&)>& pattern) {
+  const TableKeys add{keys, prefix};
+  add("element_count",
+      ranged("n, the number of elements of the end-fire array (eq. 11)", ranges::kElementCount),
+      [pattern](Config& c) { return &pattern(c).element_count; });
+  add("element_spacing_wavelengths",
+      ranged("d_a / lambda: spacing of the array's elements (eq. 11)", ranges::kElementSpacingWavelengths),
+      [pattern](Config& c) { return &pattern(c).element_spacing_wavelengths; });
+  add("gain_max_dbi", ranged("dBi: G_max, the gain on the beam axis (eq. 11)", ranges::kGainDbi),
+      [pattern](Config& c) { return &pattern(c).gain_max_dbi; });
+  add("gain_min_dbi", ranged("dBi: G_min of eq. (11); sets the beamwidth; < gain_max_dbi", ranges::kGainDbi),
+      [pattern](Config& c) { return &pattern(c).gain_min_dbi; });
+}
+
 // The keys of one UAV (index 0 or 1), prefixed "uav1." or "uav2.".
 void add_uav_keys(std::vector<ConfigKey>& keys, int uav) {
   const std::string prefix = sim::uav_key(uav) + ".";
@@ -32,32 +102,8 @@ void add_uav_keys(std::vector<ConfigKey>& keys, int uav) {
       ranged("rad/s: the antenna motor's rate limit |omega'| (eq. 8)", ranges::kAntennaRateRadps),
       [](sim::UavConfig& u) { return &u.antenna_max_rate_radps; });
 
-  add("mobility.speed_min_mps",
-      ranged("m/s: lower bound of the uniform speed pdf (eq. 2)", ranges::kSpeedMps),
-      [](sim::UavConfig& u) { return &u.mobility.speed_min_mps; });
-  add("mobility.speed_max_mps",
-      ranged("m/s: upper bound of the uniform speed pdf (eq. 2)", ranges::kSpeedMps),
-      [](sim::UavConfig& u) { return &u.mobility.speed_max_mps; });
-  add("mobility.curvature_mean_per_m",
-      ranged("1/m: mean of the Gaussian curvature pdf (eq. 3; 0 = straight on average)",
-             ranges::kCurvatureMeanPerM),
-      [](sim::UavConfig& u) { return &u.mobility.curvature_mean_per_m; });
-  add("mobility.curvature_std_per_m",
-      ranged("1/m: standard deviation of the Gaussian curvature pdf (eq. 3; > 0 for the remote estimators)",
-             ranges::kCurvatureStdPerM),
-      [](sim::UavConfig& u) { return &u.mobility.curvature_std_per_m; });
-  add("mobility.speed_pdf",
-      "any other pdf of a new maneuver's speed (m/s): uniform:LO,HI, beta:A,B,LO,HI, "
-      "truncated_normal:MU,SIGMA,LO,HI, "
-      "...; \"\": U[speed_min_mps, speed_max_mps]; its mean in " +
-          ranges::kSpeedMps.text() + ", its standard deviation at most " + to_text(ranges::kSpeedMps.hi),
-      [](sim::UavConfig& u) { return &u.mobility.speed_pdf; });
-  add("mobility.curvature_pdf",
-      "any other pdf of a new maneuver's curvature (1/m), as speed_pdf; \"\": N(curvature_mean_per_m, "
-      "curvature_std_per_m^2); its mean in " +
-          ranges::kCurvatureMeanPerM.text() + ", its standard deviation at most " +
-          to_text(ranges::kCurvatureStdPerM.hi),
-      [](sim::UavConfig& u) { return &u.mobility.curvature_pdf; });
+  add_maneuver_pdf_keys(keys, prefix + "mobility.",
+                        [uav](Config& c) -> model::MobilityModel& { return c.scenario.uavs[uav].mobility; });
   add("mobility.process",
       "how the UAV's maneuvers unfold in the simulated flight (acda list processes): \"smooth-turn\" (the "
       "paper's random switching) or \"gauss-markov\" (speed and curvature drift every step); the estimators "
@@ -69,17 +115,9 @@ void add_uav_keys(std::vector<ConfigKey>& keys, int uav) {
           ranges::kSwitchRatePerS),
       [](sim::UavConfig& u) { return &u.mobility.switch_rate_per_s; });
 
-  add("antenna.element_count",
-      ranged("n, the number of elements of the end-fire array (eq. 11)", ranges::kElementCount),
-      [](sim::UavConfig& u) { return &u.antenna.pattern.element_count; });
-  add("antenna.element_spacing_wavelengths",
-      ranged("d_a / lambda: spacing of the array's elements (eq. 11)", ranges::kElementSpacingWavelengths),
-      [](sim::UavConfig& u) { return &u.antenna.pattern.element_spacing_wavelengths; });
-  add("antenna.gain_max_dbi", ranged("dBi: G_max, the gain on the beam axis (eq. 11)", ranges::kGainDbi),
-      [](sim::UavConfig& u) { return &u.antenna.pattern.gain_max_dbi; });
-  add("antenna.gain_min_dbi",
-      ranged("dBi: G_min of eq. (11); sets the beamwidth; < gain_max_dbi", ranges::kGainDbi),
-      [](sim::UavConfig& u) { return &u.antenna.pattern.gain_min_dbi; });
+  add_pattern_keys(keys, prefix + "antenna.", [uav](Config& c) -> model::AntennaPattern& {
+    return c.scenario.uavs[uav].antenna.pattern;
+  });
   add("antenna.environment_shift_rad",
       ranged("rad: theta_env, the shift of the best direction from the line of sight",
              ranges::kEnvironmentShiftRad),
@@ -209,6 +247,75 @@ void add_estimation_keys(std::vector<ConfigKey>& keys) {
       [](sim::EstimationStudyOptions& e) { return &e.initial_heading_std_rad; });
 }
 
+// The [network] table: the swarm of `acda network` (sim::NetworkScenario).
+void add_network_keys(std::vector<ConfigKey>& keys) {
+  const TableKeys add{keys, "network."};
+  add("uav_count", "N, the UAVs of the swarm, in [2, " + std::to_string(sim::kMaxNetworkUavs) + "]",
+      [](Config& c) { return &c.network.uav_count; });
+  add("antennas_per_uav",
+      "K, the pan-tilt antennas of each UAV, in [1, " + std::to_string(sim::kMaxAntennasPerUav) +
+          "]; K >= N - 1 serves every link",
+      [](Config& c) { return &c.network.antennas_per_uav; });
+  add("duration_s", ranged("s: T, the length of one realisation (at least two steps)", ranges::kDurationS),
+      [](Config& c) { return &c.network.duration_s; });
+  add("step_s", ranged("s: delta, the sampling period", ranges::kStepS),
+      [](Config& c) { return &c.network.step_s; });
+  add("formation_spacing_m",
+      "m: the start, the UAVs evenly on a horizontal circle this far apart, all heading +x; in [1, 10000]",
+      [](Config& c) { return &c.network.formation_spacing_m; });
+  add("initial_altitude_m", "m: every UAV's altitude at t = 0, within vertical's altitude limits",
+      [](Config& c) { return &c.network.initial_altitude_m; });
+  add("max_azimuth_shift_rad",
+      "rad: each antenna's theta_env in azimuth drawn per realisation, uniform in [-max, max]; max in [0, "
+      "pi]",
+      [](Config& c) { return &c.network.max_azimuth_shift_rad; });
+  add("max_elevation_shift_rad", "rad: the same in elevation; max in [0, pi/2)",
+      [](Config& c) { return &c.network.max_elevation_shift_rad; });
+  add("link_threshold_dbm", "dBm: a link is up while its noise-free RSSI is at least this; in [-200, 100]",
+      [](Config& c) { return &c.network.link_threshold_dbm; });
+  add_maneuver_pdf_keys(keys, "network.mobility.",
+                        [](Config& c) -> model::MobilityModel& { return c.network.mobility; });
+  add("mobility.switch_rate_per_s",
+      ranged("1/s: every UAV's maneuver switching rate lambda (eq. 1); lambda step_s <= 1",
+             ranges::kSwitchRatePerS),
+      [](Config& c) { return &c.network.mobility.switch_rate_per_s; });
+  add("vertical.climb_rate_mean_mps",
+      "m/s: mean of the normal pdf of a new climb rate (up > 0); in [-50, 50]",
+      [](Config& c) { return &c.network.vertical.climb_rate_mean_mps; });
+  add("vertical.climb_rate_std_mps",
+      "m/s: its standard deviation, in [0, 50]; 0 with mean 0: level flight (the horizontal cut)",
+      [](Config& c) { return &c.network.vertical.climb_rate_std_mps; });
+  add("vertical.climb_rate_pdf",
+      "any other pdf of a new climb rate (m/s), as mobility.speed_pdf; \"\": the normal",
+      [](Config& c) { return &c.network.vertical.climb_rate_pdf; });
+  add("vertical.switch_rate_per_s",
+      ranged("1/s: lambda_v, the climb rate's switching rate (as eq. 1)", ranges::kSwitchRatePerS),
+      [](Config& c) { return &c.network.vertical.switch_rate_per_s; });
+  add("vertical.altitude_min_m", ranged("m: the lowest altitude flown", ranges::kPositionM),
+      [](Config& c) { return &c.network.vertical.altitude_min_m; });
+  add("vertical.altitude_max_m",
+      ranged("m: the highest altitude flown, > altitude_min_m", ranges::kPositionM),
+      [](Config& c) { return &c.network.vertical.altitude_max_m; });
+  add_pattern_keys(keys, "network.antenna.",
+                   [](Config& c) -> model::AntennaPattern& { return c.network.antenna.pattern; });
+  add("antenna.max_pan_rate_radps", ranged("rad/s: the pan motor's rate limit", ranges::kAntennaRateRadps),
+      [](Config& c) { return &c.network.antenna.limits.max_pan_rate_radps; });
+  add("antenna.max_tilt_rate_radps", ranged("rad/s: the tilt motor's rate limit", ranges::kAntennaRateRadps),
+      [](Config& c) { return &c.network.antenna.limits.max_tilt_rate_radps; });
+  add("antenna.tilt_min_rad", "rad: the tilt's lowest, in [-pi/2, tilt_max_rad)",
+      [](Config& c) { return &c.network.antenna.limits.tilt_min_rad; });
+  add("antenna.tilt_max_rad", "rad: the tilt's highest, in (tilt_min_rad, pi/2]",
+      [](Config& c) { return &c.network.antenna.limits.tilt_max_rad; });
+  add("gps.noise_std_m",
+      ranged("m: every UAV's horizontal GPS noise per axis (eq. 9)", ranges::kGpsNoiseStdM),
+      [](Config& c) { return &c.network.gps.horizontal.noise_std_m; });
+  add("gps.vertical_noise_std_m", ranged("m: its altitude's noise", ranges::kGpsNoiseStdM),
+      [](Config& c) { return &c.network.gps.vertical_noise_std_m; });
+  add("gps.denied_windows", "[[begin_s, end_s], ...]: every UAV's half-open intervals without GPS",
+      [](Config& c) { return &c.network.gps.horizontal.denied_windows; });
+  add_link_keys(keys, "network.link.", [](Config& c) -> model::LinkBudget& { return c.network.link; });
+}
+
 std::vector<ConfigKey> make_config_keys() {
   std::vector<ConfigKey> keys = {
       {"duration_s", ranged("s: T, the length of one realisation", ranges::kDurationS),
@@ -219,20 +326,13 @@ std::vector<ConfigKey> make_config_keys() {
        ranged("dB: standard deviation of the RSSI measurement noise at each receiver",
               ranges::kRssiNoiseStdDb),
        [](Config& c) { return &c.scenario.rssi_noise_std_db; }},
-      {"link.tx_power_dbm", ranged("dBm: P_t, the transmit power (eq. 10)", ranges::kTxPowerDbm),
-       [](Config& c) { return &c.scenario.link.tx_power_dbm; }},
-      {"link.carrier_frequency_hz",
-       ranged("Hz: carrier frequency; sets the wavelength of eqs. (10)-(11)", ranges::kCarrierFrequencyHz),
-       [](Config& c) { return &c.scenario.link.carrier_frequency_hz; }},
-      {"link.min_distance_m",
-       ranged("m: distances below this are clamped in the Friis term (far field only)",
-              ranges::kMinDistanceM),
-       [](Config& c) { return &c.scenario.link.min_distance_m; }},
   };
+  add_link_keys(keys, "link.", [](Config& c) -> model::LinkBudget& { return c.scenario.link; });
   for (int uav = 0; uav < sim::kUavCount; ++uav)
     add_uav_keys(keys, uav);
   add_estimation_keys(keys);
   add_control_keys(keys);
+  add_network_keys(keys);
   return keys;
 }
 

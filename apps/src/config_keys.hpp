@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "acda/sim/estimation_study.hpp"
+#include "acda/sim/network_scenario.hpp"
 #include "acda/sim/scenario.hpp"
 #include "acda/studies/control_settings.hpp"
 #include "acda/studies/table2.hpp"
@@ -23,6 +24,7 @@ struct Config {
   sim::Scenario scenario;
   sim::EstimationStudyOptions estimation;  ///< [estimation]: the estimators of `acda estimate` (Table I).
   studies::ControlSettings control;        ///< [control]: the controllers of `acda control` (Table II).
+  sim::NetworkScenario network;            ///< [network]: the swarm of `acda network`.
 };
 
 struct ConfigKey {

@@ -4,7 +4,7 @@
 Usage: plot_figures.py OUT
 
 Reads the CSV files that `acda reproduce` (or `acda estimate`, `acda control`, `acda uq compare`,
-`acda compare-solvers`) wrote into OUT
+`acda compare-solvers`, `acda network`) wrote into OUT
 and writes PNG files into OUT/figures/, printing one line per figure. A figure whose input file is missing is
 skipped with a message. Needs Python 3 with numpy and matplotlib only (Debian: python3-matplotlib).
 
@@ -881,6 +881,54 @@ def solver_accuracy_cost_fig(out):
     return save(fig, out, "solver_accuracy_cost.png", o.name)
 
 
+def network_fig(out):
+    """The swarm of `acda network`: every link's RSSI over time (a row per link, coloured), per predictor, and
+    the worst link's against the threshold."""
+    t = load(out, "network_links.csv")
+    t.need("predictor", "step", "time_s", "uav_a", "uav_b", "rssi_true_dbm", "threshold_dbm")
+    predictors = t.unique("predictor")
+    if not predictors:
+        raise Malformed("network_links.csv has no rows")
+    threshold = t.num("threshold_dbm")[0]
+    first = t.where(predictor=predictors[0])
+    times = sorted(set(first.num("time_s")))
+    links = sorted(set(zip(first.num("uav_a").astype(int), first.num("uav_b").astype(int))))
+    row_of = {link: i for i, link in enumerate(links)}
+    grids = []
+    for p in predictors:
+        s = t.where(predictor=p)
+        grid = np.full((len(links), len(times)), np.nan)
+        column = {time: j for j, time in enumerate(times)}
+        for a, b, time, rssi in zip(s.num("uav_a").astype(int), s.num("uav_b").astype(int), s.num("time_s"),
+                                    s.num("rssi_true_dbm")):
+            grid[row_of[(a, b)], column[time]] = rssi
+        grids.append(grid)
+    low = min(np.nanpercentile(g, 2) for g in grids)
+    high = max(np.nanmax(g) for g in grids)
+    fig, axes = plt.subplots(2, len(predictors), figsize=(4.2 * len(predictors), 7.0), squeeze=False,
+                             gridspec_kw={"height_ratios": [3, 1.4]})
+    for ax, worst_ax, p, grid in zip(axes[0], axes[1], predictors, grids):
+        image = ax.imshow(grid, aspect="auto", interpolation="nearest", cmap="viridis", vmin=low, vmax=high,
+                          extent=(times[0], times[-1], len(links) - 0.5, -0.5))
+        ax.set_title(p)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("link (pair of UAVs)")
+        if len(links) <= 12:
+            ax.set_yticks(range(len(links)))
+            ax.set_yticklabels(["%d-%d" % link for link in links], fontsize=7)
+        fig.colorbar(image, ax=ax, label="noise-free RSSI (dBm)")
+        worst_ax.plot(times, np.nanmin(grid, axis=0), color="tab:red", label="worst link")
+        worst_ax.plot(times, np.nanmedian(grid, axis=0), color="tab:blue", label="median link")
+        worst_ax.axhline(threshold, color="0.4", linestyle=":", label="link up at %g dBm" % threshold)
+        worst_ax.set_xlabel("time (s)")
+        worst_ax.set_ylabel("RSSI (dBm)")
+        worst_ax.grid(True, alpha=0.3)
+        worst_ax.legend(fontsize=7)
+    fig.suptitle("Links over time, first seed (%d links)" % len(links))
+    fig.tight_layout()
+    return save(fig, out, "network_links.png")
+
+
 # --------------------------------------------------------------------------------------------------------------
 
 FIGURES = [
@@ -897,6 +945,7 @@ FIGURES = [
     ("gap_sweep.png", gap_fig),
     ("solver_profiles.png", solver_profiles_fig),
     ("solver_accuracy_cost.png", solver_accuracy_cost_fig),
+    ("network_links.png", network_fig),
 ]
 
 

@@ -82,7 +82,11 @@ std::string other_value_text(const ConfigKey& key) {
       {"uav1.mobility.process", "\"gauss-markov\""},
       {"uav2.mobility.process", "\"gauss-markov\""},
       {"uav1.mobility.curvature_pdf", "\"normal:0,0.02\""},
-      {"uav2.mobility.curvature_pdf", "\"normal:0,0.02\""}};
+      {"uav2.mobility.curvature_pdf", "\"normal:0,0.02\""},
+      {"network.mobility.speed_pdf", "\"beta:2,5,10,15\""},
+      {"network.mobility.curvature_pdf", "\"normal:0,0.02\""},
+      {"network.vertical.climb_rate_pdf", "\"normal:0,2\""},
+      {"network.antenna.tilt_max_rad", "1.0"}};
   if (const auto found = special.find(key.name); found != special.end())
     return found->second;
   Config config;

@@ -153,8 +153,11 @@ TEST(Network, TheMetricsOfARealisationWrittenByHand) {
   EXPECT_EQ(m.all_links_up_fraction, 0.0);  // step 1: (0,2) down; step 2: (1,2) down
   EXPECT_EQ(m.connected_fraction, 1.0);     // a path over the two links up each step
   EXPECT_EQ(m.served_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(m.served_mean_rssi_dbm, (-50.0 - 70.0 - 40.0) / 3.0);
   r.rssi_true_dbm[7] = -70.0;  // step 2: only (0,1) up: UAV 2 cut off
   EXPECT_EQ(network_metrics(r, -65.0).connected_fraction, 0.5);
+  r.served.assign(r.served.size(), 0);
+  EXPECT_TRUE(std::isnan(network_metrics(r, -65.0).served_mean_rssi_dbm));
   r.steps = 1;
   EXPECT_THROW(network_metrics(r, -65.0), InvalidArgument);
 }

@@ -1,6 +1,7 @@
 #include "acda/sim/network_metrics.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "acda/error.hpp"
@@ -39,13 +40,17 @@ NetworkMetrics network_metrics(const NetworkRealization& realization, double thr
   long all_up_steps = 0;
   long connected_steps = 0;
   long served = 0;
+  double served_rssi_sum = 0.0;
   for (int k = 1; k < realization.steps; ++k) {
     const std::size_t first = static_cast<std::size_t>(k) * pairs;
     for (std::size_t p = 0; p < pairs; ++p) {
       const double rssi = realization.rssi_true_dbm[first + p];
       metrics.pair_mean_rssi_dbm[p] += rssi;
       up[p] = rssi >= threshold_dbm ? 1 : 0;
-      served += realization.served[first + p];
+      if (realization.served[first + p]) {
+        ++served;
+        served_rssi_sum += rssi;
+      }
     }
     all_up_steps += std::all_of(up.begin(), up.end(), [](char u) { return u != 0; }) ? 1 : 0;
     connected_steps += links_connect(n, up) ? 1 : 0;
@@ -61,6 +66,7 @@ NetworkMetrics network_metrics(const NetworkRealization& realization, double thr
   metrics.all_links_up_fraction = all_up_steps / scored;
   metrics.connected_fraction = connected_steps / scored;
   metrics.served_fraction = served / (scored * static_cast<double>(pairs));
+  metrics.served_mean_rssi_dbm = served > 0 ? served_rssi_sum / static_cast<double>(served) : NAN;
   return metrics;
 }
 

@@ -17,6 +17,9 @@ struct NetworkMetrics {
   double all_links_up_fraction = 0.0;      ///< the fraction of steps on which every link is up
   double connected_fraction = 0.0;         ///< the fraction of steps on which the links up connect all UAVs
   double served_fraction = 0.0;            ///< the fraction of (pair, step) served at both ends
+  /// The mean RSSI over the (pair, step) served at both ends (dBm): what pointing achieves where it points;
+  /// NaN when none is served.
+  double served_mean_rssi_dbm = 0.0;
 };
 
 /// The metrics of `realization` (at least two steps) with links up at `threshold_dbm`. Throws

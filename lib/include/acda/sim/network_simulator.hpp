@@ -93,14 +93,14 @@ struct NetworkRealization {
   std::uint64_t seed = 0;                       ///< the seed
   int uav_count = 0;                            ///< N
   int antennas_per_uav = 0;                     ///< K
-  int steps = 0;                                ///< K steps k = 0..steps-1
+  int steps = 0;                                ///< the steps k = 0..steps-1
   double step_s = 1.0;                          ///< delta (s)
   std::vector<model::PanTiltAntenna> antennas;  ///< [u K + a], with their drawn shifts
   std::vector<model::UavState3d> states;        ///< [k N + u]
   std::vector<model::Pointing> axes;            ///< [(k N + u) K + a]
   std::vector<int> assignment;                  ///< [(k N + u) K + a]
   std::vector<double> rssi_true_dbm;            ///< [k P + pair_index], P = N (N - 1) / 2
-  std::vector<char> served;                     ///< [k P + pair_index]: NetworkSimulation::served
+  std::vector<char> served;                     ///< [k P + pair_index]: 1 where each end serves the other
 };
 
 /// Runs the realisation of `seed` to its end with the predictors `make_predictor` makes (throws as

@@ -1,0 +1,115 @@
+// `acda network`: a swarm with a link per pair (beyond the paper; acda/sim/network_*.hpp): the [network]
+// table's N UAVs with K pan-tilt antennas each, every predictor of --predictors flown on the same R seeds;
+// writes the summary (network_summary.csv, network.md), every realisation's metrics, the per-link means,
+// the paired verdicts, the first seed's links step by step (network_links.csv) and the figure of the links
+// over time (figures/network_links.png).
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "acda/error.hpp"
+#include "acda/sim/network_predictor.hpp"
+#include "acda/studies/network_study.hpp"
+#include "commands.hpp"
+#include "config_file.hpp"
+#include "network_output.hpp"
+#include "plot_runner.hpp"
+#include "processes.hpp"
+#include "progress_line.hpp"
+#include "study_runs.hpp"
+
+namespace acda::app {
+namespace {
+
+struct NetworkCommandOptions {
+  StudyRunOptions run;
+  std::vector<std::string> predictors = studies::NetworkStudySpec{}.predictors;
+  int uav_count = 0;         ///< > 0: replaces network.uav_count
+  int antennas_per_uav = 0;  ///< > 0: replaces network.antennas_per_uav
+  bool figures = true;
+};
+
+studies::NetworkStudyResult spread_network_study(const sim::NetworkScenario& scenario,
+                                                 const studies::NetworkStudySpec& spec,
+                                                 const StudyRunOptions& options) {
+  const ProgressLine progress("acda network", options.quiet || !is_root_process());
+  return spread_over_processes<studies::NetworkStudyResult>(
+      spec.first_seed, spec.realizations,
+      [&](std::uint64_t first_seed, int count) {
+        studies::NetworkStudySpec block = spec;
+        block.first_seed = first_seed;
+        block.realizations = count;
+        return studies::run_network_study(scenario, block, progress);
+      },
+      network_result_text, network_result_from_text, merge_network_results);
+}
+
+void run_network(const NetworkCommandOptions& options) {
+  options.run.validate();
+  Config config = load_config_or_defaults(options.run.config_file);
+  if (options.uav_count != 0)
+    config.network.uav_count = options.uav_count;
+  if (options.antennas_per_uav != 0)
+    config.network.antennas_per_uav = options.antennas_per_uav;
+  try {
+    config.network.validate("network.");
+  } catch (const InvalidArgument& error) {  // a value the command line set: name its option
+    if (error.field() == "network.uav_count" && options.uav_count != 0)
+      throw InvalidArgument("--uavs", std::to_string(options.uav_count), error.what());
+    if (error.field() == "network.antennas_per_uav" && options.antennas_per_uav != 0)
+      throw InvalidArgument("--antennas", std::to_string(options.antennas_per_uav), error.what());
+    throw;
+  }
+  studies::NetworkStudySpec spec;
+  spec.predictors = options.predictors;
+  spec.first_seed = options.run.seed;
+  spec.realizations = options.run.realizations;
+  spec.jobs = options.run.jobs;
+  spec.validate();
+  std::optional<OutputDirectory> out = open_output_directory(options.run.out_dir, "network");
+  const studies::NetworkStudyResult result = spread_network_study(config.network, spec, options.run);
+  if (!is_root_process())
+    return;
+  out->write(network_files(config.network, result));
+  std::string figures;
+  if (options.figures)
+    figures = run_plot_script(out->staging(), out->path()).message;
+  out->commit();
+  std::cout << "network: " << config.network.uav_count << " UAVs, " << config.network.antennas_per_uav
+            << " antennas each, " << config.network.pair_count() << " links, " << result.seeds.size()
+            << " realisations\n"
+            << (figures.empty() ? "" : figures + "\n") << "-> " << options.run.out_dir
+            << "/{network.md,network_summary.csv,network_realizations.csv,network_pairs.csv,"
+               "network_verdicts.csv,network_links.csv}\n";
+}
+
+}  // namespace
+
+void add_network_command(CLI::App& app) {
+  auto options = std::make_shared<NetworkCommandOptions>();
+  CLI::App* command = app.add_subcommand(
+      "network",
+      "A swarm with a link per pair (beyond the paper): N UAVs in 3-D with K pan-tilt antennas each "
+      "([network] of the config); every predictor on the same seeds; writes network.md, the summary, "
+      "every realisation's metrics, the per-link means, the paired verdicts, the first seed's links step by "
+      "step and figures/network_links.png");
+  add_study_options(*command, options->run, "out/network");
+  command
+      ->add_option("--predictors", options->predictors,
+                   "Network predictors, one row each, comma-separated (acda list network-predictors)")
+      ->delimiter(',')
+      ->capture_default_str();
+  command->add_option("--uavs", options->uav_count, "N: replaces the config's network.uav_count (0: keep it)")
+      ->type_name("N")
+      ->capture_default_str();
+  command
+      ->add_option("--antennas", options->antennas_per_uav,
+                   "K: replaces the config's network.antennas_per_uav (0: keep it)")
+      ->type_name("K")
+      ->capture_default_str();
+  command->add_flag("!--no-figures", options->figures, "Do not run the plot script");
+  command->callback([options] { run_network(*options); });
+}
+
+}  // namespace acda::app

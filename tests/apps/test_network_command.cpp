@@ -1,0 +1,69 @@
+// `acda network` end to end: its files and their sizes, the same files whatever --jobs, the study's result
+// as the MPI ranks send it read back bit for bit and merged as one run on all the seeds, bad input named.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "acda/studies/network_study.hpp"
+#include "acda_process.hpp"
+#include "csv_table.hpp"
+#include "network_output.hpp"
+
+namespace acda::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(NetworkCommand, WritesItsFilesTheSameWhateverTheJobs) {
+  AcdaSandbox sandbox;
+  const std::string command = "network --uavs 3 --antennas 2 --realizations 3 --no-figures --quiet";
+  const AcdaResult one = sandbox.run(command + " --jobs 1 --out one");
+  ASSERT_EQ(one.exit_status, 0) << one.err;
+  const AcdaResult two = sandbox.run(command + " --jobs 2 --out two");
+  ASSERT_EQ(two.exit_status, 0) << two.err;
+  for (const char* file : {"network_summary.csv", "network_realizations.csv", "network_pairs.csv",
+                           "network_verdicts.csv", "network.md", "network_links.csv"})
+    EXPECT_EQ(read_text(sandbox.work() / "one" / file), read_text(sandbox.work() / "two" / file)) << file;
+  const CsvTable summary = read_csv(read_text(sandbox.work() / "one/network_summary.csv"));
+  EXPECT_EQ(summary.rows.size(), 3u);  // tracking, gps-alignment, oracle
+  const CsvTable links = read_csv(read_text(sandbox.work() / "one/network_links.csv"));
+  EXPECT_EQ(links.rows.size(), 3u * 45u * 3u);  // predictors x steps x pairs
+  const CsvTable pairs = read_csv(read_text(sandbox.work() / "one/network_pairs.csv"));
+  EXPECT_EQ(pairs.rows.size(), 3u * 3u);
+  const CsvTable verdicts = read_csv(read_text(sandbox.work() / "one/network_verdicts.csv"));
+  EXPECT_EQ(verdicts.rows.size(), 3u * 3u);  // three pairs of predictors, three metrics
+}
+
+TEST(NetworkCommand, BadInputIsNamed) {
+  AcdaSandbox sandbox;
+  const AcdaResult uavs = sandbox.run("network --uavs 1 --out out");
+  EXPECT_NE(uavs.exit_status, 0);
+  EXPECT_THAT(uavs.err, HasSubstr("--uavs"));
+  write_text(sandbox.work() / "bad.toml", "[network]\nantennas_per_uav = 9\n");
+  const AcdaResult config = sandbox.run("network --config bad.toml --out out");
+  EXPECT_NE(config.exit_status, 0);
+  EXPECT_THAT(config.err, HasSubstr("network.antennas_per_uav"));
+  const AcdaResult predictor = sandbox.run("network --predictors oracle,nothing --out out");
+  EXPECT_NE(predictor.exit_status, 0);
+  EXPECT_THAT(predictor.err, HasSubstr("nothing"));
+}
+
+TEST(NetworkCommand, TheRanksResultsReadBackAndMergeAsOneRun) {
+  sim::NetworkScenario scenario;
+  scenario.uav_count = 3;
+  studies::NetworkStudySpec spec;
+  spec.realizations = 4;
+  const studies::NetworkStudyResult whole = studies::run_network_study(scenario, spec);
+  spec.realizations = 2;
+  const studies::NetworkStudyResult first = studies::run_network_study(scenario, spec);
+  spec.first_seed = 3;
+  const studies::NetworkStudyResult second = studies::run_network_study(scenario, spec);
+  const std::string text = app::network_result_text(second);
+  EXPECT_EQ(app::network_result_text(app::network_result_from_text(text)), text);
+  const studies::NetworkStudyResult merged =
+      app::merge_network_results({first, app::network_result_from_text(text)});
+  EXPECT_EQ(app::network_result_text(merged), app::network_result_text(whole));
+  EXPECT_EQ(merged.first_realizations[0].rssi_true_dbm, whole.first_realizations[0].rssi_true_dbm);
+}
+
+}  // namespace
+}  // namespace acda::test
