@@ -273,6 +273,8 @@ void add_network_keys(std::vector<ConfigKey>& keys) {
       [](Config& c) { return &c.network.max_elevation_shift_rad; });
   add("link_threshold_dbm", "dBm: a link is up while its noise-free RSSI is at least this; in [-200, 100]",
       [](Config& c) { return &c.network.link_threshold_dbm; });
+  add("rssi_noise_std_db", ranged("dB: the RSSI's noise at each receiver", ranges::kRssiNoiseStdDb),
+      [](Config& c) { return &c.network.rssi_noise_std_db; });
   add_maneuver_pdf_keys(keys, "network.mobility.",
                         [](Config& c) -> model::MobilityModel& { return c.network.mobility; });
   add("mobility.switch_rate_per_s",

@@ -24,13 +24,13 @@ TEST(NetworkCommand, WritesItsFilesTheSameWhateverTheJobs) {
                            "network_verdicts.csv", "network.md", "network_links.csv"})
     EXPECT_EQ(read_text(sandbox.work() / "one" / file), read_text(sandbox.work() / "two" / file)) << file;
   const CsvTable summary = read_csv(read_text(sandbox.work() / "one/network_summary.csv"));
-  EXPECT_EQ(summary.rows.size(), 3u);  // tracking, gps-alignment, oracle
+  EXPECT_EQ(summary.rows.size(), 4u);  // learned, tracking, gps-alignment, oracle
   const CsvTable links = read_csv(read_text(sandbox.work() / "one/network_links.csv"));
-  EXPECT_EQ(links.rows.size(), 3u * 45u * 3u);  // predictors x steps x pairs
+  EXPECT_EQ(links.rows.size(), 4u * 45u * 3u);  // predictors x steps x pairs
   const CsvTable pairs = read_csv(read_text(sandbox.work() / "one/network_pairs.csv"));
-  EXPECT_EQ(pairs.rows.size(), 3u * 3u);
+  EXPECT_EQ(pairs.rows.size(), 4u * 3u);
   const CsvTable verdicts = read_csv(read_text(sandbox.work() / "one/network_verdicts.csv"));
-  EXPECT_EQ(verdicts.rows.size(), 3u * 3u);  // three pairs of predictors, three metrics
+  EXPECT_EQ(verdicts.rows.size(), 6u * 3u);  // six pairs of predictors, three metrics
 }
 
 TEST(NetworkCommand, BadInputIsNamed) {

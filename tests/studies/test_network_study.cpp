@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/rejected_field.hpp"
+#include "acda/sim/learned_network_predictor.hpp"
 #include "acda/sim/paired_verdict.hpp"
 
 namespace acda::studies {
@@ -42,7 +43,8 @@ std::vector<double> mean_rssi(const std::vector<NetworkMetrics>& metrics) {
 }
 
 TEST(NetworkStudy, TrackingBeatsGpsAlignmentAndTheOracleBeatsTracking) {
-  NetworkStudySpec spec;  // tracking, gps-alignment, oracle
+  NetworkStudySpec spec;
+  spec.predictors = {"tracking", "gps-alignment", "oracle"};
   spec.realizations = 12;
   spec.jobs = 2;
   const NetworkStudyResult result = run_network_study(NetworkScenario{}, spec);
@@ -52,6 +54,52 @@ TEST(NetworkStudy, TrackingBeatsGpsAlignmentAndTheOracleBeatsTracking) {
   const PairedVerdict under_oracle =
       judge_paired(mean_rssi(result.metrics[2]), mean_rssi(result.metrics[0]), ClaimDirection::kFirstLarger);
   EXPECT_EQ(under_oracle.verdict, Verdict::kHolds) << under_oracle.mean_difference << " dB";
+}
+
+TEST(NetworkStudy, TwoUavsIn3dTheLearnedPredictorBeatsGpsAlignmentAndTracking) {
+  NetworkScenario scenario;
+  scenario.uav_count = 2;
+  scenario.antennas_per_uav = 1;
+  NetworkStudySpec spec;
+  spec.predictors = {"learned", "gps-alignment", "tracking"};
+  spec.realizations = 80;
+  spec.jobs = 2;
+  const NetworkStudyResult result = run_network_study(scenario, spec);
+  for (std::size_t other : {1u, 2u}) {
+    const PairedVerdict verdict = judge_paired(mean_rssi(result.metrics[0]), mean_rssi(result.metrics[other]),
+                                               ClaimDirection::kFirstLarger);
+    EXPECT_EQ(verdict.verdict, Verdict::kHolds)
+        << result.predictors[other] << ": " << verdict.mean_difference;
+  }
+}
+
+TEST(NetworkStudy, LearningBringsEachAntennasShiftNearerTheTruth) {
+  // 300-s flights of the default swarm: at the end, the learned shifts' mean squared error over every
+  // antenna of 10 realisations (120 antennas) against the truth's own mean square (the error of not
+  // learning): learning removes more than half of it (measured: 62 %, most of it in azimuth, whose prior
+  // spread is three times the elevation's).
+  NetworkScenario scenario;
+  scenario.duration_s = 300.0;
+  double learned = 0.0, unlearned = 0.0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    std::vector<const LearnedNetworkPredictor*> predictors;
+    NetworkSimulation simulation(scenario, seed, [&] {
+      auto predictor = std::make_unique<LearnedNetworkPredictor>();
+      predictors.push_back(predictor.get());
+      return predictor;
+    });
+    while (!simulation.done())
+      simulation.step();
+    for (int u = 0; u < scenario.uav_count; ++u)
+      for (int a = 0; a < scenario.antennas_per_uav; ++a) {
+        const model::PanTiltAntenna& truth = simulation.antennas()[u * scenario.antennas_per_uav + a];
+        const model::Pointing shift = predictors[u]->shift_filters()[a].shift();
+        learned += std::pow(shift.azimuth_rad - truth.azimuth_shift_rad, 2) +
+                   std::pow(shift.elevation_rad - truth.elevation_shift_rad, 2);
+        unlearned += std::pow(truth.azimuth_shift_rad, 2) + std::pow(truth.elevation_shift_rad, 2);
+      }
+  }
+  EXPECT_LT(learned, 0.5 * unlearned) << learned << " against " << unlearned;
 }
 
 /// A user's predictor: every UAV where the formation started; counts the truth it was handed.

@@ -1,6 +1,7 @@
 #include "acda/sim/network_predictor.hpp"
 
 #include "acda/error.hpp"
+#include "acda/sim/learned_network_predictor.hpp"
 #include "acda/sim/tracking_network_predictor.hpp"
 
 namespace acda::sim {
@@ -17,8 +18,8 @@ void OracleNetworkPredictor::predict(const NetworkObservation&, const NetworkTru
   for (std::size_t u = 0; u < prediction.positions.size(); ++u)
     prediction.positions[u] = model::position_of(model::step_flight_3d(
         truth->states[u], truth->maneuvers[u], truth->climb_rates_mps[u], vertical_, step_s_));
-  for (std::size_t a = 0; a < prediction.antenna_shifts.size(); ++a)
-    prediction.antenna_shifts[a] = truth->own_antenna_shifts[a];
+  for (std::size_t a = 0; a < prediction.antenna_offsets.size(); ++a)
+    prediction.antenna_offsets[a] = truth->own_antenna_shifts[a];
 }
 
 void GpsAlignmentNetworkPredictor::reset(const NetworkScenario&, int,
@@ -47,6 +48,9 @@ NetworkPredictorRegistry& network_predictor_registry() {
     r.add("tracking",
           "a filter per UAV (the local UKF, the MPCM-UKF per neighbour, a climb filter each) stepped on",
           [] { return std::make_unique<TrackingNetworkPredictor>(); });
+    r.add("learned",
+          "tracking, and each antenna's shift learned from its link's RSSI while it probes around it",
+          [] { return std::make_unique<LearnedNetworkPredictor>(); });
   });
   return registry;
 }

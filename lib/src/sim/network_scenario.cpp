@@ -51,6 +51,7 @@ void NetworkScenario::validate(const std::string& prefix) const {
                           "must be in [0, pi/2)");
   gps.validate(prefix + "gps.");
   link.validate(prefix + "link.");
+  require_in(prefix + "rssi_noise_std_db", rssi_noise_std_db, ranges::kRssiNoiseStdDb);
   require_in_range(prefix + "link_threshold_dbm", link_threshold_dbm, -200.0, 100.0);
 }
 

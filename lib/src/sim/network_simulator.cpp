@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include <boost/random/normal_distribution.hpp>
 #include <boost/random/uniform_real_distribution.hpp>
 
 #include "acda/error.hpp"
@@ -58,6 +59,7 @@ NetworkSimulation::NetworkSimulation(const NetworkScenario& scenario, std::uint6
     Rng climbs = make_stream(seed, network_stream(u, NetworkStream::kClimbs));
     climbs_.push_back(model::sample_climb_schedule(scenario_.vertical, steps, scenario_.step_s, climbs));
     gps_streams_.push_back(make_stream(seed, network_stream(u, NetworkStream::kGps)));
+    rssi_streams_.push_back(make_stream(seed, network_stream(u, NetworkStream::kRssi)));
     Rng shifts = make_stream(seed, network_stream(u, NetworkStream::kAntennaShifts));
     for (int a = 0; a < k; ++a) {
       model::PanTiltAntenna antenna = scenario_.antenna;
@@ -91,8 +93,9 @@ NetworkSimulation::NetworkSimulation(const NetworkScenario& scenario, std::uint6
   gps_.resize(static_cast<std::size_t>(n));
   step_maneuvers_.resize(static_cast<std::size_t>(n));
   step_climbs_.resize(static_cast<std::size_t>(n));
+  rssi_measured_.resize(static_cast<std::size_t>(n * n));
   prediction_.positions.resize(static_cast<std::size_t>(n));
-  prediction_.antenna_shifts.resize(static_cast<std::size_t>(k));
+  prediction_.antenna_offsets.resize(static_cast<std::size_t>(k));
   true_shifts_.resize(static_cast<std::size_t>(k));
   rssi_.resize(static_cast<std::size_t>(scenario_.pair_count()));
   measure_links();
@@ -138,10 +141,23 @@ void NetworkSimulation::step() {
     step_maneuvers_[u] = maneuvers_[u].maneuvers[static_cast<std::size_t>(step_)];
     step_climbs_[u] = climbs_[u].climb_rates_mps[static_cast<std::size_t>(step_)];
   }
+  boost::random::normal_distribution<double> rssi_noise(0.0, scenario_.rssi_noise_std_db);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      rssi_measured_[static_cast<std::size_t>(i * n + j)] =
+          i == j ? NAN : rssi_[static_cast<std::size_t>(pair_index(n, i, j))] + rssi_noise(rssi_streams_[i]);
   for (int u = 0; u < n; ++u) {
     const auto own = static_cast<std::size_t>(u * k);
-    NetworkObservation observation{step_, time_s, gps_, step_maneuvers_[u], step_climbs_[u]};
-    std::fill(prediction_.antenna_shifts.begin(), prediction_.antenna_shifts.end(), model::Pointing{});
+    const NetworkObservation observation{
+        step_,
+        time_s,
+        gps_,
+        step_maneuvers_[u],
+        step_climbs_[u],
+        std::span<const double>(rssi_measured_).subspan(static_cast<std::size_t>(u * n), n),
+        std::span<const model::Pointing>(axes_).subspan(own, k),
+        std::span<const int>(assignment_).subspan(own, k)};
+    std::fill(prediction_.antenna_offsets.begin(), prediction_.antenna_offsets.end(), model::Pointing{});
     for (int a = 0; a < k; ++a)
       true_shifts_[a] = {antennas_[own + a].azimuth_shift_rad, antennas_[own + a].elevation_shift_rad};
     const NetworkTruth given{states_, step_maneuvers_, step_climbs_, true_shifts_};
@@ -155,8 +171,8 @@ void NetworkSimulation::step() {
       model::Pointing target{NAN, NAN};
       if (const int j = assignment_[own + a]; j != kNoNeighbour) {
         model::PanTiltAntenna believed = antennas_[own + a];
-        believed.azimuth_shift_rad = prediction_.antenna_shifts[a].azimuth_rad;
-        believed.elevation_shift_rad = prediction_.antenna_shifts[a].elevation_rad;
+        believed.azimuth_shift_rad = prediction_.antenna_offsets[a].azimuth_rad;
+        believed.elevation_shift_rad = prediction_.antenna_offsets[a].elevation_rad;
         target = model::optimal_pointing(here, prediction_.positions[static_cast<std::size_t>(j)], believed);
       }
       const model::PanTiltLimits& limits = antennas_[own + a].limits;

@@ -37,6 +37,7 @@ void TrackingNetworkPredictor::reset(const NetworkScenario& scenario, int uav,
   remote.gps_noise_std_m = scenario.gps.horizontal.noise_std_m;
   horizontal_.clear();
   vertical_.clear();
+  estimated_.assign(initial_states.size(), Eigen::Vector3d::Zero());
   for (std::size_t u = 0; u < initial_states.size(); ++u) {
     vertical_.emplace_back(scenario.vertical, scenario.step_s, vertical_noise);
     vertical_.back().initialize(initial_states[u][model::kStateAltitude], vertical_noise * vertical_noise);
@@ -69,6 +70,7 @@ void TrackingNetworkPredictor::predict(const NetworkObservation& observation, co
       }
       if (usable)
         climb.update((*fix)[2]);
+      estimated_[u] = {own_track_->state()[0], own_track_->state()[1], climb.mean()[0]};
       prediction.positions[u] =
           stepped_position(own_track_->state(), observation.own_maneuver,
                            climb.mean()[0] + observation.own_climb_rate_mps * step_s_, step_s_);
@@ -83,6 +85,7 @@ void TrackingNetworkPredictor::predict(const NetworkObservation& observation, co
     }
     if (usable)
       climb.update((*fix)[2]);
+    estimated_[u] = {track.state()[0], track.state()[1], climb.mean()[0]};
     // Remark 1's maneuver carries the neighbour on; before the second step there is none: it holds.
     const std::optional<model::Maneuver> maneuver = track.maneuver_estimate();
     prediction.positions[u] = stepped_position(track.state(), maneuver.value_or(model::Maneuver{}),

@@ -6,11 +6,9 @@
 #include <Eigen/Core>
 
 #include "acda/model/pan_tilt.hpp"
+#include "acda/sim/network_predictor.hpp"
 
 namespace acda::sim {
-
-/// Marks an antenna that serves no neighbour.
-inline constexpr int kNoNeighbour = -1;
 
 /// Assigns the antennas of UAV `own` (axes `axes`, K of them) to neighbours, from `positions` (every UAV's
 /// expected position, m; `own`'s own among them): the min(K, N - 1) nearest neighbours whose positions are

@@ -5,6 +5,8 @@
 // its own observation; a reference predictor (uses_truth()) is also handed the truth. The library's three,
 // in network_predictor_registry():
 //   "oracle"         the true states and maneuvers stepped on (eq. 4 and the climb), the true shifts;
+//   "learned"        "tracking", and each antenna's shift learned from its link's RSSI while it probes
+//                    around it (learned_network_predictor.hpp);
 //   "gps-alignment"  every UAV where its last GPS fix put it, no shift (an AntennaTracker's pointing);
 //   "tracking"       a filter per UAV: its own track (the local UKF under its known maneuver, the climb
 //                    filter under its known climb rate) and one per neighbour (the paper's MPCM-UKF on the
@@ -26,6 +28,9 @@
 
 namespace acda::sim {
 
+/// Marks an antenna that serves no neighbour.
+inline constexpr int kNoNeighbour = -1;
+
 /// What one UAV has at step k of a network realisation.
 struct NetworkObservation {
   int step = 0;         ///< k
@@ -35,6 +40,11 @@ struct NetworkObservation {
   std::span<const std::optional<Eigen::Vector3d>> gps_m;
   model::Maneuver own_maneuver;     ///< its own maneuver over the step k -> k+1
   double own_climb_rate_mps = 0.0;  ///< its own climb rate over the step k -> k+1 (m/s)
+  /// The RSSI of step k at this UAV's receivers from every UAV (dBm, with the receiver's noise; its own
+  /// entry NaN), index by UAV.
+  std::span<const double> rssi_dbm;
+  std::span<const model::Pointing> own_axes;  ///< its antennas' axes at step k
+  std::span<const int> own_assignment;        ///< the neighbour each served at step k (kNoNeighbour: none)
 };
 
 /// The truth of step k as a reference predictor sees it, index by UAV.
@@ -49,9 +59,9 @@ struct NetworkTruth {
 struct NetworkPrediction {
   /// Every UAV's position at step k+1 (m), its own included; non-finite: unknown (not served).
   std::vector<Eigen::Vector3d> positions;
-  /// The environment shift believed of each of its antennas (azimuth, elevation; rad); set to 0 before
-  /// each call.
-  std::vector<model::Pointing> antenna_shifts;
+  /// The offset from the line of sight each of its antennas is to point along (azimuth, elevation; rad):
+  /// the environment shift it believes in, and any probing; set to 0 before each call.
+  std::vector<model::Pointing> antenna_offsets;
 };
 
 /// One UAV's expectation of the coming step (see the header's comment).

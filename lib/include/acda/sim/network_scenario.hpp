@@ -39,6 +39,7 @@ struct NetworkScenario {
   double max_elevation_shift_rad = 0.1;  ///< as max_azimuth_shift_rad
   model::GpsModel3d gps;                 ///< every UAV's GPS; a fix reaches every other UAV over the links
   model::LinkBudget link;                ///< the radio of every link
+  double rssi_noise_std_db = 2.0;        ///< the RSSI's noise at each receiver (dB), as the 2-D study's
   /// A link is up while its noise-free RSSI is at least this (dBm; our choice, a rate a Wi-Fi link keeps).
   double link_threshold_dbm = -65.0;
 
@@ -64,6 +65,7 @@ enum class NetworkStream : std::uint64_t {
   kClimbs = 1,         ///< its climb-rate schedule
   kGps = 2,            ///< its GPS noise
   kAntennaShifts = 3,  ///< its antennas' environment shifts
+  kRssi = 4,           ///< the noise of the RSSI its receivers measure
 };
 /// The stream id of `purpose` for UAV `uav` (from 0): distinct from every RandomStream of simulator.hpp.
 std::uint64_t network_stream(int uav, NetworkStream purpose);

@@ -1,14 +1,16 @@
 #pragma once
 // Closed-loop simulation of one realisation of a swarm (network_scenario.hpp): every UAV's 3-D flight, GPS
 // and antennas, every pair's link. At each step k, in order: every UAV's GPS fix is drawn and reaches every
-// UAV; each UAV's predictor (network_predictor.hpp) expects the step k+1; its antennas are assigned from that
-// expectation (link_assignment.hpp) and each assigned antenna is driven (within its motors' limits) onto
-// the best axis towards its neighbour's expected position, the line of sight turned by the shift the UAV
-// believes in (pan_tilt.hpp); the others hold their world direction; then every UAV flies its step. A
-// link's gain at a UAV is that of its best antenna towards the other end (each antenna a radio of its own,
-// the link carried by the one that hears it best), so a link is served well when both ends point an
-// antenna along it. A realisation is fixed by (scenario, seed): each UAV's draws have their own streams
-// (network_stream), so predictors run on one seed see the same flights and the same GPS noise.
+// UAV, and each UAV's receivers measure the RSSI from every other UAV (the link's noise-free RSSI with the
+// receiver's noise: N(0, rssi_noise_std_db^2), the other UAVs in order); each UAV's predictor
+// (network_predictor.hpp) expects the step k+1; its antennas are assigned from that expectation
+// (link_assignment.hpp) and each assigned antenna is driven (within its motors' limits) onto the best axis
+// towards its neighbour's expected position, the line of sight turned by the shift the UAV believes in
+// (pan_tilt.hpp); the others hold their world direction; then every UAV flies its step. A link's gain at a
+// UAV is that of its best antenna towards the other end (each antenna a radio of its own, the link carried by
+// the one that hears it best), so a link is served well when both ends point an antenna along it. A
+// realisation is fixed by (scenario, seed): each UAV's draws have their own streams (network_stream), so
+// predictors run on one seed see the same flights and the same GPS noise.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -75,6 +77,7 @@ class NetworkSimulation {
   std::vector<model::ManeuverSchedule> maneuvers_;
   std::vector<model::ClimbSchedule> climbs_;
   std::vector<Rng> gps_streams_;
+  std::vector<Rng> rssi_streams_;
   std::vector<model::PanTiltAntenna> antennas_;
   std::vector<model::Pointing> axes_;
   std::vector<int> assignment_;
@@ -84,6 +87,7 @@ class NetworkSimulation {
   std::vector<std::optional<Eigen::Vector3d>> gps_;
   std::vector<model::Maneuver> step_maneuvers_;
   std::vector<double> step_climbs_;
+  std::vector<double> rssi_measured_;  // [i N + j]: at UAV i from UAV j
   NetworkPrediction prediction_;
   std::vector<model::Pointing> true_shifts_;
 };

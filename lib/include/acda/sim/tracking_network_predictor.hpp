@@ -25,6 +25,8 @@ class TrackingNetworkPredictor final : public NetworkPredictor {
              std::span<const model::UavState3d> initial_states) override;
   void predict(const NetworkObservation& observation, const NetworkTruth* truth,
                NetworkPrediction& prediction) override;
+  /// Every UAV's position as its filter has it after the last predict's measurements, at that step (m).
+  const std::vector<Eigen::Vector3d>& estimated_positions() const { return estimated_; }
 
  private:
   int own_ = 0;
@@ -34,6 +36,7 @@ class TrackingNetworkPredictor final : public NetworkPredictor {
   double own_last_climb_mps_ = 0.0;
   std::vector<std::unique_ptr<estimation::RandomSwitchingEstimator>> horizontal_;  // null at own_
   std::vector<estimation::ClimbFilter> vertical_;                                  // own_'s: its own
+  std::vector<Eigen::Vector3d> estimated_;
 };
 
 }  // namespace acda::sim

@@ -14,7 +14,7 @@ namespace acda::studies {
 /// Which predictors, on which seeds.
 struct NetworkStudySpec {
   /// Names in network_predictor_registry(), one row each, in order.
-  std::vector<std::string> predictors = {"tracking", "gps-alignment", "oracle"};
+  std::vector<std::string> predictors = {"learned", "tracking", "gps-alignment", "oracle"};
   std::uint64_t first_seed = 1;  ///< s: the seeds are s..s+R-1
   int realizations = 10;         ///< R, >= 1
   int jobs = 1;                  ///< threads (0: every core); the result does not depend on it
