@@ -139,6 +139,44 @@ TEST(Network, LevelFlightStaysInItsHorizontalPlane) {
   }
 }
 
+TEST(Network, GpsAlignmentScansForAUavWhoseFixIsLost) {
+  NetworkScenario scenario;
+  scenario.uav_count = 2;
+  scenario.antennas_per_uav = 1;
+  scenario.gps.horizontal.denied_windows = {{10.0, 30.0}};  // every UAV's GPS
+  const NetworkRealization r = simulate_network(scenario, 2, registered("gps-alignment"));
+  const double limit = scenario.antenna.limits.max_pan_rate_radps;
+  bool quadrant[4] = {false, false, false, false};
+  for (int k = 0; k + 1 < r.steps; ++k) {
+    // The pan motor's own turn (eq. 8: the world azimuth less the UAV's turn) over the step k -> k+1.
+    const double uav_turn = model::wrap_angle(r.states[2 * (k + 1)][2] - r.states[2 * k][2]);
+    const double pan =
+        model::wrap_angle(r.axes[2 * (k + 1)].azimuth_rad - r.axes[2 * k].azimuth_rad - uav_turn);
+    const double world = model::wrap_angle(r.axes[2 * (k + 1)].azimuth_rad - r.axes[2 * k].azimuth_rad);
+    // Fixes missing from step 10; the scan from the fourth step without one (scan_after_steps = 3) to the
+    // last step without, 29: the azimuth sweeps one way, by at least the motor's rate a step less what the
+    // UAV's own turn takes from it.
+    if (k >= 13 && k < 29) {
+      EXPECT_GE(world, limit * scenario.step_s - std::abs(uav_turn) - 1e-9)
+          << "step " << k << ": world " << world << ", pan " << pan;
+      quadrant[static_cast<int>(std::floor((r.axes[2 * (k + 1)].azimuth_rad + M_PI) / (M_PI / 2))) % 4] =
+          true;
+    } else if (k < 10) {
+      EXPECT_LT(std::abs(pan), 0.5 * limit) << "step " << k;  // tracking the fixes, far from the limit
+    }
+  }
+  EXPECT_TRUE(quadrant[0] && quadrant[1] && quadrant[2] && quadrant[3]);  // a full circle
+  // "gps-alignment-hold" holds the last fix's line of sight instead: the motor only follows the UAV's turn.
+  const NetworkRealization held = simulate_network(scenario, 2, registered("gps-alignment-hold"));
+  for (int k = 13; k < 29; ++k) {
+    const double uav_turn = model::wrap_angle(held.states[2 * (k + 1)][2] - held.states[2 * k][2]);
+    const double pan =
+        model::wrap_angle(held.axes[2 * (k + 1)].azimuth_rad - held.axes[2 * k].azimuth_rad - uav_turn);
+    EXPECT_NEAR(pan, -uav_turn, 1e-9) << "step " << k;  // both fixes stale: the world azimuth held
+  }
+  EXPECT_THROW(GpsAlignmentNetworkPredictor(-1), InvalidArgument);
+}
+
 TEST(Network, TheMetricsOfARealisationWrittenByHand) {
   NetworkRealization r;
   r.uav_count = 3;

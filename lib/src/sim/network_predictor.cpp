@@ -1,6 +1,7 @@
 #include "acda/sim/network_predictor.hpp"
 
 #include "acda/error.hpp"
+#include "acda/model/angles.hpp"
 #include "acda/sim/learned_network_predictor.hpp"
 #include "acda/sim/tracking_network_predictor.hpp"
 
@@ -22,20 +23,40 @@ void OracleNetworkPredictor::predict(const NetworkObservation&, const NetworkTru
     prediction.antenna_offsets[a] = truth->own_antenna_shifts[a];
 }
 
-void GpsAlignmentNetworkPredictor::reset(const NetworkScenario&, int,
+GpsAlignmentNetworkPredictor::GpsAlignmentNetworkPredictor(std::optional<int> scan_after_steps)
+    : scan_after_steps_(scan_after_steps) {
+  if (scan_after_steps && *scan_after_steps < 0)
+    throw InvalidArgument("scan_after_steps", std::to_string(*scan_after_steps), "must be >= 0");
+}
+
+void GpsAlignmentNetworkPredictor::reset(const NetworkScenario& scenario, int,
                                          std::span<const model::UavState3d> initial_states) {
+  scan_step_rad_ = scenario.antenna.limits.max_pan_rate_radps * scenario.step_s;
   last_fix_.clear();
   for (const model::UavState3d& state : initial_states)
     last_fix_.push_back(model::position_of(state));
+  steps_without_fix_.assign(initial_states.size(), 0);
 }
 
 void GpsAlignmentNetworkPredictor::predict(const NetworkObservation& observation, const NetworkTruth*,
                                            NetworkPrediction& prediction) {
   for (std::size_t u = 0; u < last_fix_.size(); ++u) {
     const std::optional<Eigen::Vector3d>& fix = observation.gps_m[u];
-    if (fix && fix->allFinite())
+    if (fix && fix->allFinite()) {
       last_fix_[u] = *fix;
+      steps_without_fix_[u] = 0;
+    } else {
+      ++steps_without_fix_[u];
+    }
     prediction.positions[u] = last_fix_[u];
+  }
+  for (std::size_t a = 0; scan_after_steps_ && a < observation.own_assignment.size(); ++a) {
+    const int neighbour = observation.own_assignment[a];
+    if (neighbour == kNoNeighbour)
+      continue;
+    const int scanning = steps_without_fix_[static_cast<std::size_t>(neighbour)] - *scan_after_steps_;
+    if (scanning > 0)
+      prediction.antenna_offsets[a] = {model::wrap_angle(scanning * scan_step_rad_), 0.0};
   }
 }
 
@@ -43,8 +64,12 @@ NetworkPredictorRegistry& network_predictor_registry() {
   static NetworkPredictorRegistry registry("network predictor", [](NetworkPredictorRegistry& r) {
     r.add("oracle", "the true states and maneuvers stepped on, the antennas' true shifts (the upper limit)",
           [] { return std::make_unique<OracleNetworkPredictor>(); });
-    r.add("gps-alignment", "every UAV at its last GPS fix, no shift (an AntennaTracker's pointing)",
-          [] { return std::make_unique<GpsAlignmentNetworkPredictor>(); });
+    r.add(
+        "gps-alignment",
+        "every UAV at its last GPS fix, no shift, a scan for one lost 3 steps (an AntennaTracker's pointing)",
+        [] { return std::make_unique<GpsAlignmentNetworkPredictor>(); });
+    r.add("gps-alignment-hold", "gps-alignment holding the last fix's line of sight where it would scan",
+          [] { return std::make_unique<GpsAlignmentNetworkPredictor>(std::nullopt); });
     r.add("tracking",
           "a filter per UAV (the local UKF, the MPCM-UKF per neighbour, a climb filter each) stepped on",
           [] { return std::make_unique<TrackingNetworkPredictor>(); });

@@ -7,7 +7,9 @@
 //   "oracle"         the true states and maneuvers stepped on (eq. 4 and the climb), the true shifts;
 //   "learned"        "tracking", and each antenna's shift learned from its link's RSSI while it probes
 //                    around it (learned_network_predictor.hpp);
-//   "gps-alignment"  every UAV where its last GPS fix put it, no shift (an AntennaTracker's pointing);
+//   "gps-alignment"  every UAV where its last GPS fix put it, no shift (an AntennaTracker's pointing),
+//                    scanning for a UAV whose fix has been missing too long;
+//   "gps-alignment-hold"  the same, holding the last fix's line of sight instead of scanning;
 //   "tracking"       a filter per UAV: its own track (the local UKF under its known maneuver, the climb
 //                    filter under its known climb rate) and one per neighbour (the paper's MPCM-UKF on the
 //                    GPS fixes, the climb filter), each stepped on by its maneuver; no shift.
@@ -96,17 +98,27 @@ class OracleNetworkPredictor final : public NetworkPredictor {
   double step_s_ = 1.0;
 };
 
-/// Every UAV at its last GPS fix (the formation's start before any), no shift.
+/// Every UAV at its last GPS fix (the formation's start before any), no shift. A neighbour whose fix has
+/// been missing for more than `scan_after_steps` steps is scanned for, as ArduPilot's AntennaTracker scans
+/// for a target whose telemetry is lost: the antenna that served it sweeps the azimuth at its pan motor's
+/// rate, the offset from the last fix's line of sight growing by max_pan_rate step_s a step (the motor at
+/// its limit where the UAV's own turn takes from the sweep), the tilt level.
 class GpsAlignmentNetworkPredictor final : public NetworkPredictor {
  public:
-  std::string name() const override { return "gps-alignment"; }
+  /// scan_after_steps >= 0 (nullopt: never scan, "gps-alignment-hold"); throws acda::InvalidArgument
+  /// otherwise.
+  explicit GpsAlignmentNetworkPredictor(std::optional<int> scan_after_steps = 3);
+  std::string name() const override { return scan_after_steps_ ? "gps-alignment" : "gps-alignment-hold"; }
   void reset(const NetworkScenario& scenario, int uav,
              std::span<const model::UavState3d> initial_states) override;
   void predict(const NetworkObservation& observation, const NetworkTruth* truth,
                NetworkPrediction& prediction) override;
 
  private:
+  std::optional<int> scan_after_steps_;
+  double scan_step_rad_ = 0.0;  // max_pan_rate step_s
   std::vector<Eigen::Vector3d> last_fix_;
+  std::vector<int> steps_without_fix_;
 };
 
 /// Makes one UAV's predictor.
