@@ -65,5 +65,25 @@ TEST(NetworkCommand, TheRanksResultsReadBackAndMergeAsOneRun) {
   EXPECT_EQ(merged.first_realizations[0].rssi_true_dbm, whole.first_realizations[0].rssi_true_dbm);
 }
 
+#ifdef ACDA_HAVE_MPI
+// Two MPI ranks, each its block of seeds, gathered: the same files as one process (leak detection off for
+// OpenMPI's own allocations, as in test_reproduce_command.cpp).
+TEST(MpiRun, NetworkFilesOnTwoRanksEqualTheOneProcessRun) {
+  AcdaSandbox sandbox;
+  const std::string mpirun =
+      "ASAN_OPTIONS=detect_leaks=0 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun "
+      "--oversubscribe -np 2";
+  const std::string command = "network --uavs 3 --antennas 2 --realizations 3 --seed 4 --jobs 1 --no-figures";
+  const AcdaResult serial = sandbox.run(command + " --out serial");
+  ASSERT_EQ(serial.exit_status, 0) << serial.err;
+  const AcdaResult ranks = sandbox.run_under(mpirun, command + " --out ranks");
+  ASSERT_EQ(ranks.exit_status, 0) << ranks.err;
+  for (const char* file : {"network_summary.csv", "network_realizations.csv", "network_pairs.csv",
+                           "network_verdicts.csv", "network.md", "network_links.csv"})
+    EXPECT_EQ(read_text(sandbox.work() / "serial" / file), read_text(sandbox.work() / "ranks" / file))
+        << file;
+}
+#endif
+
 }  // namespace
 }  // namespace acda::test
