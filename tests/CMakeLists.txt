@@ -157,7 +157,8 @@ endif()
 # (tests/check_doc_excerpts.cmake): docs/library.md's are examples/framework's, which the consumer tests build.
 if(TARGET acda_solvers_ceres AND TARGET acda_solvers_nlopt AND TARGET acda_solvers_newton)
   set(documented_programs extending/backend extending/estimator extending/controller extending/fitter
-                          extending/optimizer extending/maneuver_process tutorial/first_flight readme/first_table)
+                          extending/optimizer extending/maneuver_process extending/network_predictor tutorial/first_flight
+                          readme/first_table)
   foreach(program ${documented_programs})
     get_filename_component(name ${program} NAME)
     get_filename_component(folder ${program} DIRECTORY)

@@ -6,7 +6,7 @@ project(acda_extending_examples LANGUAGES CXX)
 
 find_package(acda 0.3 REQUIRED)
 
-foreach(example backend estimator controller fitter optimizer maneuver_process)
+foreach(example backend estimator controller fitter optimizer maneuver_process network_predictor)
   add_executable(extend_${example} ${example}.cpp)
   target_compile_features(extend_${example} PRIVATE cxx_std_20)
   target_link_libraries(extend_${example} PRIVATE acda::core acda::solvers)
