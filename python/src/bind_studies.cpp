@@ -17,19 +17,13 @@
 #include "acda/studies/table2.hpp"
 #include "bindings.hpp"
 #include "config_keys.hpp"
+#include "python_component.hpp"
 #include "study_tables.hpp"
 
 namespace py = pybind11;
 
 namespace acda::python {
 namespace {
-
-/// Runs `study` without the interpreter's lock.
-template <class Study>
-auto unlocked(const Study& study) {
-  py::gil_scoped_release release;
-  return study();
-}
 
 /// Calls progress(title, seconds) as each part of the protocol ends (under the interpreter's lock).
 class ProgressObserver final : public studies::ReproduceObserver {

@@ -39,5 +39,7 @@ void bind_control(pybind11::module_ control);
 /// acda.studies: Tables I-III, the solver and backend comparisons, the reproduction protocol, their tables
 /// as dicts of numpy columns.
 void bind_studies(pybind11::module_ studies);
+/// The swarm: acda.sim.register_network_predictor, network_predictors; acda.studies.network.
+void bind_network(pybind11::module_ sim, pybind11::module_ studies);
 
 }  // namespace acda::python

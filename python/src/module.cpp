@@ -25,8 +25,12 @@ PYBIND11_MODULE(_core, m) {
   acda::python::bind_config(m);
   acda::python::bind_estimation(
       m.def_submodule("estimation", "The local UKF, the remote estimators, the intention estimator"));
-  acda::python::bind_sim(m.def_submodule("sim", "One simulated realisation of the two UAVs"));
+  pybind11::module_ sim =
+      m.def_submodule("sim", "One simulated realisation of the two UAVs; the swarm's predictors");
+  acda::python::bind_sim(sim);
   acda::python::bind_control(
       m.def_submodule("control", "Antenna controllers: their input, your own by name"));
-  acda::python::bind_studies(m.def_submodule("studies", "The paper's studies, with your components"));
+  pybind11::module_ studies = m.def_submodule("studies", "The paper's studies, with your components");
+  acda::python::bind_studies(studies);
+  acda::python::bind_network(sim, studies);
 }

@@ -11,6 +11,13 @@
 
 namespace acda::python {
 
+/// Runs `study` without the interpreter's lock (its threads call Python components, each taking it).
+template <class Study>
+auto unlocked(const Study& study) {
+  pybind11::gil_scoped_release release;
+  return study();
+}
+
 /// A Python object owned by C++, released under the interpreter's lock.
 class HeldObject {
  public:

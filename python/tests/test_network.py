@@ -1,0 +1,56 @@
+"""The swarm from Python: acda.studies.network on the config's [network] table, a network predictor written in
+Python registered by name and run in the study, its numbers bit for bit those of the library's predictor it
+re-implements, and a bad prediction refused naming the predictor."""
+import numpy as np
+import pytest
+
+import acda
+
+SMALL = {"network": {"uav_count": 3, "antennas_per_uav": 2, "gps": {"denied_windows": [[10.0, 20.0]]}}}
+
+
+class HoldLastFix:
+    """GPS alignment holding the last fix (the library's "gps-alignment-hold"), written in Python."""
+
+    def reset(self, uav, initial_states, step_s):
+        self.last = initial_states[:, [0, 1, 3]].copy()  # x, y, altitude
+
+    def predict(self, observation):
+        fixes = observation["gps_m"]
+        seen = np.all(np.isfinite(fixes), axis=1)
+        self.last[seen] = fixes[seen]
+        return self.last.copy()
+
+
+class WrongShape:
+    def predict(self, observation):
+        return np.zeros((2, 3))
+
+
+acda.sim.register_network_predictor("py-hold", "the last fix, in Python", lambda: HoldLastFix())
+acda.sim.register_network_predictor("py-wrong", "two rows too few", lambda: WrongShape())
+
+
+def test_the_study_returns_every_metric_per_realisation():
+    result = acda.studies.network(acda.config_from_dict(SMALL), realizations=3, seed=2)
+    assert list(result["seeds"]) == [2, 3, 4]
+    assert list(result["predictors"]) == ["learned", "tracking", "gps-alignment", "oracle"]
+    for metrics in result["predictors"].values():
+        assert metrics["mean_rssi_dbm"].shape == (3,)
+        assert metrics["pair_mean_rssi_dbm"].shape == (3, 3)
+        np.testing.assert_allclose(metrics["pair_mean_rssi_dbm"].mean(axis=1), metrics["mean_rssi_dbm"])
+        assert np.all(metrics["served_fraction"] == 1.0)  # two antennas, two neighbours each
+
+
+def test_a_python_predictor_equals_the_library_predictor_it_rewrites():
+    assert "py-hold" in [name for name, _ in acda.sim.network_predictors()]
+    result = acda.studies.network(acda.config_from_dict(SMALL), realizations=4, predictors=["py-hold", "gps-alignment-hold"],
+                                  jobs=2)
+    ours, theirs = result["predictors"]["py-hold"], result["predictors"]["gps-alignment-hold"]
+    for metric in ("mean_rssi_dbm", "worst_link_rssi_dbm", "pair_mean_rssi_dbm", "connected_fraction"):
+        np.testing.assert_array_equal(ours[metric], theirs[metric])
+
+
+def test_a_prediction_of_the_wrong_shape_is_refused_naming_the_predictor():
+    with pytest.raises(ValueError, match="py-wrong"):
+        acda.studies.network(acda.Config(), realizations=1, predictors=["py-wrong"])
