@@ -1,5 +1,6 @@
 // One control step of a swarm (acda/sim/network_simulator.hpp) for N = 2..64 UAVs, K = min(N - 1, 4)
-// antennas each: every UAV's predictor (the tracking one runs a filter per directed link), the assignment,
+// antennas each: every UAV's predictor (the tracking one runs a filter per directed link, the learned one a
+// shift filter per antenna beside them), the assignment,
 // the pointing, the flight and every pair's RSSI. Counters: the directed links, the time per directed link,
 // and the heap a simulation holds after its construction (bytes per directed link), from this program's own
 // count of what operator new hands out and delete takes back.
@@ -78,6 +79,9 @@ void network_step(benchmark::State& state, const char* predictor) {
 void BM_NetworkStepTracking(benchmark::State& state) {
   network_step(state, "tracking");
 }
+void BM_NetworkStepLearned(benchmark::State& state) {
+  network_step(state, "learned");
+}
 void BM_NetworkStepGpsAlignment(benchmark::State& state) {
   network_step(state, "gps-alignment");
 }
@@ -85,6 +89,7 @@ void BM_NetworkStepOracle(benchmark::State& state) {
   network_step(state, "oracle");
 }
 BENCHMARK(BM_NetworkStepTracking)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NetworkStepLearned)->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NetworkStepGpsAlignment)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NetworkStepOracle)->Arg(64)->Unit(benchmark::kMillisecond);
 
