@@ -34,12 +34,9 @@ studies::NetworkStudyResult spread_network_study(const sim::NetworkScenario& sce
                                                  const studies::NetworkStudySpec& spec,
                                                  const StudyRunOptions& options) {
   const ProgressLine progress("acda network", options.quiet || !is_root_process());
-  return spread_over_processes<studies::NetworkStudyResult>(
-      spec.first_seed, spec.realizations,
-      [&](std::uint64_t first_seed, int count) {
-        studies::NetworkStudySpec block = spec;
-        block.first_seed = first_seed;
-        block.realizations = count;
+  return spread_seed_blocks<studies::NetworkStudyResult>(
+      spec,
+      [&](const studies::NetworkStudySpec& block) {
         return studies::run_network_study(scenario, block, progress);
       },
       network_result_text, network_result_from_text, merge_network_results);

@@ -62,4 +62,22 @@ Result spread_over_processes(std::uint64_t first_seed, int realizations,
   return merge(std::move(parts));
 }
 
+/// spread_over_processes of a study whose options `spec` have first_seed and realizations: `run` is given a
+/// copy of them for this rank's block of seeds.
+template <class Result, class Spec, class Run>
+Result spread_seed_blocks(const Spec& spec, const Run& run,
+                          const std::function<std::string(const Result&)>& to_text,
+                          const std::function<Result(const std::string&)>& from_text,
+                          const std::function<Result(std::vector<Result>)>& merge) {
+  return spread_over_processes<Result>(
+      spec.first_seed, spec.realizations,
+      [&](std::uint64_t first_seed, int count) {
+        Spec block = spec;
+        block.first_seed = first_seed;
+        block.realizations = count;
+        return run(block);
+      },
+      to_text, from_text, merge);
+}
+
 }  // namespace acda::app

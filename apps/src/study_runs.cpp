@@ -43,12 +43,9 @@ sim::EstimationStudyResult spread_estimation_study(const sim::Scenario& scenario
                                                    const StudyRunOptions& options, const std::string& label) {
   study.jobs = options.jobs;
   const ProgressLine progress(label, options.quiet || !is_root_process());
-  return spread_over_processes<sim::EstimationStudyResult>(
-      study.first_seed, study.realizations,
-      [&](std::uint64_t first_seed, int count) {
-        sim::EstimationStudyOptions block = study;
-        block.first_seed = first_seed;
-        block.realizations = count;
+  return spread_seed_blocks<sim::EstimationStudyResult>(
+      study,
+      [&](const sim::EstimationStudyOptions& block) {
         return sim::run_estimation_study(scenario, block, progress);
       },
       [](const sim::EstimationStudyResult& r) { return to_text(r); }, estimation_from_text,
@@ -61,12 +58,9 @@ sim::ExperimentResult spread_experiment(const sim::Scenario& scenario,
                                         const std::string& label) {
   experiment.jobs = options.jobs;
   const ProgressLine progress(label, options.quiet || !is_root_process());
-  return spread_over_processes<sim::ExperimentResult>(
-      experiment.first_seed, experiment.realizations,
-      [&](std::uint64_t first_seed, int count) {
-        sim::ExperimentOptions block = experiment;
-        block.first_seed = first_seed;
-        block.realizations = count;
+  return spread_seed_blocks<sim::ExperimentResult>(
+      experiment,
+      [&](const sim::ExperimentOptions& block) {
         return sim::run_experiment(scenario, arms, block, progress);
       },
       [](const sim::ExperimentResult& r) { return to_text(r); }, experiment_from_text,
@@ -78,12 +72,9 @@ sim::IntentionStudyResult spread_intention_study(const sim::Scenario& scenario,
                                                  const StudyRunOptions& options, const std::string& label) {
   study.jobs = options.jobs;
   const ProgressLine progress(label, options.quiet || !is_root_process());
-  return spread_over_processes<sim::IntentionStudyResult>(
-      study.first_seed, study.realizations,
-      [&](std::uint64_t first_seed, int count) {
-        sim::IntentionStudyOptions block = study;
-        block.first_seed = first_seed;
-        block.realizations = count;
+  return spread_seed_blocks<sim::IntentionStudyResult>(
+      study,
+      [&](sim::IntentionStudyOptions block) {
         block.traced_realization = 0;
         return sim::run_intention_study(scenario, block, progress);
       },
