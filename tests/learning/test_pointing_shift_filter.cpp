@@ -1,8 +1,8 @@
 // The 3-D shift filter: on data from its own linear model (a quadratic pattern, the line of sight level) its
 // estimate is the Bayesian posterior: the normalised error e' P^-1 e over 500 seeds averages 2 (a
 // chi-square of two degrees; bound 5 standard errors); an axis held on the line of sight tells nothing of
-// the shifts; a new link forgets only c; the gate drops a sample 20 dB off and NaN is dropped; bad options
-// refused; the curvature is the pattern's secant.
+// the shifts; an axis across +-pi is the offset it is; a new link forgets only c; the gate drops a sample 20
+// dB off and NaN is dropped; bad options refused; the curvature is the pattern's secant.
 #include "acda/learning/pointing_shift_filter.hpp"
 
 #include <gtest/gtest.h>
@@ -14,6 +14,7 @@
 #include <boost/random/uniform_int_distribution.hpp>
 
 #include "../support/rejected_field.hpp"
+#include "acda/model/angles.hpp"
 #include "acda/random.hpp"
 
 namespace acda::learning {
@@ -77,6 +78,19 @@ TEST(PointingShiftFilter, ANewLinkForgetsOnlyTheOffset) {
   EXPECT_EQ(filter.shift().azimuth_rad, shift.azimuth_rad);
   EXPECT_EQ(filter.shift().elevation_rad, shift.elevation_rad);
   EXPECT_EQ(filter.shift_covariance(), covariance);
+}
+
+TEST(PointingShiftFilter, AnAxisAcrossPlusMinusPiIsTheSameOffset) {
+  // The same offsets of the axis from the line of sight, about azimuth 0 and about pi - 0.01 where the axis
+  // lies across +-pi: the same estimate (to the rounding of the wrap).
+  PointingShiftFilter about_zero(exact_model()), across(exact_model());
+  for (int k = 0; k < 40; ++k) {
+    const double offset = 0.02 + 0.06 * ((k % 3) - 1), measured = 25.0 - 2.0 * offset;
+    about_zero.update({offset, 0.0}, {0.0, 0.0}, measured);
+    across.update({model::wrap_angle(M_PI - 0.01 + offset), 0.0}, {M_PI - 0.01, 0.0}, measured);
+  }
+  EXPECT_NEAR(across.shift().azimuth_rad, about_zero.shift().azimuth_rad, 1e-9);
+  EXPECT_NEAR(across.shift_covariance()(0, 0), about_zero.shift_covariance()(0, 0), 1e-12);
 }
 
 TEST(PointingShiftFilter, TheGateDropsAnOutlierAndNanIsDropped) {

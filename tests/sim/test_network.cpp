@@ -177,6 +177,36 @@ TEST(Network, GpsAlignmentScansForAUavWhoseFixIsLost) {
   EXPECT_THROW(GpsAlignmentNetworkPredictor(-1), InvalidArgument);
 }
 
+/// A predictor that knows nothing: every position and every offset NaN.
+class NothingKnown final : public NetworkPredictor {
+ public:
+  std::string name() const override { return "nothing"; }
+  void reset(const NetworkScenario&, int, std::span<const model::UavState3d>) override {}
+  void predict(const NetworkObservation&, const NetworkTruth*, NetworkPrediction& prediction) override {
+    for (Eigen::Vector3d& p : prediction.positions)
+      p.setConstant(NAN);
+    for (model::Pointing& o : prediction.antenna_offsets)
+      o = {NAN, NAN};
+  }
+};
+
+TEST(Network, APredictorThatKnowsNothingLeavesTheAntennasHolding) {
+  NetworkScenario scenario;
+  const NetworkRealization r = simulate_network(scenario, 3, [] { return std::make_unique<NothingKnown>(); });
+  const int n = scenario.uav_count, k = scenario.antennas_per_uav;
+  for (int step = 1; step < r.steps; ++step)
+    for (int u = 0; u < n; ++u)
+      for (int a = 0; a < k; ++a) {
+        ASSERT_EQ(r.assignment[(step * n + u) * k + a], kNoNeighbour);
+        // The world direction held: the motor takes out the UAV's turn (within its limit here).
+        ASSERT_NEAR(model::wrap_angle(r.axes[(step * n + u) * k + a].azimuth_rad -
+                                      r.axes[((step - 1) * n + u) * k + a].azimuth_rad),
+                    0.0, 1e-12);
+      }
+  for (const double rssi : r.rssi_true_dbm)
+    ASSERT_TRUE(std::isfinite(rssi));
+}
+
 TEST(Network, TheMetricsOfARealisationWrittenByHand) {
   NetworkRealization r;
   r.uav_count = 3;

@@ -186,6 +186,12 @@ void NetworkSimulation::step() {
         model::step_flight_3d(states_[u], step_maneuvers_[u], step_climbs_[u], scenario_.vertical, step_s);
     for (int i = 0; i < 4; ++i)
       require_finite_result(step_text(step_ + 1), "uav" + std::to_string(u + 1) + " state", states_[u][i]);
+    for (int a = 0; a < k; ++a) {
+      const model::Pointing& axis = axes_[static_cast<std::size_t>(u * k + a)];
+      const std::string name = "uav" + std::to_string(u + 1) + " antenna " + std::to_string(a + 1);
+      require_finite_result(step_text(step_ + 1), name + " azimuth_rad", axis.azimuth_rad);
+      require_finite_result(step_text(step_ + 1), name + " elevation_rad", axis.elevation_rad);
+    }
   }
   ++step_;
   measure_links();
