@@ -1,6 +1,7 @@
 // The swarm: pair indices; a 3-UAV network whose every assignment is valid and every link's RSSI is the
 // pairwise 3-D model's; the pan-tilt motors' limits honoured; the oracle with one antenna each holds both
-// ends' best gain (a closed form); level flight stays in its horizontal plane; the metrics of a realisation
+// ends' best gain (a closed form); level flight stays in its horizontal plane and is the 2-D model's
+// horizontal cut; GPS alignment's scan; a predictor that knows nothing; the metrics of a realisation
 // written by hand; bad values refused.
 #include <gtest/gtest.h>
 
@@ -205,6 +206,44 @@ TEST(Network, APredictorThatKnowsNothingLeavesTheAntennasHolding) {
       }
   for (const double rssi : r.rssi_true_dbm)
     ASSERT_TRUE(std::isfinite(rssi));
+}
+
+TEST(Network, LevelFlightIsTheTwoDimensionalModelsHorizontalCut) {
+  // With the vertical process off and no elevation shift, every link's RSSI is the 2-D model's (link.hpp,
+  // eq. 10 with the headings of eq. 8 and theta_env of eqs. 12-13) at the UAVs' horizontal positions, each
+  // end's best antenna taken as the 2-D antenna at its azimuth.
+  NetworkScenario scenario;
+  scenario.vertical = model::VerticalMobility{};
+  scenario.max_elevation_shift_rad = 0.0;
+  const NetworkRealization r = simulate_network(scenario, 9, registered("oracle"));
+  const int n = scenario.uav_count, k = scenario.antennas_per_uav;
+  for (int step = 0; step < r.steps; ++step)
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        std::vector<model::AntennaInEnvironment> flat(static_cast<std::size_t>(n * k));
+        const auto end = [&](int own, int other) {
+          const Eigen::Vector2d here = r.states[step * n + own].head<2>();
+          const Eigen::Vector2d there = r.states[step * n + other].head<2>();
+          double best = -INFINITY;
+          model::LinkEnd chosen{here, 0.0, nullptr};
+          for (int a = 0; a < k; ++a) {
+            model::AntennaInEnvironment& antenna = flat[own * k + a];
+            antenna.pattern = r.antennas[own * k + a].pattern;
+            antenna.environment_shift_rad = r.antennas[own * k + a].azimuth_shift_rad;
+            const double heading = r.axes[(step * n + own) * k + a].azimuth_rad;
+            const double gain = antenna.pattern.gain_dbi(
+                heading - model::optimal_antenna_heading(here, there, antenna.environment_shift_rad));
+            if (gain > best) {
+              best = gain;
+              chosen = {here, heading, &antenna};
+            }
+          }
+          return chosen;
+        };
+        const double flat_rssi = model::rssi_dbm(scenario.link, end(i, j), end(j, i));
+        ASSERT_NEAR(r.rssi_true_dbm[step * scenario.pair_count() + pair_index(n, i, j)], flat_rssi, 1e-9)
+            << "step " << step << ", link " << i << "-" << j;
+      }
 }
 
 TEST(Network, TheMetricsOfARealisationWrittenByHand) {
