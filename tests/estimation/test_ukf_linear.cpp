@@ -114,7 +114,7 @@ TEST(UkfLinear, ClosedFormGpsUpdateEqualsTheSigmaPointsAndTheKalmanUpdate) {
     const double scale = covariance.cwiseAbs().maxCoeff();
     EXPECT_LT((a.innovation - b.innovation).cwiseAbs().maxCoeff(), 1e-12 * mean.cwiseAbs().maxCoeff());
     EXPECT_LT((a.innovation_covariance - b.innovation_covariance).cwiseAbs().maxCoeff(), 1e-12 * scale);
-    EXPECT_NEAR(a.log_likelihood, b.log_likelihood, 1e-12 * std::abs(b.log_likelihood) + 1e-12);
+    EXPECT_NEAR(a.log_likelihood(), b.log_likelihood(), 1e-12 * std::abs(b.log_likelihood()) + 1e-12);
     EXPECT_LT(residual<3>(closed_form.mean(), sigma_points.mean(), uav_state_angles()).cwiseAbs().maxCoeff(),
               1e-11);
     EXPECT_LT((closed_form.covariance() - sigma_points.covariance()).cwiseAbs().maxCoeff(), 1e-12 * scale);
@@ -144,7 +144,7 @@ TEST(UkfLinear, WideHeadingSpreadOrRepairTakesTheSigmaPoints) {
     const UpdateOutcome<2> first = a.update(gps, Vector<2>(2.0, 1.0));
     const UpdateOutcome<2> second = b.update(GpsThroughSigmaPoints{gps}, Vector<2>(2.0, 1.0));
     EXPECT_EQ(first.accepted, second.accepted);
-    EXPECT_EQ(first.log_likelihood, second.log_likelihood);
+    EXPECT_EQ(first.log_likelihood(), second.log_likelihood());
     EXPECT_EQ(a.mean(), b.mean());
     EXPECT_EQ(a.covariance(), b.covariance());
     EXPECT_EQ(a.summary().report(), b.summary().report());

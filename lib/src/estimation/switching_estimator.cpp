@@ -161,9 +161,12 @@ void RandomSwitchingEstimator::advance(const Model* model, const Vector<Model::k
       branches.push_back(&branch);
   Eigen::VectorXd& log_likelihood = branch_log_likelihood_;
   log_likelihood.setZero(static_cast<Eigen::Index>(branches.size()));
+  // Prior weights read no likelihood: none is computed (each takes a log).
+  const bool likelihoods_read = options_.branch_weighting == BranchWeighting::kPosterior;
   if (model != nullptr)
-    ukf_.correct_together(std::span<Gaussian<3>* const>(branches), *model, *z,
-                          std::span<double>(log_likelihood.data(), branches.size()));
+    ukf_.correct_together(
+        std::span<Gaussian<3>* const>(branches), *model, *z,
+        likelihoods_read ? std::span<double>(log_likelihood.data(), branches.size()) : std::span<double>());
   const double unchanged_log_likelihood = log_likelihood[0];
   if (switching) {
     switched_log_likelihood_ = log_likelihood.tail(new_maneuvers_.size());

@@ -64,9 +64,13 @@ class SmallCholesky {
     return v.cwiseAbs2().dot(inverse_pivots_);
   }
   /// log det A = sum_k log D_k (one log unless the product of the pivots under- or overflows).
-  double log_determinant() const {
-    const double product = pivots_.prod();
-    return std::isnormal(product) ? std::log(product) : pivots_.array().log().sum();
+  double log_determinant() const { return log_determinant_of(pivots_); }
+  /// The pivots D_k of A = U D U^T.
+  const Vector<N>& pivots() const { return pivots_; }
+  /// log det of a matrix whose pivots are `pivots` (as log_determinant()).
+  static double log_determinant_of(const Vector<N>& pivots) {
+    const double product = pivots.prod();
+    return std::isnormal(product) ? std::log(product) : pivots.array().log().sum();
   }
 
  private:

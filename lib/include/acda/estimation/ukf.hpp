@@ -40,13 +40,34 @@
 
 namespace acda::estimation {
 
+template <int N, class SigmaPoints>
+class UnscentedKalmanFilter;
+
 /// What one measurement update did. For a rejected update the estimate is unchanged.
 template <int M>
 struct UpdateOutcome {
   bool accepted = false;                                    ///< the estimate was updated.
   Vector<M> innovation = Vector<M>::Zero();                 ///< z - z_hat (angles wrapped)
   Matrix<M> innovation_covariance = Matrix<M>::Identity();  ///< P_zz
-  double log_likelihood = 0.0;                              ///< log N(innovation; 0, P_zz)
+  /// log N(innovation; 0, P_zz) of the components the update used; 0 when not accepted. Computed when asked
+  /// (its log det takes a log), so that a filter that never reads it does not pay for it.
+  double log_likelihood() const {
+    if (!accepted)
+      return 0.0;
+    constexpr double kLogTwoPi = 1.8378770664093453;
+    const double log_determinant =
+        all_components_ ? SmallCholesky<M>::log_determinant_of(pivots_) : partial_log_determinant_;
+    return -0.5 * ((squared_distance_ + log_determinant) + used_ * kLogTwoPi);
+  }
+
+ private:
+  template <int, class>
+  friend class UnscentedKalmanFilter;
+  double squared_distance_ = 0.0;         // innovation' P_zz^-1 innovation over the used components
+  int used_ = 0;                          // the components used
+  bool all_components_ = true;            // P_zz whole: its log det from pivots_
+  Vector<M> pivots_ = Vector<M>::Ones();  // P_zz's pivots (SmallCholesky) when all_components_
+  double partial_log_determinant_ = 0.0;  // log det of the used part of P_zz otherwise
 };
 
 /// The unscented Kalman filter of Step 3 (a)-(d) on an N-state, with any process and measurement model (see
@@ -204,7 +225,8 @@ class UnscentedKalmanFilter {
   }
 
   /// The update of several hypotheses of one prior (branches, models) by one measurement, gated together;
-  /// `log_likelihoods[i]` is that of hypothesis i, 0 where it was not updated.
+  /// `log_likelihoods[i]` is that of hypothesis i, 0 where it was not updated; an empty span: none wanted
+  /// (none computed).
   template <class Model>
   void correct_together(std::span<Gaussian<N>* const> hypotheses, const Model& model,
                         const Vector<Model::kSize>& z, std::span<double> log_likelihoods) {
@@ -219,7 +241,8 @@ class UnscentedKalmanFilter {
       const UpdateOutcome<M> outcome = decision.recovery
                                            ? recover(*hypotheses[i], model, z, decision)
                                            : apply<M>(*hypotheses[i], predictions[i], decision.admitted);
-      log_likelihoods[i] = outcome.accepted ? outcome.log_likelihood : 0.0;
+      if (!log_likelihoods.empty())
+        log_likelihoods[i] = outcome.log_likelihood();
     }
   }
 
@@ -260,10 +283,10 @@ class UnscentedKalmanFilter {
       // K = P_xz P_zz^-1 = (P_zz^-1 P_xz^T)^T (P_zz symmetric)
       const Eigen::Matrix<double, N, M> gain =
           prediction.factor.template solve<N>(prediction.cross_covariance.transpose()).transpose();
-      const double log_density = prediction.factor.inverse_quadratic_form(prediction.innovation) +
-                                 prediction.factor.log_determinant();
+      outcome.squared_distance_ = prediction.factor.inverse_quadratic_form(prediction.innovation);
+      outcome.pivots_ = prediction.factor.pivots();
       finish_update(estimate, gain * prediction.innovation,
-                    gain * prediction.innovation_covariance * gain.transpose(), log_density, M, outcome);
+                    gain * prediction.innovation_covariance * gain.transpose(), M, outcome);
       return outcome;
     }
     using Rows = Eigen::Matrix<double, Eigen::Dynamic, M, 0, M, M>;
@@ -282,10 +305,11 @@ class UnscentedKalmanFilter {
     }
     const Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, M> gain =
         factor.solve(select * prediction.cross_covariance.transpose()).transpose();
-    const double log_density =
-        innovation.dot(factor.solve(innovation)) + 2.0 * factor.matrixLLT().diagonal().array().log().sum();
-    finish_update(estimate, gain * innovation, gain * pzz * gain.transpose(), log_density,
-                  static_cast<int>(used), outcome);
+    outcome.squared_distance_ = innovation.dot(factor.solve(innovation));
+    outcome.all_components_ = false;
+    outcome.partial_log_determinant_ = 2.0 * factor.matrixLLT().diagonal().array().log().sum();
+    finish_update(estimate, gain * innovation, gain * pzz * gain.transpose(), static_cast<int>(used),
+                  outcome);
     return outcome;
   }
 
@@ -352,11 +376,10 @@ class UnscentedKalmanFilter {
     return true;
   }
 
-  /// x = x + K nu, P = P - K P_zz K^T (symmetrised) unless non-finite; `log_density` = d^2 + log det P_zz of
-  /// the `used` components.
+  /// x = x + K nu, P = P - K P_zz K^T (symmetrised) unless non-finite, `used` components of the measurement.
   template <int M>
-  void finish_update(Gaussian<N>& estimate, const Vector<N>& correction, const Matrix<N>& reduction,
-                     double log_density, int used, UpdateOutcome<M>& outcome) {
+  void finish_update(Gaussian<N>& estimate, const Vector<N>& correction, const Matrix<N>& reduction, int used,
+                     UpdateOutcome<M>& outcome) {
     const Vector<N> mean = add<N>(estimate.mean, correction, angles_);
     Matrix<N> covariance = estimate.covariance - reduction;
     covariance = 0.5 * (covariance + covariance.transpose()).eval();
@@ -367,8 +390,7 @@ class UnscentedKalmanFilter {
     estimate.mean = mean;
     estimate.covariance = covariance;
     outcome.accepted = true;
-    constexpr double kLogTwoPi = 1.8378770664093453;
-    outcome.log_likelihood = -0.5 * (log_density + used * kLogTwoPi);
+    outcome.used_ = used;
     ++summary_.updates;
   }
 
