@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "acda/error.hpp"
+#include "acda/estimation/scalar_update.hpp"
 #include "acda/require.hpp"
 
 namespace acda::estimation {
@@ -55,13 +56,10 @@ void ClimbFilter::update(double gps_altitude_m) {
     return;
   }
   // H = [1, 0]: the innovation's variance is the altitude's plus the GPS's (> 0), so the gain exists.
-  const double innovation_variance = covariance_(0, 0) + measurement_variance_;
-  const Eigen::Vector2d gain = covariance_.col(0) / innovation_variance;
-  mean_ += gain * (gps_altitude_m - mean_[0]);
-  // Joseph form: symmetric and positive semi-definite in floating point.
-  Eigen::Matrix2d keep = Eigen::Matrix2d::Identity();
-  keep.col(0) -= gain;
-  covariance_ = keep * covariance_ * keep.transpose() + measurement_variance_ * gain * gain.transpose();
+  const Eigen::RowVector2d h(1.0, 0.0);
+  scalar_kalman_update<2>(mean_, covariance_, h, gps_altitude_m - mean_[0],
+                          innovation_variance<2>(covariance_, h, measurement_variance_),
+                          measurement_variance_);
 }
 
 }  // namespace acda::estimation

@@ -28,17 +28,17 @@ void LearnedNetworkPredictor::reset(const NetworkScenario& scenario, int uav,
   tracking_.reset(scenario, uav, initial_states);
   link_ = scenario.link;
   uav_ = uav;
-  learning::PointingShiftFilterOptions options;
+  estimation::PointingShiftFilterOptions options;
   options.max_azimuth_shift_rad = scenario.max_azimuth_shift_rad;
   options.max_elevation_shift_rad = scenario.max_elevation_shift_rad;
   options.curvature_db_per_rad2 =
-      learning::quadratic_gain_curvature(scenario.antenna.pattern, probing_.curvature_offset_rad);
+      estimation::quadratic_gain_curvature(scenario.antenna.pattern, probing_.curvature_offset_rad);
   options.rssi_noise_std_db = scenario.rssi_noise_std_db;
   options.offset_drift_db = probing_.offset_drift_db;
   options.gate_sigmas = probing_.gate_sigmas;
   last_neighbour_.assign(static_cast<std::size_t>(scenario.antennas_per_uav), kNoNeighbour);
   filters_.assign(static_cast<std::size_t>(scenario.antennas_per_uav),
-                  learning::PointingShiftFilter(options));
+                  estimation::PointingShiftFilter(options));
 }
 
 void LearnedNetworkPredictor::predict(const NetworkObservation& observation, const NetworkTruth*,
@@ -48,7 +48,7 @@ void LearnedNetworkPredictor::predict(const NetworkObservation& observation, con
   const Eigen::Vector3d& here = estimated[static_cast<std::size_t>(uav_)];
   static constexpr std::array<std::array<double, 2>, 4> kScan = {{{1, 0}, {0, 1}, {-1, 0}, {0, -1}}};
   for (std::size_t a = 0; a < filters_.size(); ++a) {
-    learning::PointingShiftFilter& filter = filters_[a];
+    estimation::PointingShiftFilter& filter = filters_[a];
     const int neighbour = observation.own_assignment[a];
     if (neighbour == kNoNeighbour)
       continue;

@@ -1,12 +1,12 @@
 #include "acda/sim/network_scenario.hpp"
 
 #include <cmath>
-#include <limits>
 #include <utility>
 
 #include "acda/error.hpp"
 #include "acda/parameter_ranges.hpp"
 #include "acda/require.hpp"
+#include "acda/sim/scenario.hpp"
 
 namespace acda::sim {
 
@@ -18,10 +18,7 @@ model::VerticalMobility NetworkScenario::default_vertical() {
 }
 
 int NetworkScenario::step_count() const {
-  const double steps = std::round(duration_s / step_s);
-  if (!(steps <= static_cast<double>(std::numeric_limits<int>::max())))
-    throw InvalidArgument("duration_s", to_text(duration_s), "holds more steps than an int counts");
-  return static_cast<int>(steps);
+  return steps_in(duration_s, step_s);
 }
 
 void NetworkScenario::validate(const std::string& prefix) const {

@@ -9,6 +9,7 @@
 #include <boost/random/uniform_real_distribution.hpp>
 
 #include "acda/error.hpp"
+#include "acda/model/angles.hpp"
 #include "acda/require.hpp"
 #include "acda/sim/link_assignment.hpp"
 
@@ -66,7 +67,7 @@ NetworkSimulation::NetworkSimulation(const NetworkScenario& scenario, std::uint6
       antenna.azimuth_shift_rad = scenario_.max_azimuth_shift_rad * (2.0 * unit(shifts) - 1.0);
       antenna.elevation_shift_rad = scenario_.max_elevation_shift_rad * (2.0 * unit(shifts) - 1.0);
       antennas_.push_back(antenna);
-      axes_.push_back({2.0 * M_PI * a / k - (2 * a >= k ? 2.0 * M_PI : 0.0), 0.0});
+      axes_.push_back({model::wrap_angle(2.0 * M_PI * a / k), 0.0});
     }
   }
   // The start: each antenna along the line of sight to the neighbour the true positions assign it.
@@ -158,11 +159,15 @@ void NetworkSimulation::step() {
         std::span<const model::Pointing>(axes_).subspan(own, k),
         std::span<const int>(assignment_).subspan(own, k)};
     std::fill(prediction_.antenna_offsets.begin(), prediction_.antenna_offsets.end(), model::Pointing{});
-    for (int a = 0; a < k; ++a)
-      true_shifts_[a] = {antennas_[own + a].azimuth_shift_rad, antennas_[own + a].elevation_shift_rad};
-    const NetworkTruth given{states_, step_maneuvers_, step_climbs_, true_shifts_};
     NetworkPredictor& predictor = *predictors_[u];
-    predictor.predict(observation, predictor.uses_truth() ? &given : nullptr, prediction_);
+    if (predictor.uses_truth()) {
+      for (int a = 0; a < k; ++a)
+        true_shifts_[a] = {antennas_[own + a].azimuth_shift_rad, antennas_[own + a].elevation_shift_rad};
+      const NetworkTruth truth{states_, step_maneuvers_, step_climbs_, true_shifts_};
+      predictor.predict(observation, &truth, prediction_);
+    } else {
+      predictor.predict(observation, nullptr, prediction_);
+    }
     assign_antennas(u, prediction_.positions, std::span(axes_).subspan(own, k),
                     std::span(assignment_).subspan(own, k));
     const double turn_rate = step_maneuvers_[u].turn_rate_radps();

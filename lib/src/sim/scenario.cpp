@@ -30,6 +30,10 @@ void UavConfig::validate(const std::string& prefix) const {
 }
 
 int Scenario::step_count() const {
+  return steps_in(duration_s, step_s);
+}
+
+int steps_in(double duration_s, double step_s) {
   const double steps = std::round(duration_s / step_s);  // in double: no wrap before the bound below
   if (!(steps <= static_cast<double>(std::numeric_limits<int>::max())))
     throw InvalidArgument("duration_s", to_text(duration_s),

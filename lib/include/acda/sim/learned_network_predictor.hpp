@@ -1,7 +1,7 @@
 #pragma once
 // The "learned" network predictor (network_predictor.hpp; beyond the paper, the learned controller of the
 // swarm): the tracking predictor's positions, and each antenna's environment shift learned online from the
-// RSSI its UAV measures on the link the antenna serves (learning/pointing_shift_filter.hpp), the line of
+// RSSI its UAV measures on the link the antenna serves (estimation/pointing_shift_filter.hpp), the line of
 // sight and the distance taken from the tracking filters' estimates. A sample counts only while the axis is
 // within model_range_rad of the believed best axis (the quadratic model's reach); a new neighbour is a new
 // link (the filter forgets its offset c). To make the shift observable each
@@ -12,7 +12,7 @@
 // seeds apart from those FINDINGS.md reports.
 #include <vector>
 
-#include "acda/learning/pointing_shift_filter.hpp"
+#include "acda/estimation/pointing_shift_filter.hpp"
 #include "acda/sim/tracking_network_predictor.hpp"
 
 namespace acda::sim {
@@ -42,12 +42,12 @@ class LearnedNetworkPredictor final : public NetworkPredictor {
   void predict(const NetworkObservation& observation, const NetworkTruth* truth,
                NetworkPrediction& prediction) override;
   /// Each antenna's shift filter.
-  const std::vector<learning::PointingShiftFilter>& shift_filters() const { return filters_; }
+  const std::vector<estimation::PointingShiftFilter>& shift_filters() const { return filters_; }
 
  private:
   ShiftProbing probing_;
   TrackingNetworkPredictor tracking_;
-  std::vector<learning::PointingShiftFilter> filters_;
+  std::vector<estimation::PointingShiftFilter> filters_;
   std::vector<int> last_neighbour_;  // per antenna: the neighbour its filter's samples came from
   model::LinkBudget link_;
   int uav_ = 0;

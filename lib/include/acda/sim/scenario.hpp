@@ -51,6 +51,10 @@ struct Scenario {
   static std::array<UavConfig, kUavCount> default_uavs();
 };
 
+/// round(duration_s / step_s), the sampled steps of a study; throws acda::InvalidArgument naming
+/// "duration_s" when that is more than an int counts.
+int steps_in(double duration_s, double step_s);
+
 /// The dotted names of the two UAVs in configs and messages: "uav1", "uav2".
 std::string uav_key(int uav_index);
 

@@ -1,12 +1,13 @@
-#include "acda/learning/pointing_shift_filter.hpp"
+#include "acda/estimation/pointing_shift_filter.hpp"
 
 #include <cmath>
 
 #include "acda/error.hpp"
+#include "acda/estimation/scalar_update.hpp"
 #include "acda/model/angles.hpp"
 #include "acda/require.hpp"
 
-namespace acda::learning {
+namespace acda::estimation {
 namespace {
 
 constexpr double kUnknownOffsetVarianceDb2 = 1e4;
@@ -58,21 +59,16 @@ void PointingShiftFilter::update(const model::Pointing& axis, const model::Point
   covariance_(0, 0) += options_.offset_drift_db * options_.offset_drift_db;  // c's random walk
   const Eigen::RowVector3d h(1.0, 2.0 * kappa * cos_squared * p, 2.0 * kappa * q);
   // The innovation's variance is at least the noise's (> 0): the gain exists.
-  const double innovation_variance =
-      (h * covariance_ * h.transpose())(0, 0) + options_.rssi_noise_std_db * options_.rssi_noise_std_db;
+  const double noise_variance = options_.rssi_noise_std_db * options_.rssi_noise_std_db;
+  const double s = innovation_variance<3>(covariance_, h, noise_variance);
   const double innovation = y - h.dot(state_);
   if (options_.gate_sigmas > 0.0 &&
-      innovation * innovation > options_.gate_sigmas * options_.gate_sigmas * innovation_variance) {
+      innovation * innovation > options_.gate_sigmas * options_.gate_sigmas * s) {
     ++gated_;
     return;
   }
-  const Eigen::Vector3d gain = covariance_ * h.transpose() / innovation_variance;
-  state_ += gain * innovation;
-  // Joseph form: symmetric and positive semi-definite in floating point.
-  const Eigen::Matrix3d keep = Eigen::Matrix3d::Identity() - gain * h;
-  covariance_ = keep * covariance_ * keep.transpose() +
-                options_.rssi_noise_std_db * options_.rssi_noise_std_db * gain * gain.transpose();
+  scalar_kalman_update<3>(state_, covariance_, h, innovation, s, noise_variance);
   ++samples_;
 }
 
-}  // namespace acda::learning
+}  // namespace acda::estimation

@@ -17,7 +17,7 @@
 #include "acda/model/antenna.hpp"
 #include "acda/model/pan_tilt.hpp"
 
-namespace acda::learning {
+namespace acda::estimation {
 
 /// kappa of the quadratic model (dB/rad^2): the pattern's drop from G_max at `offset_rad` (> 0) over
 /// offset_rad^2, the secant through the offsets a probing antenna sweeps.
@@ -71,4 +71,4 @@ class PointingShiftFilter {
   long gated_ = 0;
 };
 
-}  // namespace acda::learning
+}  // namespace acda::estimation

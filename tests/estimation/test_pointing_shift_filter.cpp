@@ -3,7 +3,7 @@
 // chi-square of two degrees; bound 5 standard errors); an axis held on the line of sight tells nothing of
 // the shifts; an axis across +-pi is the offset it is; a new link forgets only c; the gate drops a sample 20
 // dB off and NaN is dropped; bad options refused; the curvature is the pattern's secant.
-#include "acda/learning/pointing_shift_filter.hpp"
+#include "acda/estimation/pointing_shift_filter.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@
 #include "acda/model/angles.hpp"
 #include "acda/random.hpp"
 
-namespace acda::learning {
+namespace acda::estimation {
 namespace {
 
 PointingShiftFilterOptions exact_model() {
@@ -134,4 +134,4 @@ TEST(PointingShiftFilter, TheCurvatureIsThePatternsSecant) {
 }
 
 }  // namespace
-}  // namespace acda::learning
+}  // namespace acda::estimation
