@@ -1,5 +1,6 @@
 // The discretised Stieltjes path against closed forms on classical pdfs, and its failure modes.
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -58,6 +59,52 @@ TEST(DiscretisedStieltjes, GaussRuleOfATruncatedNormalIntegratesItsMoments) {
   EXPECT_NEAR(rule.weights.dot(rule.nodes.array().cube().matrix()), 2.0 * c, 1e-13);
 }
 
+TEST(DiscretisedStieltjes, TruncatedNormalFarFromZeroKeepsTheDigitsOfItsWidth) {
+  // N(1e8, 3^2) on 1e8 +- 5: in x itself the nodes round to 1e-8 of 10, and the panels never resolve.
+  // Symmetric: alpha_0 = the mean 1e8, beta_1 = the variance 9 (1 - 2 b phi(b) / (2 Phi(b) - 1)) at
+  // b = 5/3, and every alpha_k = 1e8.
+  const double b = 5.0 / 3.0, phi = std::exp(-0.5 * b * b) / std::sqrt(2.0 * M_PI);
+  const double variance = 9.0 * (1.0 - 2.0 * b * phi / std::erf(b / std::sqrt(2.0)));
+  const RecurrenceCoefficients r = TruncatedNormal(1e8, 3.0, 1e8 - 5.0, 1e8 + 5.0).recurrence(5);
+  for (Eigen::Index k = 0; k < r.size(); ++k)
+    EXPECT_DOUBLE_EQ(r.alpha[k], 1e8) << "alpha_" << k;
+  EXPECT_NEAR(r.beta[1], variance, 1e-12 * variance);
+}
+
+TEST(DiscretisedStieltjes, TruncatedNormalOnANarrowIntervalFarFromTheMeanIsUniform) {
+  // N(6, 1) on [0, 1e-15]: the density changes by 6e-15 across, so this is uniform: alpha_0 = 5e-16,
+  // beta_1 = 1e-30 / 12. Standardised, the interval would be one rounding step of -6 wide.
+  const RecurrenceCoefficients r = TruncatedNormal(6.0, 1.0, 0.0, 1e-15).recurrence(3);
+  EXPECT_NEAR(r.alpha[0], 5e-16, 1e-13 * 5e-16);
+  EXPECT_NEAR(r.beta[1], 1e-30 / 12.0, 1e-12 * 1e-30 / 12.0);
+}
+
+TEST(DiscretisedStieltjes, TruncatedNormalInItsFarTailIsTheInverseMillsRatio) {
+  // X ~ N(0, 1) given X > 30: E[X] = phi(30) / Q(30), with Q(30) near 1e-198. The procedure stops when
+  // the coefficients change by 1e-13 of (|alpha| + spread): 1e-12 of the mean allows for that.
+  const TruncatedNormal tail(0.0, 1.0, 30.0, std::numeric_limits<double>::infinity());
+  const GaussRule rule = gauss_rule(tail, 4);
+  const double mills = std::exp(-450.0) / std::sqrt(2.0 * M_PI) / (0.5 * std::erfc(30.0 / std::sqrt(2.0)));
+  EXPECT_NEAR(rule.weights.dot(rule.nodes), mills, 1e-12 * mills);
+  EXPECT_GE(rule.nodes.minCoeff(), 30.0);
+}
+
+TEST(DiscretisedStieltjes, StopsRefiningAtTheNodeCapAndSaysSo) {
+  // The same narrow normal given in x: its masses carry rounding noise of 1e-10, so adaptation fills
+  // max_panels and every halving after would double the memory.
+  auto pdf = [](double x) { return std::exp(-0.5 * (x - 1e8) * (x - 1e8) / 9.0); };
+  StieltjesOptions options;
+  options.max_panels = 1024;
+  options.max_nodes = 1 << 14;
+  StieltjesSummary summary;
+  discretised_stieltjes(pdf, 1e8 - 5.0, 1e8 + 5.0, 5, options, &summary);
+  EXPECT_TRUE(summary.capped) << summary.report();
+  EXPECT_FALSE(summary.converged);
+  EXPECT_EQ(summary.refinements, 0);
+  EXPECT_EQ(summary.discretisation_nodes, 1024 * options.nodes_per_panel);
+  EXPECT_NE(summary.report().find("node cap"), std::string::npos) << summary.report();
+}
+
 TEST(DiscretisedStieltjes, RejectsAPdfWithNoMass) {
   EXPECT_THROW(discretised_stieltjes([](double) { return 0.0; }, 0.0, 1.0, 3), InvalidArgument);
   // Mass so small it underflows: exp(-x^2 / 2) far out in the tail.
@@ -103,6 +150,9 @@ TEST(DiscretisedStieltjes, OptionsAreValidatedNamingTheField) {
   StieltjesOptions bad;
   bad.nodes_per_panel = 1;
   EXPECT_EQ(testing_support::rejected_field([&] { bad.validate(); }), "stieltjes.nodes_per_panel");
+  StieltjesOptions few_nodes;
+  few_nodes.max_nodes = 1000;
+  EXPECT_EQ(testing_support::rejected_field([&] { few_nodes.validate(); }), "stieltjes.max_nodes");
 }
 
 }  // namespace

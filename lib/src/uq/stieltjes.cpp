@@ -24,13 +24,15 @@ void StieltjesOptions::validate(const std::string& prefix) const {
     throw InvalidArgument(prefix + "tolerance", to_text(tolerance), "must be in (0, 0.01]");
   require_int("max_refinements", max_refinements, 0, 16);
   require_int("max_panels", max_panels, initial_panels, 1 << 20);
+  require_int("max_nodes", max_nodes, 1 << 14, 1 << 28);
 }
 
 std::string StieltjesSummary::report() const {
   std::ostringstream out;
   out << "discretised Stieltjes: " << discretisation_nodes << " nodes after " << refinements
       << " refinements, last relative change " << last_change
-      << (converged ? ", converged" : ", NOT converged");
+      << (converged ? ", converged" : ", NOT converged") << (stagnated ? " (rounding floor)" : "")
+      << (capped ? " (node cap)" : "");
   return out.str();
 }
 
@@ -214,8 +216,13 @@ RecurrenceCoefficients discretised_stieltjes(const PdfFunction& pdf, double lowe
     measure = measure_on_panels(integrator, halved(measure.panel_edges));
   RecurrenceCoefficients coarse = stieltjes(measure, count);
   StieltjesSummary done;
-  for (done.refinements = 1; done.refinements <= options.max_refinements; ++done.refinements) {
+  while (done.refinements < options.max_refinements) {
+    if (2 * measure.nodes.size() > options.max_nodes) {
+      done.capped = true;
+      break;
+    }
     measure = measure_on_panels(integrator, halved(measure.panel_edges));
+    ++done.refinements;
     RecurrenceCoefficients fine = stieltjes(measure, count);
     const double previous_change = done.last_change;
     done.last_change = relative_change(coarse, fine);
@@ -230,7 +237,6 @@ RecurrenceCoefficients discretised_stieltjes(const PdfFunction& pdf, double lowe
       break;
     }
   }
-  done.refinements = std::min(done.refinements, options.max_refinements);
   done.discretisation_nodes = measure.nodes.size();
   if (summary)
     *summary = done;

@@ -75,9 +75,18 @@ double TruncatedNormal::quantile(double probability) const {
   return std::clamp(mean_ + std_ * z, lower_, upper_);
 }
 
+// The recurrence of u = (x - c) / std about the mode c, the point of [lower, upper] nearest the mean, then
+// its affine image. In x itself a narrow distribution far from 0 (mean 1e8, std 3) has nodes that keep only
+// a few digits of its width; in z = (x - mean) / std so does a narrow interval far from the mean (mean 6,
+// std 1, [0, 1e-15]). Either way the panels' masses would never resolve. About c both keep their digits.
+// With d = (c - mean) / std the density is phi(d + u) / phi(d) = exp(-u (d + u / 2)), 1 at the mode, so a
+// far tail does not underflow; it is cut 40 from the mode, where it is below e^-800.
 RecurrenceCoefficients TruncatedNormal::recurrence(int count) const {
-  const double lower = std::max(lower_, mean_ - 40.0 * std_), upper = std::min(upper_, mean_ + 40.0 * std_);
-  return discretised_stieltjes([this](double x) { return pdf(x); }, lower, upper, count, stieltjes_);
+  const double mode = std::clamp(mean_, lower_, upper_), d = (mode - mean_) / std_;
+  const double lower = std::max((lower_ - mode) / std_, -40.0),
+               upper = std::min((upper_ - mode) / std_, 40.0);
+  const auto density = [d](double u) { return std::exp(-u * (d + 0.5 * u)); };
+  return affine_image(discretised_stieltjes(density, lower, upper, count, stieltjes_), mode, std_);
 }
 
 }  // namespace acda::uq

@@ -19,6 +19,9 @@ struct StieltjesOptions {
   double tolerance = 1e-13;  ///< largest relative change of alpha, beta between refinements, (0, 1e-2]
   int max_refinements = 8;   ///< halvings of every panel before giving up, [0, 16]
   int max_panels = 1 << 16;  ///< cap of the adaptive panel count, [initial_panels, 2^20]
+  /// Cap of the nodes a refinement may make, [2^14, 2^28]: a pdf whose masses never resolve (rounding noise)
+  /// fills max_panels, and each halving after doubles its memory.
+  int max_nodes = 1 << 23;
   /// Throws acda::InvalidArgument naming `prefix` + the field when out of range.
   void validate(const std::string& prefix = "stieltjes.") const;
 };
@@ -31,8 +34,9 @@ struct StieltjesSummary {
   double last_change = 0.0;               ///< relative change at the last comparison
   bool converged = false;                 ///< the change fell below the tolerance
   bool stagnated =
-      false;  ///< stopped because the change no longer halved: the rounding floor, above tolerance
-  /// Every field, one "name: value" per line.
+      false;            ///< stopped because the change no longer halved: the rounding floor, above tolerance
+  bool capped = false;  ///< stopped because another halving would pass max_nodes
+  /// One line: the nodes, the refinements, the last change and whether (and why not) it converged.
   std::string report() const;
 };
 
