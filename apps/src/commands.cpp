@@ -15,6 +15,7 @@ void add_commands(CLI::App& app) {
   add_reproduce_command(app);
   add_long_flight_command(app);
   add_network_command(app);
+  add_climb_intention_command(app);
   add_list_command(app);
 }
 

@@ -23,6 +23,7 @@ void add_compare_solvers_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
 void add_long_flight_command(CLI::App& app);
 void add_network_command(CLI::App& app);
+void add_climb_intention_command(CLI::App& app);
 void add_list_command(CLI::App& app);
 
 }  // namespace acda::app
