@@ -1,5 +1,7 @@
-// The swarm from Python: its study (acda network) with the registered predictors, and a network predictor
-// written in Python registered by name beside the library's.
+// The swarm from Python: its study (acda network) with the registered predictors, a network predictor
+// written in Python registered by name beside the library's, and the vertical intention of its UAVs (acda
+// climb-intention).
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +13,7 @@
 #include <pybind11/stl.h>
 
 #include "acda/error.hpp"
+#include "acda/sim/climb_intention_study.hpp"
 #include "acda/sim/network_predictor.hpp"
 #include "acda/studies/network_study.hpp"
 #include "bindings.hpp"
@@ -145,6 +148,34 @@ py::dict network_arrays(const studies::NetworkStudyResult& result) {
   return out;
 }
 
+/// {'seeds': (R,), each estimate field: (R,) (NaN where a flight gave none), 'table':
+/// climb_intention_table.csv's columns}.
+py::dict climb_intention_arrays(const sim::ClimbIntentionStudyResult& result) {
+  using Estimate = std::optional<estimation::ClimbIntentionEstimate>;
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  py::dict out;
+  out["seeds"] = result.seeds;
+  out["climb_rate_mean_mps"] =
+      column(result.estimates, [&](const Estimate& e) { return e ? e->climb_rate_mean_mps : kNone; });
+  out["climb_rate_variance"] =
+      column(result.estimates, [&](const Estimate& e) { return e ? e->climb_rate_variance : kNone; });
+  out["switch_rate_per_s"] = column(result.estimates, [&](const Estimate& e) {
+    return e && e->switch_rate_per_s ? *e->switch_rate_per_s : kNone;
+  });
+  out["altitude_noise_variance_m2"] =
+      column(result.estimates, [&](const Estimate& e) { return e ? e->altitude_noise_variance_m2 : kNone; });
+  py::dict table;
+  table["quantity"] = column(result.rows, [](const sim::IntentionRow& r) { return r.quantity; });
+  table["symbol"] = column(result.rows, [](const sim::IntentionRow& r) { return r.symbol; });
+  table["unit"] = column(result.rows, [](const sim::IntentionRow& r) { return r.unit; });
+  table["true_value"] = column(result.rows, [](const sim::IntentionRow& r) { return r.true_value; });
+  table["estimated"] = column(result.rows, [](const sim::IntentionRow& r) { return r.estimated.mean; });
+  table["standard_error"] =
+      column(result.rows, [](const sim::IntentionRow& r) { return r.estimated.standard_error; });
+  out["table"] = table;
+  return out;
+}
+
 }  // namespace
 
 void bind_network(py::module_ sim, py::module_ studies) {
@@ -187,6 +218,24 @@ void bind_network(py::module_ sim, py::module_ studies) {
       "{'mean_rssi_dbm', 'worst_link_rssi_dbm', 'all_links_up_fraction', 'connected_fraction', "
       "'served_fraction', 'served_mean_rssi_dbm': (R,), 'pair_mean_rssi_dbm': (R, P)}}} "
       "(network_realizations.csv and network_pairs.csv).");
+  studies.def(
+      "climb_intention",
+      [](const app::Config& config, int realizations, std::uint64_t seed, double duration_s, int jobs) {
+        sim::ClimbIntentionStudyOptions options;
+        options.first_seed = seed;
+        options.realizations = realizations;
+        options.duration_s = duration_s;
+        options.jobs = jobs;
+        return climb_intention_arrays(
+            unlocked([&] { return sim::run_climb_intention_study(config.network, options); }));
+      },
+      py::arg("config"), py::arg("realizations") = 40, py::arg("seed") = 1, py::arg("duration_s") = 600.0,
+      py::arg("jobs") = 1,
+      "The remote's vertical intention in 3-D flight (acda climb-intention) on the config's [network] table: "
+      "UAV 1 flown for duration_s on each seed. Returns {'seeds': (R,), 'climb_rate_mean_mps', "
+      "'climb_rate_variance', 'switch_rate_per_s', 'altitude_noise_variance_m2': (R,) (NaN where a flight "
+      "gave none), 'table': {'quantity', 'symbol', 'unit', 'true_value', 'estimated', 'standard_error'}} "
+      "(climb_intention.csv and climb_intention_table.csv).");
 }
 
 }  // namespace acda::python

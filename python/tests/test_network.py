@@ -54,3 +54,18 @@ def test_a_python_predictor_equals_the_library_predictor_it_rewrites():
 def test_a_prediction_of_the_wrong_shape_is_refused_naming_the_predictor():
     with pytest.raises(ValueError, match="py-wrong"):
         acda.studies.network(acda.Config(), realizations=1, predictors=["py-wrong"])
+
+
+def test_the_vertical_intention_study_returns_each_flights_estimate_and_the_table():
+    config = acda.config_from_dict({"network": {"vertical": {"climb_rate_std_mps": 2.0}}})
+    result = acda.studies.climb_intention(config, realizations=5, seed=3, duration_s=300.0)
+    assert list(result["seeds"]) == [3, 4, 5, 6, 7]
+    for field in ("climb_rate_mean_mps", "climb_rate_variance", "switch_rate_per_s", "altitude_noise_variance_m2"):
+        assert result[field].shape == (5,)
+    table = result["table"]
+    assert list(table["quantity"]) == ["climb rate mean", "climb rate variance", "climb switch rate",
+                                       "altitude noise variance"]
+    assert list(table["true_value"]) == [0.0, 4.0, 0.2, 4.0]  # the config's 2 m/s, the default 2-m GPS
+    np.testing.assert_allclose(table["estimated"][1], np.nanmean(result["climb_rate_variance"]))
+    again = acda.studies.climb_intention(config, realizations=5, seed=3, duration_s=300.0, jobs=2)
+    np.testing.assert_array_equal(again["climb_rate_variance"], result["climb_rate_variance"])
