@@ -17,24 +17,25 @@
 namespace acda::estimation {
 namespace {
 
-/// GPS altitudes (noise `noise_std_m`) of one flight of `steps` 1-s steps under `vertical`, from 200 m.
+/// GPS altitudes (noise `noise_std_m`) of one flight of `steps` steps of `step_s` under `vertical`, from 200
+/// m.
 std::vector<double> measured_altitudes(const model::VerticalMobility& vertical, int steps, double noise_std_m,
-                                       std::uint64_t seed) {
+                                       std::uint64_t seed, double step_s = 1.0) {
   Rng climbs = make_stream(seed, 1), noise = make_stream(seed, 2);
-  const model::ClimbSchedule schedule = model::sample_climb_schedule(vertical, steps, 1.0, climbs);
+  const model::ClimbSchedule schedule = model::sample_climb_schedule(vertical, steps, step_s, climbs);
   boost::random::normal_distribution<double> gps(0.0, noise_std_m);
   std::vector<double> altitudes;
   double altitude = 200.0;
   for (int k = 0; k < steps; ++k) {
     altitudes.push_back(altitude + gps(noise));
-    altitude = std::clamp(altitude + schedule.climb_rates_mps[static_cast<std::size_t>(k)],
+    altitude = std::clamp(altitude + schedule.climb_rates_mps[static_cast<std::size_t>(k)] * step_s,
                           vertical.altitude_min_m, vertical.altitude_max_m);
   }
   return altitudes;
 }
 
-ClimbIntentionEstimate estimated(const std::vector<double>& altitudes) {
-  ClimbIntentionEstimator estimator(1.0);
+ClimbIntentionEstimate estimated(const std::vector<double>& altitudes, double step_s = 1.0) {
+  ClimbIntentionEstimator estimator(step_s);
   for (const double altitude : altitudes)
     estimator.add_altitude(altitude);
   const std::optional<ClimbIntentionEstimate> estimate = estimator.estimate();
@@ -70,10 +71,12 @@ TEST(ClimbIntention, IncrementVarianceFactorHasItsClosedForms) {
 
 /// Over `seeds` flights: each estimate's mean within 4 standard errors (from the estimates' own spread) of
 /// the truth.
-void expect_unbiased(const model::VerticalMobility& vertical, double noise_std_m, int seeds, int steps) {
+void expect_unbiased(const model::VerticalMobility& vertical, double noise_std_m, int seeds, int steps,
+                     double step_s = 1.0) {
   RunningMoments mean, variance, rate, noise;
   for (int seed = 1; seed <= seeds; ++seed) {
-    const ClimbIntentionEstimate estimate = estimated(measured_altitudes(vertical, steps, noise_std_m, seed));
+    const ClimbIntentionEstimate estimate =
+        estimated(measured_altitudes(vertical, steps, noise_std_m, seed, step_s), step_s);
     mean.add(estimate.climb_rate_mean_mps);
     variance.add(estimate.climb_rate_variance);
     noise.add(estimate.altitude_noise_variance_m2);
@@ -99,6 +102,11 @@ TEST(ClimbIntention, RecoversTheNetworksVerticalProcessThroughTwoMetreGpsNoise) 
 
 TEST(ClimbIntention, RecoversAClimbingSlowlySwitchingProcess) {
   expect_unbiased(unlimited(0.5, 2.0, 0.05), 2.0, 40, 1200);
+}
+
+TEST(ClimbIntention, RecoversTheProcessAtHalfSecondSteps) {
+  // Half-second fixes: the lags reach 15 s, and every rate and variance is per second still.
+  expect_unbiased(unlimited(0.0, 1.0, 0.2), 2.0, 40, 1200, 0.5);
 }
 
 TEST(ClimbIntention, MissingAndNonFiniteAltitudesSpanNoIncrement) {
