@@ -141,12 +141,20 @@ TEST(ClimbIntention, AGpsJumpOfAKilometreIsRefused) {
 }
 
 TEST(ClimbIntention, LevelFlightHasNoClimbAndNoSwitchRate) {
-  std::vector<double> altitudes = measured_altitudes(unlimited(0.0, 0.0, 0.2), 600, 2.0, 5);
-  const ClimbIntentionEstimate estimate = estimated(altitudes);
-  EXPECT_LT(estimate.climb_rate_variance, 0.01);
-  EXPECT_NEAR(estimate.altitude_noise_variance_m2, 4.0, 4.0 * 0.2);
-  if (estimate.climb_rate_variance == 0.0)
-    EXPECT_FALSE(estimate.switch_rate_per_s.has_value());
+  // Every climb rate 0: the fitted variance is near 0, the noise the GPS's; where the fit puts the variance
+  // at 0 exactly (at the constraint), nothing switches that can be seen, so there is no switch rate.
+  int at_zero = 0;
+  for (int seed = 1; seed <= 20; ++seed) {
+    const ClimbIntentionEstimate estimate =
+        estimated(measured_altitudes(unlimited(0.0, 0.0, 0.2), 600, 2.0, seed));
+    EXPECT_LT(estimate.climb_rate_variance, 0.02) << seed;
+    EXPECT_NEAR(estimate.altitude_noise_variance_m2, 4.0, 4.0 * 0.2) << seed;  // 3.5 s.e. of 600 samples
+    if (estimate.climb_rate_variance == 0.0) {
+      ++at_zero;
+      EXPECT_FALSE(estimate.switch_rate_per_s.has_value()) << seed;
+    }
+  }
+  EXPECT_GT(at_zero, 0);  // the case is met
 }
 
 TEST(ClimbIntention, TooShortAFlightGivesNoEstimate) {

@@ -23,27 +23,35 @@ struct LagMoments {
   int steps = 0;
 };
 
-/// E[sample Var_L] / (sigma^2 delta^2): S_L(q), less what the sample mean takes. The mean of the lag-L
-/// increments is about L times the flight's mean climb rate, whose variance is sigma^2 S_N(q) / N^2 over N
-/// steps; so the sample variance falls short of Var[D_L] by about L^2 sigma^2 delta^2 S_N(q) / N^2 (5 % at
-/// L = 30 on a 20-min flight of 20-s maneuvers).
-double sample_variance_factor(int lag, double q, double flight_factor) {
-  return climb_increment_variance_factor(lag, q) - static_cast<double>(lag) * lag * flight_factor;
+/// q = exp(-lambda delta) of t = ln lambda.
+double correlation_of(double log_switch_rate, double step_s) {
+  return std::exp(-std::exp(log_switch_rate) * step_s);
 }
 
-/// The weighted least-squares fit of Var_L = a S_L(q) + b (a, b >= 0) for one q; `cost` its residual.
+/// E[sample Var_L] / (sigma^2 delta^2) for L = 1..Lmax: S_L(q), less what the sample mean takes. The mean of
+/// the lag-L increments is about L times the flight's mean climb rate, whose variance is sigma^2 S_N(q) / N^2
+/// over N steps; so the sample variance falls short of Var[D_L] by about L^2 sigma^2 delta^2 S_N(q) / N^2.
+/// S_L / L^2 (the variance of a mean of L climb rates) falls with L, so each factor is > 0 for L < N.
+std::vector<double> lag_factors(const LagMoments& lags, double q) {
+  const double n = lags.steps;
+  const double flight = climb_increment_variance_factor(lags.steps, q) / (n * n);
+  std::vector<double> factors(lags.variances.size());
+  for (std::size_t i = 0; i < factors.size(); ++i) {
+    const double lag = static_cast<double>(i + 1);
+    factors[i] = climb_increment_variance_factor(static_cast<int>(i) + 1, q) - lag * lag * flight;
+  }
+  return factors;
+}
+
+/// The weighted least-squares fit of Var_L = a s_L + b (a, b >= 0), s_L = lag_factors; `cost` its residual.
 struct LinearFit {
   double a = 0.0, b = 0.0, cost = std::numeric_limits<double>::infinity();
 };
 
 LinearFit fit_for(const LagMoments& lags, const std::vector<double>& weights, double q) {
-  const std::size_t count = lags.variances.size();
-  const double n = lags.steps;
-  const double flight_factor = climb_increment_variance_factor(lags.steps, q) / (n * n);
-  std::vector<double> s(count);
+  const std::vector<double> s = lag_factors(lags, q);
   double sw = 0.0, sws = 0.0, swss = 0.0, swv = 0.0, swsv = 0.0;
-  for (std::size_t i = 0; i < count; ++i) {
-    s[i] = sample_variance_factor(static_cast<int>(i) + 1, q, flight_factor);
+  for (std::size_t i = 0; i < s.size(); ++i) {
     const double w = weights[i], v = lags.variances[i];
     sw += w;
     sws += w * s[i];
@@ -53,18 +61,20 @@ LinearFit fit_for(const LagMoments& lags, const std::vector<double>& weights, do
   }
   auto cost_of = [&](double a, double b) {
     double cost = 0.0;
-    for (std::size_t i = 0; i < count; ++i) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
       const double residual = lags.variances[i] - a * s[i] - b;
       cost += weights[i] * residual * residual;
     }
     return LinearFit{a, b, cost};
   };
   // The constrained optimum is the free one when feasible, else the better of the fits on a = 0 and b = 0
-  // (each feasible: the variances are >= 0 and S_L > 0).
+  // (each feasible: the variances are >= 0, the factors > 0).
   LinearFit best = cost_of(0.0, swv / sw);
-  const LinearFit no_noise = cost_of(swsv / swss, 0.0);
-  if (no_noise.cost < best.cost)
-    best = no_noise;
+  if (swss > 0.0) {
+    const LinearFit no_noise = cost_of(swsv / swss, 0.0);
+    if (no_noise.cost < best.cost)
+      best = no_noise;
+  }
   const double determinant = sw * swss - sws * sws;
   if (determinant > 0.0) {
     const double a = (sw * swsv - sws * swv) / determinant, b = (swss * swv - sws * swsv) / determinant;
@@ -77,25 +87,38 @@ LinearFit fit_for(const LagMoments& lags, const std::vector<double>& weights, do
   return best;
 }
 
-/// ln lambda of the best fit for these weights: the profile over t = ln lambda on a coarse grid, then
-/// Brent's method around its best point.
-constexpr int kSwitchRateGrid = 40;
-double best_log_switch_rate(const LagMoments& lags, const std::vector<double>& weights, double step_s,
-                            const ClimbIntentionOptions& options) {
+/// The best fit over the switch rates searched, and where: the profile over t = ln lambda on a coarse grid,
+/// then Brent's method around its best point.
+struct SwitchRateFit {
+  double log_switch_rate = 0.0;
+  bool at_an_end = false;  ///< the optimum at an end of the range: lambda not estimated
+  LinearFit fit;
+};
+
+SwitchRateFit best_switch_rate(const LagMoments& lags, const std::vector<double>& weights, double step_s,
+                               const ClimbIntentionOptions& options) {
+  constexpr int kGrid = 40;
   const double t_min = std::log(options.min_switch_rate_per_s),
                t_max = std::log(options.max_switch_rate_per_s);
-  auto profile = [&](double t) { return fit_for(lags, weights, std::exp(-std::exp(t) * step_s)).cost; };
-  std::array<double, kSwitchRateGrid> costs{};
+  const double spacing = (t_max - t_min) / (kGrid - 1);
+  auto profile = [&](double t) { return fit_for(lags, weights, correlation_of(t, step_s)).cost; };
   int best = 0;
-  for (int i = 0; i < kSwitchRateGrid; ++i) {
-    costs[static_cast<std::size_t>(i)] = profile(t_min + (t_max - t_min) * i / (kSwitchRateGrid - 1));
-    if (costs[static_cast<std::size_t>(i)] < costs[static_cast<std::size_t>(best)])
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kGrid; ++i) {
+    const double cost = profile(t_min + spacing * i);
+    if (cost < best_cost) {
+      best_cost = cost;
       best = i;
+    }
   }
-  const double spacing = (t_max - t_min) / (kSwitchRateGrid - 1);
   const double low = t_min + spacing * std::max(best - 1, 0);
-  const double high = t_min + spacing * std::min(best + 1, kSwitchRateGrid - 1);
-  return boost::math::tools::brent_find_minima(profile, low, high, 40).first;
+  const double high = t_min + spacing * std::min(best + 1, kGrid - 1);
+  SwitchRateFit result;
+  result.log_switch_rate = boost::math::tools::brent_find_minima(profile, low, high, 40).first;
+  result.at_an_end =
+      result.log_switch_rate - t_min < 1e-3 * spacing || t_max - result.log_switch_rate < 1e-3 * spacing;
+  result.fit = fit_for(lags, weights, correlation_of(result.log_switch_rate, step_s));
+  return result;
 }
 
 }  // namespace
@@ -186,47 +209,24 @@ std::optional<ClimbIntentionEstimate> ClimbIntentionEstimator::estimate() const 
     lags.variances.push_back(lag.variance());
     lags.counts.push_back(static_cast<double>(lag.count()));
   }
-  // Weights n_L / Var_L^2, each lag's relative error alike (a variance's sampling spread grows with it):
-  // first from the sample variances, then (Cressie's weights) from the fitted model's, twice, since weights
-  // from the data favour the lags whose sample variance came out low and bias the fit low. A zero variance
-  // (a noise-free, constant climb) is floored so that the weight stays finite.
+  // Weights n_L / Var_L^2: each lag's relative error alike (a variance's sampling spread grows with it). A
+  // zero variance (a noise-free, constant climb) is floored so that the weight stays finite.
   const double largest = *std::max_element(lags.variances.begin(), lags.variances.end());
   const double floor = std::max(1e-12 * largest, std::numeric_limits<double>::min());
   std::vector<double> weights(lags.variances.size());
-  auto weigh = [&](const std::vector<double>& variances) {
-    for (std::size_t i = 0; i < weights.size(); ++i) {
-      const double variance = std::max(variances[i], floor);
-      weights[i] = lags.counts[i] / (variance * variance);
-    }
-  };
-  weigh(lags.variances);
-  double t = 0.0;
-  LinearFit fit;
-  for (int pass = 0; pass < 3; ++pass) {
-    if (pass > 0) {
-      const double q = std::exp(-std::exp(t) * step_s_);
-      const double flight_factor =
-          climb_increment_variance_factor(lags.steps, q) / (1.0 * lags.steps * lags.steps);
-      std::vector<double> modelled(weights.size());
-      for (std::size_t i = 0; i < modelled.size(); ++i)
-        modelled[i] = fit.a * sample_variance_factor(static_cast<int>(i) + 1, q, flight_factor) + fit.b;
-      weigh(modelled);
-    }
-    t = best_log_switch_rate(lags, weights, step_s_, options_);
-    fit = fit_for(lags, weights, std::exp(-std::exp(t) * step_s_));
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    const double variance = std::max(lags.variances[i], floor);
+    weights[i] = lags.counts[i] / (variance * variance);
   }
-  const double t_min = std::log(options_.min_switch_rate_per_s),
-               t_max = std::log(options_.max_switch_rate_per_s);
-  const double spacing = (t_max - t_min) / (kSwitchRateGrid - 1);
+  const SwitchRateFit best = best_switch_rate(lags, weights, step_s_, options_);
 
   ClimbIntentionEstimate estimate;
   estimate.increments = increments.front().count();
   estimate.climb_rate_mean_mps = increments.front().mean() / step_s_;
-  estimate.climb_rate_variance = fit.a / (step_s_ * step_s_);
-  estimate.altitude_noise_variance_m2 = 0.5 * fit.b;
-  const bool at_an_end = t - t_min < 1e-3 * spacing || t_max - t < 1e-3 * spacing;
-  if (fit.a > 0.0 && !at_an_end)
-    estimate.switch_rate_per_s = std::exp(t);
+  estimate.climb_rate_variance = best.fit.a / (step_s_ * step_s_);
+  estimate.altitude_noise_variance_m2 = 0.5 * best.fit.b;
+  if (best.fit.a > 0.0 && !best.at_an_end)
+    estimate.switch_rate_per_s = std::exp(best.log_switch_rate);
   estimate.missing_steps = missing_;
   estimate.implausible_altitudes = jump_check_.refused();
   return estimate;

@@ -13,10 +13,9 @@
 //   S_L(q) = L + 2 sum_{m=1}^{L-1} (L - m) q^m,
 // r the GPS altitude's noise variance. The sample variances of D_1 .. D_Lmax are fitted by weighted least
 // squares (weights n_L / Var_L^2, relative errors): linear in sigma^2 delta^2 and 2 r for a given q, q by
-// Brent's method over the profile, then again with each lag weighted by its modelled variance (Cressie's
-// weights). The sample variances fall short of Var[D_L] by what their sample mean takes (the flight's mean
-// climb rate), which the fit models. The altitude limits, which hold the altitude while the climb rate runs
-// on, are not modelled.
+// Brent's method over the profile. The sample variances fall short of Var[D_L] by what their sample mean
+// takes (the flight's mean climb rate), which the fit models. The altitude limits, which hold the altitude
+// while the climb rate runs on, are not modelled.
 #include <cstdint>
 #include <optional>
 #include <string>
