@@ -2,10 +2,11 @@
 // table's N UAVs with K pan-tilt antennas each, every predictor of --predictors flown on the same R seeds;
 // writes the summary (network_summary.csv, network.md), every realisation's metrics, the per-link means,
 // the paired verdicts, the first seed's links step by step (network_links.csv) and the figure of the links
-// over time (figures/network_links.png).
+// over time (figures/network_links.png); with --estimated-pdfs, the pdfs the predictors assumed.
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "acda/error.hpp"
@@ -13,6 +14,7 @@
 #include "acda/studies/network_study.hpp"
 #include "commands.hpp"
 #include "config_file.hpp"
+#include "intention_rows_output.hpp"
 #include "network_output.hpp"
 #include "plot_runner.hpp"
 #include "processes.hpp"
@@ -27,6 +29,8 @@ struct NetworkCommandOptions {
   std::vector<std::string> predictors = studies::NetworkStudySpec{}.predictors;
   int uav_count = 0;         ///< > 0: replaces network.uav_count
   int antennas_per_uav = 0;  ///< > 0: replaces network.antennas_per_uav
+  /// > 0: the predictors assume the pdfs estimated from this many 10-min flights (0: the true pdfs)
+  int estimated_pdf_flights = 0;
   bool figures = true;
 };
 
@@ -64,11 +68,26 @@ void run_network(const NetworkCommandOptions& options) {
   spec.realizations = options.run.realizations;
   spec.jobs = options.run.jobs;
   spec.validate();
+  if (options.estimated_pdf_flights < 0)
+    throw InvalidArgument("--estimated-pdfs", std::to_string(options.estimated_pdf_flights),
+                          "must be >= 0 (0: the true pdfs)");
+  std::optional<sim::ClimbIntentionStudyResult> estimated;
+  if (options.estimated_pdf_flights > 0) {
+    studies::EstimatedPdfScenario believed =
+        studies::with_pdfs_estimated(config.network, spec, options.estimated_pdf_flights);
+    config.network = std::move(believed.scenario);
+    estimated = std::move(believed.estimate);
+  }
   std::optional<OutputDirectory> out = open_output_directory(options.run.out_dir, "network");
   const studies::NetworkStudyResult result = spread_network_study(config.network, spec, options.run);
   if (!is_root_process())
     return;
   out->write(network_files(config.network, result));
+  if (estimated) {
+    std::vector<sim::IntentionRow> rows = estimated->horizontal_rows;
+    rows.insert(rows.end(), estimated->rows.begin(), estimated->rows.end());
+    out->write({{"network_estimated_pdfs.csv", intention_rows_csv(rows)}});
+  }
   std::string figures;
   if (options.figures)
     figures = run_plot_script(out->staging(), out->path()).message;
@@ -78,7 +97,8 @@ void run_network(const NetworkCommandOptions& options) {
             << " realisations\n"
             << (figures.empty() ? "" : figures + "\n") << "-> " << options.run.out_dir
             << "/{network.md,network_summary.csv,network_realizations.csv,network_pairs.csv,"
-               "network_verdicts.csv,network_links.csv}\n";
+               "network_verdicts.csv,network_links.csv"
+            << (estimated ? ",network_estimated_pdfs.csv" : "") << "}\n";
 }
 
 }  // namespace
@@ -104,6 +124,14 @@ void add_network_command(CLI::App& app) {
       ->add_option("--antennas", options->antennas_per_uav,
                    "K: replaces the config's network.antennas_per_uav (0: keep it)")
       ->type_name("K")
+      ->capture_default_str();
+  command
+      ->add_option(
+          "--estimated-pdfs", options->estimated_pdf_flights,
+          "The loop of Fig. 3 closed in 3-D: the tracking and learned predictors assume the pdfs that "
+          "Table III in 3-D (acda climb-intention) estimates from this many 10-min flights, on the seeds "
+          "after the network's; written to network_estimated_pdfs.csv (0: the true pdfs)")
+      ->type_name("FLIGHTS")
       ->capture_default_str();
   command->add_flag("!--no-figures", options->figures, "Do not run the plot script");
   command->callback([options] { run_network(*options); });

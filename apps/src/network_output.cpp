@@ -153,6 +153,16 @@ std::string markdown(const sim::NetworkScenario& scenario, const studies::Networ
     }
     md << " |\n";
   }
+  if (scenario.believed_mobility || scenario.believed_vertical) {
+    const model::MobilityModel& h = scenario.assumed_mobility();
+    const model::VerticalMobility& v = scenario.assumed_vertical();
+    md << "\nThe tracking and learned predictors assumed every neighbour's pdfs to be speed U["
+       << format_text("%.4g, %.4g", h.speed_min_mps, h.speed_max_mps) << "] m/s, curvature N("
+       << format_text("%.3g, %.3g^2", h.curvature_mean_per_m, h.curvature_std_per_m) << ") 1/m switching at "
+       << format_text("%.4g", h.switch_rate_per_s) << " /s, climb rate N("
+       << format_text("%.3g, %.3g^2", v.climb_rate_mean_mps, v.climb_rate_std_mps) << ") m/s switching at "
+       << format_text("%.4g", v.switch_rate_per_s) << " /s, not the true ones.\n";
+  }
   return md.str();
 }
 

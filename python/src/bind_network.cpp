@@ -148,8 +148,22 @@ py::dict network_arrays(const studies::NetworkStudyResult& result) {
   return out;
 }
 
-/// {'seeds': (R,), each estimate field: (R,) (NaN where a flight gave none), 'table':
-/// climb_intention_table.csv's columns}.
+/// An intention table's columns: {'quantity', 'symbol', 'unit', 'true_value', 'estimated',
+/// 'standard_error'}.
+py::dict rows_table(const std::vector<sim::IntentionRow>& rows) {
+  py::dict table;
+  table["quantity"] = column(rows, [](const sim::IntentionRow& r) { return r.quantity; });
+  table["symbol"] = column(rows, [](const sim::IntentionRow& r) { return r.symbol; });
+  table["unit"] = column(rows, [](const sim::IntentionRow& r) { return r.unit; });
+  table["true_value"] = column(rows, [](const sim::IntentionRow& r) { return r.true_value; });
+  table["estimated"] = column(rows, [](const sim::IntentionRow& r) { return r.estimated.mean; });
+  table["standard_error"] =
+      column(rows, [](const sim::IntentionRow& r) { return r.estimated.standard_error; });
+  return table;
+}
+
+/// {'seeds': (R,), each vertical estimate field: (R,) (NaN where a flight gave none), 'table':
+/// climb_intention_table.csv's columns, 'horizontal_table': climb_intention_horizontal.csv's}.
 py::dict climb_intention_arrays(const sim::ClimbIntentionStudyResult& result) {
   using Estimate = std::optional<estimation::ClimbIntentionEstimate>;
   constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
@@ -164,15 +178,8 @@ py::dict climb_intention_arrays(const sim::ClimbIntentionStudyResult& result) {
   });
   out["altitude_noise_variance_m2"] =
       column(result.estimates, [&](const Estimate& e) { return e ? e->altitude_noise_variance_m2 : kNone; });
-  py::dict table;
-  table["quantity"] = column(result.rows, [](const sim::IntentionRow& r) { return r.quantity; });
-  table["symbol"] = column(result.rows, [](const sim::IntentionRow& r) { return r.symbol; });
-  table["unit"] = column(result.rows, [](const sim::IntentionRow& r) { return r.unit; });
-  table["true_value"] = column(result.rows, [](const sim::IntentionRow& r) { return r.true_value; });
-  table["estimated"] = column(result.rows, [](const sim::IntentionRow& r) { return r.estimated.mean; });
-  table["standard_error"] =
-      column(result.rows, [](const sim::IntentionRow& r) { return r.estimated.standard_error; });
-  out["table"] = table;
+  out["table"] = rows_table(result.rows);
+  out["horizontal_table"] = rows_table(result.horizontal_rows);
   return out;
 }
 
@@ -202,22 +209,35 @@ void bind_network(py::module_ sim, py::module_ studies) {
   studies.def(
       "network",
       [](const app::Config& config, int realizations, std::uint64_t seed,
-         std::optional<std::vector<std::string>> names, int jobs) {
+         std::optional<std::vector<std::string>> names, int jobs, int estimated_pdfs) {
         studies::NetworkStudySpec spec;
         spec.first_seed = seed;
         spec.realizations = realizations;
         spec.jobs = jobs;
         if (names)
           spec.predictors = *names;
-        return network_arrays(unlocked([&] { return studies::run_network_study(config.network, spec); }));
+        if (estimated_pdfs == 0)
+          return network_arrays(unlocked([&] { return studies::run_network_study(config.network, spec); }));
+        spec.validate();
+        studies::EstimatedPdfScenario believed =
+            unlocked([&] { return studies::with_pdfs_estimated(config.network, spec, estimated_pdfs); });
+        py::dict out =
+            network_arrays(unlocked([&] { return studies::run_network_study(believed.scenario, spec); }));
+        std::vector<sim::IntentionRow> rows = believed.estimate.horizontal_rows;
+        rows.insert(rows.end(), believed.estimate.rows.begin(), believed.estimate.rows.end());
+        out["estimated_pdfs"] = rows_table(rows);
+        return out;
       },
       py::arg("config"), py::arg("realizations") = 10, py::arg("seed") = 1,
-      py::arg("predictors") = py::none(), py::arg("jobs") = 1,
+      py::arg("predictors") = py::none(), py::arg("jobs") = 1, py::arg("estimated_pdfs") = 0,
       "The swarm's study (acda network) on the config's [network] table: every predictor (the default "
-      "ones, or the registered names given) on the same seeds. Returns {'seeds': (R,), 'predictors': {name: "
+      "ones, or the registered names given) on the same seeds; estimated_pdfs > 0: the tracking and learned "
+      "predictors assume the pdfs Table III in 3-D estimates from that many 10-min flights on the seeds "
+      "after (acda network --estimated-pdfs). Returns {'seeds': (R,), 'predictors': {name: "
       "{'mean_rssi_dbm', 'worst_link_rssi_dbm', 'all_links_up_fraction', 'connected_fraction', "
       "'served_fraction', 'served_mean_rssi_dbm': (R,), 'pair_mean_rssi_dbm': (R, P)}}} "
-      "(network_realizations.csv and network_pairs.csv).");
+      "(network_realizations.csv and network_pairs.csv), and with estimated_pdfs 'estimated_pdfs': the "
+      "table of acda.studies.climb_intention's 'horizontal_table' and 'table' rows in one.");
   studies.def(
       "climb_intention",
       [](const app::Config& config, int realizations, std::uint64_t seed, double duration_s, int jobs) {

@@ -1,6 +1,7 @@
 """The swarm from Python: acda.studies.network on the config's [network] table, a network predictor written in
 Python registered by name and run in the study, its numbers bit for bit those of the library's predictor it
-re-implements, and a bad prediction refused naming the predictor."""
+re-implements, and a bad prediction refused naming the predictor; Table III in 3-D, both halves, and the study
+with the pdfs it estimates assumed by the filters."""
 import numpy as np
 import pytest
 
@@ -69,3 +70,21 @@ def test_the_vertical_intention_study_returns_each_flights_estimate_and_the_tabl
     np.testing.assert_allclose(table["estimated"][1], np.nanmean(result["climb_rate_variance"]))
     again = acda.studies.climb_intention(config, realizations=5, seed=3, duration_s=300.0, jobs=2)
     np.testing.assert_array_equal(again["climb_rate_variance"], result["climb_rate_variance"])
+    horizontal = result["horizontal_table"]  # Table III's rows, from the same flights' horizontal fixes
+    assert list(horizontal["quantity"])[:2] == ["speed mean", "speed variance"]
+    assert horizontal["true_value"][0] == 12.5
+
+
+def test_the_study_with_estimated_pdfs_returns_them_and_only_the_filters_change():
+    config = acda.config_from_dict({"network": {"uav_count": 2, "antennas_per_uav": 1}})
+    plain = acda.studies.network(config, realizations=2)
+    believed = acda.studies.network(config, realizations=2, estimated_pdfs=2)
+    assert "estimated_pdfs" not in plain
+    assert len(believed["estimated_pdfs"]["quantity"]) == 11  # seven horizontal rows, four vertical
+    for name in ("oracle", "gps-alignment"):
+        np.testing.assert_array_equal(plain["predictors"][name]["mean_rssi_dbm"],
+                                      believed["predictors"][name]["mean_rssi_dbm"])
+    assert not np.array_equal(plain["predictors"]["tracking"]["mean_rssi_dbm"],
+                              believed["predictors"]["tracking"]["mean_rssi_dbm"])
+    with pytest.raises(ValueError, match="estimated_pdf_flights"):
+        acda.studies.network(config, realizations=1, estimated_pdfs=-1)

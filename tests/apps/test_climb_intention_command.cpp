@@ -19,7 +19,8 @@ TEST(ClimbIntentionCommand, WritesItsFilesTheSameWhateverTheJobs) {
   ASSERT_EQ(one.exit_status, 0) << one.err;
   const AcdaResult two = sandbox.run(command + " --jobs 2 --out two");
   ASSERT_EQ(two.exit_status, 0) << two.err;
-  for (const char* file : {"climb_intention.md", "climb_intention_table.csv", "climb_intention.csv"})
+  for (const char* file : {"climb_intention.md", "climb_intention_table.csv",
+                           "climb_intention_horizontal.csv", "climb_intention.csv"})
     EXPECT_EQ(read_text(sandbox.work() / "one" / file), read_text(sandbox.work() / "two" / file)) << file;
   const CsvTable table = read_csv(read_text(sandbox.work() / "one/climb_intention_table.csv"));
   ASSERT_EQ(table.rows.size(), 4u);
@@ -28,6 +29,11 @@ TEST(ClimbIntentionCommand, WritesItsFilesTheSameWhateverTheJobs) {
   const CsvTable realizations = read_csv(read_text(sandbox.work() / "one/climb_intention.csv"));
   ASSERT_EQ(realizations.rows.size(), 6u);
   EXPECT_EQ(realizations.rows[0][realizations.column("increments")], "299");
+  EXPECT_FALSE(realizations.rows[0][realizations.column("speed_mean_mps")].empty());
+  const CsvTable horizontal = read_csv(read_text(sandbox.work() / "one/climb_intention_horizontal.csv"));
+  ASSERT_EQ(horizontal.rows.size(), 7u);  // Table III's rows
+  EXPECT_EQ(horizontal.rows[0][horizontal.column("quantity")], "speed mean");
+  EXPECT_EQ(horizontal.rows[0][horizontal.column("true_value")], "12.5");
 }
 
 TEST(ClimbIntentionCommand, BadInputIsNamed) {

@@ -1,5 +1,8 @@
 // `acda network` end to end: its files and their sizes, the same files whatever --jobs, the study's result
-// as the MPI ranks send it read back bit for bit and merged as one run on all the seeds, bad input named.
+// as the MPI ranks send it read back bit for bit and merged as one run on all the seeds, the estimated pdfs
+// written and assumed by the filters alone, bad input named.
+#include <filesystem>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -33,6 +36,29 @@ TEST(NetworkCommand, WritesItsFilesTheSameWhateverTheJobs) {
   EXPECT_EQ(verdicts.rows.size(), 6u * 3u);  // six pairs of predictors, three metrics
 }
 
+TEST(NetworkCommand, EstimatedPdfsAreWrittenAndOnlyTheFiltersAssumeThem) {
+  AcdaSandbox sandbox;
+  const std::string command = "network --uavs 2 --antennas 1 --realizations 2 --no-figures --quiet";
+  const AcdaResult plain = sandbox.run(command + " --out plain");
+  ASSERT_EQ(plain.exit_status, 0) << plain.err;
+  const AcdaResult estimated = sandbox.run(command + " --estimated-pdfs 2 --out estimated");
+  ASSERT_EQ(estimated.exit_status, 0) << estimated.err;
+  const CsvTable pdfs = read_csv(read_text(sandbox.work() / "estimated/network_estimated_pdfs.csv"));
+  ASSERT_EQ(pdfs.rows.size(), 11u);  // Table III's seven horizontal rows, the four vertical
+  EXPECT_EQ(pdfs.rows.front()[pdfs.column("quantity")], "speed mean");
+  EXPECT_EQ(pdfs.rows.back()[pdfs.column("quantity")], "altitude noise variance");
+  EXPECT_THAT(read_text(sandbox.work() / "estimated/network.md"), HasSubstr("not the true ones"));
+  EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "plain/network_estimated_pdfs.csv"));
+  const CsvTable before = read_csv(read_text(sandbox.work() / "plain/network_summary.csv"));
+  const CsvTable after = read_csv(read_text(sandbox.work() / "estimated/network_summary.csv"));
+  ASSERT_EQ(before.rows.size(), after.rows.size());
+  for (std::size_t p = 0; p < before.rows.size(); ++p) {
+    const std::string& name = before.rows[p][before.column("predictor")];
+    const bool filters = name == "learned" || name == "tracking";
+    EXPECT_EQ(before.rows[p] == after.rows[p], !filters) << name;
+  }
+}
+
 TEST(NetworkCommand, BadInputIsNamed) {
   AcdaSandbox sandbox;
   const AcdaResult uavs = sandbox.run("network --uavs 1 --out out");
@@ -45,6 +71,9 @@ TEST(NetworkCommand, BadInputIsNamed) {
   const AcdaResult predictor = sandbox.run("network --predictors oracle,nothing --out out");
   EXPECT_NE(predictor.exit_status, 0);
   EXPECT_THAT(predictor.err, HasSubstr("nothing"));
+  const AcdaResult flights = sandbox.run("network --estimated-pdfs -1 --out out");
+  EXPECT_NE(flights.exit_status, 0);
+  EXPECT_THAT(flights.err, HasSubstr("--estimated-pdfs"));
 }
 
 TEST(NetworkCommand, TheRanksResultsReadBackAndMergeAsOneRun) {
@@ -73,13 +102,15 @@ TEST(MpiRun, NetworkFilesOnTwoRanksEqualTheOneProcessRun) {
   const std::string mpirun =
       "ASAN_OPTIONS=detect_leaks=0 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun "
       "--oversubscribe -np 2";
-  const std::string command = "network --uavs 3 --antennas 2 --realizations 3 --seed 4 --jobs 1 --no-figures";
+  const std::string command =
+      "network --uavs 3 --antennas 2 --realizations 3 --seed 4 --jobs 1 --estimated-pdfs 2 --no-figures";
   const AcdaResult serial = sandbox.run(command + " --out serial");
   ASSERT_EQ(serial.exit_status, 0) << serial.err;
   const AcdaResult ranks = sandbox.run_under(mpirun, command + " --out ranks");
   ASSERT_EQ(ranks.exit_status, 0) << ranks.err;
-  for (const char* file : {"network_summary.csv", "network_realizations.csv", "network_pairs.csv",
-                           "network_verdicts.csv", "network.md", "network_links.csv"})
+  for (const char* file :
+       {"network_summary.csv", "network_realizations.csv", "network_pairs.csv", "network_verdicts.csv",
+        "network.md", "network_links.csv", "network_estimated_pdfs.csv"})
     EXPECT_EQ(read_text(sandbox.work() / "serial" / file), read_text(sandbox.work() / "ranks" / file))
         << file;
 }

@@ -1,5 +1,7 @@
-// The vertical half of Table III in 3-D: the study's means against the scenario's truth over 40 flights
-// (tolerances from the estimates' own spread), the same table whatever the threads, and its refusals.
+// Table III in 3-D: the vertical half's means against the scenario's truth over 40 flights (tolerances from
+// the estimates' own spread), the horizontal half's unbiased means and its independence of the vertical
+// process, the pdfs the loop of Fig. 3 takes from the table, the same table whatever the threads, and its
+// refusals.
 #include <cmath>
 #include <cstdio>
 
@@ -43,6 +45,74 @@ TEST(ClimbIntentionStudy, RecoversTheSwarmsVerticalProcessAwayFromItsLimits) {
     EXPECT_NEAR(row.estimated.mean, row.true_value, 4.0 * row.estimated.standard_error) << row.quantity;
 }
 
+TEST(ClimbIntentionStudy, TheHorizontalHalfRecoversTheManeuverPdfsMeans) {
+  // The GPS noise biases the variances up (Table III's own finding); the means of speed and curvature
+  // stay unbiased.
+  const ClimbIntentionStudyResult result = run_climb_intention_study(NetworkScenario{}, forty_flights(2));
+  ASSERT_EQ(result.horizontal_estimates.size(), 40u);
+  ASSERT_EQ(result.horizontal_rows.size(), kIntentionQuantities);
+  for (IntentionQuantity quantity : {IntentionQuantity::kSpeedMean, IntentionQuantity::kCurvatureMean}) {
+    const IntentionRow& row = result.row(quantity);
+    EXPECT_GT(row.estimated.standard_error, 0.0) << row.quantity;
+    EXPECT_NEAR(row.estimated.mean, row.true_value, 4.0 * row.estimated.standard_error) << row.quantity;
+  }
+  EXPECT_EQ(result.row(IntentionQuantity::kSpeedMean).true_value,
+            NetworkScenario{}.mobility.mean_speed_mps());
+}
+
+TEST(ClimbIntentionStudy, TheHorizontalHalfDoesNotDependOnTheVerticalProcess) {
+  // The climbs and the altitudes' noise come from their own draws: the horizontal fixes are the same.
+  NetworkScenario steep;
+  steep.vertical.climb_rate_std_mps = 3.0;
+  steep.vertical.switch_rate_per_s = 0.7;
+  ClimbIntentionStudyOptions options;
+  options.realizations = 4;
+  const ClimbIntentionStudyResult calm = run_climb_intention_study(NetworkScenario{}, options);
+  const ClimbIntentionStudyResult other = run_climb_intention_study(steep, options);
+  for (std::size_t r = 0; r < calm.seeds.size(); ++r) {
+    EXPECT_EQ(calm.horizontal_estimates[r].speed_mean_mps, other.horizontal_estimates[r].speed_mean_mps);
+    EXPECT_EQ(calm.horizontal_estimates[r].curvature_variance,
+              other.horizontal_estimates[r].curvature_variance);
+    EXPECT_EQ(calm.horizontal_estimates[r].switch_rate_per_s,
+              other.horizontal_estimates[r].switch_rate_per_s);
+    EXPECT_NE(calm.estimates[r]->climb_rate_variance, other.estimates[r]->climb_rate_variance);
+  }
+}
+
+TEST(ClimbIntentionStudy, TheLoopTakesThePdfsOfTheTablesMeans) {
+  ClimbIntentionStudyOptions options;
+  options.realizations = 6;
+  const NetworkScenario truth;
+  const ClimbIntentionStudyResult result = run_climb_intention_study(truth, options);
+  model::VerticalMobility limits;
+  limits.altitude_min_m = 5.0;
+  limits.altitude_max_m = 900.0;
+  const model::VerticalMobility vertical = estimated_vertical_mobility(result, limits);
+  EXPECT_EQ(vertical.climb_rate_mean_mps, result.row(ClimbQuantity::kClimbRateMean).estimated.mean);
+  EXPECT_DOUBLE_EQ(vertical.climb_rate_std_mps * vertical.climb_rate_std_mps,
+                   result.row(ClimbQuantity::kClimbRateVariance).estimated.mean);
+  EXPECT_EQ(vertical.switch_rate_per_s, result.row(ClimbQuantity::kSwitchRate).estimated.mean);
+  EXPECT_EQ(vertical.altitude_min_m, 5.0);
+  EXPECT_EQ(vertical.altitude_max_m, 900.0);
+
+  const NetworkScenario believed = with_estimated_pdfs(truth, result);
+  ASSERT_TRUE(believed.believed_mobility && believed.believed_vertical);
+  const double speed_mean = result.row(IntentionQuantity::kSpeedMean).estimated.mean;
+  const double speed_variance = result.row(IntentionQuantity::kSpeedVariance).estimated.mean;
+  EXPECT_NEAR(believed.believed_mobility->mean_speed_mps(), speed_mean, 1e-12);
+  EXPECT_NEAR(believed.believed_mobility->speed_variance(), speed_variance, 1e-9);  // U[a, b]: (b-a)^2/12
+  EXPECT_EQ(believed.believed_mobility->switch_rate_per_s,
+            result.row(IntentionQuantity::kSwitchRate).estimated.mean);
+  EXPECT_EQ(believed.believed_vertical->altitude_max_m, truth.vertical.altitude_max_m);
+  // The truth flown is untouched.
+  EXPECT_EQ(believed.mobility.speed_min_mps, truth.mobility.speed_min_mps);
+  EXPECT_EQ(believed.vertical.climb_rate_std_mps, truth.vertical.climb_rate_std_mps);
+
+  ClimbIntentionStudyResult none = result;
+  none.without_switch_rate = static_cast<int>(none.seeds.size());
+  EXPECT_THROW(estimated_vertical_mobility(none, limits), InvalidArgument);
+}
+
 TEST(ClimbIntentionStudy, TheTableIsTheSameWhateverTheThreads) {
   const ClimbIntentionStudyResult one = run_climb_intention_study(far_from_the_limits(), forty_flights(1));
   const ClimbIntentionStudyResult two = run_climb_intention_study(far_from_the_limits(), forty_flights(2));
@@ -50,6 +120,8 @@ TEST(ClimbIntentionStudy, TheTableIsTheSameWhateverTheThreads) {
     EXPECT_EQ(one.rows[i].estimated.mean, two.rows[i].estimated.mean) << one.rows[i].quantity;
     EXPECT_EQ(one.rows[i].estimated.standard_error, two.rows[i].estimated.standard_error);
   }
+  for (std::size_t i = 0; i < one.horizontal_rows.size(); ++i)
+    EXPECT_EQ(one.horizontal_rows[i].estimated.mean, two.horizontal_rows[i].estimated.mean);
 }
 
 TEST(ClimbIntentionStudy, LevelFlightAndBadOptionsAreRefused) {

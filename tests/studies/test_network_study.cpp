@@ -135,6 +135,60 @@ TEST(NetworkStudy, AUsersPredictorRunsInTheStudyAndIsHandedNoTruth) {
     EXPECT_LT(result.metrics[0][r].mean_rssi_dbm, result.metrics[1][r].mean_rssi_dbm) << r;
 }
 
+TEST(NetworkStudy, BelievingTheTruePdfsChangesNothingAndOtherPdfsOnlyTheFilters) {
+  NetworkScenario scenario;
+  NetworkStudySpec spec;
+  spec.predictors = {"tracking", "learned", "gps-alignment", "oracle"};
+  spec.realizations = 3;
+  const NetworkStudyResult plain = run_network_study(scenario, spec);
+  NetworkScenario believing_truth = scenario;
+  believing_truth.believed_mobility = scenario.mobility;
+  believing_truth.believed_vertical = scenario.vertical;
+  const NetworkStudyResult same = run_network_study(believing_truth, spec);
+  NetworkScenario wrong = scenario;
+  wrong.believed_vertical = scenario.vertical;
+  wrong.believed_vertical->switch_rate_per_s = 0.9;   // 0.2 flown
+  wrong.believed_vertical->climb_rate_std_mps = 3.0;  // 1 flown
+  const NetworkStudyResult other = run_network_study(wrong, spec);
+  for (std::size_t p = 0; p < spec.predictors.size(); ++p) {
+    const bool filters = p < 2;  // tracking and learned use the belief; GPS alignment and the oracle do not
+    for (std::size_t r = 0; r < plain.seeds.size(); ++r) {
+      EXPECT_EQ(plain.metrics[p][r].pair_mean_rssi_dbm, same.metrics[p][r].pair_mean_rssi_dbm);
+      if (filters)
+        EXPECT_NE(plain.metrics[p][r].mean_rssi_dbm, other.metrics[p][r].mean_rssi_dbm) << spec.predictors[p];
+      else
+        EXPECT_EQ(plain.metrics[p][r].mean_rssi_dbm, other.metrics[p][r].mean_rssi_dbm) << spec.predictors[p];
+    }
+  }
+}
+
+TEST(NetworkStudy, ThePdfsAreEstimatedOnTheSeedsAfterTheStudysOwn) {
+  NetworkStudySpec spec;
+  spec.first_seed = 11;
+  spec.realizations = 5;
+  const EstimatedPdfScenario believed = with_pdfs_estimated(NetworkScenario{}, spec, 3);
+  EXPECT_EQ(believed.estimate.seeds, (std::vector<std::uint64_t>{16, 17, 18}));
+  ASSERT_TRUE(believed.scenario.believed_mobility && believed.scenario.believed_vertical);
+  EXPECT_EQ(believed.scenario.believed_vertical->switch_rate_per_s,
+            believed.estimate.row(ClimbQuantity::kSwitchRate).estimated.mean);
+  EXPECT_EQ(rejected_field([&] { with_pdfs_estimated(NetworkScenario{}, spec, 0); }),
+            "network.estimated_pdf_flights");
+}
+
+TEST(NetworkStudy, BadBeliefsAreRefusedByName) {
+  NetworkScenario scenario;
+  scenario.believed_mobility = scenario.mobility;
+  scenario.believed_mobility->speed_max_mps = scenario.believed_mobility->speed_min_mps - 1.0;
+  EXPECT_EQ(rejected_field([&] { scenario.validate(); }).rfind("network.believed_mobility.", 0), 0u);
+  scenario.believed_mobility = scenario.mobility;
+  scenario.believed_mobility->switch_rate_per_s = 1.5;  // beyond 1 / step_s
+  EXPECT_EQ(rejected_field([&] { scenario.validate(); }), "network.believed_mobility.switch_rate_per_s");
+  scenario.believed_mobility.reset();
+  scenario.believed_vertical = scenario.vertical;
+  scenario.believed_vertical->climb_rate_std_mps = -1.0;
+  EXPECT_EQ(rejected_field([&] { scenario.validate(); }), "network.believed_vertical.climb_rate_std_mps");
+}
+
 TEST(NetworkStudy, BadSpecsAreRefused) {
   NetworkStudySpec spec;
   spec.predictors = {"oracle", "oracle"};

@@ -17,10 +17,14 @@ namespace {
 
 constexpr int kUav = 1;  // the remote of UAV 0
 
-/// UAV 1's flight of `options.duration_s` under `scenario`, its GPS altitudes into the estimator.
-std::optional<estimation::ClimbIntentionEstimate> estimate_flight(const NetworkScenario& scenario,
-                                                                  const ClimbIntentionStudyOptions& options,
-                                                                  std::uint64_t seed) {
+struct FlightEstimates {
+  std::optional<estimation::ClimbIntentionEstimate> vertical;
+  estimation::IntentionEstimate horizontal;
+};
+
+/// UAV 1's flight of `options.duration_s` under `scenario`, its GPS fixes into the two estimators.
+FlightEstimates estimate_flight(const NetworkScenario& scenario, const ClimbIntentionStudyOptions& options,
+                                std::uint64_t seed) {
   const int steps = steps_in(options.duration_s, scenario.step_s);
   Rng maneuver_stream = make_stream(seed, network_stream(kUav, NetworkStream::kManeuvers));
   Rng climb_stream = make_stream(seed, network_stream(kUav, NetworkStream::kClimbs));
@@ -30,19 +34,23 @@ std::optional<estimation::ClimbIntentionEstimate> estimate_flight(const NetworkS
   const model::ClimbSchedule climbs =
       model::sample_climb_schedule(scenario.vertical, steps, scenario.step_s, climb_stream);
   estimation::ClimbIntentionEstimator estimator(scenario.step_s, options.estimator);
+  estimation::IntentionEstimator horizontal(scenario.step_s, options.horizontal);
   model::UavState3d state(0.0, 0.0, 0.0, scenario.initial_altitude_m);
   for (int k = 0; k < steps; ++k) {
     const auto index = static_cast<std::size_t>(k);
     const std::optional<Eigen::Vector3d> fix =
         model::measure_gps_3d(state, scenario.gps, k * scenario.step_s, gps_stream);
-    if (fix)
+    if (fix) {
       estimator.add_altitude((*fix)[2]);
-    else
+      horizontal.add_position(fix->head<2>());
+    } else {
       estimator.add_missing();
+      horizontal.add_missing();
+    }
     state = model::step_flight_3d(state, maneuvers.maneuvers[index], climbs.climb_rates_mps[index],
                                   scenario.vertical, scenario.step_s);
   }
-  return estimator.estimate();
+  return {estimator.estimate(), horizontal.estimate()};
 }
 
 IntentionRow row_of(const char* quantity, const char* symbol, const char* unit, double truth,
@@ -67,13 +75,18 @@ ClimbIntentionStudyResult run_climb_intention_study(const NetworkScenario& scena
   options.validate();
   const std::shared_ptr<const uq::Distribution> climb_pdf = scenario.vertical.climb_rate_distribution();
   ClimbIntentionStudyResult result;
-  result.estimates.resize(static_cast<std::size_t>(options.realizations));
+  const auto realizations = static_cast<std::size_t>(options.realizations);
+  result.estimates.resize(realizations);
+  result.horizontal_estimates.resize(realizations);
   for (int r = 0; r < options.realizations; ++r)
     result.seeds.push_back(options.first_seed + static_cast<std::uint64_t>(r));
   for_each_index(options.realizations, resolve_jobs(options.jobs), [&](int r) {
-    result.estimates[static_cast<std::size_t>(r)] =
-        estimate_flight(scenario, options, result.seeds[static_cast<std::size_t>(r)]);
+    const auto index = static_cast<std::size_t>(r);
+    FlightEstimates flight = estimate_flight(scenario, options, result.seeds[index]);
+    result.estimates[index] = flight.vertical;
+    result.horizontal_estimates[index] = flight.horizontal;
   });
+  result.horizontal_rows = intention_rows(scenario.mobility, result.horizontal_estimates);
   std::vector<double> means, variances, rates, noises;
   for (const auto& estimate : result.estimates) {
     if (!estimate)
@@ -94,6 +107,28 @@ ClimbIntentionStudyResult run_climb_intention_study(const NetworkScenario& scena
       row_of("altitude noise variance", "r", "m^2", noise_std_m * noise_std_m, noises),
   };
   return result;
+}
+
+model::VerticalMobility estimated_vertical_mobility(const ClimbIntentionStudyResult& result,
+                                                    const model::VerticalMobility& limits) {
+  if (result.rows.size() != kClimbQuantities || result.without_switch_rate == std::ssize(result.seeds))
+    throw InvalidArgument("estimated vertical mobility", "no switch rate",
+                          "needs a realisation whose estimate has a switch rate");
+  const auto mean = [&](ClimbQuantity quantity) { return result.row(quantity).estimated.mean; };
+  estimation::ClimbIntentionEstimate estimate;
+  estimate.climb_rate_mean_mps = mean(ClimbQuantity::kClimbRateMean);
+  estimate.climb_rate_variance = mean(ClimbQuantity::kClimbRateVariance);
+  estimate.switch_rate_per_s = mean(ClimbQuantity::kSwitchRate);
+  return estimate.to_vertical_mobility(limits);
+}
+
+NetworkScenario with_estimated_pdfs(const NetworkScenario& scenario,
+                                    const ClimbIntentionStudyResult& result) {
+  NetworkScenario believed = scenario;
+  believed.believed_mobility = estimated_mobility(result.horizontal_rows);
+  believed.believed_vertical = estimated_vertical_mobility(result, scenario.vertical);
+  believed.validate();
+  return believed;
 }
 
 }  // namespace acda::sim

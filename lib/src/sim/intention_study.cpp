@@ -96,12 +96,12 @@ const RowSpec kRows[kIntentionQuantities] = {
 };
 
 /// Each row's mean and standard error over the estimates.
-void summarise_rows(IntentionStudyResult& result) {
-  for (std::size_t i = 0; i < result.rows.size(); ++i) {
+void summarise_rows(std::span<IntentionRow> rows, std::span<const IntentionEstimate> estimates) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
     std::vector<double> values;
-    for (const estimation::IntentionEstimate& e : result.estimates)
+    for (const IntentionEstimate& e : estimates)
       values.push_back(kRows[i].estimate(e));
-    result.rows[i].estimated = mean_with_error(values);
+    rows[i].estimated = mean_with_error(values);
   }
 }
 
@@ -126,8 +126,25 @@ std::vector<IntentionRow> intention_rows(const model::MobilityModel& truth) {
   return rows;
 }
 
+std::vector<IntentionRow> intention_rows(const model::MobilityModel& truth,
+                                         std::span<const IntentionEstimate> estimates) {
+  std::vector<IntentionRow> rows = intention_rows(truth);
+  summarise_rows(rows, estimates);
+  return rows;
+}
+
 model::MobilityModel estimated_mobility(const IntentionStudyResult& result) {
-  const auto mean = [&](IntentionQuantity quantity) { return result.row(quantity).estimated.mean; };
+  return estimated_mobility(result.rows);
+}
+
+model::MobilityModel estimated_mobility(std::span<const IntentionRow> rows) {
+  if (rows.size() != kIntentionQuantities)
+    throw InvalidArgument(
+        "estimated mobility", std::to_string(rows.size()) + " rows",
+        "must have one per Table III quantity (" + std::to_string(kIntentionQuantities) + ")");
+  const auto mean = [&](IntentionQuantity quantity) {
+    return rows[static_cast<std::size_t>(quantity)].estimated.mean;
+  };
   model::MobilityModel mobility;
   // eqs. (30)-(31) as corrected in the paper's notes
   const double spread = std::sqrt(3.0 * mean(IntentionQuantity::kSpeedVariance));
@@ -162,7 +179,7 @@ IntentionStudyResult run_intention_study(const Scenario& scenario, const Intenti
     result.seeds.push_back(options.first_seed + static_cast<std::uint64_t>(r));
     result.estimates.push_back(runs[static_cast<std::size_t>(r)].remote);
   }
-  summarise_rows(result);
+  summarise_rows(result.rows, result.estimates);
   result.traced = std::move(runs[static_cast<std::size_t>(options.traced_realization)].trace);
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -177,7 +194,7 @@ IntentionStudyResult merge_intention_results(std::vector<IntentionStudyResult> p
     merged.estimates.insert(merged.estimates.end(), parts[p].estimates.begin(), parts[p].estimates.end());
     merged.time_s = std::max(merged.time_s, parts[p].time_s);
   }
-  summarise_rows(merged);
+  summarise_rows(merged.rows, merged.estimates);
   return merged;
 }
 

@@ -17,6 +17,17 @@ model::VerticalMobility NetworkScenario::default_vertical() {
   return vertical;
 }
 
+namespace {
+
+void validate_mobility(const model::MobilityModel& mobility, double step_s, const std::string& prefix) {
+  mobility.validate(prefix);
+  if (mobility.switch_rate_per_s * step_s > 1.0)
+    throw InvalidArgument(prefix + "switch_rate_per_s", to_text(mobility.switch_rate_per_s),
+                          "switch_rate_per_s * step_s must be <= 1 (step_s = " + to_text(step_s) + ")");
+}
+
+}  // namespace
+
 int NetworkScenario::step_count() const {
   return steps_in(duration_s, step_s);
 }
@@ -34,11 +45,12 @@ void NetworkScenario::validate(const std::string& prefix) const {
     throw InvalidArgument(prefix + "duration_s", to_text(duration_s),
                           "must hold at least two steps of step_s");
   require_in_range(prefix + "formation_spacing_m", formation_spacing_m, 1.0, 1e4);
-  mobility.validate(prefix + "mobility.");
-  if (mobility.switch_rate_per_s * step_s > 1.0)
-    throw InvalidArgument(prefix + "mobility.switch_rate_per_s", to_text(mobility.switch_rate_per_s),
-                          "switch_rate_per_s * step_s must be <= 1 (step_s = " + to_text(step_s) + ")");
+  validate_mobility(mobility, step_s, prefix + "mobility.");
   vertical.validate(prefix + "vertical.");
+  if (believed_mobility)
+    validate_mobility(*believed_mobility, step_s, prefix + "believed_mobility.");
+  if (believed_vertical)
+    believed_vertical->validate(prefix + "believed_vertical.");
   require_in_range(prefix + "initial_altitude_m", initial_altitude_m, vertical.altitude_min_m,
                    vertical.altitude_max_m);
   antenna.validate(prefix + "antenna.");

@@ -32,14 +32,16 @@ void TrackingNetworkPredictor::reset(const NetworkScenario& scenario, int uav,
   own_track_.emplace(local);
   own_track_->initialize(initial_states[static_cast<std::size_t>(uav)].head<3>(), covariance);
   estimation::SwitchingEstimatorOptions remote;
-  remote.mobility = scenario.mobility;
+  remote.mobility = scenario.assumed_mobility();
   remote.step_s = scenario.step_s;
   remote.gps_noise_std_m = scenario.gps.horizontal.noise_std_m;
   horizontal_.clear();
   vertical_.clear();
   estimated_.assign(initial_states.size(), Eigen::Vector3d::Zero());
   for (std::size_t u = 0; u < initial_states.size(); ++u) {
-    vertical_.emplace_back(scenario.vertical, scenario.step_s, vertical_noise);
+    // Its own climbs are known; a neighbour's follow the process it believes in.
+    vertical_.emplace_back(static_cast<int>(u) == uav ? scenario.vertical : scenario.assumed_vertical(),
+                           scenario.step_s, vertical_noise);
     vertical_.back().initialize(initial_states[u][model::kStateAltitude], vertical_noise * vertical_noise);
     if (static_cast<int>(u) == uav) {
       horizontal_.emplace_back();

@@ -49,4 +49,17 @@ NetworkStudyResult run_network_study(const sim::NetworkScenario& scenario, const
   return result;
 }
 
+EstimatedPdfScenario with_pdfs_estimated(const sim::NetworkScenario& scenario, const NetworkStudySpec& spec,
+                                         int flights) {
+  if (flights < 1)
+    throw InvalidArgument("network.estimated_pdf_flights", std::to_string(flights), "must be >= 1");
+  sim::ClimbIntentionStudyOptions study;
+  study.first_seed = spec.first_seed + static_cast<std::uint64_t>(spec.realizations);
+  study.realizations = flights;
+  study.jobs = spec.jobs;
+  EstimatedPdfScenario result{scenario, sim::run_climb_intention_study(scenario, study)};
+  result.scenario = sim::with_estimated_pdfs(scenario, result.estimate);
+  return result;
+}
+
 }  // namespace acda::studies

@@ -4,6 +4,7 @@
 // is the remote UAV's (UAV 2): its estimated pdf parameters, averaged over the realisations, beside the true
 // ones of the scenario. Realisations are independent (seed alone) and run in parallel.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -82,11 +83,17 @@ struct IntentionStudyResult {
 /// The rows' true values from the scenario's remote mobility model (uniform speed: mean (a+b)/2, variance
 /// (b-a)^2/12; normal curvature; switch rate lambda, mean duration 1/lambda).
 std::vector<IntentionRow> intention_rows(const model::MobilityModel& truth);
+/// The same rows, each with its mean and standard error over `estimates` (NaN in a row whose quantity some
+/// estimate leaves undefined).
+std::vector<IntentionRow> intention_rows(const model::MobilityModel& truth,
+                                         std::span<const estimation::IntentionEstimate> estimates);
 
 /// The pdfs of Table III's estimated means (over the realisations): speed U[mu_v -+ sqrt(3) sigma_v],
 /// curvature N(mu_2, sigma_2^2), switch rate of eq. (34): what the MPCM-UKF and the controller assume when
 /// the loop of the paper's Fig. 3 is closed. Throws acda::InvalidArgument when an estimate is undefined.
 model::MobilityModel estimated_mobility(const IntentionStudyResult& result);
+/// The same from Table III's rows (one per IntentionQuantity, in its order).
+model::MobilityModel estimated_mobility(std::span<const IntentionRow> rows);
 
 /// Validates the scenario and the options; runs the realisations on options.jobs threads.
 IntentionStudyResult run_intention_study(const Scenario& scenario, const IntentionStudyOptions& options,

@@ -4,6 +4,7 @@
 // documented default: four UAVs with three antennas each (every link served), the paper's horizontal
 // maneuver pdfs, climb rates N(0, 1 m/s) switching at 0.2 /s, T = 45 s at delta = 1 s.
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "acda/model/gps_3d.hpp"
@@ -31,6 +32,11 @@ struct NetworkScenario {
   double initial_altitude_m = 100.0;  ///< (m), within the vertical process's limits
   model::MobilityModel mobility;      ///< every UAV's horizontal maneuver pdfs and switch rate (eqs. 1-3)
   model::VerticalMobility vertical = default_vertical();  ///< every UAV's climb-rate process
+  /// What a UAV's filters (the "tracking" and "learned" predictors') assume of every other UAV's
+  /// horizontal maneuvers and of its climbs; nullopt: the true `mobility`, `vertical`. Table III's
+  /// estimates in 3-D (climb_intention_study.hpp) close the loop of the paper's Fig. 3 here.
+  std::optional<model::MobilityModel> believed_mobility;
+  std::optional<model::VerticalMobility> believed_vertical;  ///< as believed_mobility
   /// Every antenna's pattern and motors; its shifts are not used: each antenna's are drawn (below).
   model::PanTiltAntenna antenna;
   /// Each antenna's environment shift is drawn once per realisation, uniform in [-max, max] (rad), in
@@ -43,6 +49,14 @@ struct NetworkScenario {
   /// A link is up while its noise-free RSSI is at least this (dBm; our choice, a rate a Wi-Fi link keeps).
   double link_threshold_dbm = -65.0;
 
+  /// believed_mobility, or the true mobility.
+  const model::MobilityModel& assumed_mobility() const {
+    return believed_mobility ? *believed_mobility : mobility;
+  }
+  /// believed_vertical, or the true vertical process.
+  const model::VerticalMobility& assumed_vertical() const {
+    return believed_vertical ? *believed_vertical : vertical;
+  }
   /// The climb rates N(0, 1 m/s) switching at 0.2 /s between 20 and 400 m.
   static model::VerticalMobility default_vertical();
   /// round(duration_s / step_s); step k is at k step_s.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "acda/sim/climb_intention_study.hpp"
 #include "acda/sim/network_metrics.hpp"
 #include "acda/sim/parallel.hpp"
 
@@ -37,5 +38,19 @@ struct NetworkStudyResult {
 /// realisation of one predictor (predictors times realisations in all).
 NetworkStudyResult run_network_study(const sim::NetworkScenario& scenario, const NetworkStudySpec& spec,
                                      const sim::IndexProgress& progress = {});
+
+/// A scenario whose predictors assume estimated pdfs, and the estimate behind them.
+struct EstimatedPdfScenario {
+  sim::NetworkScenario scenario;            ///< believed_mobility and believed_vertical set
+  sim::ClimbIntentionStudyResult estimate;  ///< Table III in 3-D, both halves
+};
+
+/// The loop of the paper's Fig. 3 closed in 3-D: Table III in 3-D (run_climb_intention_study, its default
+/// 10-min flights) on `flights` (>= 1) seeds after `spec`'s own, and `scenario` with the pdfs it estimated
+/// believed (sim::with_estimated_pdfs). The same on every rank of a spread run: the seeds alone decide.
+/// Throws acda::InvalidArgument naming "network.estimated_pdf_flights" for flights < 1, and as
+/// with_estimated_pdfs does.
+EstimatedPdfScenario with_pdfs_estimated(const sim::NetworkScenario& scenario, const NetworkStudySpec& spec,
+                                         int flights);
 
 }  // namespace acda::studies
