@@ -3,6 +3,8 @@
 // study and is handed no truth; bad specs refused.
 #include "acda/studies/network_study.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "../support/rejected_field.hpp"
@@ -71,6 +73,39 @@ TEST(NetworkStudy, TwoUavsIn3dTheLearnedPredictorBeatsGpsAlignmentAndTracking) {
     EXPECT_EQ(verdict.verdict, Verdict::kHolds)
         << result.predictors[other] << ": " << verdict.mean_difference;
   }
+}
+
+TEST(NetworkStudy, WithGpsDeniedTheParticleFiltersRssiBeatsPredictingOnThePdfsAlone) {
+  // Every GPS denied from 10 to 30 s: the MPCM-UKF predicts on the pdfs alone through the gap, the
+  // particle filter weighs the RSSI from each neighbour (measured on seeds 1-30: +1.1 dB, interval 0.7-1.5).
+  NetworkScenario scenario;
+  scenario.gps.horizontal.denied_windows = {{10.0, 30.0}};
+  NetworkStudySpec spec;
+  spec.predictors = {"learned-pf", "learned"};
+  spec.realizations = 20;
+  spec.jobs = 2;
+  const NetworkStudyResult result = run_network_study(scenario, spec);
+  const PairedVerdict verdict =
+      judge_paired(mean_rssi(result.metrics[0]), mean_rssi(result.metrics[1]), ClaimDirection::kFirstLarger);
+  EXPECT_EQ(verdict.verdict, Verdict::kHolds) << verdict.mean_difference << " dB";
+}
+
+TEST(NetworkStudy, WithEveryFixTheParticleFiltersPointAsTheMpcmUkfDoes) {
+  // With a fix on every step the particle filters weigh no RSSI, and their one-step predictions are as
+  // good as the MPCM-UKF's: the paired difference of the mean RSSI is within 0.1 dB (measured on seeds
+  // 1001-1100, 2 UAVs: +0.009 dB, interval 0.005 to 0.013).
+  NetworkScenario scenario;
+  scenario.uav_count = 2;
+  scenario.antennas_per_uav = 1;
+  NetworkStudySpec spec;
+  spec.predictors = {"tracking-pf", "tracking"};
+  spec.realizations = 20;
+  spec.jobs = 2;
+  const NetworkStudyResult result = run_network_study(scenario, spec);
+  const PairedVerdict verdict =
+      judge_paired(mean_rssi(result.metrics[0]), mean_rssi(result.metrics[1]), ClaimDirection::kFirstLarger);
+  EXPECT_LT(std::abs(verdict.mean_difference), 0.1);
+  EXPECT_LT(verdict.interval_high - verdict.interval_low, 0.2);
 }
 
 TEST(NetworkStudy, LearningBringsEachAntennasShiftNearerTheTruth) {

@@ -9,7 +9,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <boost/random/normal_distribution.hpp>
-#include <boost/random/uniform_01.hpp>
 #include <boost/random/uniform_real_distribution.hpp>
 
 #include "acda/estimation/maneuver_uncertainty.hpp"
@@ -18,6 +17,7 @@
 #include "acda/require.hpp"
 #include "acda/uq/batch_math.hpp"
 #include "particle_motion_kernel.hpp"
+#include "systematic_resampling.hpp"
 
 namespace acda::estimation {
 
@@ -322,19 +322,7 @@ void ParticleFilter::resample_if_needed(double effective_sample_size) {
   const Eigen::Index count = particles_.cols();
   if (!(effective_sample_size < options_.resample_threshold * static_cast<double>(count)))
     return;
-  // Systematic resampling: one uniform offset, count evenly spaced pointers into the cumulative weights.
-  boost::random::uniform_01<double> uniform;
-  const double spacing = 1.0 / static_cast<double>(count);
-  const double offset = uniform(rng_) * spacing;
-  double cumulative = weights_[0];
-  Eigen::Index source = 0;
-  for (Eigen::Index i = 0; i < count; ++i) {
-    const double pointer = offset + static_cast<double>(i) * spacing;
-    while (pointer > cumulative && source < count - 1)
-      cumulative += weights_[++source];
-    resampled_.col(i) = particles_.col(source);
-  }
-  particles_.swap(resampled_);
+  detail::systematic_resample(particles_, resampled_, weights_, rng_);
   set_equal_weights();
   ++summary_.resamples;
 }

@@ -19,7 +19,9 @@ void ShiftProbing::validate(const std::string& prefix) const {
   require_non_negative(prefix + "gate_sigmas", gate_sigmas);
 }
 
-LearnedNetworkPredictor::LearnedNetworkPredictor(const ShiftProbing& probing) : probing_(probing) {
+LearnedNetworkPredictor::LearnedNetworkPredictor(const ShiftProbing& probing,
+                                                 const NeighbourTracking& tracking)
+    : probing_(probing), particle_filter_(tracking.particle_filter), tracking_(tracking) {
   probing_.validate();
 }
 
@@ -43,6 +45,12 @@ void LearnedNetworkPredictor::reset(const NetworkScenario& scenario, int uav,
 
 void LearnedNetworkPredictor::predict(const NetworkObservation& observation, const NetworkTruth*,
                                       NetworkPrediction& prediction) {
+  if (particle_filter_) {
+    shifts_.clear();
+    for (const estimation::PointingShiftFilter& filter : filters_)
+      shifts_.push_back(filter.shift());
+    tracking_.set_antenna_shifts(shifts_);
+  }
   tracking_.predict(observation, nullptr, prediction);
   const std::vector<Eigen::Vector3d>& estimated = tracking_.estimated_positions();
   const Eigen::Vector3d& here = estimated[static_cast<std::size_t>(uav_)];

@@ -60,6 +60,16 @@ void GpsAlignmentNetworkPredictor::predict(const NetworkObservation& observation
   }
 }
 
+namespace {
+
+NeighbourTracking particle_tracking() {
+  NeighbourTracking tracking;
+  tracking.particle_filter = true;
+  return tracking;
+}
+
+}  // namespace
+
 NetworkPredictorRegistry& network_predictor_registry() {
   static NetworkPredictorRegistry registry("network predictor", [](NetworkPredictorRegistry& r) {
     r.add("oracle", "the true states and maneuvers stepped on, the antennas' true shifts (the upper limit)",
@@ -76,6 +86,11 @@ NetworkPredictorRegistry& network_predictor_registry() {
     r.add("learned",
           "tracking, and each antenna's shift learned from its link's RSSI while it probes around it",
           [] { return std::make_unique<LearnedNetworkPredictor>(); });
+    r.add("tracking-pf",
+          "tracking with a 3-D particle filter per neighbour, on its GPS fixes and, without one, its RSSI",
+          [] { return std::make_unique<TrackingNetworkPredictor>(particle_tracking()); });
+    r.add("learned-pf", "learned with tracking-pf's particle filters, their RSSI through the shifts learned",
+          [] { return std::make_unique<LearnedNetworkPredictor>(ShiftProbing{}, particle_tracking()); });
   });
   return registry;
 }

@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "acda/error.hpp"
+#include "acda/random.hpp"
+
 namespace acda::sim {
 namespace {
 
@@ -20,6 +23,15 @@ Eigen::Vector3d stepped_position(const model::UavState& state, const model::Mane
 
 }  // namespace
 
+TrackingNetworkPredictor::TrackingNetworkPredictor(const NeighbourTracking& tracking) : tracking_(tracking) {}
+
+void TrackingNetworkPredictor::set_antenna_shifts(std::span<const model::Pointing> shifts) {
+  if (shifts.size() != antenna_shifts_.size())
+    throw InvalidArgument("tracking.antenna_shifts", std::to_string(shifts.size()) + " shifts",
+                          "must be one per antenna (" + std::to_string(antenna_shifts_.size()) + ")");
+  antenna_shifts_.assign(shifts.begin(), shifts.end());
+}
+
 void TrackingNetworkPredictor::reset(const NetworkScenario& scenario, int uav,
                                      std::span<const model::UavState3d> initial_states) {
   own_ = uav;
@@ -37,6 +49,11 @@ void TrackingNetworkPredictor::reset(const NetworkScenario& scenario, int uav,
   remote.gps_noise_std_m = scenario.gps.horizontal.noise_std_m;
   horizontal_.clear();
   vertical_.clear();
+  particles_.clear();
+  particles_.resize(tracking_.particle_filter ? initial_states.size() : 0);
+  antenna_shifts_.assign(static_cast<std::size_t>(scenario.antennas_per_uav), model::Pointing{});
+  antenna_ = scenario.antenna;
+  link_ = scenario.link;
   estimated_.assign(initial_states.size(), Eigen::Vector3d::Zero());
   for (std::size_t u = 0; u < initial_states.size(); ++u) {
     // Its own climbs are known; a neighbour's follow the process it believes in.
@@ -47,6 +64,20 @@ void TrackingNetworkPredictor::reset(const NetworkScenario& scenario, int uav,
       horizontal_.emplace_back();
       continue;
     }
+    if (tracking_.particle_filter) {
+      horizontal_.emplace_back();  // the particles track it whole
+      estimation::NeighbourParticleFilterOptions options = tracking_.filter;
+      options.mobility = scenario.assumed_mobility();
+      options.vertical = scenario.assumed_vertical();
+      options.step_s = scenario.step_s;
+      options.gps = scenario.gps;
+      options.rssi_noise_std_db = scenario.rssi_noise_std_db;
+      options.seed = mix_bits((static_cast<std::uint64_t>(uav) << 32) ^ u);  // its own draws per pair
+      particles_[u].emplace(options);
+      particles_[u]->initialize(initial_states[u].head<3>(), covariance,
+                                initial_states[u][model::kStateAltitude], vertical_noise * vertical_noise);
+      continue;
+    }
     horizontal_.push_back(std::make_unique<estimation::RandomSwitchingEstimator>(remote));
     horizontal_.back()->initialize(initial_states[u].head<3>(), covariance);
   }
@@ -55,29 +86,39 @@ void TrackingNetworkPredictor::reset(const NetworkScenario& scenario, int uav,
 void TrackingNetworkPredictor::predict(const NetworkObservation& observation, const NetworkTruth*,
                                        NetworkPrediction& prediction) {
   const bool first = observation.step == 0;
-  for (std::size_t u = 0; u < horizontal_.size(); ++u) {
+  const auto plane_of = [&](std::size_t u) -> std::optional<Eigen::Vector2d> {
     const std::optional<Eigen::Vector3d>& fix = observation.gps_m[u];
-    const bool usable = fix && fix->allFinite();
-    const std::optional<Eigen::Vector2d> plane =
-        usable ? std::optional<Eigen::Vector2d>(fix->head<2>()) : std::nullopt;
+    return fix && fix->allFinite() ? std::optional<Eigen::Vector2d>(fix->head<2>()) : std::nullopt;
+  };
+  {
+    // Its own track first (the particle filters' RSSI model needs where it is): the maneuver and climb
+    // rate of the step that ended are known.
+    const auto u = static_cast<std::size_t>(own_);
+    const std::optional<Eigen::Vector2d> plane = plane_of(u);
     estimation::ClimbFilter& climb = vertical_[u];
-    if (static_cast<int>(u) == own_) {
-      // Its own track: the maneuver and climb rate of the step that ended are known.
-      if (first) {
-        if (plane)
-          own_track_->update(*plane);
-      } else {
-        own_track_->step(own_last_maneuver_, plane);
-        climb.predict(own_last_climb_mps_);
-      }
-      if (usable)
-        climb.update((*fix)[2]);
-      estimated_[u] = {own_track_->state()[0], own_track_->state()[1], climb.mean()[0]};
-      prediction.positions[u] =
-          stepped_position(own_track_->state(), observation.own_maneuver,
-                           climb.mean()[0] + observation.own_climb_rate_mps * step_s_, step_s_);
+    if (first) {
+      if (plane)
+        own_track_->update(*plane);
+    } else {
+      own_track_->step(own_last_maneuver_, plane);
+      climb.predict(own_last_climb_mps_);
+    }
+    if (plane)
+      climb.update((*observation.gps_m[u])[2]);
+    estimated_[u] = {own_track_->state()[0], own_track_->state()[1], climb.mean()[0]};
+    prediction.positions[u] =
+        stepped_position(own_track_->state(), observation.own_maneuver,
+                         climb.mean()[0] + observation.own_climb_rate_mps * step_s_, step_s_);
+  }
+  for (std::size_t u = 0; u < horizontal_.size(); ++u) {
+    if (static_cast<int>(u) == own_)
+      continue;
+    if (tracking_.particle_filter) {
+      track_neighbour_with_particles(u, observation, prediction);
       continue;
     }
+    const std::optional<Eigen::Vector2d> plane = plane_of(u);
+    estimation::ClimbFilter& climb = vertical_[u];
     estimation::RandomSwitchingEstimator& track = *horizontal_[u];
     if (!first) {
       estimation::RemoteObservation remote;
@@ -85,8 +126,8 @@ void TrackingNetworkPredictor::predict(const NetworkObservation& observation, co
       track.step(remote);
       climb.predict();
     }
-    if (usable)
-      climb.update((*fix)[2]);
+    if (plane)
+      climb.update((*observation.gps_m[u])[2]);
     estimated_[u] = {track.state()[0], track.state()[1], climb.mean()[0]};
     // Remark 1's maneuver carries the neighbour on; before the second step there is none: it holds.
     const std::optional<model::Maneuver> maneuver = track.maneuver_estimate();
@@ -95,6 +136,38 @@ void TrackingNetworkPredictor::predict(const NetworkObservation& observation, co
   }
   own_last_maneuver_ = observation.own_maneuver;
   own_last_climb_mps_ = observation.own_climb_rate_mps;
+}
+
+void TrackingNetworkPredictor::track_neighbour_with_particles(std::size_t u,
+                                                              const NetworkObservation& observation,
+                                                              NetworkPrediction& prediction) {
+  estimation::NeighbourParticleFilter& filter = *particles_[u];
+  if (observation.step > 0)
+    filter.predict();
+  const std::optional<Eigen::Vector3d>& fix = observation.gps_m[u];
+  const bool has_fix = fix && fix->allFinite();
+  if (has_fix)
+    filter.update_gps(*fix);
+  if (!has_fix || tracking_.rssi_with_fix) {
+    // The RSSI of step k from u, as the antenna that served u at step k received it.
+    for (std::size_t a = 0; a < observation.own_assignment.size(); ++a) {
+      if (observation.own_assignment[a] != static_cast<int>(u))
+        continue;
+      model::PanTiltAntenna believed = antenna_;
+      believed.azimuth_shift_rad = antenna_shifts_[a].azimuth_rad;
+      believed.elevation_shift_rad = antenna_shifts_[a].elevation_rad;
+      estimation::RssiGeometry3d geometry;
+      geometry.own_position_m = estimated_[static_cast<std::size_t>(own_)];
+      geometry.own_axis = observation.own_axes[a];
+      geometry.own_antenna = &believed;
+      geometry.neighbour_pattern = &antenna_.pattern;
+      geometry.link = &link_;
+      filter.update_rssi(observation.rssi_dbm[u], geometry);
+      break;
+    }
+  }
+  estimated_[u] = filter.position();
+  prediction.positions[u] = filter.predicted_position();
 }
 
 }  // namespace acda::sim

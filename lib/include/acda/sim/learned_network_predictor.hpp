@@ -33,9 +33,11 @@ struct ShiftProbing {
 /// Tracking's positions, each antenna's shift learned while it probes (see the header's comment).
 class LearnedNetworkPredictor final : public NetworkPredictor {
  public:
-  /// Validates `probing` (throws acda::InvalidArgument naming the field).
-  explicit LearnedNetworkPredictor(const ShiftProbing& probing = {});
-  std::string name() const override { return "learned"; }
+  /// Validates `probing` (throws acda::InvalidArgument naming the field); the neighbours tracked as
+  /// `tracking` says ("learned-pf" with the particle filters, each weighing the RSSI through the shift
+  /// learned so far).
+  explicit LearnedNetworkPredictor(const ShiftProbing& probing = {}, const NeighbourTracking& tracking = {});
+  std::string name() const override { return particle_filter_ ? "learned-pf" : "learned"; }
   /// The tracking filters, and a shift filter per antenna at the scenario's prior.
   void reset(const NetworkScenario& scenario, int uav,
              std::span<const model::UavState3d> initial_states) override;
@@ -46,7 +48,9 @@ class LearnedNetworkPredictor final : public NetworkPredictor {
 
  private:
   ShiftProbing probing_;
+  bool particle_filter_;
   TrackingNetworkPredictor tracking_;
+  std::vector<model::Pointing> shifts_;  // scratch: each filter's shift, for the particle filters
   std::vector<estimation::PointingShiftFilter> filters_;
   std::vector<int> last_neighbour_;  // per antenna: the neighbour its filter's samples came from
   model::LinkBudget link_;

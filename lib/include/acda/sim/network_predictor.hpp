@@ -2,7 +2,7 @@
 // What a UAV of a swarm (network_scenario.hpp) expects of the coming step, from which its antennas are
 // assigned (link_assignment.hpp) and pointed: where every UAV will be one step on, itself included, and
 // the environment shift it believes each of its antennas has. Each UAV has its own predictor and sees only
-// its own observation; a reference predictor (uses_truth()) is also handed the truth. The library's three,
+// its own observation; a reference predictor (uses_truth()) is also handed the truth. The library's,
 // in network_predictor_registry():
 //   "oracle"         the true states and maneuvers stepped on (eq. 4 and the climb), the true shifts;
 //   "learned"        "tracking", and each antenna's shift learned from its link's RSSI while it probes
@@ -12,7 +12,9 @@
 //   "gps-alignment-hold"  the same, holding the last fix's line of sight instead of scanning;
 //   "tracking"       a filter per UAV: its own track (the local UKF under its known maneuver, the climb
 //                    filter under its known climb rate) and one per neighbour (the paper's MPCM-UKF on the
-//                    GPS fixes, the climb filter), each stepped on by its maneuver; no shift.
+//                    GPS fixes, the climb filter), each stepped on by its maneuver; no shift;
+//   "tracking-pf", "learned-pf"  the same with a 3-D particle filter per neighbour, on its GPS fixes and,
+//                    without one, on the RSSI from it (tracking_network_predictor.hpp).
 #include <functional>
 #include <memory>
 #include <optional>
@@ -125,7 +127,7 @@ class GpsAlignmentNetworkPredictor final : public NetworkPredictor {
 using NetworkPredictorFactory = std::function<std::unique_ptr<NetworkPredictor>()>;
 /// The registry of network predictors.
 using NetworkPredictorRegistry = Registry<NetworkPredictorFactory>;
-/// The registry, the library's three registered on first use.
+/// The registry, the library's registered on first use.
 NetworkPredictorRegistry& network_predictor_registry();
 /// A predictor registered as `name`; throws acda::InvalidArgument naming `field` for an unknown name.
 std::unique_ptr<NetworkPredictor> make_network_predictor(const std::string& field, const std::string& name);

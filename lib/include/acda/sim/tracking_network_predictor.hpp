@@ -5,20 +5,39 @@
 // neighbour's horizontal GPS fixes (switching_estimator.hpp) and the climb filter on its altitudes; the two
 // halves are apart because the model's horizontal and vertical processes and the GPS errors are independent.
 // Each track is stepped on by its maneuver (the neighbour's: Remark 1's estimate) to the next step.
+// With NeighbourTracking::particle_filter ("tracking-pf"), each neighbour is tracked instead by a 3-D
+// particle filter on its GPS fixes and, without a fix, on the RSSI its serving antenna measures from it
+// (neighbour_particle_filter.hpp), through the antenna's axis and the shift believed in (0, or what the
+// learned predictor has learned: set_antenna_shifts).
 #include <memory>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "acda/estimation/climb_filter.hpp"
 #include "acda/estimation/local_filter.hpp"
+#include "acda/estimation/neighbour_particle_filter.hpp"
 #include "acda/estimation/switching_estimator.hpp"
 #include "acda/sim/network_predictor.hpp"
 
 namespace acda::sim {
 
+/// How a tracking predictor tracks each neighbour.
+struct NeighbourTracking {
+  bool particle_filter = false;  ///< false: the MPCM-UKF and a climb filter; true: a 3-D particle filter
+  /// The particle filter's options but the pdfs, step, GPS and RSSI noise (the scenario's) and the seed:
+  /// one per UAV and neighbour, the same in every realisation (a predictor is not told the realisation's
+  /// seed; the realisations' data make their clouds differ).
+  estimation::NeighbourParticleFilterOptions filter;
+  bool rssi_with_fix = false;  ///< also weigh by the RSSI when a fix came (false: only without one)
+};
+
 /// A filter per UAV, stepped on to the next step; no environment shift (see the header's comment).
 class TrackingNetworkPredictor final : public NetworkPredictor {
  public:
-  std::string name() const override { return "tracking"; }
+  /// The MPCM-UKF per neighbour, or `tracking`'s particle filter.
+  explicit TrackingNetworkPredictor(const NeighbourTracking& tracking = {});
+  std::string name() const override { return tracking_.particle_filter ? "tracking-pf" : "tracking"; }
   /// Builds the filters, each started at the formation's state with the GPS's variances (the heading's:
   /// 0.1 rad standard deviation; the climb rate's: its pdf's).
   void reset(const NetworkScenario& scenario, int uav,
@@ -27,14 +46,25 @@ class TrackingNetworkPredictor final : public NetworkPredictor {
                NetworkPrediction& prediction) override;
   /// Every UAV's position as its filter has it after the last predict's measurements, at that step (m).
   const std::vector<Eigen::Vector3d>& estimated_positions() const { return estimated_; }
+  /// The shifts (azimuth, elevation; rad) of its antennas the particle filters' RSSI model takes from the
+  /// next predict on, one per antenna (0 after reset). Throws acda::InvalidArgument for another count.
+  void set_antenna_shifts(std::span<const model::Pointing> shifts);
 
  private:
+  void track_neighbour_with_particles(std::size_t u, const NetworkObservation& observation,
+                                      NetworkPrediction& prediction);
+
+  NeighbourTracking tracking_;
+  std::vector<std::optional<estimation::NeighbourParticleFilter>> particles_;  // per UAV; own_'s empty
+  std::vector<model::Pointing> antenna_shifts_;
+  model::PanTiltAntenna antenna_;
+  model::LinkBudget link_;
   int own_ = 0;
   double step_s_ = 1.0;
   std::optional<estimation::LocalUavFilter> own_track_;
   model::Maneuver own_last_maneuver_;
   double own_last_climb_mps_ = 0.0;
-  std::vector<std::unique_ptr<estimation::RandomSwitchingEstimator>> horizontal_;  // null at own_
+  std::vector<std::unique_ptr<estimation::RandomSwitchingEstimator>> horizontal_;  // null: own_, or particles
   std::vector<estimation::ClimbFilter> vertical_;                                  // own_'s: its own
   std::vector<Eigen::Vector3d> estimated_;
 };
