@@ -164,6 +164,20 @@ TEST(NeighbourParticleFilter, ThroughAGpsGapTheRssiKeepsItNearerTheTruth) {
   EXPECT_GT(gain.mean - 2.045 * gain.standard_error, 0.0);  // Student-t, 29 degrees of freedom, 95 %
 }
 
+TEST(NeighbourParticleFilter, TheBearingsSpreadIsTheCloudsCrossRangeSpreadOverItsRange) {
+  // 10^4 particles 100 m off along +x, 5 m of cross-range spread: the bearing is atan(y / 100), y ~
+  // N(0, 5^2), whose circular standard deviation sqrt(-2 ln R), R = E[100 / sqrt(100^2 + y^2)], is
+  // 0.049876 rad (Gauss-Hermite quadrature, 80 nodes); the sample's relative standard error is
+  // 1 / sqrt(2 * 10^4) = 0.7 %.
+  const Swarm scenario;
+  NeighbourParticleFilter filter(options_of(scenario, 10000));
+  filter.initialize(model::UavState(100.0, 0.0, 0.0), Eigen::Vector3d(1e-6, 25.0, 1e-6).asDiagonal(), 100.0,
+                    1.0);
+  EXPECT_NEAR(filter.bearing_std_rad(Eigen::Vector3d(0.0, 0.0, 100.0)), 0.049876, 3 * 0.007 * 0.049876);
+  // Seen from the cloud's own centre it is no direction at all: the largest spread, not NaN.
+  EXPECT_TRUE(std::isfinite(filter.bearing_std_rad(Eigen::Vector3d(100.0, 0.0, 100.0))));
+}
+
 TEST(NeighbourParticleFilter, TheAltitudeStaysWithinTheProcesssLimits) {
   Swarm scenario;
   scenario.vertical.climb_rate_mean_mps = 5.0;  // climbing hard towards the 400-m ceiling

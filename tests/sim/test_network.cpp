@@ -2,7 +2,7 @@
 // pairwise 3-D model's; the pan-tilt motors' limits honoured; the oracle with one antenna each holds both
 // ends' best gain (a closed form); level flight stays in its horizontal plane and is the 2-D model's
 // horizontal cut; GPS alignment's scan; a predictor that knows nothing; the metrics of a realisation
-// written by hand; bad values refused.
+// written by hand; bad values refused, and the particle predictors' names and options.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +12,7 @@
 #include "../support/rejected_field.hpp"
 #include "acda/error.hpp"
 #include "acda/model/angles.hpp"
+#include "acda/sim/learned_network_predictor.hpp"
 #include "acda/sim/link_assignment.hpp"
 #include "acda/sim/network_metrics.hpp"
 #include "acda/sim/network_simulator.hpp"
@@ -288,6 +289,29 @@ TEST(Network, BadValuesAreRefused) {
             "network.vertical.altitude_max_m");
   EXPECT_THROW(NetworkSimulation(NetworkScenario{}, 1, [] { return std::unique_ptr<NetworkPredictor>(); }),
                InvalidArgument);
+}
+
+TEST(Network, TheParticlePredictorsNamesTheirShiftsAndTheirLobesAreChecked) {
+  for (const char* name : {"tracking-pf", "learned-pf", "learned-rssi"})
+    EXPECT_EQ(registered(name)()->name(), name);
+  const auto probing = [](auto&& change) {
+    ShiftProbing options;
+    change(options);
+    return rejected_field([&] { LearnedNetworkPredictor{options}; });
+  };
+  EXPECT_EQ(probing([](ShiftProbing& p) { p.lobe_sigmas = -1.0; }), "probing.lobe_sigmas");
+  EXPECT_EQ(probing([](ShiftProbing& p) { p.max_lobe_rad = 1.0; }), "probing.max_lobe_rad");
+  NeighbourTracking particles;
+  particles.particle_filter = true;
+  particles.filter.particle_count = 50;
+  TrackingNetworkPredictor tracking(particles);
+  const NetworkScenario scenario;  // three antennas each
+  const std::vector<model::UavState3d> start(4, model::UavState3d(0.0, 0.0, 0.0, 100.0));
+  tracking.reset(scenario, 0, start);
+  const std::vector<model::Pointing> two(2);
+  EXPECT_EQ(rejected_field([&] { tracking.set_antenna_shifts(two); }), "tracking.antenna_shifts");
+  EXPECT_FALSE(tracking.unfixed_bearing_std_rad(1));  // no step without a fix yet
+  EXPECT_FALSE(tracking.unfixed_bearing_std_rad(0));  // its own track is no particle filter's
 }
 
 }  // namespace

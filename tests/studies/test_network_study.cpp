@@ -77,7 +77,8 @@ TEST(NetworkStudy, TwoUavsIn3dTheLearnedPredictorBeatsGpsAlignmentAndTracking) {
 
 TEST(NetworkStudy, WithGpsDeniedTheParticleFiltersRssiBeatsPredictingOnThePdfsAlone) {
   // Every GPS denied from 10 to 30 s: the MPCM-UKF predicts on the pdfs alone through the gap, the
-  // particle filter weighs the RSSI from each neighbour (measured on seeds 1-30: +1.1 dB, interval 0.7-1.5).
+  // particle filter weighs the RSSI from each neighbour, its antenna lobing (measured on these seeds:
+  // +1.33 dB, interval 0.79 to 1.86).
   NetworkScenario scenario;
   scenario.gps.horizontal.denied_windows = {{10.0, 30.0}};
   NetworkStudySpec spec;
@@ -93,7 +94,7 @@ TEST(NetworkStudy, WithGpsDeniedTheParticleFiltersRssiBeatsPredictingOnThePdfsAl
 TEST(NetworkStudy, WithEveryFixTheParticleFiltersPointAsTheMpcmUkfDoes) {
   // With a fix on every step the particle filters weigh no RSSI, and their one-step predictions are as
   // good as the MPCM-UKF's: the paired difference of the mean RSSI is within 0.1 dB (measured on seeds
-  // 1001-1100, 2 UAVs: +0.009 dB, interval 0.005 to 0.013).
+  // 1001-1100, 2 UAVs: +0.009 dB, interval 0.005 to 0.013; on these 20, +0.013).
   NetworkScenario scenario;
   scenario.uav_count = 2;
   scenario.antennas_per_uav = 1;
@@ -106,6 +107,26 @@ TEST(NetworkStudy, WithEveryFixTheParticleFiltersPointAsTheMpcmUkfDoes) {
       judge_paired(mean_rssi(result.metrics[0]), mean_rssi(result.metrics[1]), ClaimDirection::kFirstLarger);
   EXPECT_LT(std::abs(verdict.mean_difference), 0.1);
   EXPECT_LT(verdict.interval_high - verdict.interval_low, 0.2);
+}
+
+TEST(NetworkStudy, In3dTableIIsRssiOnlyPredictorKeepsTheNeighbourInItsBeamButLosesToFusion) {
+  // Table II's rows in 3-D (two UAVs, one antenna each): learned-rssi, on the RSSI alone after 15 s, stays
+  // within a beam's loss of GPS alignment (measured over seeds 1-100: -2.15 dB, interval -3.26 to -1.04),
+  // and fusion with the fixes beats it (over these 40: +2.46 dB, interval 0.88 to 4.03).
+  NetworkScenario scenario;
+  scenario.uav_count = 2;
+  scenario.antennas_per_uav = 1;
+  NetworkStudySpec spec;
+  spec.predictors = {"learned-rssi", "learned", "gps-alignment"};
+  spec.realizations = 40;
+  spec.jobs = 2;
+  const NetworkStudyResult result = run_network_study(scenario, spec);
+  const PairedVerdict fusion =
+      judge_paired(mean_rssi(result.metrics[1]), mean_rssi(result.metrics[0]), ClaimDirection::kFirstLarger);
+  EXPECT_EQ(fusion.verdict, Verdict::kHolds) << fusion.mean_difference << " dB";
+  const PairedVerdict alignment =
+      judge_paired(mean_rssi(result.metrics[0]), mean_rssi(result.metrics[2]), ClaimDirection::kFirstLarger);
+  EXPECT_GT(alignment.interval_low, -6.0) << alignment.mean_difference << " dB";
 }
 
 TEST(NetworkStudy, LearningBringsEachAntennasShiftNearerTheTruth) {

@@ -223,6 +223,20 @@ Eigen::Vector3d NeighbourParticleFilter::position() const {
   return {particles_.row(kX).dot(weights_), particles_.row(kY).dot(weights_), held(climb_.mean()[0])};
 }
 
+double NeighbourParticleFilter::bearing_std_rad(const Eigen::Vector3d& from_m) const {
+  double sum_cos = 0.0, sum_sin = 0.0;
+  for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
+    const double dx = particles_(kX, i) - from_m.x(), dy = particles_(kY, i) - from_m.y();
+    const double norm = std::hypot(dx, dy);
+    if (norm > 0.0) {
+      sum_cos += weights_[i] * dx / norm;
+      sum_sin += weights_[i] * dy / norm;
+    }
+  }
+  const double resultant = std::min(std::hypot(sum_cos, sum_sin), 1.0);
+  return resultant > 0.0 ? std::sqrt(-2.0 * std::log(resultant)) : model::kPi;
+}
+
 Eigen::Vector3d NeighbourParticleFilter::predicted_position() const {
   // The deterministic half of predict(): each particle along its heading.
   const Eigen::Index count = particles_.cols();

@@ -17,11 +17,16 @@ void ShiftProbing::validate(const std::string& prefix) const {
   require_positive(prefix + "curvature_offset_rad", curvature_offset_rad);
   require_positive(prefix + "model_range_rad", model_range_rad);
   require_non_negative(prefix + "gate_sigmas", gate_sigmas);
+  require_non_negative(prefix + "lobe_sigmas", lobe_sigmas);
+  require_in_range(prefix + "max_lobe_rad", max_lobe_rad, 0.0, M_PI / 4);
 }
 
 LearnedNetworkPredictor::LearnedNetworkPredictor(const ShiftProbing& probing,
                                                  const NeighbourTracking& tracking)
-    : probing_(probing), particle_filter_(tracking.particle_filter), tracking_(tracking) {
+    : probing_(probing),
+      particle_filter_(tracking.particle_filter),
+      name_suffix_(tracking_name_suffix(tracking)),
+      tracking_(tracking) {
   probing_.validate();
 }
 
@@ -70,6 +75,7 @@ void LearnedNetworkPredictor::predict(const NetworkObservation& observation, con
     const model::Pointing believed_best =
         model::normalized({line_of_sight.azimuth_rad + filter.shift().azimuth_rad,
                            line_of_sight.elevation_rad + filter.shift().elevation_rad});
+    const std::optional<double> bearing_std = tracking_.unfixed_bearing_std_rad(neighbour);
     if (model::cos_angle_between(observation.own_axes[a], believed_best) >=
         std::cos(probing_.model_range_rad)) {
       const double rssi = observation.rssi_dbm[static_cast<std::size_t>(neighbour)];
@@ -80,6 +86,11 @@ void LearnedNetworkPredictor::predict(const NetworkObservation& observation, con
     const double spread = std::sqrt(std::max(covariance(0, 0), covariance(1, 1)));
     const double radius =
         std::clamp(probing_.probe_sigmas * spread, probing_.min_radius_rad, probing_.max_radius_rad);
+    // Lobing where the neighbour went without a fix: the azimuth probe as wide as the bearing's spread,
+    // so that the RSSI tells on which side of the beam it is (control/lobing.hpp in 2-D).
+    const double azimuth_radius = bearing_std ? std::clamp(probing_.lobe_sigmas * *bearing_std, radius,
+                                                           std::max(radius, probing_.max_lobe_rad))
+                                              : radius;
     // The scan's offset of this step drawn from a hash of (UAV, antenna, step): the probes of the two ends
     // of a link are then uncorrelated, and neither end's probing biases the other's regression.
     const std::uint64_t code =
@@ -87,7 +98,7 @@ void LearnedNetworkPredictor::predict(const NetworkObservation& observation, con
                  static_cast<std::uint64_t>(observation.step));
     const auto& probe = kScan[code % 4];
     const model::Pointing shift = filter.shift();
-    prediction.antenna_offsets[a] = {shift.azimuth_rad + radius * probe[0],
+    prediction.antenna_offsets[a] = {shift.azimuth_rad + azimuth_radius * probe[0],
                                      shift.elevation_rad + radius * probe[1]};
   }
 }

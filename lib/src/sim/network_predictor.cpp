@@ -62,9 +62,13 @@ void GpsAlignmentNetworkPredictor::predict(const NetworkObservation& observation
 
 namespace {
 
-NeighbourTracking particle_tracking() {
+// Table II's learned-rssi learns for 15 s with GPS, then loses it (ControlSettings::learning_duration_s).
+constexpr double kLearningPhaseS = 15.0;
+
+NeighbourTracking particle_tracking(std::optional<double> rssi_only_from_s = std::nullopt) {
   NeighbourTracking tracking;
   tracking.particle_filter = true;
+  tracking.rssi_only_from_s = rssi_only_from_s;
   return tracking;
 }
 
@@ -91,6 +95,13 @@ NetworkPredictorRegistry& network_predictor_registry() {
           [] { return std::make_unique<TrackingNetworkPredictor>(particle_tracking()); });
     r.add("learned-pf", "learned with tracking-pf's particle filters, their RSSI through the shifts learned",
           [] { return std::make_unique<LearnedNetworkPredictor>(ShiftProbing{}, particle_tracking()); });
+    r.add(
+        "learned-rssi",
+        "learned-pf on the RSSI alone after 15 s with the neighbours' fixes (Table II's learned-rssi in 3-D)",
+        [] {
+          return std::make_unique<LearnedNetworkPredictor>(ShiftProbing{},
+                                                           particle_tracking(kLearningPhaseS));
+        });
   });
   return registry;
 }

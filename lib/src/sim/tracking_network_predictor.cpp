@@ -23,6 +23,12 @@ Eigen::Vector3d stepped_position(const model::UavState& state, const model::Mane
 
 }  // namespace
 
+std::string tracking_name_suffix(const NeighbourTracking& tracking) {
+  if (!tracking.particle_filter)
+    return "";
+  return tracking.rssi_only_from_s ? "-rssi" : "-pf";
+}
+
 TrackingNetworkPredictor::TrackingNetworkPredictor(const NeighbourTracking& tracking) : tracking_(tracking) {}
 
 void TrackingNetworkPredictor::set_antenna_shifts(std::span<const model::Pointing> shifts) {
@@ -30,6 +36,13 @@ void TrackingNetworkPredictor::set_antenna_shifts(std::span<const model::Pointin
     throw InvalidArgument("tracking.antenna_shifts", std::to_string(shifts.size()) + " shifts",
                           "must be one per antenna (" + std::to_string(antenna_shifts_.size()) + ")");
   antenna_shifts_.assign(shifts.begin(), shifts.end());
+}
+
+std::optional<double> TrackingNetworkPredictor::unfixed_bearing_std_rad(int u) const {
+  const auto index = static_cast<std::size_t>(u);
+  if (index >= particles_.size() || !particles_[index] || !without_fix_[index])
+    return std::nullopt;
+  return particles_[index]->bearing_std_rad(estimated_[static_cast<std::size_t>(own_)]);
 }
 
 void TrackingNetworkPredictor::reset(const NetworkScenario& scenario, int uav,
@@ -52,6 +65,7 @@ void TrackingNetworkPredictor::reset(const NetworkScenario& scenario, int uav,
   particles_.clear();
   particles_.resize(tracking_.particle_filter ? initial_states.size() : 0);
   antenna_shifts_.assign(static_cast<std::size_t>(scenario.antennas_per_uav), model::Pointing{});
+  without_fix_.assign(initial_states.size(), 0);
   antenna_ = scenario.antenna;
   link_ = scenario.link;
   estimated_.assign(initial_states.size(), Eigen::Vector3d::Zero());
@@ -145,9 +159,11 @@ void TrackingNetworkPredictor::track_neighbour_with_particles(std::size_t u,
   if (observation.step > 0)
     filter.predict();
   const std::optional<Eigen::Vector3d>& fix = observation.gps_m[u];
-  const bool has_fix = fix && fix->allFinite();
+  const bool fixes_used = !tracking_.rssi_only_from_s || observation.time_s < *tracking_.rssi_only_from_s;
+  const bool has_fix = fixes_used && fix && fix->allFinite();
   if (has_fix)
     filter.update_gps(*fix);
+  without_fix_[u] = has_fix ? 0 : 1;
   if (!has_fix || tracking_.rssi_with_fix) {
     // The RSSI of step k from u, as the antenna that served u at step k received it.
     for (std::size_t a = 0; a < observation.own_assignment.size(); ++a) {

@@ -113,6 +113,9 @@ class NeighbourParticleFilter {
   /// The weighted mean of every particle stepped on by its maneuver (no switch, no roughening) and the
   /// climb filter's altitude one step on: where the neighbour is expected one step on (m).
   Eigen::Vector3d predicted_position() const;
+  /// The spread of the neighbour's bearing as seen from `from_m` (rad): the cloud's weighted circular
+  /// standard deviation sqrt(-2 ln R) of the particles' azimuths, R the mean resultant length.
+  double bearing_std_rad(const Eigen::Vector3d& from_m) const;
   /// The particles and their normalised weights.
   const Particles& particles() const { return particles_; }
   const Eigen::VectorXd& weights() const { return weights_; }  ///< normalised

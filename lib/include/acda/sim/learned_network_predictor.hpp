@@ -8,8 +8,9 @@
 // serving antenna probes around the shift it believes in: a scan of four offsets, (+r, 0),
 // (0, +r), (-r, 0), (0, -r) in azimuth and elevation, one of them each step as a hash of (UAV, antenna,
 // step) picks it (the two ends' probes uncorrelated), its radius r the estimate's standard deviation (the
-// larger of the two) times probe_sigmas, within [min, max]. The defaults are our choice, from a sweep on
-// seeds apart from those FINDINGS.md reports.
+// larger of the two) times probe_sigmas, within [min, max]; where a particle filter tracks a neighbour
+// without its fix, the azimuth probe widens to the neighbour's bearing spread (lobing). The defaults are
+// our choice, from sweeps on seeds apart from those FINDINGS.md reports.
 #include <vector>
 
 #include "acda/estimation/pointing_shift_filter.hpp"
@@ -26,6 +27,11 @@ struct ShiftProbing {
   double curvature_offset_rad = 0.2;  ///< where kappa is taken (quadratic_gain_curvature), > 0
   double model_range_rad = 0.35;      ///< samples off the believed best axis by more are not used, > 0
   double gate_sigmas = 4.0;           ///< PointingShiftFilterOptions::gate_sigmas
+  /// Lobing (particle filters only): on a step whose neighbour went without a fix, the azimuth probe's
+  /// radius is this many (>= 0) of the cloud's bearing spread, within [r, max(r, max_lobe_rad)]. The 2-D
+  /// lobing's 3 and 0.2 rad (control/lobing.hpp).
+  double lobe_sigmas = 3.0;
+  double max_lobe_rad = 0.2;  ///< in [0, pi/4]
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix = "probing.") const;
 };
@@ -35,9 +41,9 @@ class LearnedNetworkPredictor final : public NetworkPredictor {
  public:
   /// Validates `probing` (throws acda::InvalidArgument naming the field); the neighbours tracked as
   /// `tracking` says ("learned-pf" with the particle filters, each weighing the RSSI through the shift
-  /// learned so far).
+  /// learned so far; "learned-rssi" on the RSSI alone).
   explicit LearnedNetworkPredictor(const ShiftProbing& probing = {}, const NeighbourTracking& tracking = {});
-  std::string name() const override { return particle_filter_ ? "learned-pf" : "learned"; }
+  std::string name() const override { return "learned" + name_suffix_; }
   /// The tracking filters, and a shift filter per antenna at the scenario's prior.
   void reset(const NetworkScenario& scenario, int uav,
              std::span<const model::UavState3d> initial_states) override;
@@ -49,6 +55,7 @@ class LearnedNetworkPredictor final : public NetworkPredictor {
  private:
   ShiftProbing probing_;
   bool particle_filter_;
+  std::string name_suffix_;  // tracking_name_suffix
   TrackingNetworkPredictor tracking_;
   std::vector<model::Pointing> shifts_;  // scratch: each filter's shift, for the particle filters
   std::vector<estimation::PointingShiftFilter> filters_;

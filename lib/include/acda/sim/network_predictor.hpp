@@ -14,7 +14,8 @@
 //                    filter under its known climb rate) and one per neighbour (the paper's MPCM-UKF on the
 //                    GPS fixes, the climb filter), each stepped on by its maneuver; no shift;
 //   "tracking-pf", "learned-pf"  the same with a 3-D particle filter per neighbour, on its GPS fixes and,
-//                    without one, on the RSSI from it (tracking_network_predictor.hpp).
+//                    without one, on the RSSI from it (tracking_network_predictor.hpp);
+//   "learned-rssi"   learned-pf on the RSSI alone after 15 s (the neighbours' fixes unused from then).
 #include <functional>
 #include <memory>
 #include <optional>

@@ -8,10 +8,12 @@
 // With NeighbourTracking::particle_filter ("tracking-pf"), each neighbour is tracked instead by a 3-D
 // particle filter on its GPS fixes and, without a fix, on the RSSI its serving antenna measures from it
 // (neighbour_particle_filter.hpp), through the antenna's axis and the shift believed in (0, or what the
-// learned predictor has learned: set_antenna_shifts).
+// learned predictor has learned: set_antenna_shifts); with NeighbourTracking::rssi_only_from_s, on the RSSI
+// alone from then on.
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "acda/estimation/climb_filter.hpp"
@@ -30,14 +32,21 @@ struct NeighbourTracking {
   /// seed; the realisations' data make their clouds differ).
   estimation::NeighbourParticleFilterOptions filter;
   bool rssi_with_fix = false;  ///< also weigh by the RSSI when a fix came (false: only without one)
+  /// The neighbours' fixes unused from this time on (s, >= 0; the particle filter only): each neighbour
+  /// tracked by the RSSI alone from then, as Table II's learned-rssi tracks the remote UAV in 2-D after
+  /// its 15 s of learning. Empty: every fix used.
+  std::optional<double> rssi_only_from_s;
 };
+
+/// What a predictor's name gains from its tracking: "" (the MPCM-UKF), "-pf", "-rssi" (rssi_only_from_s).
+std::string tracking_name_suffix(const NeighbourTracking& tracking);
 
 /// A filter per UAV, stepped on to the next step; no environment shift (see the header's comment).
 class TrackingNetworkPredictor final : public NetworkPredictor {
  public:
   /// The MPCM-UKF per neighbour, or `tracking`'s particle filter.
   explicit TrackingNetworkPredictor(const NeighbourTracking& tracking = {});
-  std::string name() const override { return tracking_.particle_filter ? "tracking-pf" : "tracking"; }
+  std::string name() const override { return "tracking" + tracking_name_suffix(tracking_); }
   /// Builds the filters, each started at the formation's state with the GPS's variances (the heading's:
   /// 0.1 rad standard deviation; the climb rate's: its pdf's).
   void reset(const NetworkScenario& scenario, int uav,
@@ -49,6 +58,9 @@ class TrackingNetworkPredictor final : public NetworkPredictor {
   /// The shifts (azimuth, elevation; rad) of its antennas the particle filters' RSSI model takes from the
   /// next predict on, one per antenna (0 after reset). Throws acda::InvalidArgument for another count.
   void set_antenna_shifts(std::span<const model::Pointing> shifts);
+  /// The spread of UAV u's bearing from its own estimated position (rad) where a particle filter tracks
+  /// it and took no fix at the last predict (it went on the RSSI); empty otherwise.
+  std::optional<double> unfixed_bearing_std_rad(int u) const;
 
  private:
   void track_neighbour_with_particles(std::size_t u, const NetworkObservation& observation,
@@ -57,6 +69,7 @@ class TrackingNetworkPredictor final : public NetworkPredictor {
   NeighbourTracking tracking_;
   std::vector<std::optional<estimation::NeighbourParticleFilter>> particles_;  // per UAV; own_'s empty
   std::vector<model::Pointing> antenna_shifts_;
+  std::vector<char> without_fix_;  // per UAV: its particle filter took no fix at the last predict
   model::PanTiltAntenna antenna_;
   model::LinkBudget link_;
   int own_ = 0;
