@@ -37,9 +37,13 @@ Array matrix(const std::vector<double>& values, py::ssize_t rows, py::ssize_t co
 
 /// The observation as a dict: 'step', 'time_s', 'gps_m' (N, 3; a row of NaN where denied), 'rssi_dbm'
 /// (N,), 'own_maneuver' (speed, curvature), 'own_climb_rate_mps', 'own_axes' (K, 2: azimuth, elevation),
-/// 'own_assignment' (list of K neighbours, -1: none).
+/// 'own_assignment' (list of K neighbours, -1: none), 'neighbour_aims' (N, 2; NaN rows where none is sent).
 py::dict observation_dict(const sim::NetworkObservation& o) {
-  std::vector<double> gps, axes;
+  std::vector<double> gps, axes, aims;
+  for (const model::Pointing& aim : o.neighbour_aims) {
+    aims.push_back(aim.azimuth_rad);
+    aims.push_back(aim.elevation_rad);
+  }
   for (const std::optional<Eigen::Vector3d>& fix : o.gps_m)
     for (int i = 0; i < 3; ++i)
       gps.push_back(fix ? (*fix)[i] : NAN);
@@ -58,6 +62,7 @@ py::dict observation_dict(const sim::NetworkObservation& o) {
   d["own_climb_rate_mps"] = o.own_climb_rate_mps;
   d["own_axes"] = matrix(axes, static_cast<py::ssize_t>(o.own_axes.size()), 2);
   d["own_assignment"] = std::vector<int>(o.own_assignment.begin(), o.own_assignment.end());
+  d["neighbour_aims"] = matrix(aims, static_cast<py::ssize_t>(o.neighbour_aims.size()), 2);
   return d;
 }
 
@@ -195,7 +200,8 @@ void bind_network(py::module_ sim, py::module_ studies) {
       "antenna points, azimuth and elevation in rad), and optionally reset(uav: int, initial_states "
       "(N, 4): x, y, heading, altitude, step_s: float). observation: 'step', 'time_s', 'gps_m' (N, 3; "
       "NaN rows where denied), 'rssi_dbm' (N,), 'own_maneuver' (speed, curvature), "
-      "'own_climb_rate_mps', 'own_axes' (K, 2), 'own_assignment' (K neighbours, -1: none). "
+      "'own_climb_rate_mps', 'own_axes' (K, 2), 'own_assignment' (K neighbours, -1: none), "
+      "'neighbour_aims' (N, 2: where each UAV's antenna serving this one aims; NaN rows: none). "
       "acda.studies.network and acda network --predictors then name it.");
   sim.def(
       "network_predictors",

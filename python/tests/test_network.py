@@ -18,6 +18,7 @@ class HoldLastFix:
 
     def predict(self, observation):
         fixes = observation["gps_m"]
+        assert observation["neighbour_aims"].shape == (len(fixes), 2)  # what each neighbour sends
         seen = np.all(np.isfinite(fixes), axis=1)
         self.last[seen] = fixes[seen]
         return self.last.copy()

@@ -1,7 +1,8 @@
 // The 3-D particle filter of a swarm's neighbour against the truth of simulated flights: with every fix it
 // beats the fixes' own error (2 sigma^2 horizontally, sigma_v^2 vertically: closed forms; 10^4 particles,
 // since a bootstrap cloud of 10^3 barely does), and through a 25-s GPS gap the RSSI brings it nearer the
-// truth than the open-loop cloud (paired over 30 flights, a Student-t interval); the
+// truth than the open-loop cloud, and the aim a neighbour sends nearer than its best gain taken when it
+// looks away (paired over 30 flights, a Student-t interval); its bearing's spread against quadrature; the
 // altitude limits are honoured; a lost cloud is drawn again around a fix it cannot reach; a run is fixed by
 // its seed; bad input is dropped and counted, bad options and null geometry refused by name.
 #include "acda/estimation/neighbour_particle_filter.hpp"
@@ -121,16 +122,21 @@ TEST(NeighbourParticleFilter, WithEveryFixItBeatsTheFixesOwnError) {
   EXPECT_LT(v.mean + 3.0 * v.standard_error, sigma_v * sigma_v);
 }
 
+/// How the filter goes through the gap: on the predictions alone, on the RSSI with the neighbour's
+/// antenna taken on its best gain, or on the RSSI with the aim the neighbour sends.
+enum class GapModel { kPredictionsAlone, kRssiBestGain, kRssiWithAim };
+
 /// The mean squared 3-D error over a gap of steps 15-39, the own UAV hovering at the origin at 100 m and
-/// pointing its antenna where the filter expects the neighbour, with or without the RSSI it measures.
-double error_through_a_gap(std::uint64_t seed, bool with_rssi) {
+/// pointing its antenna where the filter expects the neighbour. The neighbour aims back at the own UAV,
+/// off in azimuth by N(0, aim_error_rad^2) each step (its own belief's error; its aim says where it points).
+double error_through_a_gap(std::uint64_t seed, GapModel model, double aim_error_rad = 0.0) {
   const Swarm scenario;
   const Flight flight = fly(seed, 40, scenario);
   NeighbourParticleFilter filter = started(options_of(scenario));
   const Eigen::Vector3d here(0.0, 0.0, 100.0);
   const model::PanTiltAntenna antenna = scenario.antenna;  // no shift at either end
-  Rng noise = make_stream(seed, 9);
-  boost::random::normal_distribution<double> rssi_noise(0.0, scenario.rssi_noise_std_db);
+  Rng noise = make_stream(seed, 9), aim_noise = make_stream(seed, 10);
+  boost::random::normal_distribution<double> rssi_noise(0.0, scenario.rssi_noise_std_db), normal;
   double squares = 0.0;
   for (std::size_t k = 0; k < flight.truth.size(); ++k) {
     if (k > 0)
@@ -140,28 +146,47 @@ double error_through_a_gap(std::uint64_t seed, bool with_rssi) {
       filter.update_gps(*flight.fixes[k]);
       continue;
     }
-    // The neighbour points back exactly: its gain is the pattern's best.
     const model::Pointing back = model::direction_to(flight.truth[k], here);
+    const model::Pointing aim =
+        model::normalized({back.azimuth_rad + aim_error_rad * normal(aim_noise), back.elevation_rad});
     const double rssi =
-        model::rssi_dbm(scenario.link, {here, axis, &antenna}, {flight.truth[k], back, &antenna}) +
+        model::rssi_dbm(scenario.link, {here, axis, &antenna}, {flight.truth[k], aim, &antenna}) +
         rssi_noise(noise);
-    if (with_rssi)
-      filter.update_rssi(rssi, {here, axis, &antenna, &antenna.pattern, &scenario.link});
+    RssiGeometry3d geometry{here, axis, &antenna, &antenna.pattern, &scenario.link, std::nullopt};
+    if (model == GapModel::kRssiWithAim)
+      geometry.neighbour_aim = aim;
+    if (model != GapModel::kPredictionsAlone)
+      filter.update_rssi(rssi, geometry);
     squares += (filter.position() - flight.truth[k]).squaredNorm() / 25.0;
   }
   return squares;
 }
 
-TEST(NeighbourParticleFilter, ThroughAGpsGapTheRssiKeepsItNearerTheTruth) {
-  // The errors of an open-loop cloud over a 25-s gap run from tens to hundreds of metres, heavy-tailed: the
-  // paired statistic is the log of their ratio (a geometric mean over the flights).
+/// The geometric mean over flights 1-30 of the first model's error over the second's, and whether its
+/// Student-t interval (29 degrees of freedom, 95 %) lies above 1. The errors of an open-loop cloud over a
+/// 25-s gap run from tens to hundreds of metres, heavy-tailed: the paired statistic is their log ratio.
+bool first_errs_more(GapModel first, GapModel second, double aim_error_rad, const char* what) {
   std::vector<double> log_ratios;
   for (std::uint64_t seed = 1; seed <= 30; ++seed)
-    log_ratios.push_back(std::log(error_through_a_gap(seed, false) / error_through_a_gap(seed, true)));
+    log_ratios.push_back(std::log(error_through_a_gap(seed, first, aim_error_rad) /
+                                  error_through_a_gap(seed, second, aim_error_rad)));
   const MeanAndError gain = mean_and_error(log_ratios);
-  std::printf("mean squared error through the gap, without the RSSI / with it: %.2f (geometric mean)\n",
-              std::exp(gain.mean));
-  EXPECT_GT(gain.mean - 2.045 * gain.standard_error, 0.0);  // Student-t, 29 degrees of freedom, 95 %
+  std::printf("mean squared error through the gap, %s: %.2f (geometric mean)\n", what, std::exp(gain.mean));
+  return gain.mean - 2.045 * gain.standard_error > 0.0;
+}
+
+TEST(NeighbourParticleFilter, ThroughAGpsGapTheRssiKeepsItNearerTheTruth) {
+  // The neighbour points back exactly and the filter takes its gain as the pattern's best: the RSSI alone.
+  EXPECT_TRUE(first_errs_more(GapModel::kPredictionsAlone, GapModel::kRssiBestGain, 0.0,
+                              "on the predictions alone over on the RSSI"));
+}
+
+TEST(NeighbourParticleFilter, ANeighbourThatLooksAwayIsFollowedByTheAimItSends) {
+  // The neighbour's antenna 0.2 rad off the line of sight (standard deviation): taken on its best gain,
+  // the filter reads the loss as distance; the aim says the loss, and the direction the neighbour believes
+  // the own UAV lies in.
+  EXPECT_TRUE(first_errs_more(GapModel::kRssiBestGain, GapModel::kRssiWithAim, 0.2,
+                              "with the best gain taken over with the aim"));
 }
 
 TEST(NeighbourParticleFilter, TheBearingsSpreadIsTheCloudsCrossRangeSpreadOverItsRange) {
@@ -232,7 +257,8 @@ TEST(NeighbourParticleFilter, NonFiniteMeasurementsAreDroppedAndCounted) {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   filter.update_gps(Eigen::Vector3d(1.0, nan, 100.0));
   const model::PanTiltAntenna antenna = scenario.antenna;
-  const RssiGeometry3d geometry{Eigen::Vector3d::Zero(), {}, &antenna, &antenna.pattern, &scenario.link};
+  const RssiGeometry3d geometry{Eigen::Vector3d::Zero(), {},          &antenna, &antenna.pattern,
+                                &scenario.link,          std::nullopt};
   filter.update_rssi(nan, geometry);
   RssiGeometry3d lost = geometry;
   lost.own_position_m.x() = nan;

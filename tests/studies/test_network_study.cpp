@@ -77,8 +77,8 @@ TEST(NetworkStudy, TwoUavsIn3dTheLearnedPredictorBeatsGpsAlignmentAndTracking) {
 
 TEST(NetworkStudy, WithGpsDeniedTheParticleFiltersRssiBeatsPredictingOnThePdfsAlone) {
   // Every GPS denied from 10 to 30 s: the MPCM-UKF predicts on the pdfs alone through the gap, the
-  // particle filter weighs the RSSI from each neighbour, its antenna lobing (measured on these seeds:
-  // +1.33 dB, interval 0.79 to 1.86).
+  // particle filter weighs the RSSI from each neighbour and the aim it sends, its antenna lobing (measured
+  // on these seeds: +1.49 dB, interval 1.00 to 1.99).
   NetworkScenario scenario;
   scenario.gps.horizontal.denied_windows = {{10.0, 30.0}};
   NetworkStudySpec spec;
@@ -110,9 +110,10 @@ TEST(NetworkStudy, WithEveryFixTheParticleFiltersPointAsTheMpcmUkfDoes) {
 }
 
 TEST(NetworkStudy, In3dTableIIsRssiOnlyPredictorKeepsTheNeighbourInItsBeamButLosesToFusion) {
-  // Table II's rows in 3-D (two UAVs, one antenna each): learned-rssi, on the RSSI alone after 15 s, stays
-  // within a beam's loss of GPS alignment (measured over seeds 1-100: -2.15 dB, interval -3.26 to -1.04),
-  // and fusion with the fixes beats it (over these 40: +2.46 dB, interval 0.88 to 4.03).
+  // Table II's rows in 3-D (two UAVs, one antenna each): learned-rssi, on the RSSI and the aims sent after
+  // 15 s, stays within 2 dB of GPS alignment (measured over seeds 1-100: -0.62 dB, interval -0.94 to -0.29;
+  // over these 40 -0.57, -1.04 to -0.09), and fusion with the fixes beats it (over these 40: +1.35 dB,
+  // interval 0.92 to 1.78).
   NetworkScenario scenario;
   scenario.uav_count = 2;
   scenario.antennas_per_uav = 1;
@@ -126,7 +127,7 @@ TEST(NetworkStudy, In3dTableIIsRssiOnlyPredictorKeepsTheNeighbourInItsBeamButLos
   EXPECT_EQ(fusion.verdict, Verdict::kHolds) << fusion.mean_difference << " dB";
   const PairedVerdict alignment =
       judge_paired(mean_rssi(result.metrics[0]), mean_rssi(result.metrics[2]), ClaimDirection::kFirstLarger);
-  EXPECT_GT(alignment.interval_low, -6.0) << alignment.mean_difference << " dB";
+  EXPECT_GT(alignment.interval_low, -2.0) << alignment.mean_difference << " dB";
 }
 
 TEST(NetworkStudy, LearningBringsEachAntennasShiftNearerTheTruth) {

@@ -175,13 +175,22 @@ void NeighbourParticleFilter::update_rssi(double rssi_dbm, const RssiGeometry3d&
   }
   ++summary_.rssi_updates;
   const double inverse_std = 1.0 / std::hypot(options_.rssi_noise_std_db, options_.rssi_model_std_db);
-  const double fixed_dbm = geometry.link->tx_power_dbm + geometry.neighbour_pattern->gain_max_dbi;
+  const model::AntennaPattern& neighbour = *geometry.neighbour_pattern;
+  const std::optional<model::Pointing>& aim = geometry.neighbour_aim;
+  const bool aimed = aim && std::isfinite(aim->azimuth_rad) && std::isfinite(aim->elevation_rad);
   const double altitude_m = held(climb_.mean()[0]);
   for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
     const Eigen::Vector3d there(particles_(kX, i), particles_(kY, i), altitude_m);
-    // eq. (10) in 3-D: the own antenna's gain through its axis and believed shifts, the neighbour's best.
+    // eq. (10) in 3-D: the own antenna's gain through its axis and believed shifts, the neighbour's along
+    // its aim (or its best).
+    const double neighbour_gain_dbi =
+        aimed ? neighbour.gain_dbi_at_cosine(std::clamp(
+                    model::cos_angle_between(*aim, model::direction_to(there, geometry.own_position_m)), -1.0,
+                    1.0))
+              : neighbour.gain_max_dbi;
     const double predicted =
-        fixed_dbm + geometry.link->free_space_gain_db((there - geometry.own_position_m).norm()) +
+        geometry.link->tx_power_dbm + neighbour_gain_dbi +
+        geometry.link->free_space_gain_db((there - geometry.own_position_m).norm()) +
         model::pan_tilt_gain_dbi(*geometry.own_antenna, geometry.own_axis, geometry.own_position_m, there);
     log_likelihood_[i] = -0.5 * bounded_square(rssi_dbm - predicted, inverse_std, options_.outlier_sigmas);
   }

@@ -95,6 +95,8 @@ NetworkSimulation::NetworkSimulation(const NetworkScenario& scenario, std::uint6
   step_maneuvers_.resize(static_cast<std::size_t>(n));
   step_climbs_.resize(static_cast<std::size_t>(n));
   rssi_measured_.resize(static_cast<std::size_t>(n * n));
+  aims_.resize(static_cast<std::size_t>(n * n));
+  offsets_.assign(static_cast<std::size_t>(n * k), model::Pointing{});  // the start: along the line of sight
   prediction_.positions.resize(static_cast<std::size_t>(n));
   prediction_.antenna_offsets.resize(static_cast<std::size_t>(k));
   true_shifts_.resize(static_cast<std::size_t>(k));
@@ -147,6 +149,16 @@ void NetworkSimulation::step() {
     for (int j = 0; j < n; ++j)
       rssi_measured_[static_cast<std::size_t>(i * n + j)] =
           i == j ? NAN : rssi_[static_cast<std::size_t>(pair_index(n, i, j))] + rssi_noise(rssi_streams_[i]);
+  // The aims sent over the links, from step k's axes, before any UAV moves its antennas.
+  std::fill(aims_.begin(), aims_.end(), model::Pointing{NAN, NAN});
+  for (int j = 0; j < n; ++j)
+    for (int a = 0; a < k; ++a)
+      if (const int i = assignment_[static_cast<std::size_t>(j * k + a)]; i != kNoNeighbour) {
+        const auto antenna = static_cast<std::size_t>(j * k + a);
+        aims_[static_cast<std::size_t>(i * n + j)] =
+            model::normalized({axes_[antenna].azimuth_rad - offsets_[antenna].azimuth_rad,
+                               axes_[antenna].elevation_rad - offsets_[antenna].elevation_rad});
+      }
   for (int u = 0; u < n; ++u) {
     const auto own = static_cast<std::size_t>(u * k);
     const NetworkObservation observation{
@@ -157,7 +169,8 @@ void NetworkSimulation::step() {
         step_climbs_[u],
         std::span<const double>(rssi_measured_).subspan(static_cast<std::size_t>(u * n), n),
         std::span<const model::Pointing>(axes_).subspan(own, k),
-        std::span<const int>(assignment_).subspan(own, k)};
+        std::span<const int>(assignment_).subspan(own, k),
+        std::span<const model::Pointing>(aims_).subspan(static_cast<std::size_t>(u * n), n)};
     std::fill(prediction_.antenna_offsets.begin(), prediction_.antenna_offsets.end(), model::Pointing{});
     NetworkPredictor& predictor = *predictors_[u];
     if (predictor.uses_truth()) {
@@ -179,6 +192,7 @@ void NetworkSimulation::step() {
         believed.azimuth_shift_rad = prediction_.antenna_offsets[a].azimuth_rad;
         believed.elevation_shift_rad = prediction_.antenna_offsets[a].elevation_rad;
         target = model::optimal_pointing(here, prediction_.positions[static_cast<std::size_t>(j)], believed);
+        offsets_[own + a] = prediction_.antenna_offsets[a];
       }
       const model::PanTiltLimits& limits = antennas_[own + a].limits;
       const model::PanTiltRates rates =

@@ -177,6 +177,8 @@ void TrackingNetworkPredictor::track_neighbour_with_particles(std::size_t u,
       geometry.own_axis = observation.own_axes[a];
       geometry.own_antenna = &believed;
       geometry.neighbour_pattern = &antenna_.pattern;
+      if (u < observation.neighbour_aims.size())
+        geometry.neighbour_aim = observation.neighbour_aims[u];
       geometry.link = &link_;
       filter.update_rssi(observation.rssi_dbm[u], geometry);
       break;

@@ -11,8 +11,8 @@
 //   - is weighted by the likelihood of the step's measurements: a GPS fix's horizontal part N(z; p, h^2 I)
 //     (its altitude goes to the climb filter); an RSSI reading N(z; r(p), s^2) with r the 3-D link's RSSI
 //     (pan_tilt.hpp, eq. 10) at the particle's x, y and the climb filter's altitude, through the own
-//     antenna's axis and believed shift, the neighbour's antenna taken at its best gain (it points back),
-//     and s^2 the receiver's noise plus a model allowance (the neighbour's pointing error and probing). A
+//     antenna's axis and believed shift and the neighbour's aim where it sent one (else its best gain: it
+//     points back), and s^2 the receiver's noise plus a model allowance (the neighbour's shift error). A
 //     residual beyond `outlier_sigmas` counts as that many: a sidelobe, or the neighbour looking away,
 //     cannot carry the cloud off.
 // Systematic resampling when the effective sample size falls below a fraction of the count. When the
@@ -67,13 +67,17 @@ struct NeighbourParticleFilterOptions {
 };
 
 /// Where one RSSI reading was measured: the own UAV's position (its estimate), its antenna's axis and the
-/// antenna with the shifts it believes in, the neighbour's antenna pattern, the radio.
+/// antenna with the shifts it believes in, the neighbour's antenna pattern and the aim it sent, the radio.
 struct RssiGeometry3d {
   Eigen::Vector3d own_position_m;                            ///< (m)
   model::Pointing own_axis;                                  ///< the receiving antenna's axis
   const model::PanTiltAntenna* own_antenna = nullptr;        ///< pattern and believed shifts; not null
-  const model::AntennaPattern* neighbour_pattern = nullptr;  ///< its best gain is taken; not null
+  const model::AntennaPattern* neighbour_pattern = nullptr;  ///< not null
   const model::LinkBudget* link = nullptr;                   ///< not null
+  /// Where the neighbour's best gain points (its aim, sent over the link): its gain towards the own UAV is
+  /// the pattern at the angle between it and each particle's line of sight to the own UAV. Empty (or not
+  /// finite): the pattern's best gain (it points back).
+  std::optional<model::Pointing> neighbour_aim;
 };
 
 /// The counts of a NeighbourParticleFilter since its last initialize.

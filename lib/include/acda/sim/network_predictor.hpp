@@ -50,6 +50,10 @@ struct NetworkObservation {
   std::span<const double> rssi_dbm;
   std::span<const model::Pointing> own_axes;  ///< its antennas' axes at step k
   std::span<const int> own_assignment;        ///< the neighbour each served at step k (kNoNeighbour: none)
+  /// The aim each UAV sends over the link, index by UAV: the axis at step k of its antenna that serves this
+  /// UAV, less the offset it was pointed with (where it believes that antenna's best gain points); NaN
+  /// where none serves this UAV, and at its own entry. Empty: not sent.
+  std::span<const model::Pointing> neighbour_aims;
 };
 
 /// The truth of step k as a reference predictor sees it, index by UAV.

@@ -80,6 +80,7 @@ class NetworkSimulation {
   std::vector<Rng> rssi_streams_;
   std::vector<model::PanTiltAntenna> antennas_;
   std::vector<model::Pointing> axes_;
+  std::vector<model::Pointing> offsets_;  // [u K + a]: the offset each antenna was last pointed with
   std::vector<int> assignment_;
   std::vector<double> rssi_;
   std::vector<std::unique_ptr<NetworkPredictor>> predictors_;
@@ -88,6 +89,7 @@ class NetworkSimulation {
   std::vector<model::Maneuver> step_maneuvers_;
   std::vector<double> step_climbs_;
   std::vector<double> rssi_measured_;  // [i N + j]: at UAV i from UAV j
+  std::vector<model::Pointing> aims_;  // [i N + j]: the aim UAV j sends UAV i
   NetworkPrediction prediction_;
   std::vector<model::Pointing> true_shifts_;
 };
