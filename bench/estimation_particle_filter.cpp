@@ -7,12 +7,16 @@
 // BM_ParticleFilterStep times the step alone (the filter built and initialised outside the timed loop), the
 // figure to set beside ../shared/anchors/pf_numpy.py's step in one run: rssi_anchor_model is the anchor's
 // model (noise on the heading alone), rssi the study's filter (roughening on all five components).
+// BM_NeighbourParticleFilterStep times a step of the swarm's 3-D filter as its predictors take one (predict,
+// a fix or an RSSI reading with the neighbour's aim, the position one step on), beside the 2-D step.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "acda/estimation/neighbour_particle_filter.hpp"
 #include "acda/estimation/particle_filter.hpp"
 #include "acda/sim/estimation_study.hpp"
 
@@ -117,8 +121,84 @@ void BM_ParticleFilterStep(benchmark::State& state, MeasurementMode mode, Filter
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+/// One neighbour's 3-D flight of the swarm's default processes (44 steps from (40, 0, 100) heading +y) and
+/// its fixes, from seed 1.
+struct NeighbourFlight {
+  std::vector<Eigen::Vector3d> truth;
+  std::vector<Eigen::Vector3d> fixes;
+};
+
+NeighbourFlight neighbour_flight(const acda::estimation::NeighbourParticleFilterOptions& options) {
+  acda::Rng maneuvers = acda::make_stream(1, 1), climbs = acda::make_stream(1, 2),
+            gps = acda::make_stream(1, 3);
+  constexpr int kSteps = 44;
+  const auto schedule =
+      acda::model::sample_maneuver_schedule(options.mobility, kSteps, options.step_s, maneuvers);
+  const auto climb = acda::model::sample_climb_schedule(options.vertical, kSteps, options.step_s, climbs);
+  NeighbourFlight flight;
+  acda::model::UavState3d state(40.0, 0.0, M_PI / 2, 100.0);
+  for (int k = 0; k < kSteps; ++k) {
+    const auto index = static_cast<std::size_t>(k);
+    flight.truth.push_back(acda::model::position_of(state));
+    flight.fixes.push_back(*acda::model::measure_gps_3d(state, options.gps, k * options.step_s, gps));
+    state = acda::model::step_flight_3d(state, schedule.maneuvers[index], climb.climb_rates_mps[index],
+                                        options.vertical, options.step_s);
+  }
+  return flight;
+}
+
+/// A step of the swarm's neighbour filter: predict, a fix (gps) or an RSSI reading with the neighbour's aim
+/// (rssi), the position one step on; re-initialised with the timer paused at the flight's end.
+void BM_NeighbourParticleFilterStep(benchmark::State& state, bool rssi) {
+  acda::estimation::NeighbourParticleFilterOptions options;
+  options.vertical.climb_rate_std_mps = 1.0;  // the swarm's climbs
+  options.particle_count = static_cast<int>(state.range(0));
+  const NeighbourFlight flight = neighbour_flight(options);
+  const acda::model::PanTiltAntenna antenna;
+  const acda::model::LinkBudget link;
+  const Eigen::Vector3d here(0.0, 0.0, 100.0);
+  acda::estimation::NeighbourParticleFilter filter(options);
+  const auto start = [&] {
+    filter.initialize(acda::model::UavState(40.0, 0.0, M_PI / 2),
+                      Eigen::Vector3d(1.0, 1.0, 0.01).asDiagonal(), 100.0, 4.0);
+  };
+  start();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    if (k == flight.truth.size()) {
+      state.PauseTiming();
+      start();
+      k = 0;
+      state.ResumeTiming();
+    }
+    filter.predict();
+    if (rssi) {
+      const acda::model::Pointing axis = acda::model::direction_to(here, flight.truth[k]);
+      const acda::model::Pointing back = acda::model::direction_to(flight.truth[k], here);
+      const double reading =
+          acda::model::rssi_dbm(link, {here, axis, &antenna}, {flight.truth[k], back, &antenna});
+      filter.update_rssi(reading, {here, axis, &antenna, &antenna.pattern, &link, back});
+    } else {
+      filter.update_gps(flight.fixes[k]);
+    }
+    benchmark::DoNotOptimize(filter.predicted_position());
+    ++k;
+  }
+  state.counters["us_per_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_NeighbourParticleFilterStep, gps, false)
+    ->Arg(2000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_NeighbourParticleFilterStep, rssi, true)
+    ->Arg(2000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ParticleFilterStep, rssi, MeasurementMode::kRssi, study_filter)
     ->Arg(1000)
     ->Arg(2000)
