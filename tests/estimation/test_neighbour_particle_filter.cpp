@@ -7,6 +7,7 @@
 // its seed; bad input is dropped and counted, bad options and null geometry refused by name.
 #include "acda/estimation/neighbour_particle_filter.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -201,6 +202,37 @@ TEST(NeighbourParticleFilter, TheBearingsSpreadIsTheCloudsCrossRangeSpreadOverIt
   EXPECT_NEAR(filter.bearing_std_rad(Eigen::Vector3d(0.0, 0.0, 100.0)), 0.049876, 3 * 0.007 * 0.049876);
   // Seen from the cloud's own centre it is no direction at all: the largest spread, not NaN.
   EXPECT_TRUE(std::isfinite(filter.bearing_std_rad(Eigen::Vector3d(100.0, 0.0, 100.0))));
+}
+
+TEST(NeighbourParticleFilter, TheCloudsRssiInBatchIsThe3dLinkModels) {
+  // Every particle's predicted RSSI against model::rssi_dbm at the particle's x, y and the climb filter's
+  // altitude: the own antenna with its believed shifts, the neighbour's along its aim (or at its best).
+  const Swarm scenario;
+  NeighbourParticleFilter filter(options_of(scenario, 500));
+  filter.initialize(model::UavState(30.0, 10.0, 0.0), Eigen::Vector3d(400.0, 400.0, 1.0).asDiagonal(), 110.0,
+                    1.0);
+  model::PanTiltAntenna own = scenario.antenna;
+  own.azimuth_shift_rad = 0.1;
+  own.elevation_shift_rad = -0.05;
+  const Eigen::Vector3d here(0.0, 0.0, 100.0);
+  const model::Pointing axis{0.3, 0.05}, aim{M_PI + 0.2, -0.1};
+  model::PanTiltAntenna neighbour = scenario.antenna;  // its aim is where its best gain points
+  for (const std::optional<model::Pointing>& sent : {std::optional(aim), std::optional<model::Pointing>()}) {
+    Eigen::VectorXd batch;
+    filter.predict_rssi_dbm({here, axis, &own, &neighbour.pattern, &scenario.link, sent}, batch);
+    ASSERT_EQ(batch.size(), 500);
+    double largest = 0.0;
+    for (Eigen::Index i = 0; i < batch.size(); ++i) {
+      const Eigen::Vector3d there(filter.particles()(NeighbourParticleFilter::kX, i),
+                                  filter.particles()(NeighbourParticleFilter::kY, i), filter.position()[2]);
+      const double direct =
+          sent ? model::rssi_dbm(scenario.link, {here, axis, &own}, {there, *sent, &neighbour})
+               : model::rssi_dbm(scenario.link, {here, axis, &own},
+                                 {there, model::direction_to(there, here), &neighbour});
+      largest = std::max(largest, std::abs(batch[i] - direct));
+    }
+    EXPECT_LT(largest, 1e-9) << (sent ? "with the aim" : "at the best gain");
+  }
 }
 
 TEST(NeighbourParticleFilter, TheAltitudeStaysWithinTheProcesssLimits) {

@@ -21,8 +21,8 @@ namespace acda::estimation {
 namespace {
 
 // What one particle holds, in doubles: its state and the resampling copy (5 + 5), weight, log-weight and
-// log-likelihood (3), two rows of scratch (2).
-constexpr double kBytesPerParticle = 15 * sizeof(double);
+// log-likelihood (3), two rows of scratch (2) and the RSSI's eight (8).
+constexpr double kBytesPerParticle = 23 * sizeof(double);
 
 /// The whitened residual's square, bounded at `bound` squared (NaN stays NaN).
 double bounded_square(double residual, double inverse_std, double bound) {
@@ -60,6 +60,7 @@ NeighbourParticleFilter::NeighbourParticleFilter(const NeighbourParticleFilterOp
       log_weights_(options.particle_count),
       log_likelihood_(options.particle_count),
       scratch_(2, options.particle_count),
+      rssi_scratch_(8, options.particle_count),
       rng_(make_stream(options.seed, 0)),
       draws_(options.seed, 1) {
   particles_.setZero();
@@ -174,27 +175,98 @@ void NeighbourParticleFilter::update_rssi(double rssi_dbm, const RssiGeometry3d&
     return;
   }
   ++summary_.rssi_updates;
+  predict_rssi_dbm(geometry, log_likelihood_);
   const double inverse_std = 1.0 / std::hypot(options_.rssi_noise_std_db, options_.rssi_model_std_db);
+  const double bound = options_.outlier_sigmas * options_.outlier_sigmas;
+  const Eigen::ArrayXd squares = ((rssi_dbm - log_likelihood_.array()) * inverse_std).square();
+  log_likelihood_ = -0.5 * squares.isNaN().select(squares, squares.min(bound));  // a NaN stays NaN
+  reweight();  // bounded: every particle explains a reading to some degree
+}
+
+namespace {
+
+/// The gains (dBi) of `pattern` at the cosines `cosines` of the angles off its axis, over the cloud: eq.
+/// (11)'s array factor, sin(n psi / 2) / sin(psi / 2) with psi = k d (cos - 1) - pi / n, its two sines in
+/// batch (l'Hopital's limit where the denominator vanishes, as AntennaPattern::array_factor_at_cosine).
+void batch_gain_dbi(const model::AntennaPattern& pattern, Eigen::Ref<Eigen::RowVectorXd> cosines,
+                    Eigen::Ref<Eigen::RowVectorXd> numerator, Eigen::Ref<Eigen::RowVectorXd> denominator) {
+  const double n = pattern.element_count;
+  const double ka_da = 2.0 * model::kPi * pattern.element_spacing_wavelengths;
+  const Eigen::Index count = cosines.size();
+  // psi / 2 into `numerator` first, n psi / 2 into `cosines` (each read before it is overwritten).
+  numerator = 0.5 * (ka_da * (cosines.array().min(1.0).max(-1.0) - 1.0) - model::kPi / n);
+  cosines = n * numerator;
+  uq::batch_sin(numerator.data(), denominator.data(), count);
+  uq::batch_sin(cosines.data(), numerator.data(), count);
+  const double scale = (pattern.gain_max_dbi - pattern.gain_min_dbi) * std::sin(model::kPi / (2.0 * n));
+  for (Eigen::Index i = 0; i < count; ++i) {
+    // `cosines` holds n psi / 2 here; where sin(psi / 2) vanishes the ratio is n cos(n psi/2) / cos(psi/2).
+    const double ratio = std::abs(denominator[i]) > 1e-12
+                             ? numerator[i] / denominator[i]
+                             : n * std::cos(cosines[i]) / std::cos(cosines[i] / n);
+    cosines[i] = scale * ratio + pattern.gain_min_dbi;
+  }
+}
+
+}  // namespace
+
+void NeighbourParticleFilter::predict_rssi_dbm(const RssiGeometry3d& geometry, Eigen::VectorXd& out) const {
+  if (geometry.own_antenna == nullptr || geometry.neighbour_pattern == nullptr || geometry.link == nullptr)
+    throw InvalidArgument("neighbour_filter.predict_rssi_dbm", "a null pointer",
+                          "must name the antennas and link");
+  const Eigen::Index count = particles_.cols();
+  out.resize(count);
+  const Eigen::Vector3d& o = geometry.own_position_m;
+  const double altitude_m = held(climb_.mean()[0]);
+  auto dx = rssi_scratch_.row(0), dy = rssi_scratch_.row(1), horizontal = rssi_scratch_.row(2),
+       distance = rssi_scratch_.row(3), own_cosine = rssi_scratch_.row(4),
+       neighbour_cosine = rssi_scratch_.row(5);
+  auto work_a = rssi_scratch_.row(6), work_b = rssi_scratch_.row(7);
+  const double dz = altitude_m - o.z();
+  dx = particles_.row(kX).array() - o.x();
+  dy = particles_.row(kY).array() - o.y();
+  horizontal = (dx.array().square() + dy.array().square()).sqrt();
+  distance = (horizontal.array().square() + dz * dz).sqrt();
+  // The line of sight's azimuth and elevation by their cosines and sines, algebraic in (dx, dy, dz); where
+  // it has none (straight above, or coincident) as direction_to's atan2(0, 0) = 0 has it.
+  const auto cos_azimuth = (horizontal.array() > 0.0).select(dx.array() / horizontal.array(), 1.0);
+  const auto sin_azimuth = (horizontal.array() > 0.0).select(dy.array() / horizontal.array(), 0.0);
+  const auto cos_elevation = (distance.array() > 0.0).select(horizontal.array() / distance.array(), 1.0);
+  const auto sin_elevation = (distance.array() > 0.0).select(dz / distance.array(), 0.0);
+  // The own antenna: cos of the angle between its axis (a, e) and the line of sight turned by its shifts
+  // (da, de), cos e cos(eps + de) cos(a - da - alpha) + sin e sin(eps + de) (pan_tilt.hpp's gain).
+  const model::PanTiltAntenna& own = *geometry.own_antenna;
+  const double turned = geometry.own_axis.azimuth_rad - own.azimuth_shift_rad;
+  const double c1 = std::cos(turned), s1 = std::sin(turned);
+  const double ce = std::cos(geometry.own_axis.elevation_rad), se = std::sin(geometry.own_axis.elevation_rad);
+  const double cd = std::cos(own.elevation_shift_rad), sd = std::sin(own.elevation_shift_rad);
+  own_cosine = ce * (cos_elevation * cd - sin_elevation * sd) * (c1 * cos_azimuth + s1 * sin_azimuth) +
+               se * (sin_elevation * cd + cos_elevation * sd);
+  batch_gain_dbi(own.pattern, own_cosine, work_a, work_b);
+  // The neighbour: along its aim, the cosine between the aim and the line of sight back, -(aim . d) / |d|;
+  // without one, its best gain.
   const model::AntennaPattern& neighbour = *geometry.neighbour_pattern;
   const std::optional<model::Pointing>& aim = geometry.neighbour_aim;
-  const bool aimed = aim && std::isfinite(aim->azimuth_rad) && std::isfinite(aim->elevation_rad);
-  const double altitude_m = held(climb_.mean()[0]);
-  for (Eigen::Index i = 0; i < particles_.cols(); ++i) {
-    const Eigen::Vector3d there(particles_(kX, i), particles_(kY, i), altitude_m);
-    // eq. (10) in 3-D: the own antenna's gain through its axis and believed shifts, the neighbour's along
-    // its aim (or its best).
-    const double neighbour_gain_dbi =
-        aimed ? neighbour.gain_dbi_at_cosine(std::clamp(
-                    model::cos_angle_between(*aim, model::direction_to(there, geometry.own_position_m)), -1.0,
-                    1.0))
-              : neighbour.gain_max_dbi;
-    const double predicted =
-        geometry.link->tx_power_dbm + neighbour_gain_dbi +
-        geometry.link->free_space_gain_db((there - geometry.own_position_m).norm()) +
-        model::pan_tilt_gain_dbi(*geometry.own_antenna, geometry.own_axis, geometry.own_position_m, there);
-    log_likelihood_[i] = -0.5 * bounded_square(rssi_dbm - predicted, inverse_std, options_.outlier_sigmas);
+  if (aim && std::isfinite(aim->azimuth_rad) && std::isfinite(aim->elevation_rad)) {
+    const double ca = std::cos(aim->elevation_rad) * std::cos(aim->azimuth_rad);
+    const double sa = std::cos(aim->elevation_rad) * std::sin(aim->azimuth_rad);
+    const double za = std::sin(aim->elevation_rad);
+    // direction_to(there, own) of a coincident pair is (0, 0): the cosine with the aim's horizontal part.
+    neighbour_cosine = (distance.array() > 0.0)
+                           .select(-(ca * dx.array() + sa * dy.array() + za * dz) / distance.array(),
+                                   std::cos(aim->elevation_rad) * std::cos(aim->azimuth_rad));
+    batch_gain_dbi(neighbour, neighbour_cosine, work_a, work_b);
+  } else {
+    neighbour_cosine.setConstant(neighbour.gain_max_dbi);
   }
-  reweight();  // bounded: every particle explains a reading to some degree
+  // eq. (10): the free-space term at the clamped distance, 20 log10(lambda / (4 pi d)).
+  const model::LinkBudget& link = *geometry.link;
+  work_a = distance.array().max(link.min_distance_m);
+  uq::batch_log(work_a.data(), work_b.data(), count);
+  const double free_space_constant = 20.0 * std::log10(link.wavelength_m() / (4.0 * model::kPi));
+  out = (link.tx_power_dbm + free_space_constant - (20.0 / std::log(10.0)) * work_b.array() +
+         own_cosine.array() + neighbour_cosine.array())
+            .transpose();
 }
 
 bool NeighbourParticleFilter::reweight() {

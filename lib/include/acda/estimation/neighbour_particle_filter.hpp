@@ -112,6 +112,10 @@ class NeighbourParticleFilter {
   /// An RSSI reading (dBm) at `geometry`; a non-finite one is dropped and counted. Throws
   /// acda::InvalidArgument when a pointer of `geometry` is null.
   void update_rssi(double rssi_dbm, const RssiGeometry3d& geometry);
+  /// The RSSI the model predicts of each particle (dBm, eq. 10 in 3-D at the particle's x, y and the climb
+  /// filter's altitude; see the header's comment), over the cloud in batch: model::rssi_dbm's value to
+  /// rounding. Throws acda::InvalidArgument when a pointer of `geometry` is null.
+  void predict_rssi_dbm(const RssiGeometry3d& geometry, Eigen::VectorXd& out) const;
   /// The weighted mean position and the climb filter's altitude (m).
   Eigen::Vector3d position() const;
   /// The weighted mean of every particle stepped on by its maneuver (no switch, no roughening) and the
@@ -146,6 +150,8 @@ class NeighbourParticleFilter {
   Eigen::VectorXd log_likelihood_;
   /// Block draws, headings' cosines and sines: scratch of a step.
   mutable Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::RowMajor> scratch_;
+  /// The RSSI model's rows over the cloud (predict_rssi_dbm).
+  mutable Eigen::Matrix<double, 8, Eigen::Dynamic, Eigen::RowMajor> rssi_scratch_;
   Rng rng_;               // the initial cloud, fresh maneuvers, resampling, regeneration
   uq::BlockDraws draws_;  // the switches and the roughening, in blocks
   NeighbourParticleFilterSummary summary_;
