@@ -70,16 +70,10 @@ void TrackingNetworkPredictor::reset(const NetworkScenario& scenario, int uav,
   link_ = scenario.link;
   estimated_.assign(initial_states.size(), Eigen::Vector3d::Zero());
   for (std::size_t u = 0; u < initial_states.size(); ++u) {
-    // Its own climbs are known; a neighbour's follow the process it believes in.
-    vertical_.emplace_back(static_cast<int>(u) == uav ? scenario.vertical : scenario.assumed_vertical(),
-                           scenario.step_s, vertical_noise);
-    vertical_.back().initialize(initial_states[u][model::kStateAltitude], vertical_noise * vertical_noise);
-    if (static_cast<int>(u) == uav) {
-      horizontal_.emplace_back();
-      continue;
-    }
-    if (tracking_.particle_filter) {
-      horizontal_.emplace_back();  // the particles track it whole
+    const bool own = static_cast<int>(u) == uav;
+    if (tracking_.particle_filter && !own) {
+      horizontal_.emplace_back();  // the particles track it whole, its altitude with their own climb filter
+      vertical_.emplace_back();
       estimation::NeighbourParticleFilterOptions options = tracking_.filter;
       options.mobility = scenario.assumed_mobility();
       options.vertical = scenario.assumed_vertical();
@@ -90,6 +84,14 @@ void TrackingNetworkPredictor::reset(const NetworkScenario& scenario, int uav,
       particles_[u].emplace(options);
       particles_[u]->initialize(initial_states[u].head<3>(), covariance,
                                 initial_states[u][model::kStateAltitude], vertical_noise * vertical_noise);
+      continue;
+    }
+    // Its own climbs are known; a neighbour's follow the process it believes in.
+    vertical_.emplace_back(std::in_place, own ? scenario.vertical : scenario.assumed_vertical(),
+                           scenario.step_s, vertical_noise);
+    vertical_.back()->initialize(initial_states[u][model::kStateAltitude], vertical_noise * vertical_noise);
+    if (own) {
+      horizontal_.emplace_back();
       continue;
     }
     horizontal_.push_back(std::make_unique<estimation::RandomSwitchingEstimator>(remote));
@@ -109,7 +111,7 @@ void TrackingNetworkPredictor::predict(const NetworkObservation& observation, co
     // rate of the step that ended are known.
     const auto u = static_cast<std::size_t>(own_);
     const std::optional<Eigen::Vector2d> plane = plane_of(u);
-    estimation::ClimbFilter& climb = vertical_[u];
+    estimation::ClimbFilter& climb = *vertical_[u];
     if (first) {
       if (plane)
         own_track_->update(*plane);
@@ -132,7 +134,7 @@ void TrackingNetworkPredictor::predict(const NetworkObservation& observation, co
       continue;
     }
     const std::optional<Eigen::Vector2d> plane = plane_of(u);
-    estimation::ClimbFilter& climb = vertical_[u];
+    estimation::ClimbFilter& climb = *vertical_[u];
     estimation::RandomSwitchingEstimator& track = *horizontal_[u];
     if (!first) {
       estimation::RemoteObservation remote;

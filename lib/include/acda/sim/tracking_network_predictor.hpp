@@ -78,7 +78,7 @@ class TrackingNetworkPredictor final : public NetworkPredictor {
   model::Maneuver own_last_maneuver_;
   double own_last_climb_mps_ = 0.0;
   std::vector<std::unique_ptr<estimation::RandomSwitchingEstimator>> horizontal_;  // null: own_, or particles
-  std::vector<estimation::ClimbFilter> vertical_;                                  // own_'s: its own
+  std::vector<std::optional<estimation::ClimbFilter>> vertical_;  // own_'s: its own; empty: particles
   std::vector<Eigen::Vector3d> estimated_;
 };
 
