@@ -1,7 +1,9 @@
 // The batch RSSI of a particle cloud against rssi_dbm point by point: random geometries (bearings all round,
 // headings across +-pi, distances below the clamp), coincident positions, the array factor's removable
 // singularity, the element counts at both ends of their range, on every kernel this CPU runs; an empty
-// batch; the AVX2 loops against the portable loops with the same cos and log, bit for bit.
+// batch; the AVX2 loops against the portable loops with the same cos and log, bit for bit. The 3-D batch
+// against pan_tilt.hpp's rssi_dbm: random geometries with shifts and the other end's axis or its best gain,
+// a position straight above, a coincident one, a NaN, a null antenna.
 #include "acda/model/batch_link.hpp"
 
 #include "../../lib/src/model/batch_link_constants.hpp"
@@ -12,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -70,6 +73,59 @@ TEST(BatchLink, CoincidentPositionsAndTheSingularPhaseEqualRssiDbm) {
   quarter.pattern.element_spacing_wavelengths = 0.375;
   const LinkEnd facing{Eigen::Vector2d(0.0, 0.0), kPi, &quarter};  // the remote straight behind: cos a = -1
   expect_as_rssi_dbm(link, facing, quarter, 0.0, Cloud{{50.0, 60.0}, {0.0, 1.0}});
+}
+
+/// batch_rssi_dbm_3d against rssi_dbm (3-D) at each (x, y, altitude): the other antenna along `axis`, or
+/// pointed back at its best gain.
+void expect_as_rssi_dbm_3d(const LinkBudget& link, const LinkEnd3d& own, const PanTiltAntenna& other,
+                           const std::optional<Pointing>& axis, const Cloud& cloud, double altitude_m) {
+  std::vector<double> out(cloud.x.size());
+  batch_rssi_dbm_3d(link, own, other.pattern, axis, cloud.x.data(), cloud.y.data(), altitude_m, out.data(),
+                    static_cast<std::ptrdiff_t>(out.size()));
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const Eigen::Vector3d there(cloud.x[i], cloud.y[i], altitude_m);
+    const Pointing other_axis = axis ? *axis : direction_to(there, own.position_m);
+    const double expected = rssi_dbm(link, own, {there, other_axis, &other});
+    if (std::isnan(expected)) {
+      EXPECT_TRUE(std::isnan(out[i])) << i;
+      continue;
+    }
+    EXPECT_NEAR(out[i], expected, 1e-9 * std::max(1.0, std::abs(expected))) << i;
+  }
+}
+
+TEST(BatchLink, In3dEqualsRssiDbmPointByPoint) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-kPi, kPi), tilt(-1.2, 1.2), height(-60.0, 60.0);
+  const LinkBudget link;
+  PanTiltAntenna own, other;  // the other end's shift is in its axis
+  for (int trial = 0; trial < 20; ++trial) {
+    own.azimuth_shift_rad = 0.3 * angle(rng) / kPi;
+    own.elevation_shift_rad = 0.1 * angle(rng) / kPi;
+    other.pattern.element_count = 4 + trial % 8;
+    const Eigen::Vector3d position(100.0 * angle(rng), 100.0 * angle(rng), 100.0);
+    const LinkEnd3d end{position, {angle(rng), tilt(rng)}, &own};
+    const Cloud cloud = random_cloud(rng, 1 + 97 * trial, position.head<2>());
+    const double altitude = 100.0 + height(rng);
+    expect_as_rssi_dbm_3d(link, end, other, Pointing{angle(rng), tilt(rng)}, cloud, altitude);
+    expect_as_rssi_dbm_3d(link, end, other, std::nullopt, cloud, altitude);
+  }
+}
+
+TEST(BatchLink, In3dAboveCoincidentAndNanPositionsAreRssiDbms) {
+  const LinkBudget link;
+  PanTiltAntenna own;
+  own.azimuth_shift_rad = 0.2;
+  own.elevation_shift_rad = -0.05;
+  const LinkEnd3d end{Eigen::Vector3d(5.0, -3.0, 100.0), {0.7, 0.4}, &own};
+  const Cloud cloud{{5.0, 5.0, NAN}, {-3.0, -3.0, 1.0}};  // straight above (or level with it), NaN
+  const PanTiltAntenna other;  // its shift is in its axis
+  for (double altitude : {130.0, 100.0})
+    expect_as_rssi_dbm_3d(link, end, other, Pointing{-2.0, -0.3}, cloud, altitude);
+  std::vector<double> out(1);
+  EXPECT_THROW(batch_rssi_dbm_3d(link, {end.position_m, end.axis, nullptr}, own.pattern, std::nullopt,
+                                 cloud.x.data(), cloud.y.data(), 100.0, out.data(), 1),
+               InvalidArgument);
 }
 
 // The Chebyshev recurrence of the array factor at its shortest (n = 1: no step) and longest (n = 256: its

@@ -12,6 +12,7 @@
 #include "acda/estimation/maneuver_uncertainty.hpp"
 #include "acda/memory.hpp"
 #include "acda/model/angles.hpp"
+#include "acda/model/batch_link.hpp"
 #include "acda/require.hpp"
 #include "acda/uq/batch_math.hpp"
 #include "particle_motion_kernel.hpp"
@@ -21,13 +22,13 @@ namespace acda::estimation {
 namespace {
 
 // What one particle holds, in doubles: its state and the resampling copy (5 + 5), weight, log-weight and
-// log-likelihood (3), two rows of scratch (2) and the RSSI's eight (8).
-constexpr double kBytesPerParticle = 23 * sizeof(double);
+// log-likelihood (3), two rows of scratch (2).
+constexpr double kBytesPerParticle = 15 * sizeof(double);
 
-/// The whitened residual's square, bounded at `bound` squared (NaN stays NaN).
-double bounded_square(double residual, double inverse_std, double bound) {
-  const double whitened = residual * inverse_std;
-  return std::min(whitened * whitened, bound * bound);
+/// Throws acda::InvalidArgument naming `where` when a pointer of `geometry` is null.
+void require_complete(const RssiGeometry3d& geometry, const char* where) {
+  if (geometry.own_antenna == nullptr || geometry.neighbour_pattern == nullptr || geometry.link == nullptr)
+    throw InvalidArgument(where, "a null pointer", "must name the antennas and link");
 }
 
 }  // namespace
@@ -60,7 +61,6 @@ NeighbourParticleFilter::NeighbourParticleFilter(const NeighbourParticleFilterOp
       log_weights_(options.particle_count),
       log_likelihood_(options.particle_count),
       scratch_(2, options.particle_count),
-      rssi_scratch_(8, options.particle_count),
       rng_(make_stream(options.seed, 0)),
       draws_(options.seed, 1) {
   particles_.setZero();
@@ -143,11 +143,12 @@ void NeighbourParticleFilter::update_gps(const Eigen::Vector3d& fix_m) {
   }
   ++summary_.gps_updates;
   climb_.update(fix_m[2]);
-  const double inverse_std = 1.0 / options_.gps.horizontal.noise_std_m;
-  constexpr double kUnbounded = std::numeric_limits<double>::infinity();  // a fix is no outlier here
-  for (Eigen::Index i = 0; i < particles_.cols(); ++i)
-    log_likelihood_[i] = -0.5 * (bounded_square(fix_m[0] - particles_(kX, i), inverse_std, kUnbounded) +
-                                 bounded_square(fix_m[1] - particles_(kY, i), inverse_std, kUnbounded));
+  const double inverse_variance =
+      1.0 / (options_.gps.horizontal.noise_std_m * options_.gps.horizontal.noise_std_m);
+  log_likelihood_ = (-0.5 * inverse_variance) * ((fix_m[0] - particles_.row(kX).array()).square() +
+                                                 (fix_m[1] - particles_.row(kY).array()).square())
+                                                    .matrix()
+                                                    .transpose();
   const double reach_m = options_.regeneration_distance_sigmas * options_.gps.horizontal.noise_std_m;
   const bool weighted = reweight();
   if (!(reach_m > 0.0) || (weighted && (position().head<2>() - fix_m.head<2>()).norm() <= reach_m))
@@ -167,9 +168,7 @@ void NeighbourParticleFilter::update_gps(const Eigen::Vector3d& fix_m) {
 }
 
 void NeighbourParticleFilter::update_rssi(double rssi_dbm, const RssiGeometry3d& geometry) {
-  if (geometry.own_antenna == nullptr || geometry.neighbour_pattern == nullptr || geometry.link == nullptr)
-    throw InvalidArgument("neighbour_filter.update_rssi", "a null pointer",
-                          "must name the antennas and link");
+  require_complete(geometry, "neighbour_filter.update_rssi");
   if (!std::isfinite(rssi_dbm) || !geometry.own_position_m.allFinite()) {
     ++summary_.rejected_measurements;
     return;
@@ -183,90 +182,12 @@ void NeighbourParticleFilter::update_rssi(double rssi_dbm, const RssiGeometry3d&
   reweight();  // bounded: every particle explains a reading to some degree
 }
 
-namespace {
-
-/// The gains (dBi) of `pattern` at the cosines `cosines` of the angles off its axis, over the cloud: eq.
-/// (11)'s array factor, sin(n psi / 2) / sin(psi / 2) with psi = k d (cos - 1) - pi / n, its two sines in
-/// batch (l'Hopital's limit where the denominator vanishes, as AntennaPattern::array_factor_at_cosine).
-void batch_gain_dbi(const model::AntennaPattern& pattern, Eigen::Ref<Eigen::RowVectorXd> cosines,
-                    Eigen::Ref<Eigen::RowVectorXd> numerator, Eigen::Ref<Eigen::RowVectorXd> denominator) {
-  const double n = pattern.element_count;
-  const double ka_da = 2.0 * model::kPi * pattern.element_spacing_wavelengths;
-  const Eigen::Index count = cosines.size();
-  // psi / 2 into `numerator` first, n psi / 2 into `cosines` (each read before it is overwritten).
-  numerator = 0.5 * (ka_da * (cosines.array().min(1.0).max(-1.0) - 1.0) - model::kPi / n);
-  cosines = n * numerator;
-  uq::batch_sin(numerator.data(), denominator.data(), count);
-  uq::batch_sin(cosines.data(), numerator.data(), count);
-  const double scale = (pattern.gain_max_dbi - pattern.gain_min_dbi) * std::sin(model::kPi / (2.0 * n));
-  for (Eigen::Index i = 0; i < count; ++i) {
-    // `cosines` holds n psi / 2 here; where sin(psi / 2) vanishes the ratio is n cos(n psi/2) / cos(psi/2).
-    const double ratio = std::abs(denominator[i]) > 1e-12
-                             ? numerator[i] / denominator[i]
-                             : n * std::cos(cosines[i]) / std::cos(cosines[i] / n);
-    cosines[i] = scale * ratio + pattern.gain_min_dbi;
-  }
-}
-
-}  // namespace
-
 void NeighbourParticleFilter::predict_rssi_dbm(const RssiGeometry3d& geometry, Eigen::VectorXd& out) const {
-  if (geometry.own_antenna == nullptr || geometry.neighbour_pattern == nullptr || geometry.link == nullptr)
-    throw InvalidArgument("neighbour_filter.predict_rssi_dbm", "a null pointer",
-                          "must name the antennas and link");
-  const Eigen::Index count = particles_.cols();
-  out.resize(count);
-  const Eigen::Vector3d& o = geometry.own_position_m;
-  const double altitude_m = held(climb_.mean()[0]);
-  auto dx = rssi_scratch_.row(0), dy = rssi_scratch_.row(1), horizontal = rssi_scratch_.row(2),
-       distance = rssi_scratch_.row(3), own_cosine = rssi_scratch_.row(4),
-       neighbour_cosine = rssi_scratch_.row(5);
-  auto work_a = rssi_scratch_.row(6), work_b = rssi_scratch_.row(7);
-  const double dz = altitude_m - o.z();
-  dx = particles_.row(kX).array() - o.x();
-  dy = particles_.row(kY).array() - o.y();
-  horizontal = (dx.array().square() + dy.array().square()).sqrt();
-  distance = (horizontal.array().square() + dz * dz).sqrt();
-  // The line of sight's azimuth and elevation by their cosines and sines, algebraic in (dx, dy, dz); where
-  // it has none (straight above, or coincident) as direction_to's atan2(0, 0) = 0 has it.
-  const auto cos_azimuth = (horizontal.array() > 0.0).select(dx.array() / horizontal.array(), 1.0);
-  const auto sin_azimuth = (horizontal.array() > 0.0).select(dy.array() / horizontal.array(), 0.0);
-  const auto cos_elevation = (distance.array() > 0.0).select(horizontal.array() / distance.array(), 1.0);
-  const auto sin_elevation = (distance.array() > 0.0).select(dz / distance.array(), 0.0);
-  // The own antenna: cos of the angle between its axis (a, e) and the line of sight turned by its shifts
-  // (da, de), cos e cos(eps + de) cos(a - da - alpha) + sin e sin(eps + de) (pan_tilt.hpp's gain).
-  const model::PanTiltAntenna& own = *geometry.own_antenna;
-  const double turned = geometry.own_axis.azimuth_rad - own.azimuth_shift_rad;
-  const double c1 = std::cos(turned), s1 = std::sin(turned);
-  const double ce = std::cos(geometry.own_axis.elevation_rad), se = std::sin(geometry.own_axis.elevation_rad);
-  const double cd = std::cos(own.elevation_shift_rad), sd = std::sin(own.elevation_shift_rad);
-  own_cosine = ce * (cos_elevation * cd - sin_elevation * sd) * (c1 * cos_azimuth + s1 * sin_azimuth) +
-               se * (sin_elevation * cd + cos_elevation * sd);
-  batch_gain_dbi(own.pattern, own_cosine, work_a, work_b);
-  // The neighbour: along its aim, the cosine between the aim and the line of sight back, -(aim . d) / |d|;
-  // without one, its best gain.
-  const model::AntennaPattern& neighbour = *geometry.neighbour_pattern;
-  const std::optional<model::Pointing>& aim = geometry.neighbour_aim;
-  if (aim && std::isfinite(aim->azimuth_rad) && std::isfinite(aim->elevation_rad)) {
-    const double ca = std::cos(aim->elevation_rad) * std::cos(aim->azimuth_rad);
-    const double sa = std::cos(aim->elevation_rad) * std::sin(aim->azimuth_rad);
-    const double za = std::sin(aim->elevation_rad);
-    // direction_to(there, own) of a coincident pair is (0, 0): the cosine with the aim's horizontal part.
-    neighbour_cosine = (distance.array() > 0.0)
-                           .select(-(ca * dx.array() + sa * dy.array() + za * dz) / distance.array(),
-                                   std::cos(aim->elevation_rad) * std::cos(aim->azimuth_rad));
-    batch_gain_dbi(neighbour, neighbour_cosine, work_a, work_b);
-  } else {
-    neighbour_cosine.setConstant(neighbour.gain_max_dbi);
-  }
-  // eq. (10): the free-space term at the clamped distance, 20 log10(lambda / (4 pi d)).
-  const model::LinkBudget& link = *geometry.link;
-  work_a = distance.array().max(link.min_distance_m);
-  uq::batch_log(work_a.data(), work_b.data(), count);
-  const double free_space_constant = 20.0 * std::log10(link.wavelength_m() / (4.0 * model::kPi));
-  out = (link.tx_power_dbm + free_space_constant - (20.0 / std::log(10.0)) * work_b.array() +
-         own_cosine.array() + neighbour_cosine.array())
-            .transpose();
+  require_complete(geometry, "neighbour_filter.predict_rssi_dbm");
+  out.resize(particles_.cols());
+  model::batch_rssi_dbm_3d(*geometry.link, {geometry.own_position_m, geometry.own_axis, geometry.own_antenna},
+                           *geometry.neighbour_pattern, geometry.neighbour_aim, particles_.row(kX).data(),
+                           particles_.row(kY).data(), held(climb_.mean()[0]), out.data(), out.size());
 }
 
 bool NeighbourParticleFilter::reweight() {

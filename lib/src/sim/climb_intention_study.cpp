@@ -67,6 +67,7 @@ void ClimbIntentionStudyOptions::validate(const std::string& prefix) const {
   require_positive(prefix + "duration_s", duration_s);
   resolve_jobs(jobs, prefix + "jobs");
   estimator.validate(prefix + "estimator.");
+  horizontal.validate();
 }
 
 ClimbIntentionStudyResult run_climb_intention_study(const NetworkScenario& scenario,

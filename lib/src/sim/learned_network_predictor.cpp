@@ -23,10 +23,7 @@ void ShiftProbing::validate(const std::string& prefix) const {
 
 LearnedNetworkPredictor::LearnedNetworkPredictor(const ShiftProbing& probing,
                                                  const NeighbourTracking& tracking)
-    : probing_(probing),
-      particle_filter_(tracking.particle_filter),
-      name_suffix_(tracking_name_suffix(tracking)),
-      tracking_(tracking) {
+    : probing_(probing), tracking_(tracking) {
   probing_.validate();
 }
 
@@ -50,7 +47,7 @@ void LearnedNetworkPredictor::reset(const NetworkScenario& scenario, int uav,
 
 void LearnedNetworkPredictor::predict(const NetworkObservation& observation, const NetworkTruth*,
                                       NetworkPrediction& prediction) {
-  if (particle_filter_) {
+  if (tracking_.tracking().particle_filter) {
     shifts_.clear();
     for (const estimation::PointingShiftFilter& filter : filters_)
       shifts_.push_back(filter.shift());

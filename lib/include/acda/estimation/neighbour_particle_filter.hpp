@@ -3,8 +3,7 @@
 // the paper: its particle filter of the remote UAV, in 3-D), on the swarm's own model. The horizontal track
 // is the cloud, each particle [x, y, heading, speed, curvature]; the altitude is a climb filter's
 // (climb_filter.hpp), since the horizontal and vertical processes and the GPS's errors are independent and
-// a joint cloud would spend its particles on both (measured: with 1000 particles a joint 7-D cloud lost to
-// the raw fixes). From step k-1 to k every particle
+// a joint cloud would spend its particles on both. From step k-1 to k every particle
 //   - keeps its maneuver or, with probability 1 - exp(-lambda delta), draws a new one from the horizontal
 //     pdfs (eqs. 1-3); step 0's is drawn at initialize and kept over the first step;
 //   - moves by eq. (4) as printed (step_smooth_turn), plus the roughening below;
@@ -47,7 +46,7 @@ struct NeighbourParticleFilterOptions {
   model::GpsModel3d gps;             ///< the fixes' noise (its denied windows are not used)
   double rssi_noise_std_db = 2.0;    ///< the receiver's noise (dB), > 0
   /// Added in quadrature to the receiver's noise (dB, >= 0): what the model leaves out, the neighbour's
-  /// pointing error and probing and its antenna's shift (our choice: the gain lost 0.1 rad off the axis).
+  /// pointing error and probing and its antenna's shift (our choice; papers/liu2020/FINDINGS.md).
   double rssi_model_std_db = 1.0;
   /// A whitened residual beyond this counts as this (> 0): a bounded log-likelihood, robust to outliers.
   double outlier_sigmas = 3.0;
@@ -59,8 +58,6 @@ struct NeighbourParticleFilterOptions {
   double heading_std_rad = 0.005;      ///< heading (rad)
   double speed_std_mps = 0.2;          ///< speed (m/s)
   double curvature_std_per_m = 0.002;  ///< curvature (1/m)
-  double altitude_std_m = 0.05;        ///< altitude (m)
-  double climb_rate_std_mps = 0.05;    ///< climb rate (m/s)
   std::uint64_t seed = 1;              ///< the generator's, re-seeded at every initialize
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix = "neighbour_filter.") const;
@@ -113,8 +110,8 @@ class NeighbourParticleFilter {
   /// acda::InvalidArgument when a pointer of `geometry` is null.
   void update_rssi(double rssi_dbm, const RssiGeometry3d& geometry);
   /// The RSSI the model predicts of each particle (dBm, eq. 10 in 3-D at the particle's x, y and the climb
-  /// filter's altitude; see the header's comment), over the cloud in batch: model::rssi_dbm's value to
-  /// rounding. Throws acda::InvalidArgument when a pointer of `geometry` is null.
+  /// filter's altitude; see the header's comment), over the cloud by model::batch_rssi_dbm_3d. Throws
+  /// acda::InvalidArgument when a pointer of `geometry` is null.
   void predict_rssi_dbm(const RssiGeometry3d& geometry, Eigen::VectorXd& out) const;
   /// The weighted mean position and the climb filter's altitude (m).
   Eigen::Vector3d position() const;
@@ -150,8 +147,6 @@ class NeighbourParticleFilter {
   Eigen::VectorXd log_likelihood_;
   /// Block draws, headings' cosines and sines: scratch of a step.
   mutable Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::RowMajor> scratch_;
-  /// The RSSI model's rows over the cloud (predict_rssi_dbm).
-  mutable Eigen::Matrix<double, 8, Eigen::Dynamic, Eigen::RowMajor> rssi_scratch_;
   Rng rng_;               // the initial cloud, fresh maneuvers, resampling, regeneration
   uq::BlockDraws draws_;  // the switches and the roughening, in blocks
   NeighbourParticleFilterSummary summary_;

@@ -9,8 +9,10 @@
 // evaluated by rssi_dbm itself. Block by block on the stack: a call allocates nothing. Where uq's batch
 // functions run SLEEF's AVX2 kernels, the loops run 4 doubles wide, to the same bits.
 #include <cstddef>
+#include <optional>
 
 #include "acda/model/link.hpp"
+#include "acda/model/pan_tilt.hpp"
 #include "acda/uq/batch_math.hpp"
 
 namespace acda::model {
@@ -25,5 +27,14 @@ void batch_rssi_dbm(const LinkBudget& link, const LinkEnd& local, const AntennaI
 void batch_rssi_dbm(uq::BatchMathKernel kernel, const LinkBudget& link, const LinkEnd& local,
                     const AntennaInEnvironment& remote_antenna, double remote_antenna_heading_rad,
                     const double* x, const double* y, double* out, std::ptrdiff_t count);
+
+/// The same in 3-D (pan_tilt.hpp's rssi_dbm): out[i] = the RSSI (dBm) between `own` and a UAV at (x[i],
+/// y[i], altitude_m) whose antenna, of `other_pattern` and no shift, has its axis along `other_axis` (empty:
+/// on its best gain, pointed back), for i < count. The cosines off both axes come from the direction vector
+/// (no atan2), the gains as above. `out` must not overlap `x` or `y`; own.antenna must not be null (throws
+/// acda::InvalidArgument).
+void batch_rssi_dbm_3d(const LinkBudget& link, const LinkEnd3d& own, const AntennaPattern& other_pattern,
+                       const std::optional<Pointing>& other_axis, const double* x, const double* y,
+                       double altitude_m, double* out, std::ptrdiff_t count);
 
 }  // namespace acda::model

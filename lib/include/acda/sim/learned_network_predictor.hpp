@@ -43,7 +43,7 @@ class LearnedNetworkPredictor final : public NetworkPredictor {
   /// `tracking` says ("learned-pf" with the particle filters, each weighing the RSSI through the shift
   /// learned so far; "learned-rssi" on the RSSI alone).
   explicit LearnedNetworkPredictor(const ShiftProbing& probing = {}, const NeighbourTracking& tracking = {});
-  std::string name() const override { return "learned" + name_suffix_; }
+  std::string name() const override { return "learned" + tracking_name_suffix(tracking_.tracking()); }
   /// The tracking filters, and a shift filter per antenna at the scenario's prior.
   void reset(const NetworkScenario& scenario, int uav,
              std::span<const model::UavState3d> initial_states) override;
@@ -54,8 +54,6 @@ class LearnedNetworkPredictor final : public NetworkPredictor {
 
  private:
   ShiftProbing probing_;
-  bool particle_filter_;
-  std::string name_suffix_;  // tracking_name_suffix
   TrackingNetworkPredictor tracking_;
   std::vector<model::Pointing> shifts_;  // scratch: each filter's shift, for the particle filters
   std::vector<estimation::PointingShiftFilter> filters_;

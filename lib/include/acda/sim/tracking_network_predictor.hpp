@@ -47,6 +47,8 @@ class TrackingNetworkPredictor final : public NetworkPredictor {
   /// The MPCM-UKF per neighbour, or `tracking`'s particle filter.
   explicit TrackingNetworkPredictor(const NeighbourTracking& tracking = {});
   std::string name() const override { return "tracking" + tracking_name_suffix(tracking_); }
+  /// How it tracks each neighbour.
+  const NeighbourTracking& tracking() const { return tracking_; }
   /// Builds the filters, each started at the formation's state with the GPS's variances (the heading's:
   /// 0.1 rad standard deviation; the climb rate's: its pdf's).
   void reset(const NetworkScenario& scenario, int uav,
