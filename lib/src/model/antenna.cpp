@@ -32,14 +32,12 @@ double AntennaPattern::gain_dbi_at_cosine(double cos_offset) const {
   return (gain_max_dbi - gain_min_dbi) * array_factor_at_cosine(cos_offset) + gain_min_dbi;
 }
 
-double array_factor_with_derivative(const AntennaPattern& shape, double offset_rad, double& derivative) {
-  // AF = sin(pi/2n) D(x), x = psi/2, D(x) = sin(n x)/sin(x) = sum_{m=0}^{n-1} cos(j_m x), j_m = n-1-2m, so
-  // dD/dx = -sum_m j_m sin(j_m x). Each |j| > 0 occurs twice (m and n-1-m), j = 0 once (n odd); cos(j x)
-  // and sin(j x) for j = 1, 2, ... come from the Chebyshev recurrence: two trigonometric calls in all.
-  const int n = shape.element_count;
-  const double ka_da = 2.0 * kPi * shape.element_spacing_wavelengths;
-  const double x = 0.5 * (ka_da * (std::cos(offset_rad) - 1.0) - kPi / n);
-  const double dx_da = -0.5 * ka_da * std::sin(offset_rad);
+namespace {
+
+/// D(x) = sin(n x)/sin(x) = sum_{m=0}^{n-1} cos(j_m x), j_m = n-1-2m, and dD/dx = -sum_m j_m sin(j_m x) in
+/// `derivative`. Each |j| > 0 occurs twice (m and n-1-m), j = 0 once (n odd); cos(j x) and sin(j x) for
+/// j = 1, 2, ... come from the Chebyshev recurrence: two trigonometric calls in all.
+double dirichlet_with_derivative(int n, double x, double& derivative) {
   const double two_cos_x = 2.0 * std::cos(x);
   double cos_previous = 1.0, cos_current = 0.5 * two_cos_x;  // cos(0 x), cos(1 x)
   double sin_previous = 0.0, sin_current = std::sin(x);      // sin(0 x), sin(1 x)
@@ -56,8 +54,38 @@ double array_factor_with_derivative(const AntennaPattern& shape, double offset_r
     sin_previous = sin_current;
     sin_current = sin_next;
   }
-  const double scale = std::sin(kPi / (2.0 * n));
+  derivative = d_dirichlet;
+  return dirichlet;
+}
+
+/// x = psi / 2 of eq. (11) at the offset's cosine.
+double half_phase(const AntennaPattern& shape, double cos_offset) {
+  const double ka_da = 2.0 * kPi * shape.element_spacing_wavelengths;
+  return 0.5 * (ka_da * (cos_offset - 1.0) - kPi / shape.element_count);
+}
+
+}  // namespace
+
+double array_factor_with_derivative(const AntennaPattern& shape, double offset_rad, double& derivative) {
+  // AF = sin(pi/2n) D(x), x = psi/2, with D and dD/dx from the Dirichlet sum.
+  const double ka_da = 2.0 * kPi * shape.element_spacing_wavelengths;
+  const double dx_da = -0.5 * ka_da * std::sin(offset_rad);
+  double d_dirichlet = 0.0;
+  const double dirichlet =
+      dirichlet_with_derivative(shape.element_count, half_phase(shape, std::cos(offset_rad)), d_dirichlet);
+  const double scale = std::sin(kPi / (2.0 * shape.element_count));
   derivative = scale * d_dirichlet * dx_da;
+  return scale * dirichlet;
+}
+
+double array_factor_at_cosine_with_derivative(const AntennaPattern& shape, double cos_offset,
+                                              double& derivative) {
+  const double dx_dc = 0.5 * 2.0 * kPi * shape.element_spacing_wavelengths;
+  double d_dirichlet = 0.0;
+  const double dirichlet =
+      dirichlet_with_derivative(shape.element_count, half_phase(shape, cos_offset), d_dirichlet);
+  const double scale = std::sin(kPi / (2.0 * shape.element_count));
+  derivative = scale * d_dirichlet * dx_dc;
   return scale * dirichlet;
 }
 

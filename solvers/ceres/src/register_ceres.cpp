@@ -3,7 +3,9 @@
 #include <mutex>
 
 #include "acda/learning/fitter_registry.hpp"
+#include "acda/learning/pan_tilt_fitter.hpp"
 #include "acda/solvers/ceres/ceres_fitter.hpp"
+#include "acda/solvers/ceres/ceres_pan_tilt_fitter.hpp"
 
 namespace acda::solvers::ceres {
 
@@ -21,6 +23,15 @@ void register_ceres_fitters() {
                                         options.loss = loss;
                                         return std::make_unique<CeresFitter>(options);
                                       });
+    for (const RobustLoss loss : {RobustLoss::none, RobustLoss::huber, RobustLoss::cauchy})
+      learning::pan_tilt_fitter_registry().add(
+          ceres_fitter_name(loss), ceres_fitter_description(loss) + " (3-D)",
+          [loss](const learning::PanTiltFitSetup& setup) -> std::unique_ptr<learning::PanTiltFitter> {
+            CeresPanTiltFitterOptions options;
+            options.setup = setup;
+            options.loss = loss;
+            return std::make_unique<CeresPanTiltFitter>(options);
+          });
   });
 }
 

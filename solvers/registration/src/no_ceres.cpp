@@ -2,6 +2,7 @@
 #include <mutex>
 
 #include "acda/learning/fitter_registry.hpp"
+#include "acda/learning/pan_tilt_fitter.hpp"
 #include "acda/solvers/ceres/ceres_fitter.hpp"
 
 namespace acda::solvers::ceres {
@@ -12,6 +13,10 @@ void register_ceres_fitters() {
     for (const RobustLoss loss : {RobustLoss::none, RobustLoss::huber, RobustLoss::cauchy})
       learning::fitter_registry().add_unavailable(ceres_fitter_name(loss), ceres_fitter_description(loss),
                                                   "acda was built without Ceres (ACDA_WITH_CERES=OFF)");
+    for (const RobustLoss loss : {RobustLoss::none, RobustLoss::huber, RobustLoss::cauchy})
+      learning::pan_tilt_fitter_registry().add_unavailable(
+          ceres_fitter_name(loss), ceres_fitter_description(loss) + " (3-D)",
+          "acda was built without Ceres (ACDA_WITH_CERES=OFF)");
   });
 }
 

@@ -33,6 +33,10 @@ struct AntennaPattern {
 /// sin(n x)/sin(x): no removable singularity, two trigonometric calls (equal to AntennaPattern::array_factor
 /// to rounding).
 double array_factor_with_derivative(const AntennaPattern& shape, double offset_rad, double& derivative);
+/// AF at the offset whose cosine is `cos_offset` (in [-1, 1]), and dAF/d(cos_offset) in `derivative`: the
+/// chain rule of a 3-D fit through the angle off the array axis (pan_tilt.hpp), smooth where that angle is 0.
+double array_factor_at_cosine_with_derivative(const AntennaPattern& shape, double cos_offset,
+                                              double& derivative);
 /// dAF/da alone.
 double array_factor_derivative(const AntennaPattern& shape, double offset_rad);
 
