@@ -62,31 +62,45 @@ TEST(CeresPanTiltFitter, WithNoiseItReachesTheGlobalMinimum) {
   }
 }
 
-TEST(CeresPanTiltFitter, WithAPriorItReachesTheMaximumAPosteriori) {
-  // The profile's minimum with the prior's row (learning/pan_tilt_least_squares_minimum.hpp) is the MAP
-  // estimate Ceres' cost defines: the same cost, the same point (probing of 0.25 rad: G_min weakly seen).
+TEST(CeresPanTiltFitter, WithPriorsItReachesTheMaximumAPosteriori) {
+  // The profile's minimum with the priors (learning/pan_tilt_least_squares_minimum.hpp: G_min's a row of the
+  // linear problem, the shifts' a term of the profile) is the MAP estimate Ceres' cost defines: the same
+  // cost, the same point (probing of 0.25 rad: G_min weakly seen). With G_min's prior alone, and with the
+  // shifts' too.
   PanTiltLink link;
   link.rssi_noise_db = 2.0;
   link.probe_rad = 0.25;
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    Rng rng = make_stream(seed, 26);
-    const auto samples = testing_support::pan_tilt_samples(link, 30, rng);
-    CeresPanTiltFitterOptions options = options_for(link);
-    options.setup.gain_min_prior_sd_db = 1.5;
-    CeresPanTiltFitter fitter(options);
-    const PanTiltFit fit = fitter.fit(samples, {});
-    std::vector<learning::PreparedPanTiltSample> prepared;
-    for (const auto& sample : samples)
-      prepared.push_back(fitter.setup().model.prepare(sample));
-    const learning::PanTiltLeastSquaresMinimum reference =
-        learning::pan_tilt_least_squares_minimum(fitter.setup(), prepared);
-    double cost = std::pow(2.0 / 1.5 * (fit.parameters.gain_min_dbi + 10.0), 2);  // the prior's term
-    for (const auto& sample : prepared)
-      cost += std::pow(sample.rssi_dbm - fitter.setup().model.predict_rssi_dbm(fit.parameters, sample), 2);
-    ASSERT_NEAR(cost, reference.cost_db2, 1e-6 * reference.cost_db2) << "seed " << seed;
-    ASSERT_LT((fit.parameters.as_vector() - reference.parameters.as_vector()).cwiseAbs().maxCoeff(), 1e-3)
-        << "seed " << seed << ": " << fit.parameters.as_vector().transpose() << " against "
-        << reference.parameters.as_vector().transpose();
+  for (const double shift_sd : {0.0, 0.1}) {
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      Rng rng = make_stream(seed, 26);
+      const auto samples = testing_support::pan_tilt_samples(link, 30, rng);
+      CeresPanTiltFitterOptions options = options_for(link);
+      options.setup.gain_min_prior_sd_db = 1.5;
+      options.setup.azimuth_shift_prior_sd_rad = shift_sd;
+      options.setup.elevation_shift_prior_sd_rad = shift_sd / 2.0;
+      CeresPanTiltFitter fitter(options);
+      const PanTiltFit fit = fitter.fit(samples, {});
+      std::vector<learning::PreparedPanTiltSample> prepared;
+      for (const auto& sample : samples)
+        prepared.push_back(fitter.setup().model.prepare(sample));
+      const learning::PanTiltLeastSquaresMinimum reference =
+          learning::pan_tilt_least_squares_minimum(fitter.setup(), prepared);
+      double cost = std::pow(2.0 / 1.5 * (fit.parameters.gain_min_dbi + 10.0), 2);  // the priors' terms
+      if (shift_sd > 0.0)
+        cost += std::pow(2.0 / shift_sd * fit.parameters.azimuth_shift_rad, 2) +
+                std::pow(2.0 / (shift_sd / 2.0) * fit.parameters.elevation_shift_rad, 2);
+      for (const auto& sample : prepared)
+        cost += std::pow(sample.rssi_dbm - fitter.setup().model.predict_rssi_dbm(fit.parameters, sample), 2);
+      ASSERT_NEAR(cost, reference.cost_db2, 1e-6 * reference.cost_db2) << "seed " << seed;
+      ASSERT_LT((fit.parameters.as_vector() - reference.parameters.as_vector()).cwiseAbs().maxCoeff(), 1e-3)
+          << "seed " << seed << ": " << fit.parameters.as_vector().transpose() << " against "
+          << reference.parameters.as_vector().transpose();
+      if (shift_sd > 0.0) {  // the priors' information in the covariance: below each prior's variance
+        ASSERT_TRUE(fit.covariance.has_value());
+        EXPECT_LT((*fit.covariance)(2, 2), shift_sd * shift_sd);
+        EXPECT_LT((*fit.covariance)(3, 3), shift_sd * shift_sd / 4.0);
+      }
+    }
   }
 }
 

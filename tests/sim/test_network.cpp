@@ -314,5 +314,47 @@ TEST(Network, TheParticlePredictorsNamesTheirShiftsAndTheirLobesAreChecked) {
   EXPECT_FALSE(tracking.unfixed_bearing_std_rad(0));  // its own track is no particle filter's
 }
 
+TEST(Network, TheBatchFitIsNamedMadeAtResetAndChecked) {
+  EXPECT_EQ(registered("learned-fit")()->name(), "learned-fit");
+  EXPECT_EQ(registered("learned-fit-rssi")()->name(), "learned-fit-rssi");
+  NetworkScenario scenario;
+  scenario.uav_count = 2;
+  scenario.antennas_per_uav = 1;
+  const std::vector<model::UavState3d> start(2, model::UavState3d(0.0, 0.0, 0.0, 100.0));
+  LearnedNetworkPredictor unknown(ShiftProbing{}, NeighbourTracking{}, EnvironmentBatchFit{"no-such-fitter"});
+  EXPECT_EQ(rejected_field([&] { unknown.reset(scenario, 0, start); }), "batch_fit.fitter");
+  EXPECT_EQ(rejected_field([&] {
+              LearnedNetworkPredictor({}, {}, EnvironmentBatchFit{"profile", 3});
+            }),
+            "batch_fit.window_samples");
+  EXPECT_EQ(rejected_field([&] {
+              LearnedNetworkPredictor({}, {}, EnvironmentBatchFit{"profile", 30, -1.0});
+            }),
+            "batch_fit.gain_min_prior_sd_db");
+  // The library's own derivative-free fitter behind it: every antenna fitted after a flight, each fit inside
+  // the scenario's bounds; without a batch fit, none.
+  scenario.duration_s = 12.0;
+  for (const std::string fitter : {"profile", ""}) {
+    std::vector<const LearnedNetworkPredictor*> predictors;
+    NetworkSimulation simulation(scenario, 3, [&] {
+      auto predictor = std::make_unique<LearnedNetworkPredictor>(ShiftProbing{}, NeighbourTracking{},
+                                                                 EnvironmentBatchFit{fitter, 30});
+      predictors.push_back(predictor.get());
+      return predictor;
+    });
+    while (!simulation.done())
+      simulation.step();
+    for (const LearnedNetworkPredictor* predictor : predictors) {
+      const std::optional<learning::PanTiltFit>& fit = predictor->batch_fits()[0];
+      ASSERT_EQ(fit.has_value(), !fitter.empty());
+      if (fit) {
+        EXPECT_LE(std::abs(fit->parameters.azimuth_shift_rad), scenario.max_azimuth_shift_rad);
+        EXPECT_LE(std::abs(fit->parameters.elevation_shift_rad), scenario.max_elevation_shift_rad);
+        EXPECT_EQ(fit->samples_used, simulation.step_index());
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace acda::sim

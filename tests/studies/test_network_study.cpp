@@ -4,8 +4,10 @@
 #include "acda/studies/network_study.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include "../support/rejected_field.hpp"
 #include "acda/sim/learned_network_predictor.hpp"
@@ -157,6 +159,53 @@ TEST(NetworkStudy, LearningBringsEachAntennasShiftNearerTheTruth) {
       }
   }
   EXPECT_LT(learned, 0.5 * unlearned) << learned << " against " << unlearned;
+}
+
+TEST(NetworkStudy, TheBatchFitLearnsEachAntennasWholeEnvironment) {
+  // learned-fit's Ceres fit of (G_max, G_min, d_az, d_el) over 120-s flights of two UAVs, 20 seeds (40
+  // antennas): at the end, its shifts' summed squared error against the truth's own (the error of not
+  // learning), which it more than halves; and the errors' Mahalanobis norm under the fits' shift
+  // covariances, chi-square with 2 degrees of freedom where the covariance is right: its mean over 40
+  // within 4 standard errors of 2, 4 sqrt(4 / 40). Printed beside them, the shift filter's error on the
+  // same samples and the fit's G_max error.
+  NetworkScenario scenario;
+  scenario.uav_count = 2;
+  scenario.antennas_per_uav = 1;
+  scenario.duration_s = 120.0;
+  double fitted = 0.0, filtered = 0.0, unlearned = 0.0, gain_error = 0.0, mahalanobis = 0.0;
+  int antennas = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    std::vector<const LearnedNetworkPredictor*> predictors;
+    NetworkSimulation simulation(scenario, seed, [&] {
+      auto predictor = std::make_unique<LearnedNetworkPredictor>(ShiftProbing{}, NeighbourTracking{},
+                                                                 EnvironmentBatchFit{"ceres"});
+      predictors.push_back(predictor.get());
+      return predictor;
+    });
+    while (!simulation.done())
+      simulation.step();
+    for (int u = 0; u < scenario.uav_count; ++u) {
+      const model::PanTiltAntenna& truth = simulation.antennas()[u];
+      const std::optional<learning::PanTiltFit>& fit = predictors[u]->batch_fits()[0];
+      ASSERT_TRUE(fit && fit->covariance) << "seed " << seed;
+      const Eigen::Vector2d error(fit->parameters.azimuth_shift_rad - truth.azimuth_shift_rad,
+                                  fit->parameters.elevation_shift_rad - truth.elevation_shift_rad);
+      const model::Pointing filter = predictors[u]->shift_filters()[0].shift();
+      fitted += error.squaredNorm();
+      filtered += std::pow(filter.azimuth_rad - truth.azimuth_shift_rad, 2) +
+                  std::pow(filter.elevation_rad - truth.elevation_shift_rad, 2);
+      unlearned += std::pow(truth.azimuth_shift_rad, 2) + std::pow(truth.elevation_shift_rad, 2);
+      gain_error += std::pow(fit->parameters.gain_max_dbi - truth.pattern.gain_max_dbi, 2);
+      mahalanobis += error.dot(Eigen::Matrix2d(fit->covariance->bottomRightCorner<2, 2>()).inverse() * error);
+      ++antennas;
+    }
+  }
+  std::printf(
+      "shifts' squared error: fit %.4f, filter %.4f, unlearned %.4f rad^2; G_max rms %.3f dB; "
+      "Mahalanobis %.2f\n",
+      fitted, filtered, unlearned, std::sqrt(gain_error / antennas), mahalanobis / antennas);
+  EXPECT_LT(fitted, 0.5 * unlearned);
+  EXPECT_NEAR(mahalanobis / antennas, 2.0, 4.0 * std::sqrt(4.0 / antennas));
 }
 
 /// A user's predictor: every UAV where the formation started; counts the truth it was handed.

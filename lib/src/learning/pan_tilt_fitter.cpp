@@ -15,6 +15,8 @@ void PanTiltFitSetup::validate(const std::string& prefix) const {
   require_positive(prefix + "rssi_noise_sigma_db", rssi_noise_sigma_db);
   require_non_negative(prefix + "gain_min_prior_sd_db", gain_min_prior_sd_db);
   require_finite(prefix + "prior_gain_min_dbi", prior_gain_min_dbi);
+  require_non_negative(prefix + "azimuth_shift_prior_sd_rad", azimuth_shift_prior_sd_rad);
+  require_non_negative(prefix + "elevation_shift_prior_sd_rad", elevation_shift_prior_sd_rad);
 }
 
 bool PanTiltFit::updated() const {
@@ -27,7 +29,7 @@ PanTiltFitter::PanTiltFitter(PanTiltFitSetup setup) : setup_(std::move(setup)) {
 
 namespace {
 
-/// The RMS residual (dB), and the information J^T J / sigma^2 (+ the prior's) over the samples at `estimate`.
+/// The RMS residual (dB), and the information J^T J / sigma^2 (+ the priors') over the samples at `estimate`.
 double assess(const PanTiltFitSetup& setup, const Eigen::Vector4d& estimate,
               std::span<const PreparedPanTiltSample> samples, Eigen::Matrix4d& information) {
   const PanTiltEnvironment parameters = PanTiltEnvironment::from_vector(estimate);
@@ -41,8 +43,11 @@ double assess(const PanTiltFitSetup& setup, const Eigen::Vector4d& estimate,
   }
   const double variance = setup.rssi_noise_sigma_db * setup.rssi_noise_sigma_db;
   information /= variance;
-  if (setup.gain_min_prior_sd_db > 0.0)
-    information(1, 1) += 1.0 / (setup.gain_min_prior_sd_db * setup.gain_min_prior_sd_db);
+  const Eigen::Vector3d prior_sd(setup.gain_min_prior_sd_db, setup.azimuth_shift_prior_sd_rad,
+                                 setup.elevation_shift_prior_sd_rad);
+  for (int i = 0; i < 3; ++i)  // G_min, d_az, d_el
+    if (prior_sd[i] > 0.0)
+      information(i + 1, i + 1) += 1.0 / (prior_sd[i] * prior_sd[i]);
   return std::sqrt(sum / static_cast<double>(samples.size()));
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <boost/math/tools/minima.hpp>
@@ -67,7 +68,12 @@ PanTiltLeastSquaresMinimum pan_tilt_least_squares_minimum(const PanTiltFitSetup&
       form.gain_min.push_back(weight);
       form.measured.push_back(weight * setup.prior_gain_min_dbi);
     }
-    return ProfilePoint{azimuth, elevation, detail::best_gains(form, bounds.horizontal)};
+    ProfilePoint point{azimuth, elevation, detail::best_gains(form, bounds.horizontal)};
+    for (const auto [value, sd] : {std::pair{azimuth, setup.azimuth_shift_prior_sd_rad},
+                                   std::pair{elevation, setup.elevation_shift_prior_sd_rad}})
+      if (sd > 0.0)
+        point.gains.cost += std::pow(setup.rssi_noise_sigma_db / sd * value, 2);  // the shifts' priors
+    return point;
   };
   const double azimuth_limit = bounds.horizontal.environment_shift_limit_rad;
   const double elevation_limit = bounds.elevation_shift_limit_rad;

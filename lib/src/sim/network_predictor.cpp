@@ -72,6 +72,13 @@ NeighbourTracking particle_tracking(std::optional<double> rssi_only_from_s = std
   return tracking;
 }
 
+/// The learned predictors' batch fit by Ceres (acda::solvers::register_solvers()).
+EnvironmentBatchFit batch_fit() {
+  EnvironmentBatchFit fit;
+  fit.fitter = "ceres";
+  return fit;
+}
+
 }  // namespace
 
 NetworkPredictorRegistry& network_predictor_registry() {
@@ -102,6 +109,17 @@ NetworkPredictorRegistry& network_predictor_registry() {
           return std::make_unique<LearnedNetworkPredictor>(ShiftProbing{},
                                                            particle_tracking(kLearningPhaseS));
         });
+    r.add("learned-fit",
+          "learned with each antenna's (G_max, G_min, d_az, d_el) fitted by Ceres to its latest 120 RSSI "
+          "samples",
+          [] {
+            return std::make_unique<LearnedNetworkPredictor>(ShiftProbing{}, NeighbourTracking{},
+                                                             batch_fit());
+          });
+    r.add("learned-fit-rssi", "learned-rssi with learned-fit's batch fit", [] {
+      return std::make_unique<LearnedNetworkPredictor>(ShiftProbing{}, particle_tracking(kLearningPhaseS),
+                                                       batch_fit());
+    });
   });
   return registry;
 }

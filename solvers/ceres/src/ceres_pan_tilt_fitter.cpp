@@ -39,6 +39,13 @@ void CeresPanTiltFitter::solve(std::span<const learning::PreparedPanTiltSample> 
         new detail::GainMinPrior<4>(setup().prior_gain_min_dbi,
                                     setup().rssi_noise_sigma_db / setup().gain_min_prior_sd_db),
         nullptr, parameters);
+  const double azimuth_sd = setup().azimuth_shift_prior_sd_rad,
+               elevation_sd = setup().elevation_shift_prior_sd_rad;
+  if (azimuth_sd > 0.0 || elevation_sd > 0.0) {
+    const auto weight = [&](double sd) { return sd > 0.0 ? setup().rssi_noise_sigma_db / sd : 0.0; };
+    problem.AddResidualBlock(new detail::ZeroMeanPrior<4>(2, weight(azimuth_sd), weight(elevation_sd)),
+                             nullptr, parameters);
+  }
   const Eigen::Vector4d lower = setup().bounds.lower(), upper = setup().bounds.upper();
   const CeresFitterOptions defaults;  // the 2-D fitter's tolerances
   detail::solve_bounded(problem, parameters, lower.data(), upper.data(), 4,

@@ -60,6 +60,32 @@ class GainMinPrior final : public ::ceres::SizedCostFunction<1, N> {
   double mean_dbi_, weight_;
 };
 
+/// Gaussian priors at 0 on the parameter block's entries `first`, first + 1 of N as two more residuals,
+/// weight_i * p_i, in the units of the RSSI residuals as GainMinPrior's (a weight of 0: that entry's prior
+/// absent).
+template <int N>
+class ZeroMeanPrior final : public ::ceres::SizedCostFunction<2, N> {
+ public:
+  ZeroMeanPrior(int first, double first_weight, double second_weight)
+      : first_(first), weights_{first_weight, second_weight} {}
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    for (int r = 0; r < 2; ++r)
+      residuals[r] = weights_[r] * parameters[0][first_ + r];
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      for (int i = 0; i < 2 * N; ++i)
+        jacobians[0][i] = 0.0;
+      for (int r = 0; r < 2; ++r)
+        jacobians[0][r * N + first_ + r] = weights_[r];  // row-major: residual r, parameter first + r
+    }
+    return true;
+  }
+
+ private:
+  int first_;
+  double weights_[2];
+};
+
 /// The loss of `loss` at `scale` (dB of residual); null for plain least squares.
 std::unique_ptr<::ceres::LossFunction> make_loss(RobustLoss loss, double scale);
 

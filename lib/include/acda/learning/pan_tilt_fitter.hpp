@@ -28,6 +28,10 @@ struct PanTiltFitSetup {
   /// Ceres fitter's (G_min shows little near the beam axis); 0: none.
   double gain_min_prior_sd_db = 0.0;
   double prior_gain_min_dbi = -10.0;  ///< the prior's mean (dBi), the datasheet pattern's
+  /// > 0: a Gaussian prior on each shift, mean 0 and this standard deviation (rad), e.g. that of a shift
+  /// uniform in +-max, max / sqrt(3); 0: none.
+  double azimuth_shift_prior_sd_rad = 0.0;
+  double elevation_shift_prior_sd_rad = 0.0;  ///< the same for d_el
   /// Throws acda::InvalidArgument naming `prefix` + the field.
   void validate(const std::string& prefix) const;
 };

@@ -6,7 +6,8 @@
 // the profile over the shifts is searched on a grid over the bounds' rectangle, and its best grid point is
 // refined by nested Brent searches (Boost) over the grid cells around it: the outer over d_az, the inner
 // over d_el. No derivative is used. A prior on G_min (PanTiltFitSetup) is one more row of the linear problem,
-// so the minimum is then the MAP estimate the Ceres fitter's cost defines.
+// the shifts' priors a term of the profile; the minimum is then the MAP estimate the Ceres fitter's cost
+// defines.
 #include <span>
 
 #include "acda/learning/pan_tilt_fitter.hpp"
@@ -27,8 +28,8 @@ struct PanTiltLeastSquaresMinimum {
 PanTiltLeastSquaresMinimum pan_tilt_least_squares_minimum(const PanTiltRssiModel& model,
                                                           std::span<const PanTiltRssiSample> samples,
                                                           const PanTiltBounds& bounds, int grid_points = 61);
-/// The same for `setup`'s model, bounds and prior on prepared samples (at least one, finite); cost_db2 then
-/// includes the prior's term, (rssi_noise_sigma_db / gain_min_prior_sd_db)^2 (G_min - prior_gain_min_dbi)^2.
+/// The same for `setup`'s model, bounds and priors on prepared samples (at least one, finite); cost_db2 then
+/// includes each prior's term, (rssi_noise_sigma_db / sd)^2 (parameter - mean)^2.
 PanTiltLeastSquaresMinimum pan_tilt_least_squares_minimum(const PanTiltFitSetup& setup,
                                                           std::span<const PreparedPanTiltSample> samples,
                                                           int grid_points = 61);
