@@ -1,7 +1,7 @@
 // Table III in 3-D: the vertical half's means against the scenario's truth over 40 flights (tolerances from
 // the estimates' own spread), the horizontal half's unbiased means and its independence of the vertical
-// process, the pdfs the loop of Fig. 3 takes from the table, the same table whatever the threads, and its
-// refusals.
+// process, the pdfs the loop of Fig. 3 takes from the table, the 2-D Table III that its horizontal half is
+// (within sampling error), the same table whatever the threads, and its refusals.
 #include <cmath>
 #include <cstdio>
 
@@ -9,6 +9,7 @@
 
 #include "acda/error.hpp"
 #include "acda/sim/climb_intention_study.hpp"
+#include "acda/sim/intention_study.hpp"
 
 namespace acda::sim {
 namespace {
@@ -76,6 +77,37 @@ TEST(ClimbIntentionStudy, TheHorizontalHalfDoesNotDependOnTheVerticalProcess) {
     EXPECT_EQ(calm.horizontal_estimates[r].switch_rate_per_s,
               other.horizontal_estimates[r].switch_rate_per_s);
     EXPECT_NE(calm.estimates[r]->climb_rate_variance, other.estimates[r]->climb_rate_variance);
+  }
+}
+
+TEST(ClimbIntentionStudy, ItsHorizontalHalfIsTheTwoDimensionalTableThree) {
+  // The 2-D special case of Table III through the 3-D code path: the 3-D flights' horizontal half (which
+  // no vertical process touches, above) against the 2-D study's Table III (run_intention_study: the 2-D
+  // simulator, its remote UAV), the same pdfs, GPS noise and estimator options, 100 flights each on
+  // independent draws: every row's mean within 4 standard errors of the difference, and the same truth.
+  const NetworkScenario swarm;
+  Scenario flat;
+  flat.uavs[1].mobility = swarm.mobility;
+  flat.uavs[1].gps = swarm.gps.horizontal;
+  IntentionStudyOptions flat_options;
+  flat_options.realizations = 100;
+  flat_options.jobs = 2;
+  ClimbIntentionStudyOptions options = forty_flights(2);
+  options.realizations = 100;
+  options.horizontal = flat_options.intention;
+  ASSERT_EQ(options.duration_s, flat_options.duration_s);
+  const IntentionStudyResult table_three = run_intention_study(flat, flat_options);
+  const ClimbIntentionStudyResult in_3d = run_climb_intention_study(swarm, options);
+  ASSERT_EQ(table_three.rows.size(), in_3d.horizontal_rows.size());
+  for (std::size_t i = 0; i < table_three.rows.size(); ++i) {
+    const IntentionRow &flat_row = table_three.rows[i], &row = in_3d.horizontal_rows[i];
+    ASSERT_EQ(row.quantity, flat_row.quantity);
+    EXPECT_EQ(row.true_value, flat_row.true_value) << row.quantity;
+    const double error = std::hypot(row.estimated.standard_error, flat_row.estimated.standard_error);
+    std::printf("%-24s 2-D %9.5f +- %.5f   3-D %9.5f +- %.5f\n", row.quantity.c_str(), flat_row.estimated.mean,
+                flat_row.estimated.standard_error, row.estimated.mean, row.estimated.standard_error);
+    EXPECT_GT(error, 0.0) << row.quantity;
+    EXPECT_NEAR(row.estimated.mean, flat_row.estimated.mean, 4.0 * error) << row.quantity;
   }
 }
 
