@@ -271,6 +271,10 @@ void add_network_keys(std::vector<ConfigKey>& keys) {
       [](Config& c) { return &c.network.max_azimuth_shift_rad; });
   add("max_elevation_shift_rad", "rad: the same in elevation; max in [0, pi/2)",
       [](Config& c) { return &c.network.max_elevation_shift_rad; });
+  add("fixed_shifts",
+      "[[azimuth_rad, elevation_rad], ...]: every antenna's theta_env fixed instead, UAV-major (N K pairs, "
+      "within the max above); []: drawn",
+      [](Config& c) { return &c.network.fixed_shifts; });
   add("link_threshold_dbm", "dBm: a link is up while its noise-free RSSI is at least this; in [-200, 100]",
       [](Config& c) { return &c.network.link_threshold_dbm; });
   add("rssi_noise_std_db", ranged("dB: the RSSI's noise at each receiver", ranges::kRssiNoiseStdDb),

@@ -1,5 +1,6 @@
 #include "config_value.hpp"
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -57,20 +58,35 @@ void read_into(const toml::node& node, const std::string& key, model::UavState* 
   *field = model::UavState((*values)[0], (*values)[1], (*values)[2]);
 }
 
-void read_into(const toml::node& node, const std::string& key, std::vector<model::TimeWindow>* field) {
-  const std::string allowed =
-      "must be an array of [begin_s, end_s] pairs of numbers, e.g. [[10, 20], [30, 35]]";
+/// The pairs of numbers of an array of pairs; throws InvalidArgument(key, the node, `allowed`) otherwise.
+std::vector<std::array<double, 2>> number_pairs(const toml::node& node, const std::string& key,
+                                                const std::string& allowed) {
   const toml::array* array = node.as_array();
   if (array == nullptr)
     throw InvalidArgument(key, toml_text(node), allowed);
-  std::vector<model::TimeWindow> windows;
+  std::vector<std::array<double, 2>> pairs;
   for (const toml::node& element : *array) {
     const std::optional<std::vector<double>> pair = numbers(element, 2);
     if (!pair)
       throw InvalidArgument(key, toml_text(node), allowed);
-    windows.push_back({(*pair)[0], (*pair)[1]});
+    pairs.push_back({(*pair)[0], (*pair)[1]});
   }
-  *field = std::move(windows);
+  return pairs;
+}
+
+void read_into(const toml::node& node, const std::string& key, std::vector<model::TimeWindow>* field) {
+  field->clear();
+  for (const auto& [begin, end] : number_pairs(
+           node, key, "must be an array of [begin_s, end_s] pairs of numbers, e.g. [[10, 20], [30, 35]]"))
+    field->push_back({begin, end});
+}
+
+void read_into(const toml::node& node, const std::string& key, std::vector<model::Pointing>* field) {
+  field->clear();
+  for (const auto& [azimuth, elevation] : number_pairs(node, key,
+                                                       "must be an array of [azimuth_rad, elevation_rad] "
+                                                       "pairs of numbers, e.g. [[0.1, 0], [-0.2, 0.05]]"))
+    field->push_back({azimuth, elevation});
 }
 
 void read_into(const toml::node& node, const std::string& key, std::string* field) {
@@ -136,6 +152,13 @@ void write_from(toml::table& table, const std::string& leaf, const std::vector<m
   toml::array pairs;
   for (const model::TimeWindow& window : *windows)
     pairs.push_back(toml::array{window.begin_s, window.end_s});
+  table.insert_or_assign(leaf, std::move(pairs));
+}
+
+void write_from(toml::table& table, const std::string& leaf, const std::vector<model::Pointing>* directions) {
+  toml::array pairs;
+  for (const model::Pointing& direction : *directions)
+    pairs.push_back(toml::array{direction.azimuth_rad, direction.elevation_rad});
   table.insert_or_assign(leaf, std::move(pairs));
 }
 

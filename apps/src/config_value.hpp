@@ -13,6 +13,7 @@
 #include "acda/model/gps.hpp"
 #include "acda/model/maneuver_process.hpp"
 #include "acda/model/mobility.hpp"
+#include "acda/model/pan_tilt.hpp"
 
 namespace acda::app {
 
@@ -42,6 +43,7 @@ class ChoiceField {
 ///   int*                       a TOML integer
 ///   model::UavState*           [x_m, y_m, heading_rad]
 ///   std::vector<TimeWindow>*   [[begin_s, end_s], ...]
+///   std::vector<Pointing>*     [[azimuth_rad, elevation_rad], ...]
 ///   std::string*               a TOML string (the name of a registered component: a solver, a backend)
 ///   ChoiceField                a TOML string, one of a typed choice's names (a form, a policy)
 ///   DistributionPointer*       a TOML string, a uq::parse_distribution spec ("beta:2,5,10,15"); "": none
@@ -49,7 +51,8 @@ class ChoiceField {
 using DistributionPointer = std::shared_ptr<const uq::Distribution>;
 using ManeuverProcessPointer = std::shared_ptr<const model::ManeuverProcess>;
 using ConfigField = std::variant<double*, int*, model::UavState*, std::vector<model::TimeWindow>*,
-                                 std::string*, ChoiceField, DistributionPointer*, ManeuverProcessPointer*>;
+                                 std::vector<model::Pointing>*, std::string*, ChoiceField,
+                                 DistributionPointer*, ManeuverProcessPointer*>;
 
 /// Reads `node` into `field`. Throws acda::InvalidArgument(key, the node as TOML text, the expected kind)
 /// when the node has the wrong type or shape; ranges are checked later, by the structs' validate().

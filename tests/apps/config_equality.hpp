@@ -40,6 +40,15 @@ inline bool same_value(const std::vector<model::TimeWindow>& a, const std::vecto
   return true;
 }
 
+inline bool same_value(const std::vector<model::Pointing>& a, const std::vector<model::Pointing>& b) {
+  if (a.size() != b.size())
+    return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!same_bits(a[i].azimuth_rad, b[i].azimuth_rad) || !same_bits(a[i].elevation_rad, b[i].elevation_rad))
+      return false;
+  return true;
+}
+
 /// Whether the field of `key` holds the same value in both.
 inline bool same_key_value(const app::ConfigKey& key, app::Config a, app::Config b) {
   const app::ConfigField field_b = key.field(b);

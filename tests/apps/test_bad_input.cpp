@@ -82,6 +82,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{
             "DeniedWindowAtNegativeTimes", "[uav1.gps]\ndenied_windows = [[-20.0, -10.0]]\n",
             "2: uav1.gps.denied_windows[0] = [-20, -10]: needs begin_s >= 0: the flight starts at t = 0 s"},
+        BadConfig{
+            "FixedShiftsNotPairs", "[network]\nfixed_shifts = [0.1, 0.0]\n",
+            "2: network.fixed_shifts = [0.1, 0.0]: must be an array of [azimuth_rad, elevation_rad] pairs "
+            "of numbers"},
+        BadConfig{"FixedShiftsNotOnePerAntenna", "[network]\nfixed_shifts = [[0.1, 0.0]]\n",
+                  "2: network.fixed_shifts = 1 shifts: one per antenna: 12, or none"},
         BadConfig{"BackendPointsPastTheBackendsRange",
                   "[control]\nbackend = \"monte-carlo\"\nbackend_points = 2000000000\n",
                   "3: control.backend_points = 2000000000: must be in [1, 10^9]"}),

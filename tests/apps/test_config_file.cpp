@@ -86,7 +86,11 @@ std::string other_value_text(const ConfigKey& key) {
       {"network.mobility.speed_pdf", "\"beta:2,5,10,15\""},
       {"network.mobility.curvature_pdf", "\"normal:0,0.02\""},
       {"network.vertical.climb_rate_pdf", "\"normal:0,2\""},
-      {"network.antenna.tilt_max_rad", "1.0"}};
+      {"network.antenna.tilt_max_rad", "1.0"},
+      {"network.fixed_shifts",  // one per antenna of the default swarm, 4 UAVs of 3
+       "[[0.25, -0.05], [0.2, 0.0], [0.1, 0.05], [0.0, 0.0], [-0.1, 0.0], [-0.2, 0.01], [0.05, 0.0], [0.0, "
+       "0.02], "
+       "[0.0, 0.0], [0.0, 0.0], [0.3, 0.0], [-0.3, -0.1]]"}};
   if (const auto found = special.find(key.name); found != special.end())
     return found->second;
   Config config;

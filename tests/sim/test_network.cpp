@@ -287,8 +287,36 @@ TEST(Network, BadValuesAreRefused) {
             "network.max_elevation_shift_rad");
   EXPECT_EQ(field([](NetworkScenario& s) { s.vertical.altitude_min_m = 1e4; }),
             "network.vertical.altitude_max_m");
+  EXPECT_EQ(field([](NetworkScenario& s) { s.fixed_shifts.resize(3); }), "network.fixed_shifts");
+  EXPECT_EQ(field([](NetworkScenario& s) {
+              s.fixed_shifts.resize(12);
+              s.fixed_shifts[5].azimuth_rad = 0.31;
+            }),
+            "network.fixed_shifts[5].azimuth_rad");
+  EXPECT_EQ(field([](NetworkScenario& s) {
+              s.fixed_shifts.resize(12);
+              s.fixed_shifts[11].elevation_rad = NAN;
+            }),
+            "network.fixed_shifts[11].elevation_rad");
   EXPECT_THROW(NetworkSimulation(NetworkScenario{}, 1, [] { return std::unique_ptr<NetworkPredictor>(); }),
                InvalidArgument);
+}
+
+TEST(Network, FixedShiftsAreTheAntennasAndChangeNoOtherDraw) {
+  NetworkScenario drawn;
+  NetworkScenario fixed = drawn;
+  for (int i = 0; i < drawn.uav_count * drawn.antennas_per_uav; ++i)
+    fixed.fixed_shifts.push_back({0.01 * i - 0.05, -0.005 * i + 0.02});
+  const NetworkRealization a = simulate_network(drawn, 4, registered("gps-alignment"));
+  const NetworkRealization b = simulate_network(fixed, 4, registered("gps-alignment"));
+  for (std::size_t i = 0; i < fixed.fixed_shifts.size(); ++i) {
+    EXPECT_EQ(b.antennas[i].azimuth_shift_rad, fixed.fixed_shifts[i].azimuth_rad);
+    EXPECT_EQ(b.antennas[i].elevation_shift_rad, fixed.fixed_shifts[i].elevation_rad);
+  }
+  EXPECT_EQ(a.states, b.states);  // the flights and the fixes the same: so is GPS alignment's pointing
+  EXPECT_EQ(a.axes.size(), b.axes.size());
+  for (std::size_t i = 0; i < a.axes.size(); ++i)
+    ASSERT_EQ(a.axes[i].azimuth_rad, b.axes[i].azimuth_rad);
 }
 
 TEST(Network, TheParticlePredictorsNamesTheirShiftsAndTheirLobesAreChecked) {

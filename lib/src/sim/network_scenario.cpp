@@ -58,6 +58,18 @@ void NetworkScenario::validate(const std::string& prefix) const {
   if (!(max_elevation_shift_rad >= 0.0 && max_elevation_shift_rad < M_PI / 2))
     throw InvalidArgument(prefix + "max_elevation_shift_rad", to_text(max_elevation_shift_rad),
                           "must be in [0, pi/2)");
+  if (!fixed_shifts.empty()) {
+    if (fixed_shifts.size() != static_cast<std::size_t>(uav_count * antennas_per_uav))
+      throw InvalidArgument(prefix + "fixed_shifts", std::to_string(fixed_shifts.size()) + " shifts",
+                            "one per antenna: " + std::to_string(uav_count * antennas_per_uav) + ", or none");
+    for (std::size_t i = 0; i < fixed_shifts.size(); ++i) {
+      const std::string field = prefix + "fixed_shifts[" + std::to_string(i) + "]";
+      require_in_range(field + ".azimuth_rad", fixed_shifts[i].azimuth_rad, -max_azimuth_shift_rad,
+                       max_azimuth_shift_rad);
+      require_in_range(field + ".elevation_rad", fixed_shifts[i].elevation_rad, -max_elevation_shift_rad,
+                       max_elevation_shift_rad);
+    }
+  }
   gps.validate(prefix + "gps.");
   link.validate(prefix + "link.");
   require_in(prefix + "rssi_noise_std_db", rssi_noise_std_db, ranges::kRssiNoiseStdDb);

@@ -48,7 +48,8 @@ NetworkSimulation::NetworkSimulation(const NetworkScenario& scenario, std::uint6
   const int k = scenario_.antennas_per_uav;
   const int steps = scenario_.step_count();
   const double radius_m = scenario_.formation_spacing_m / (2.0 * std::sin(M_PI / n));
-  // Each shift max (2 u - 1), u ~ U[0, 1): two draws per antenna whatever the bounds (a bound of 0 too).
+  // Each shift max (2 u - 1), u ~ U[0, 1): two draws per antenna whatever the bounds (a bound of 0 too), and
+  // whether or not the shifts are fixed.
   boost::random::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int u = 0; u < n; ++u) {
     const double angle = 2.0 * M_PI * u / n;
@@ -66,6 +67,11 @@ NetworkSimulation::NetworkSimulation(const NetworkScenario& scenario, std::uint6
       model::PanTiltAntenna antenna = scenario_.antenna;
       antenna.azimuth_shift_rad = scenario_.max_azimuth_shift_rad * (2.0 * unit(shifts) - 1.0);
       antenna.elevation_shift_rad = scenario_.max_elevation_shift_rad * (2.0 * unit(shifts) - 1.0);
+      if (!scenario_.fixed_shifts.empty()) {
+        const model::Pointing& fixed = scenario_.fixed_shifts[static_cast<std::size_t>(u * k + a)];
+        antenna.azimuth_shift_rad = fixed.azimuth_rad;
+        antenna.elevation_shift_rad = fixed.elevation_rad;
+      }
       antennas_.push_back(antenna);
       axes_.push_back({model::wrap_angle(2.0 * M_PI * a / k), 0.0});
     }

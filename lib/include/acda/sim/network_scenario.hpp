@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "acda/model/gps_3d.hpp"
 #include "acda/model/link.hpp"
@@ -43,9 +44,13 @@ struct NetworkScenario {
   /// azimuth (in [0, pi]) and in elevation (in [0, pi/2)).
   double max_azimuth_shift_rad = 0.3;
   double max_elevation_shift_rad = 0.1;  ///< as max_azimuth_shift_rad
-  model::GpsModel3d gps;                 ///< every UAV's GPS; a fix reaches every other UAV over the links
-  model::LinkBudget link;                ///< the radio of every link
-  double rssi_noise_std_db = 2.0;        ///< the RSSI's noise at each receiver (dB), as the 2-D study's
+  /// Every antenna's shift fixed instead (azimuth, elevation; rad), UAV-major: antenna a of UAV u at
+  /// u K + a, N K of them, each within the bounds above; empty: drawn. The draws are made either way, so
+  /// nothing else of a realisation changes.
+  std::vector<model::Pointing> fixed_shifts;
+  model::GpsModel3d gps;           ///< every UAV's GPS; a fix reaches every other UAV over the links
+  model::LinkBudget link;          ///< the radio of every link
+  double rssi_noise_std_db = 2.0;  ///< the RSSI's noise at each receiver (dB), as the 2-D study's
   /// A link is up while its noise-free RSSI is at least this (dBm; our choice, a rate a Wi-Fi link keeps).
   double link_threshold_dbm = -65.0;
 
