@@ -1,12 +1,16 @@
-// Table II's 2-D special case through the swarm's 3-D code path: two UAVs of the swarm's simulator set up
-// as the 2-D study's (level flight, the same start, pdfs, GPS, antenna and environment shifts, one antenna
-// each, pan only) against the 2-D study's own rows, realisation means on independent draws.
+// The 2-D special case of Tables I and II through the swarm's 3-D code path: two UAVs of the swarm's
+// simulator set up as the 2-D study's (level flight, the same start, pdfs, GPS, antenna and environment
+// shifts, one antenna each, pan only) against the 2-D studies' own rows, realisation means on independent
+// draws.
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "acda/sim/estimation_study.hpp"
+#include "acda/sim/network_simulator.hpp"
+#include "acda/sim/tracking_network_predictor.hpp"
 #include "acda/studies/network_study.hpp"
 #include "acda/studies/table2.hpp"
 
@@ -56,8 +60,8 @@ Estimate estimate_of(const std::vector<double>& values) {
 void expect_the_same(const char* what, const std::vector<double>& flat, const std::vector<double>& swarm) {
   const Estimate a = estimate_of(flat), b = estimate_of(swarm);
   const double error = std::hypot(a.error, b.error);
-  std::printf("%-30s 2-D %8.3f +- %.3f, swarm %8.3f +- %.3f: %+.3f +- %.3f dB\n", what, a.mean, a.error,
-              b.mean, b.error, b.mean - a.mean, error);
+  std::printf("%-30s 2-D %8.3f +- %.3f, swarm %8.3f +- %.3f: %+.3f +- %.3f\n", what, a.mean, a.error, b.mean,
+              b.error, b.mean - a.mean, error);
   EXPECT_NEAR(b.mean, a.mean, 4.0 * error) << what;
 }
 
@@ -92,6 +96,60 @@ TEST(TwoDimensionalCase, TableTwosRowsComeOutOfTheSwarmsSimulator) {
   expect_the_same("oracle, mean RSSI (dBm)", flat_rssi[0], swarm_rssi[0]);
   expect_the_same("gps-alignment, mean RSSI (dBm)", flat_rssi[1], swarm_rssi[1]);
   expect_the_same("oracle - gps-alignment (dB)", flat_lead, swarm_lead);
+}
+
+TEST(TwoDimensionalCase, TableOnesMpcmUkfRowComesOutOfTheSwarmsTracking) {
+  // Table I's moment-matched MPCM-UKF on GPS (the 2-D study's run_estimation_realization: UAV 1 tracking
+  // UAV 2) against the swarm's tracking predictor of UAV 1 tracking UAV 0, the same filter on the same kind
+  // of fixes: the mean horizontal error over steps 10-43 (past the two starts: the 2-D study draws the
+  // initial error, the swarm starts on the truth), and the raw fixes' over the same steps, within 4
+  // standard errors of the difference, 300 realisations each.
+  const sim::Scenario flat;
+  sim::EstimationStudyOptions options;
+  options.remote_estimators = {"mpcm-ukf moment-matched"};
+  constexpr int kRealizations = 300, kFirst = 10, kLast = 43;
+  std::vector<double> flat_filter, flat_raw, swarm_filter;
+  const auto mean_over_steps = [](const std::vector<double>& errors) {
+    double sum = 0.0;
+    for (int k = kFirst; k <= kLast; ++k)
+      sum += errors[static_cast<std::size_t>(k)];
+    return sum / (kLast - kFirst + 1);
+  };
+  for (int r = 0; r < kRealizations; ++r) {
+    sim::Realization realization;
+    const sim::RealizationEstimates estimates =
+        sim::run_estimation_realization(flat, options, static_cast<std::uint64_t>(r + 1), true, &realization);
+    std::vector<double> filter, raw;
+    for (std::size_t k = 0; k < realization.steps.size(); ++k) {
+      const Eigen::Vector2d truth = realization.steps[k].true_state[1].head<2>();
+      filter.push_back((estimates.rows[0].estimates[k].head<2>() - truth).norm());
+      raw.push_back((*realization.steps[k].gps_m[1] - truth).norm());
+    }
+    flat_filter.push_back(mean_over_steps(filter));
+    flat_raw.push_back(mean_over_steps(raw));
+  }
+  const sim::NetworkScenario swarm = as_the_two_dimensional_study(flat);
+  for (int r = 0; r < kRealizations; ++r) {
+    std::vector<const sim::TrackingNetworkPredictor*> predictors;
+    sim::NetworkSimulation simulation(swarm, static_cast<std::uint64_t>(200001 + r), [&] {
+      auto predictor = std::make_unique<sim::TrackingNetworkPredictor>();
+      predictors.push_back(predictor.get());
+      return predictor;
+    });
+    std::vector<double> filter;
+    while (!simulation.done()) {
+      const Eigen::Vector2d truth = simulation.states()[0].head<2>();
+      simulation.step();  // the predictors take step k's fixes and estimate step k
+      filter.push_back((predictors[1]->estimated_positions()[0].head<2>() - truth).norm());
+    }
+    swarm_filter.push_back(mean_over_steps(filter));
+  }
+  expect_the_same("MPCM-UKF mean error (m)", flat_filter, swarm_filter);
+  // The raw fixes' mean error is sigma sqrt(pi / 2) (Rayleigh): the 2-D study's against its closed form, and
+  // the filter below it in the swarm too.
+  const Estimate raw = estimate_of(flat_raw);
+  EXPECT_NEAR(raw.mean, flat.uavs[1].gps.noise_std_m * std::sqrt(M_PI / 2.0), 4.0 * raw.error);
+  EXPECT_LT(estimate_of(swarm_filter).mean, raw.mean);
 }
 
 }  // namespace
