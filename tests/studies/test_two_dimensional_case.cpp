@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "acda/control/antenna_controller.hpp"
+#include "acda/model/angles.hpp"
 #include "acda/sim/estimation_study.hpp"
 #include "acda/sim/network_simulator.hpp"
 #include "acda/sim/tracking_network_predictor.hpp"
@@ -150,6 +152,108 @@ TEST(TwoDimensionalCase, TableOnesMpcmUkfRowComesOutOfTheSwarmsTracking) {
   const Estimate raw = estimate_of(flat_raw);
   EXPECT_NEAR(raw.mean, flat.uavs[1].gps.noise_std_m * std::sqrt(M_PI / 2.0), 4.0 * raw.error);
   EXPECT_LT(estimate_of(swarm_filter).mean, raw.mean);
+}
+
+/// A 2-D antenna controller flying in the swarm's simulator (two UAVs, one antenna each, level): its input
+/// from the UAV's observation, its rate command turned into the axis it brings the antenna to, and the
+/// offset of that axis from the aim the controller sends (its learned theta_env), which the swarm sends on.
+class TwoDimensionalControllerPredictor final : public sim::NetworkPredictor {
+ public:
+  TwoDimensionalControllerPredictor(const sim::Scenario& flat, const std::string& controller)
+      : flat_(flat), controller_(controller) {}
+  std::string name() const override { return "2-d " + controller_; }
+  void reset(const sim::NetworkScenario& scenario, int uav, std::span<const model::UavState3d>) override {
+    uav_ = uav;
+    step_s_ = scenario.step_s;
+    max_rate_ = scenario.antenna.limits.max_pan_rate_radps;
+    // The swarm's UAV 1 is the 2-D UAV 1 (index 0), its UAV 0 the 2-D UAV 2 (index 1). The request's
+    // scenario and settings are members: a controller may keep references to them.
+    made_ = controller_registry().factory("controller",
+                                          controller_)(ControllerRequest{flat_, 1 - uav, settings_});
+    made_->reset();  // as the 2-D simulator does before each realisation
+  }
+  void predict(const sim::NetworkObservation& observation, const sim::NetworkTruth*,
+               sim::NetworkPrediction& prediction) override {
+    const auto other = static_cast<std::size_t>(1 - uav_);
+    const auto plane = [&](std::size_t u) -> std::optional<Eigen::Vector2d> {
+      const std::optional<Eigen::Vector3d>& fix = observation.gps_m[u];
+      return fix && fix->allFinite() ? std::optional<Eigen::Vector2d>(fix->head<2>()) : std::nullopt;
+    };
+    control::ControllerInput input;
+    input.step = observation.step;
+    input.time_s = observation.time_s;
+    input.step_s = step_s_;
+    input.own_gps_m = plane(static_cast<std::size_t>(uav_));
+    input.remote_gps_m = plane(other);
+    input.rssi_measured_dbm = observation.rssi_dbm[other];
+    input.own_maneuver = observation.own_maneuver;
+    input.antenna_heading_rad = observation.own_axes[0].azimuth_rad;
+    input.remote_antenna_aim_rad = observation.neighbour_aims[other].azimuth_rad;
+    const double rate = model::clamp_control_rate(made_->command(input), max_rate_);
+    const double axis = model::step_antenna_heading(input.antenna_heading_rad, rate,
+                                                    observation.own_maneuver.turn_rate_radps(), step_s_);
+    const double aim = made_->antenna_aim_rad(axis);
+    const double offset = std::isfinite(aim) ? model::angle_difference(axis, aim) : 0.0;
+    // The neighbour put 100 m off along the axis less the offset: the swarm points the axis there.
+    prediction.positions[static_cast<std::size_t>(uav_)] = Eigen::Vector3d::Zero();
+    prediction.positions[other] =
+        100.0 * Eigen::Vector3d(std::cos(axis - offset), std::sin(axis - offset), 0.0);
+    prediction.antenna_offsets[0] = {offset, 0.0};
+  }
+
+ private:
+  sim::Scenario flat_;
+  ControlSettings settings_;  // the 2-D Table II's defaults
+  std::string controller_;
+  std::unique_ptr<control::AntennaController> made_;
+  int uav_ = 0;
+  double step_s_ = 1.0, max_rate_ = 1.0;
+};
+
+TEST(TwoDimensionalCase, TableTwosLearnedRowsComeOutOfTheSwarmsSimulator) {
+  // The 2-D learned controllers (Table II's defaults) flown in the swarm's simulator by the predictor above:
+  // each row's mean RSSI, and each learned row's paired lead over GPS alignment, within 4 standard errors
+  // of the difference of the 2-D study's, 200 realisations each.
+  const sim::Scenario flat;
+  constexpr int kRealizations = 200;
+  Table2Spec table;
+  table.controllers = {"learned-fused", "learned-rssi", "gps-alignment"};
+  table.realizations = kRealizations;
+  table.jobs = 2;
+  table.control.metrics_from_step = 1;  // as network_metrics
+  const sim::ExperimentResult two_d = run_table2(flat, table);
+  // The swarm's rows: each 2-D controller registered as a network predictor, on the swarm's own seeds.
+  NetworkStudySpec spec;
+  spec.predictors.clear();  // not the default rows
+  for (const std::string& name : table.controllers) {
+    const std::string predictor = "2-d " + name;
+    if (!sim::network_predictor_registry().contains(predictor))
+      sim::network_predictor_registry().add(
+          predictor, "a test's: the 2-D controller in the swarm",
+          [name, flat] { return std::make_unique<TwoDimensionalControllerPredictor>(flat, name); });
+    spec.predictors.push_back(predictor);
+  }
+  spec.realizations = kRealizations;
+  spec.first_seed = 300001;
+  spec.jobs = 1;
+  const NetworkStudyResult in_swarm = run_network_study(as_the_two_dimensional_study(flat), spec);
+  const std::size_t rows = table.controllers.size();
+  std::vector<std::vector<double>> flat_rssi(rows), swarm_rssi(rows);
+  for (std::size_t c = 0; c < rows; ++c)
+    for (int r = 0; r < kRealizations; ++r) {
+      swarm_rssi[c].push_back(in_swarm.metrics[c][r].mean_rssi_dbm);
+      flat_rssi[c].push_back(two_d.metrics[c][r].rssi_true_mean_dbm);
+    }
+  for (std::size_t c = 0; c < rows; ++c)
+    expect_the_same((table.controllers[c] + ", mean RSSI (dBm)").c_str(), flat_rssi[c], swarm_rssi[c]);
+  for (std::size_t c = 0; c + 1 < rows; ++c) {  // each learned row's lead over GPS alignment, paired
+    std::vector<double> flat_lead, swarm_lead;
+    for (int r = 0; r < kRealizations; ++r) {
+      flat_lead.push_back(flat_rssi[c][r] - flat_rssi[rows - 1][r]);
+      swarm_lead.push_back(swarm_rssi[c][r] - swarm_rssi[rows - 1][r]);
+    }
+    expect_the_same((table.controllers[c] + " - gps-alignment (dB)").c_str(), flat_lead, swarm_lead);
+  }
 }
 
 }  // namespace
