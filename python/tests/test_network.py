@@ -1,7 +1,7 @@
 """The swarm from Python: acda.studies.network on the config's [network] table, a network predictor written in
 Python registered by name and run in the study, its numbers bit for bit those of the library's predictor it
 re-implements, and a bad prediction refused naming the predictor; Table III in 3-D, both halves, and the study
-with the pdfs it estimates assumed by the filters."""
+with the pdfs it estimates assumed by the filters; fixed shifts and the batch fit."""
 import numpy as np
 import pytest
 
@@ -89,3 +89,15 @@ def test_the_study_with_estimated_pdfs_returns_them_and_only_the_filters_change(
                               believed["predictors"]["tracking"]["mean_rssi_dbm"])
     with pytest.raises(ValueError, match="estimated_pdf_flights"):
         acda.studies.network(config, realizations=1, estimated_pdfs=-1)
+
+
+def test_fixed_shifts_and_the_batch_fit_from_python():
+    # Fixed shifts override the drawn ones: the bounds they are drawn within no longer matter to the oracle.
+    pair = {"uav_count": 2, "antennas_per_uav": 1, "fixed_shifts": [[0.2, 0.05], [-0.1, 0.0]]}
+    narrow = acda.config_from_dict({"network": dict(pair, max_azimuth_shift_rad=0.25)})
+    wide = acda.config_from_dict({"network": dict(pair, max_azimuth_shift_rad=0.5)})
+    a = acda.studies.network(narrow, realizations=2, predictors=["oracle", "learned-fit"])
+    b = acda.studies.network(wide, realizations=2, predictors=["oracle"])
+    np.testing.assert_array_equal(a["predictors"]["oracle"]["mean_rssi_dbm"], b["predictors"]["oracle"]["mean_rssi_dbm"])
+    fit = a["predictors"]["learned-fit"]["mean_rssi_dbm"]  # Ceres' 3-D fit, registered in the module
+    assert fit.shape == (2,) and np.all(np.isfinite(fit))
