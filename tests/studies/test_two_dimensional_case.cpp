@@ -2,6 +2,7 @@
 // simulator set up as the 2-D study's (level flight, the same start, pdfs, GPS, antenna and environment
 // shifts, one antenna each, pan only) against the 2-D studies' own rows, realisation means on independent
 // draws.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -100,17 +101,25 @@ TEST(TwoDimensionalCase, TableTwosRowsComeOutOfTheSwarmsSimulator) {
   expect_the_same("oracle - gps-alignment (dB)", flat_lead, swarm_lead);
 }
 
-TEST(TwoDimensionalCase, TableOnesMpcmUkfRowComesOutOfTheSwarmsTracking) {
-  // Table I's moment-matched MPCM-UKF on GPS (the 2-D study's run_estimation_realization: UAV 1 tracking
-  // UAV 2) against the swarm's tracking predictor of UAV 1 tracking UAV 0, the same filter on the same kind
-  // of fixes: the mean horizontal error over steps 10-43 (past the two starts: the 2-D study draws the
-  // initial error, the swarm starts on the truth), and the raw fixes' over the same steps, within 4
-  // standard errors of the difference, 300 realisations each.
+TEST(TwoDimensionalCase, TableOnesMpcmUkfAndLocalRowsComeOutOfTheSwarmsTracking) {
+  // Table I's moment-matched MPCM-UKF on GPS and its local UKF with its own GPS (the 2-D study's
+  // run_estimation_realization: UAV 1 tracking UAV 2, and itself) against the swarm's tracking predictor of
+  // UAV 1 tracking UAV 0, and itself: the same filters on the same kind of fixes. The mean horizontal error
+  // over steps 10-43 (past the two starts: the 2-D study draws the initial error, the swarm starts on the
+  // truth), within 4 standard errors of the difference, 300 realisations each; the raw fixes' against
+  // their closed form.
   const sim::Scenario flat;
   sim::EstimationStudyOptions options;
   options.remote_estimators = {"mpcm-ukf moment-matched"};
+  const std::vector<sim::EstimationRowKey> rows = sim::estimation_rows(options);
+  const auto row_of = [&](const sim::EstimationRowKey& key) {
+    return static_cast<std::size_t>(std::find(rows.begin(), rows.end(), key) - rows.begin());
+  };
+  const std::size_t remote_row = row_of({"mpcm-ukf moment-matched", estimation::MeasurementMode::kGps});
+  const std::size_t local_row = row_of({sim::kLocalFilterLabel, estimation::MeasurementMode::kGps});
+  ASSERT_LT(local_row, rows.size());
   constexpr int kRealizations = 300, kFirst = 10, kLast = 43;
-  std::vector<double> flat_filter, flat_raw, swarm_filter;
+  std::vector<double> flat_remote, flat_local, flat_raw, swarm_remote, swarm_local;
   const auto mean_over_steps = [](const std::vector<double>& errors) {
     double sum = 0.0;
     for (int k = kFirst; k <= kLast; ++k)
@@ -121,13 +130,17 @@ TEST(TwoDimensionalCase, TableOnesMpcmUkfRowComesOutOfTheSwarmsTracking) {
     sim::Realization realization;
     const sim::RealizationEstimates estimates =
         sim::run_estimation_realization(flat, options, static_cast<std::uint64_t>(r + 1), true, &realization);
-    std::vector<double> filter, raw;
+    std::vector<double> remote, local, raw;
     for (std::size_t k = 0; k < realization.steps.size(); ++k) {
-      const Eigen::Vector2d truth = realization.steps[k].true_state[1].head<2>();
-      filter.push_back((estimates.rows[0].estimates[k].head<2>() - truth).norm());
-      raw.push_back((*realization.steps[k].gps_m[1] - truth).norm());
+      const sim::StepRecord& step = realization.steps[k];
+      remote.push_back(
+          (estimates.rows[remote_row].estimates[k].head<2>() - step.true_state[1].head<2>()).norm());
+      local.push_back(
+          (estimates.rows[local_row].estimates[k].head<2>() - step.true_state[0].head<2>()).norm());
+      raw.push_back((*step.gps_m[1] - step.true_state[1].head<2>()).norm());
     }
-    flat_filter.push_back(mean_over_steps(filter));
+    flat_remote.push_back(mean_over_steps(remote));
+    flat_local.push_back(mean_over_steps(local));
     flat_raw.push_back(mean_over_steps(raw));
   }
   const sim::NetworkScenario swarm = as_the_two_dimensional_study(flat);
@@ -138,20 +151,25 @@ TEST(TwoDimensionalCase, TableOnesMpcmUkfRowComesOutOfTheSwarmsTracking) {
       predictors.push_back(predictor.get());
       return predictor;
     });
-    std::vector<double> filter;
+    std::vector<double> remote, local;
     while (!simulation.done()) {
-      const Eigen::Vector2d truth = simulation.states()[0].head<2>();
+      const std::vector<model::UavState3d> truth = simulation.states();
       simulation.step();  // the predictors take step k's fixes and estimate step k
-      filter.push_back((predictors[1]->estimated_positions()[0].head<2>() - truth).norm());
+      const std::vector<Eigen::Vector3d>& estimated = predictors[1]->estimated_positions();
+      remote.push_back((estimated[0].head<2>() - truth[0].head<2>()).norm());
+      local.push_back((estimated[1].head<2>() - truth[1].head<2>()).norm());
     }
-    swarm_filter.push_back(mean_over_steps(filter));
+    swarm_remote.push_back(mean_over_steps(remote));
+    swarm_local.push_back(mean_over_steps(local));
   }
-  expect_the_same("MPCM-UKF mean error (m)", flat_filter, swarm_filter);
+  expect_the_same("MPCM-UKF mean error (m)", flat_remote, swarm_remote);
+  expect_the_same("local UKF mean error (m)", flat_local, swarm_local);
   // The raw fixes' mean error is sigma sqrt(pi / 2) (Rayleigh): the 2-D study's against its closed form, and
-  // the filter below it in the swarm too.
+  // both filters below it in the swarm too.
   const Estimate raw = estimate_of(flat_raw);
   EXPECT_NEAR(raw.mean, flat.uavs[1].gps.noise_std_m * std::sqrt(M_PI / 2.0), 4.0 * raw.error);
-  EXPECT_LT(estimate_of(swarm_filter).mean, raw.mean);
+  EXPECT_LT(estimate_of(swarm_remote).mean, raw.mean);
+  EXPECT_LT(estimate_of(swarm_local).mean, raw.mean);
 }
 
 /// A 2-D antenna controller flying in the swarm's simulator (two UAVs, one antenna each, level): its input
