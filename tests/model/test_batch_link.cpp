@@ -119,7 +119,7 @@ TEST(BatchLink, In3dAboveCoincidentAndNanPositionsAreRssiDbms) {
   own.elevation_shift_rad = -0.05;
   const LinkEnd3d end{Eigen::Vector3d(5.0, -3.0, 100.0), {0.7, 0.4}, &own};
   const Cloud cloud{{5.0, 5.0, NAN}, {-3.0, -3.0, 1.0}};  // straight above (or level with it), NaN
-  const PanTiltAntenna other;  // its shift is in its axis
+  const PanTiltAntenna other;                             // its shift is in its axis
   for (double altitude : {130.0, 100.0})
     expect_as_rssi_dbm_3d(link, end, other, Pointing{-2.0, -0.3}, cloud, altitude);
   std::vector<double> out(1);

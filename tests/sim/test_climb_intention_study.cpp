@@ -104,8 +104,9 @@ TEST(ClimbIntentionStudy, ItsHorizontalHalfIsTheTwoDimensionalTableThree) {
     ASSERT_EQ(row.quantity, flat_row.quantity);
     EXPECT_EQ(row.true_value, flat_row.true_value) << row.quantity;
     const double error = std::hypot(row.estimated.standard_error, flat_row.estimated.standard_error);
-    std::printf("%-24s 2-D %9.5f +- %.5f   3-D %9.5f +- %.5f\n", row.quantity.c_str(), flat_row.estimated.mean,
-                flat_row.estimated.standard_error, row.estimated.mean, row.estimated.standard_error);
+    std::printf("%-24s 2-D %9.5f +- %.5f   3-D %9.5f +- %.5f\n", row.quantity.c_str(),
+                flat_row.estimated.mean, flat_row.estimated.standard_error, row.estimated.mean,
+                row.estimated.standard_error);
     EXPECT_GT(error, 0.0) << row.quantity;
     EXPECT_NEAR(row.estimated.mean, flat_row.estimated.mean, 4.0 * error) << row.quantity;
   }

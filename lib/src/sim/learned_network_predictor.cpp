@@ -128,9 +128,10 @@ void LearnedNetworkPredictor::predict(const NetworkObservation& observation, con
     }
     const Eigen::Vector3d& there = estimated[static_cast<std::size_t>(neighbour)];
     const model::Pointing line_of_sight = model::direction_to(here, there);
+    const model::Pointing shift_so_far = believed_shift(a);
     const model::Pointing believed_best =
-        model::normalized({line_of_sight.azimuth_rad + believed_shift(a).azimuth_rad,
-                           line_of_sight.elevation_rad + believed_shift(a).elevation_rad});
+        model::normalized({line_of_sight.azimuth_rad + shift_so_far.azimuth_rad,
+                           line_of_sight.elevation_rad + shift_so_far.elevation_rad});
     const std::optional<double> bearing_std = tracking_.unfixed_bearing_std_rad(neighbour);
     const double rssi = observation.rssi_dbm[static_cast<std::size_t>(neighbour)];
     if (model::cos_angle_between(observation.own_axes[a], believed_best) >=

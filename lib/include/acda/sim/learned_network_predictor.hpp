@@ -92,7 +92,7 @@ class LearnedNetworkPredictor final : public NetworkPredictor {
   /// Adds the step's sample of antenna `a` to its window and refits.
   void refit(std::size_t a, const learning::PanTiltRssiSample& sample);
 
-  std::shared_ptr<learning::PanTiltFitter> fitter_;                // null without a batch fit
+  std::unique_ptr<learning::PanTiltFitter> fitter_;  // null without a batch fit; its scratch its own
   std::vector<std::vector<learning::PanTiltRssiSample>> windows_;  // per antenna, oldest first
   std::vector<std::optional<learning::PanTiltFit>> fits_;          // per antenna
   learning::PanTiltEnvironment start_;                             // the pattern's gains, no shift
