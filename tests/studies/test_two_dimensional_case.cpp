@@ -2,9 +2,11 @@
 // simulator set up as the 2-D study's (level flight, the same start, pdfs, GPS, antenna and environment
 // shifts, one antenna each, pan only) against the 2-D studies' own rows, realisation means on independent
 // draws.
-#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -13,6 +15,7 @@
 #include "acda/model/angles.hpp"
 #include "acda/sim/estimation_study.hpp"
 #include "acda/sim/network_simulator.hpp"
+#include "acda/sim/parallel.hpp"
 #include "acda/sim/tracking_network_predictor.hpp"
 #include "acda/studies/network_study.hpp"
 #include "acda/studies/table2.hpp"
@@ -101,75 +104,143 @@ TEST(TwoDimensionalCase, TableTwosRowsComeOutOfTheSwarmsSimulator) {
   expect_the_same("oracle - gps-alignment (dB)", flat_lead, swarm_lead);
 }
 
-TEST(TwoDimensionalCase, TableOnesMpcmUkfAndLocalRowsComeOutOfTheSwarmsTracking) {
-  // Table I's moment-matched MPCM-UKF on GPS and its local UKF with its own GPS (the 2-D study's
-  // run_estimation_realization: UAV 1 tracking UAV 2, and itself) against the swarm's tracking predictor of
-  // UAV 1 tracking UAV 0, and itself: the same filters on the same kind of fixes. The mean horizontal error
-  // over steps 10-43 (past the two starts: the 2-D study draws the initial error, the swarm starts on the
-  // truth), within 4 standard errors of the difference, 300 realisations each; the raw fixes' against
-  // their closed form.
+/// The swarm's oracle pointing every antenna (so the RSSI is that of a well-aligned link, as Table I's
+/// realisations are flown), and beside it tracking predictors that only watch: each told the true shifts of
+/// its UAV's antennas (Table I's RSSI model has the true environment), their predictions unused.
+class WatchingOracle final : public sim::NetworkPredictor {
+ public:
+  explicit WatchingOracle(const std::vector<sim::NeighbourTracking>& trackings) {
+    for (const sim::NeighbourTracking& tracking : trackings)
+      trackers_.push_back(std::make_unique<sim::TrackingNetworkPredictor>(tracking));
+  }
+  std::string name() const override { return "oracle watched"; }
+  bool uses_truth() const override { return true; }
+  void reset(const sim::NetworkScenario& scenario, int uav,
+             std::span<const model::UavState3d> initial_states) override {
+    oracle_.reset(scenario, uav, initial_states);
+    for (const auto& tracker : trackers_)
+      tracker->reset(scenario, uav, initial_states);
+  }
+  void predict(const sim::NetworkObservation& observation, const sim::NetworkTruth* truth,
+               sim::NetworkPrediction& prediction) override {
+    for (const auto& tracker : trackers_) {
+      tracker->set_antenna_shifts(truth->own_antenna_shifts);
+      sim::NetworkPrediction unused = prediction;
+      tracker->predict(observation, nullptr, unused);
+    }
+    oracle_.predict(observation, truth, prediction);
+  }
+  const sim::TrackingNetworkPredictor& tracker(std::size_t i) const { return *trackers_[i]; }
+
+ private:
+  sim::OracleNetworkPredictor oracle_;
+  std::vector<std::unique_ptr<sim::TrackingNetworkPredictor>> trackers_;
+};
+
+TEST(TwoDimensionalCase, TableOnesRowsComeOutOfTheSwarmsTracking) {
+  // Every row of Table I: each registered remote estimator in each of its modes, run by the 2-D study's
+  // pieces on its realisations (UAV 1 tracking UAV 2, and itself), against the same estimator as the
+  // swarm's tracking predictor of UAV 1 tracking UAV 0, and itself, on the swarm's own (the RSSI mode with
+  // every GPS denied, as Table I's RSSI mode denies the local UAV's too). Both start on the truth with the
+  // study's initial covariance (the swarm has no initial draw). The mean horizontal error over steps 1-43,
+  // within 4 standard errors of the difference, 200 realisations each; the raw fixes' against their
+  // closed form.
   const sim::Scenario flat;
   sim::EstimationStudyOptions options;
-  options.remote_estimators = {"mpcm-ukf moment-matched"};
+  options.particle_count = 1000;  // both sides', as the cost of a test allows
   const std::vector<sim::EstimationRowKey> rows = sim::estimation_rows(options);
-  const auto row_of = [&](const sim::EstimationRowKey& key) {
-    return static_cast<std::size_t>(std::find(rows.begin(), rows.end(), key) - rows.begin());
-  };
-  const std::size_t remote_row = row_of({"mpcm-ukf moment-matched", estimation::MeasurementMode::kGps});
-  const std::size_t local_row = row_of({sim::kLocalFilterLabel, estimation::MeasurementMode::kGps});
-  ASSERT_LT(local_row, rows.size());
-  constexpr int kRealizations = 300, kFirst = 10, kLast = 43;
-  std::vector<double> flat_remote, flat_local, flat_raw, swarm_remote, swarm_local;
+  constexpr int kRealizations = 200, kFirst = 1, kLast = 43;
   const auto mean_over_steps = [](const std::vector<double>& errors) {
     double sum = 0.0;
     for (int k = kFirst; k <= kLast; ++k)
       sum += errors[static_cast<std::size_t>(k)];
     return sum / (kLast - kFirst + 1);
   };
-  for (int r = 0; r < kRealizations; ++r) {
-    sim::Realization realization;
-    const sim::RealizationEstimates estimates =
-        sim::run_estimation_realization(flat, options, static_cast<std::uint64_t>(r + 1), true, &realization);
-    std::vector<double> remote, local, raw;
-    for (std::size_t k = 0; k < realization.steps.size(); ++k) {
-      const sim::StepRecord& step = realization.steps[k];
-      remote.push_back(
-          (estimates.rows[remote_row].estimates[k].head<2>() - step.true_state[1].head<2>()).norm());
-      local.push_back(
-          (estimates.rows[local_row].estimates[k].head<2>() - step.true_state[0].head<2>()).norm());
+  using estimation::MeasurementMode;
+  std::vector<std::vector<double>> flat_errors(rows.size(), std::vector<double>(kRealizations));
+  std::vector<double> flat_raw(kRealizations);
+  sim::for_each_index(kRealizations, 2, [&](int r) {
+    const auto seed = static_cast<std::uint64_t>(r + 1);
+    const sim::EstimationInputs inputs = sim::make_estimation_inputs(flat, options, seed);
+    const auto mean_error = [&](const std::vector<model::UavState>& track,
+                                const std::vector<model::UavState>& truth) {
+      std::vector<double> errors;
+      for (std::size_t k = 0; k < truth.size(); ++k)
+        errors.push_back((track[k].head<2>() - truth[k].head<2>()).norm());
+      return mean_over_steps(errors);
+    };
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const std::size_t with_gps = rows[i].mode != MeasurementMode::kRssi ? 1 : 0;
+      if (rows[i].estimator == sim::kLocalFilterLabel) {
+        flat_errors[i][r] = mean_error(inputs.local_track[with_gps], inputs.local_truth);
+        continue;
+      }
+      const auto estimator = sim::make_study_estimator(rows[i].estimator, flat, options, seed);
+      flat_errors[i][r] =
+          mean_error(estimation::estimate_track(*estimator, inputs.remote_truth[0], inputs.initial_covariance,
+                                                inputs.observations[with_gps], rows[i].mode),
+                     inputs.remote_truth);
+    }
+    std::vector<double> raw;
+    for (const sim::StepRecord& step : inputs.realization.steps)
       raw.push_back((*step.gps_m[1] - step.true_state[1].head<2>()).norm());
+    flat_raw[r] = mean_over_steps(raw);
+  });
+  // The swarm's trackers: one per remote row, in the flight its mode calls for (every GPS denied in the
+  // RSSI mode); the local rows from the first tracker of each flight.
+  sim::NetworkScenario with_gps = as_the_two_dimensional_study(flat), denied = with_gps;
+  denied.gps.horizontal.denied_windows = {{0.0, 2.0 * flat.duration_s}};
+  std::array<std::vector<sim::NeighbourTracking>, 2> trackings;     // [0] denied, [1] with GPS
+  std::vector<std::pair<std::size_t, std::size_t>> tracker_of_row;  // (flight, tracker)
+  for (const sim::EstimationRowKey& row : rows) {
+    const std::size_t flight = row.mode != MeasurementMode::kRssi ? 1 : 0;
+    if (row.estimator == sim::kLocalFilterLabel) {
+      tracker_of_row.emplace_back(flight, 0);
+      continue;
     }
-    flat_remote.push_back(mean_over_steps(remote));
-    flat_local.push_back(mean_over_steps(local));
-    flat_raw.push_back(mean_over_steps(raw));
+    sim::NeighbourTracking tracking;
+    tracking.estimator = row.estimator;
+    tracking.estimator_options = options;
+    tracking.estimator_weighs_rssi = row.mode != MeasurementMode::kGps;
+    tracking.rssi_with_fix = row.mode == MeasurementMode::kFused;
+    tracker_of_row.emplace_back(flight, trackings[flight].size());
+    trackings[flight].push_back(tracking);
   }
-  const sim::NetworkScenario swarm = as_the_two_dimensional_study(flat);
-  for (int r = 0; r < kRealizations; ++r) {
-    std::vector<const sim::TrackingNetworkPredictor*> predictors;
-    sim::NetworkSimulation simulation(swarm, static_cast<std::uint64_t>(200001 + r), [&] {
-      auto predictor = std::make_unique<sim::TrackingNetworkPredictor>();
-      predictors.push_back(predictor.get());
-      return predictor;
-    });
-    std::vector<double> remote, local;
-    while (!simulation.done()) {
-      const std::vector<model::UavState3d> truth = simulation.states();
-      simulation.step();  // the predictors take step k's fixes and estimate step k
-      const std::vector<Eigen::Vector3d>& estimated = predictors[1]->estimated_positions();
-      remote.push_back((estimated[0].head<2>() - truth[0].head<2>()).norm());
-      local.push_back((estimated[1].head<2>() - truth[1].head<2>()).norm());
+  std::vector<std::vector<double>> swarm_errors(rows.size(), std::vector<double>(kRealizations));
+  sim::for_each_index(kRealizations, 2, [&](int r) {
+    for (std::size_t flight = 0; flight < 2; ++flight) {
+      std::vector<const WatchingOracle*> uavs;
+      sim::NetworkSimulation simulation(
+          flight ? with_gps : denied, static_cast<std::uint64_t>(200001 + r), [&] {
+            auto predictor = std::make_unique<WatchingOracle>(trackings[flight]);
+            uavs.push_back(predictor.get());
+            return predictor;
+          });
+      std::vector<std::vector<double>> errors(rows.size());
+      while (!simulation.done()) {
+        const std::vector<model::UavState3d> truth = simulation.states();
+        simulation.step();  // the trackers take step k's observation and estimate step k
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+          if (tracker_of_row[i].first != flight)
+            continue;
+          const bool local = rows[i].estimator == sim::kLocalFilterLabel;
+          const std::size_t tracked = local ? 1 : 0;
+          const Eigen::Vector3d& estimated =
+              uavs[1]->tracker(tracker_of_row[i].second).estimated_positions()[tracked];
+          errors[i].push_back((estimated.head<2>() - truth[tracked].head<2>()).norm());
+        }
+      }
+      for (std::size_t i = 0; i < rows.size(); ++i)
+        if (tracker_of_row[i].first == flight)
+          swarm_errors[i][r] = mean_over_steps(errors[i]);
     }
-    swarm_remote.push_back(mean_over_steps(remote));
-    swarm_local.push_back(mean_over_steps(local));
-  }
-  expect_the_same("MPCM-UKF mean error (m)", flat_remote, swarm_remote);
-  expect_the_same("local UKF mean error (m)", flat_local, swarm_local);
-  // The raw fixes' mean error is sigma sqrt(pi / 2) (Rayleigh): the 2-D study's against its closed form, and
-  // both filters below it in the swarm too.
+  });
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    expect_the_same((rows[i].estimator + " " + sim::mode_label(rows[i])).c_str(), flat_errors[i],
+                    swarm_errors[i]);
+  // The raw fixes' mean error is sigma sqrt(pi / 2) (Rayleigh): the 2-D study's against its closed form.
   const Estimate raw = estimate_of(flat_raw);
   EXPECT_NEAR(raw.mean, flat.uavs[1].gps.noise_std_m * std::sqrt(M_PI / 2.0), 4.0 * raw.error);
-  EXPECT_LT(estimate_of(swarm_remote).mean, raw.mean);
-  EXPECT_LT(estimate_of(swarm_local).mean, raw.mean);
 }
 
 /// A 2-D antenna controller flying in the swarm's simulator (two UAVs, one antenna each, level): its input

@@ -106,7 +106,7 @@ void LearnedNetworkPredictor::refit(std::size_t a, const learning::PanTiltRssiSa
 
 void LearnedNetworkPredictor::predict(const NetworkObservation& observation, const NetworkTruth*,
                                       NetworkPrediction& prediction) {
-  if (tracking_.tracking().particle_filter) {
+  if (tracking_.tracking().weighs_rssi()) {
     shifts_.clear();
     for (std::size_t a = 0; a < filters_.size(); ++a)
       shifts_.push_back(believed_shift(a));

@@ -72,6 +72,13 @@ NeighbourTracking particle_tracking(std::optional<double> rssi_only_from_s = std
   return tracking;
 }
 
+/// The MPCM-UKF per neighbour weighing its RSSI where no fix came.
+NeighbourTracking rssi_weighing_tracking() {
+  NeighbourTracking tracking;
+  tracking.estimator_weighs_rssi = true;
+  return tracking;
+}
+
 /// The learned predictors' batch fit by Ceres (acda::solvers::register_solvers()).
 EnvironmentBatchFit batch_fit() {
   EnvironmentBatchFit fit;
@@ -94,6 +101,11 @@ NetworkPredictorRegistry& network_predictor_registry() {
     r.add("tracking",
           "a filter per UAV (the local UKF, the MPCM-UKF per neighbour, a climb filter each) stepped on",
           [] { return std::make_unique<TrackingNetworkPredictor>(); });
+    r.add(
+        "tracking+rssi",
+        "tracking whose MPCM-UKF weighs a neighbour's RSSI where no fix came, through the link's horizontal "
+        "cut",
+        [] { return std::make_unique<TrackingNetworkPredictor>(rssi_weighing_tracking()); });
     r.add("learned",
           "tracking, and each antenna's shift learned from its link's RSSI while it probes around it",
           [] { return std::make_unique<LearnedNetworkPredictor>(); });
