@@ -1,6 +1,7 @@
 // `acda uq rule`: the Gauss rule of one distribution. `acda uq compare`: every uncertainty backend on the
-// paper's mappings of the remote UAV's maneuver, against a reference of at least 12 significant digits,
-// written as compare.csv and compare.md (with the evaluations MPCM saves over Monte Carlo).
+// paper's mappings of the remote UAV's maneuver and their 3-D twins, against a reference of at least 12
+// significant digits, written as compare.csv and compare.md (with the evaluations MPCM saves over Monte
+// Carlo).
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -63,14 +64,16 @@ void add_uq_command(CLI::App& app) {
   auto out_dir = std::make_shared<std::string>("out/uq-compare");
   CLI::App* compare = uq->add_subcommand(
       "compare",
-      "Every backend on the paper's mappings against a 12-digit reference; write compare.csv, compare.md");
+      "Every backend on the paper's mappings and their 3-D twins against a 12-digit reference; write "
+      "compare.csv, compare.md");
   compare
       ->add_option(
           "--config", *config_file,
           "TOML file of study settings: speed, curvature (distributions as in `uq rule`), steps, "
           "mpcm_max_points, monte_carlo_max_exponent, sobol_max_exponent, smolyak_max_level, seed, "
           "replicates (runs of each random backend: its row's mean error and spread), extra_backends "
-          "([\"name:size\", ...] of `acda list backends`, rows after the library's sweeps)")
+          "([\"name:size\", ...] of `acda list backends`, rows after the library's sweeps), climb_rate "
+          "(the 3-D mappings' climb-rate distribution, default normal:0,1; \"\" for the 2-D mappings alone)")
       ->type_name("FILE");
   compare->add_option("--out", *out_dir, kOutputDirectoryHelp)->type_name("DIR")->capture_default_str();
   compare->callback([config_file, out_dir] { run_compare(*config_file, *out_dir); });

@@ -206,10 +206,11 @@ void uq_section(std::ostringstream& md, const ReproduceResults& r) {
       const double monte_carlo = std::ceil(std::pow(m.largest_std / studies::kTargets[t], 2));
       const int n = m.mpcm_points_for[t];
       if (n == 0)
-        md << " | > 1600 | " << format_text("%.3g", monte_carlo) << " | -";
+        md << " | > " << format_text("%.0f", std::pow(40.0, m.inputs)) << " | "
+           << format_text("%.3g", monte_carlo) << " | -";
       else
-        md << " | " << n * n << " | " << format_text("%.3g", monte_carlo) << " | "
-           << format_text("%.2g", monte_carlo / (n * n));
+        md << " | " << m.mpcm_evaluations_for(t) << " | " << format_text("%.3g", monte_carlo) << " | "
+           << format_text("%.2g", monte_carlo / static_cast<double>(m.mpcm_evaluations_for(t)));
     }
     md << " |\n";
   }

@@ -85,6 +85,7 @@ studies::BackendComparisonSpec load_compare_settings(const std::string& file) {
       {"seed", integer(s.seed)},
       {"replicates", integer(s.replicates)},
       {"extra_backends", backend_list(s.extra_backends)},
+      {"climb_rate", text(s.climb_rate)},
   };
   const auto line_of = [&](const std::string& key) -> std::optional<int> {
     const toml::node* node = table.get(key);
@@ -108,7 +109,7 @@ studies::BackendComparisonSpec load_compare_settings(const std::string& file) {
         throw InvalidArgument(std::string(key.str()), toml_text(node),
                               "unknown key; allowed: speed, curvature, steps, mpcm_max_points, "
                               "monte_carlo_max_exponent, sobol_max_exponent, smolyak_max_level, seed, "
-                              "replicates, extra_backends");
+                              "replicates, extra_backends, climb_rate");
     }
     s.validate();
   } catch (const InvalidArgument& error) {
@@ -132,15 +133,17 @@ std::string comparison_markdown(const std::vector<studies::MappingResult>& resul
                                 const studies::BackendComparisonSpec& s) {
   std::ostringstream out;
   out << "# Uncertainty backends on the paper's mappings\n\n"
-      << "Inputs: speed " << s.speed << ", curvature " << s.curvature << "; N = " << s.steps << ", seed "
-      << s.seed
-      << ". Error: largest absolute error over the outputs against the 60x60 Gauss rule (checked against "
-         "40x40 to "
-         "12 significant digits). Time: generate + evaluate.\n\n";
+      << "Inputs: speed " << s.speed << ", curvature " << s.curvature;
+  if (!s.climb_rate.empty())
+    out << ", and the 3-D mappings' climb rate " << s.climb_rate;
+  out << "; N = " << s.steps << ", seed " << s.seed
+      << ". Error: largest absolute error over the outputs against the Gauss rule of 60 points per input "
+         "(checked against 40 per input to 12 significant digits). Time: generate + evaluate.\n\n";
   out << "## Evaluations for the same error: MPCM against Monte Carlo\n\n"
       << "Monte Carlo needs M = (s / e)^2 samples for a root-mean-square error e (s: the largest standard "
          "deviation "
-         "of the outputs, from the reference rule); MPCM needs the n x n rule of the smallest n within e.\n\n"
+         "of the outputs, from the reference rule); MPCM needs the tensor rule of the smallest n points per "
+         "input within e (n^2 evaluations on two inputs, n^3 on three).\n\n"
       << "| mapping | s | MPCM evals (1e-3) | MC evals (1e-3) | ratio | MPCM evals (1e-6) | MC evals (1e-6) "
          "| ratio |\n"
       << "|---|---|---|---|---|---|---|---|\n";
@@ -150,11 +153,13 @@ std::string comparison_markdown(const std::vector<studies::MappingResult>& resul
       const double monte_carlo = std::ceil(std::pow(r.largest_std / studies::kTargets[t], 2));
       const int n = r.mpcm_points_for[t];
       if (n == 0) {
-        out << " | > 1600 | " << number_text(monte_carlo) << " | - ";
+        out << " | > " << number_text(std::pow(40.0, r.inputs)) << " | " << number_text(monte_carlo)
+            << " | - ";
         continue;
       }
-      out << " | " << n * n << " | " << number_text(monte_carlo) << " | "
-          << number_text(std::round(monte_carlo / (n * n)));
+      const auto evaluations = static_cast<double>(r.mpcm_evaluations_for(t));
+      out << " | " << number_text(evaluations) << " | " << number_text(monte_carlo) << " | "
+          << number_text(std::round(monte_carlo / evaluations));
     }
     out << " |\n";
   }

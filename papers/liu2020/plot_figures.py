@@ -638,7 +638,7 @@ def table3_fig(out):
 # --------------------------------------------------------------------------------------------------------------
 # Uncertainty backends: error against evaluations
 
-FAMILY_RE = re.compile(r"\s+(\d+x\d+|level\s+\d+|order\s+\d+|\d+)$")
+FAMILY_RE = re.compile(r"\s+(\d+(?:x\d+)*|level\s+\d+|order\s+\d+)$")
 FAMILY_STYLE = {"mpcm": ("tab:red", "o"), "mpcm-offd": ("tab:pink", "s"), "smolyak": ("tab:purple", "v"),
                 "sobol": ("tab:green", "^"), "monte-carlo": ("tab:blue", "."), "unscented-julier": ("tab:orange", "D"),
                 "unscented-merwe": ("tab:brown", "P")}

@@ -70,10 +70,12 @@ py::dict compare_solvers(const app::Config& config, int samples, int repetitions
                                   studies::optimizer_rows_by_set(runs));
 }
 
-studies::BackendComparisonSpec comparison_spec(
-    const std::string& speed, const std::string& curvature, int steps, int mpcm_max_points,
-    int monte_carlo_max_exponent, int sobol_max_exponent, int smolyak_max_level, std::uint64_t seed,
-    int replicates, const std::vector<std::pair<std::string, Eigen::Index>>& extra) {
+studies::BackendComparisonSpec comparison_spec(const std::string& speed, const std::string& curvature,
+                                               int steps, int mpcm_max_points, int monte_carlo_max_exponent,
+                                               int sobol_max_exponent, int smolyak_max_level,
+                                               std::uint64_t seed, int replicates,
+                                               const std::vector<std::pair<std::string, Eigen::Index>>& extra,
+                                               const std::string& climb_rate) {
   studies::BackendComparisonSpec spec{speed,
                                       curvature,
                                       steps,
@@ -83,7 +85,8 @@ studies::BackendComparisonSpec comparison_spec(
                                       smolyak_max_level,
                                       seed,
                                       replicates,
-                                      {}};
+                                      {},
+                                      climb_rate};
   for (const auto& [name, size] : extra)
     spec.extra_backends.push_back({name, size});
   spec.validate();
@@ -170,10 +173,11 @@ void bind_studies(py::module_ studies) {
       "compare_backends",
       [](const std::string& speed, const std::string& curvature, int steps, int mpcm_max_points,
          int monte_carlo_max_exponent, int sobol_max_exponent, int smolyak_max_level, std::uint64_t seed,
-         int replicates, const std::vector<std::pair<std::string, Eigen::Index>>& extra) {
+         int replicates, const std::vector<std::pair<std::string, Eigen::Index>>& extra,
+         const std::string& climb_rate) {
         const studies::BackendComparisonSpec spec =
             comparison_spec(speed, curvature, steps, mpcm_max_points, monte_carlo_max_exponent,
-                            sobol_max_exponent, smolyak_max_level, seed, replicates, extra);
+                            sobol_max_exponent, smolyak_max_level, seed, replicates, extra, climb_rate);
         return backend_comparison_arrays(unlocked([&] { return studies::compare_backends(spec); }),
                                          studies::compared_backends(spec));
       },
@@ -182,9 +186,12 @@ void bind_studies(py::module_ studies) {
       py::arg("sobol_max_exponent") = 16, py::arg("smolyak_max_level") = 8, py::arg("seed") = 1,
       py::arg("replicates") = 1,
       py::arg("extra_backends") = std::vector<std::pair<std::string, Eigen::Index>>{},
-      "The backend comparison (acda uq compare) on the paper's mappings, with extra_backends [(name, size)] "
-      "(yours among them) after the library's sweeps. Returns {mapping: compare.csv's columns of it, with "
-      "'largest_std' and 'mpcm_points_for' (n of the smallest n x n rule within 1e-3 and 1e-6)}.");
+      py::arg("climb_rate") = studies::BackendComparisonSpec{}.climb_rate,
+      "The backend comparison (acda uq compare) on the paper's mappings and, with a climb_rate "
+      "distribution (\"\": none), their 3-D twins, with extra_backends [(name, size)] (yours among them) "
+      "after the library's sweeps. Returns {mapping: compare.csv's columns of it, with 'largest_std', "
+      "'inputs' and 'mpcm_points_for' (n of the smallest tensor rule of n points per input within 1e-3 and "
+      "1e-6)}.");
   studies.def("reproduce", &reproduce, py::arg("config"), py::arg("realizations") = 10, py::arg("seed") = 1,
               py::arg("jobs") = 1, py::arg("progress") = py::none(),
               py::arg("verdict_realizations") = studies::ReproduceSpec{}.verdict_realizations,

@@ -146,6 +146,7 @@ py::dict backend_comparison_arrays(const std::vector<studies::MappingResult>& re
     py::dict rows = comparison_rows_arrays(r.rows, backends);
     rows["largest_std"] = r.largest_std;
     rows["mpcm_points_for"] = py::make_tuple(r.mpcm_points_for[0], r.mpcm_points_for[1]);
+    rows["inputs"] = r.inputs;
     d[py::str(r.mapping)] = rows;
   }
   return d;

@@ -131,11 +131,12 @@ def test_a_python_backend_in_the_paper_mappings_comparison_is_mpcm_there():
     import test_python_backend  # noqa: F401  (registers it)
     tables = acda.studies.compare_backends(mpcm_max_points=4, monte_carlo_max_exponent=2, sobol_max_exponent=4,
                                            smolyak_max_level=2, extra_backends=[("py-tensor-gauss", 4)])
+    assert sorted(rows["inputs"] for rows in tables.values()) == [2, 2, 2, 2, 3, 3]  # and the 3-D twins
     for rows in tables.values():
         assert rows["backend"][-1] == "py-tensor-gauss" and rows["size"][-1] == 4
-        mpcm = rows["backend"].index("mpcm 4x4")
+        mpcm = rows["backend"].index("x".join(["mpcm 4"] + ["4"] * (rows["inputs"] - 1)))
         assert rows["absolute_error"][-1] == rows["absolute_error"][mpcm]
-        assert rows["evaluations"][-1] == 16
+        assert rows["evaluations"][-1] == 4 ** rows["inputs"]
     with pytest.raises(ValueError, match=r"extra_backends\[0\]"):
         acda.studies.compare_backends(extra_backends=[("no-such-backend", 3)])
 

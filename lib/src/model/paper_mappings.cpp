@@ -6,6 +6,7 @@
 #include "acda/error.hpp"
 #include "acda/model/antenna.hpp"
 #include "acda/require.hpp"
+#include "look_ahead_common.hpp"
 
 namespace acda::model {
 
@@ -40,16 +41,7 @@ void LookAheadWindow::validate(const std::string& prefix) const {
 }
 
 void LinkLookAhead::validate(const std::string& prefix) const {
-  link.validate(prefix + "link.");
-  window.validate(prefix + "window.");
-  local_antenna.validate(prefix + "local_antenna.");
-  remote_antenna.validate(prefix + "remote_antenna.");
-  if (!local_state.allFinite())
-    throw InvalidArgument(prefix + "local_state", "non-finite", "must be finite");
-  if (!remote_state.allFinite())
-    throw InvalidArgument(prefix + "remote_state", "non-finite", "must be finite");
-  require_finite(prefix + "local_maneuver.speed_mps", local_maneuver.speed_mps);
-  require_finite(prefix + "local_maneuver.curvature_per_m", local_maneuver.curvature_per_m);
+  validate_look_ahead_common(*this, prefix);
   require_finite(prefix + "local_antenna_heading_rad", local_antenna_heading_rad);
   require_finite(prefix + "local_antenna_rate_radps", local_antenna_rate_radps);
   require_finite(prefix + "remote_antenna_heading_rad", remote_antenna_heading_rad);
@@ -61,22 +53,20 @@ double discounted_rssi_sum(const LinkLookAhead& s, double remote_speed_mps, doub
   const LookAheadWindow& w = s.window;
   UavState local = s.local_state, remote = s.remote_state;
   double local_heading = s.local_antenna_heading_rad, remote_heading = s.remote_antenna_heading_rad;
-  double sum = 0.0, weight = 1.0;
-  for (int l = 0; l <= w.steps; ++l) {
+  const auto term = [&] {
     const LinkEnd local_end{local.head<2>(), local_heading, &s.local_antenna};
     const LinkEnd remote_end{remote.head<2>(), remote_heading, &s.remote_antenna};
-    sum += weight * rssi_dbm(s.link, local_end, remote_end);  // alpha^l z_R[l]
-    weight *= w.discount;
-    if (l == w.steps)
-      break;
+    return rssi_dbm(s.link, local_end, remote_end);  // z_R[l]
+  };
+  const auto advance = [&] {
     local_heading = step_antenna_heading(local_heading, s.local_antenna_rate_radps,
                                          s.local_maneuver.turn_rate_radps(), w.step_s);
     remote_heading = step_antenna_heading(remote_heading, s.remote_antenna_rate_radps,
                                           remote_maneuver.turn_rate_radps(), w.step_s);
     local = step_smooth_turn(local, s.local_maneuver, w.step_s, w.integrator);
     remote = step_smooth_turn(remote, remote_maneuver, w.step_s, w.integrator);
-  }
-  return sum;
+  };
+  return discounted_sum(w, term, advance);
 }
 
 DiscountedRssi::DiscountedRssi(LinkLookAhead setting) : setting_(std::move(setting)) {

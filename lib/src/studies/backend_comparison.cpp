@@ -7,6 +7,7 @@
 
 #include "acda/error.hpp"
 #include "acda/estimation/running_moments.hpp"
+#include "acda/model/flight_mappings_3d.hpp"
 #include "acda/model/paper_mappings.hpp"
 #include "acda/uq/backend_registry.hpp"
 #include "acda/uq/distributions.hpp"
@@ -22,6 +23,8 @@ void BackendComparisonSpec::validate() const {
   };
   uq::parse_distribution("speed", speed);
   uq::parse_distribution("curvature", curvature);
+  if (!climb_rate.empty())
+    uq::parse_distribution("climb_rate", climb_rate);
   require("steps", steps, 0, 1000);
   require("mpcm_max_points", mpcm_max_points, 1, 40);
   require("monte_carlo_max_exponent", monte_carlo_max_exponent, 1, 8);
@@ -86,21 +89,24 @@ uq::ComparisonRow compare_choice(const Mapping& g, const uq::JointDistribution& 
   return replicated_row(run, choice, joint, s);
 }
 
-/// Every backend on one mapping. The reference is the 60 x 60 Gauss rule, accepted only when the 40 x 40
-/// rule agrees with it to 12 significant digits.
+/// The tensor Gauss rule of n points on every input of `joint`.
+uq::WeightedPoints tensor_rule(const uq::JointDistribution& joint, int n) {
+  return uq::MpcmBackend({std::vector<int>(static_cast<std::size_t>(joint.dimension()), n)}).generate(joint);
+}
+
+/// Every backend on one mapping. The reference is the Gauss rule of 60 points per input, accepted only when
+/// the rule of 40 agrees with it to 12 significant digits.
 template <class Mapping>
 MappingResult compare_mapping(const std::string& name, const Mapping& g, const uq::JointDistribution& joint,
                               const BackendComparisonSpec& s) {
-  auto mean_of = [&](int n) {
-    return as_vector(uq::expectation(g, uq::MpcmBackend({{n, n}}).generate(joint)).mean);
-  };
+  auto mean_of = [&](int n) { return as_vector(uq::expectation(g, tensor_rule(joint, n)).mean); };
   const Eigen::VectorXd reference = mean_of(60), check = mean_of(40);
   const double scale = std::max(1.0, reference.cwiseAbs().maxCoeff());
   if ((reference - check).cwiseAbs().maxCoeff() > 1e-12 * scale)
     throw std::runtime_error("uq compare: the reference of " + name +
                              " has fewer than 12 significant digits");
-  MappingResult result{name, {}, 0.0, {0, 0}};
-  const auto spread = uq::moments(g, uq::MpcmBackend({{60, 60}}).generate(joint));
+  MappingResult result{name, {}, 0.0, {0, 0}, static_cast<int>(joint.dimension())};
+  const auto spread = uq::moments(g, tensor_rule(joint, 60));
   if constexpr (std::is_arithmetic_v<std::decay_t<decltype(spread.covariance)>>)
     result.largest_std = std::sqrt(spread.covariance);
   else
@@ -130,7 +136,32 @@ model::LinkLookAhead paper_link(int steps) {
   return setting;
 }
 
+/// papers/liu2020/README.md's link in 3-D: the remote 10 m above the local UAV, each antenna with its
+/// azimuth shift and an elevation shift of its own, pointed along its best axis.
+model::LinkLookAhead3d paper_link_3d(int steps) {
+  model::LinkLookAhead3d setting;
+  setting.window.steps = steps;
+  setting.local_maneuver = {12.5, 0.0};
+  setting.local_antenna.azimuth_shift_rad = 0.3;
+  setting.local_antenna.elevation_shift_rad = 0.1;
+  setting.remote_antenna.azimuth_shift_rad = -0.2;
+  setting.remote_antenna.elevation_shift_rad = -0.05;
+  setting.remote_state = model::UavState3d(40.0, 0.0, 0.5, 110.0);
+  const Eigen::Vector3d local = model::position_of(setting.local_state);
+  const Eigen::Vector3d remote = model::position_of(setting.remote_state);
+  setting.local_axis = model::optimal_pointing(local, remote, setting.local_antenna);
+  setting.remote_axis = model::optimal_pointing(remote, local, setting.remote_antenna);
+  return setting;
+}
+
 }  // namespace
+
+long long MappingResult::mpcm_evaluations_for(int target) const {
+  long long evaluations = 1;
+  for (int i = 0; i < inputs; ++i)
+    evaluations *= mpcm_points_for[target];
+  return evaluations;
+}
 
 uq::ComparisonRow replicated_row(const std::function<uq::ComparisonRow(std::uint64_t seed)>& run,
                                  const BackendChoice& choice, const uq::JointDistribution& joint,
@@ -170,6 +201,18 @@ std::vector<MappingResult> compare_backends(const BackendComparisonSpec& s) {
       "n-step-position", [&n_step](const auto& m) -> Eigen::Vector2d { return n_step(m).template head<2>(); },
       joint, s));
   results.push_back(compare_mapping("discounted-rssi", model::DiscountedRssi(paper_link(s.steps)), joint, s));
+  if (s.climb_rate.empty())
+    return results;
+  const uq::JointDistribution joint_3d(
+      {uq::parse_distribution("speed", s.speed), uq::parse_distribution("curvature", s.curvature),
+       uq::parse_distribution("climb_rate", s.climb_rate)},
+      {"speed", "curvature", "climb_rate"});
+  model::MultiStepPrediction3d n_step_3d;
+  n_step_3d.state = model::UavState3d(40.0, 0.0, 0.5, 110.0);
+  n_step_3d.steps = s.steps;
+  results.push_back(compare_mapping("n-step-position-3d", n_step_3d, joint_3d, s));
+  results.push_back(
+      compare_mapping("discounted-rssi-3d", model::DiscountedRssi3d(paper_link_3d(s.steps)), joint_3d, s));
   return results;
 }
 

@@ -48,7 +48,7 @@ struct ReproduceSpec {
   int realizations = 10;                 ///< R of every study, >= 1 (the paper: 10)
   int jobs = 1;                          ///< threads (0: every core); the result does not depend on it
   std::vector<double> threshold_sweep_radps = {0.05, 0.1, 0.2, 0.4};  ///< omega^thrd of the sweep, each > 0
-  BackendComparisonSpec backends;                                     ///< the backend comparison
+  BackendComparisonSpec backends = paper_mappings_only();             ///< the backend comparison
   double long_link_m = 1000.0;  ///< UAV 2's start from UAV 1 on the long link, m, > 0
   /// The alignment-gap sweep's values; its scenario, control settings, seeds, realisations and jobs are
   /// the protocol's.
