@@ -1,7 +1,9 @@
-// The innovation gate's options and thresholds (innovation_gate.hpp).
+// The innovation gate's options and thresholds (innovation_gate.hpp), and its bound that spares the exact
+// squares: the same decisions as theirs over random covariances and innovations.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "../support/rejected_field.hpp"
@@ -60,6 +62,53 @@ TEST(InnovationGate, AGatedPartLeavesTheOtherAdmittedAndRecoversAfterTheCount) {
   EXPECT_NEAR(third.excess, 1e4 / gate.threshold(1), 1e-9);
   EXPECT_EQ(gated, 2);
   EXPECT_EQ(recoveries, 1);
+}
+
+TEST(InnovationGate, ThePartSquaresDecideAsTheExactOnes) {
+  // Random fused measurements: S = A A^T at scales 1e-3 to 1e6 (condition numbers up to about 1e9), R
+  // diagonal or with a cross term, the innovation scaled about the gate. Each part: admitted by part_squares
+  // exactly when by the exact d^2; a gated part's value the exact one; a bound never below d^2.
+  const InnovationGate gate(GateOptions{});
+  const GateParts<3> fused{GatePart::kWhole, GatePart::kWhole, GatePart::kRssiBesideFix};
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  int bounded = 0, exact = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    Matrix<3> a;
+    for (int i = 0; i < 9; ++i)
+      a(i) = normal(rng) * std::pow(10.0, 4.5 * uniform(rng) - 1.5);
+    const Matrix<3> noise_diagonal =
+        Eigen::Vector3d(1.0 + uniform(rng), 1.0, 4.0 * uniform(rng) + 0.1).asDiagonal();
+    Matrix<3> noise = noise_diagonal;
+    if (trial % 4 == 3)
+      noise(0, 1) = noise(1, 0) = 0.3;  // a cross term: no bound, the exact squares
+    const Matrix<3> s = a * a.transpose() + noise;
+    Vector<3> innovation;
+    for (int i = 0; i < 3; ++i)
+      innovation[i] = normal(rng) * std::pow(10.0, 3.0 * uniform(rng) - 0.5);
+    const PartSquares screened = gate.part_squares<3>(innovation, s, noise, fused);
+    const PartSquares squares =
+        part_innovation_squares<3>(innovation, gate.tested_covariance<3>(s, noise, fused), fused);
+    const bool by_bound = screened != squares;
+    (by_bound ? bounded : exact) += 1;
+    for (std::size_t part = 0; part < 2; ++part) {
+      const double threshold = gate.threshold(part == 0 ? 2 : 1);
+      ASSERT_EQ(screened[part] <= threshold, squares[part] <= threshold) << trial << " part " << part;
+      if (squares[part] > threshold) {
+        EXPECT_EQ(screened[part], squares[part]) << trial;
+      }
+      if (by_bound) {
+        EXPECT_GE(screened[part], squares[part] * (1.0 - 1e-12)) << trial;
+      }
+    }
+  }
+  EXPECT_GT(bounded, 1000);  // both paths taken
+  EXPECT_GT(exact, 1000);
+  // A non-finite innovation is gated: +inf from the exact squares.
+  const Vector<3> nan_innovation(NAN, 0.0, 0.0);
+  const Matrix<3> identity = Matrix<3>::Identity();
+  EXPECT_TRUE(std::isinf(gate.part_squares<3>(nan_innovation, identity, identity, fused)[0]));
 }
 
 }  // namespace

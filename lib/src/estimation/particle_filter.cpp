@@ -259,10 +259,9 @@ void ParticleFilter::reweight(const Model& model, const Vector<Model::kSize>& z)
     spread.colwise() -= innovation;
     const Matrix<kSize> innovation_covariance =
         model.noise_covariance() + weighted_outer_sum<kSize>(spread, masked_weights_) / finite_weight;
-    const Matrix<kSize> tested =
-        gate_.tested_covariance<kSize>(innovation_covariance, model.noise_covariance(), parts);
-    decision = gate_.decide<kSize>(part_innovation_squares<kSize>(innovation, tested, parts), parts,
-                                   summary_.gated_measurements, summary_.gate_recoveries);
+    decision = gate_.decide<kSize>(
+        gate_.part_squares<kSize>(innovation, innovation_covariance, model.noise_covariance(), parts), parts,
+        summary_.gated_measurements, summary_.gate_recoveries);
   }
   if (!decision.admitted.any())
     return;  // gated: the weights are kept

@@ -155,6 +155,27 @@ class InnovationGate {
       margin[i] = margins_[static_cast<std::size_t>(parts[static_cast<std::size_t>(i)])];
     return innovation_covariance + margin.asDiagonal() * noise_covariance * margin.asDiagonal();
   }
+  /// d^2 of each part against tested_covariance(), as decide() reads them (any values when the gate is
+  /// disabled: decide() reads none). Exact (part_innovation_squares), but for a measurement whose every part
+  /// lies clearly inside the gate by a bound, which is returned instead and spares the factorisation: where
+  /// the margins' noise D R D is diagonal with a positive diagonal, sum over a part's rows of
+  /// nu_i^2 / (m_i^2 R_ii) >= d^2 (S is positive semi-definite, so (S + D R D)^-1 <= (D R D)^-1). A bound
+  /// below (1 - kBoundMargin) of its threshold stands in for d^2: decide() compares a square with its
+  /// threshold only, and computes an excess only of a part gated under every hypothesis, so its decisions
+  /// are those of the exact squares wherever their rounding is within kBoundMargin (a tested covariance
+  /// whose condition number is below about 1e9).
+  template <int M>
+  PartSquares part_squares(const Vector<M>& innovation, const Matrix<M>& innovation_covariance,
+                           const Matrix<M>& noise_covariance, const GateParts<M>& parts) const {
+    PartSquares bound{};
+    if (!enabled_ || inside_by_bound<M>(innovation, noise_covariance, parts, bound))
+      return bound;
+    return part_innovation_squares<M>(
+        innovation, tested_covariance<M>(innovation_covariance, noise_covariance, parts), parts);
+  }
+  /// The relative margin between a part's bound and its threshold within which part_squares() computes d^2.
+  static constexpr double kBoundMargin = 1e-6;
+
   /// The chi-square (1 - probability) quantile of `dimension` (1..kMaxGateDimension) degrees of freedom.
   double threshold(int dimension) const { return thresholds_[static_cast<std::size_t>(dimension)]; }
 
@@ -200,6 +221,30 @@ class InnovationGate {
   }
 
  private:
+  /// Whether every part's bound (part_squares) lies below (1 - kBoundMargin) of its threshold; `bound`
+  /// receives the bounds.
+  template <int M>
+  bool inside_by_bound(const Vector<M>& innovation, const Matrix<M>& noise_covariance,
+                       const GateParts<M>& parts, PartSquares& bound) const {
+    std::array<int, kGatePartCount> sizes{};
+    for (int i = 0; i < M; ++i) {
+      for (int j = 0; j < M; ++j)
+        if (j != i && noise_covariance(i, j) != 0.0)
+          return false;
+      const auto part = static_cast<std::size_t>(parts[static_cast<std::size_t>(i)]);
+      const double variance = margins_[part] * margins_[part] * noise_covariance(i, i);
+      if (!(variance > 0.0))
+        return false;
+      bound[part] += innovation[i] * innovation[i] / variance;
+      ++sizes[part];
+    }
+    for (std::size_t part = 0; part < sizes.size(); ++part)
+      if (sizes[part] > 0 &&
+          !(bound[part] <= (1.0 - kBoundMargin) * thresholds_[static_cast<std::size_t>(sizes[part])]))
+        return false;
+    return true;
+  }
+
   bool enabled_;
   int recovery_after_;
   std::array<double, kGatePartCount> margins_{};  ///< by GatePart

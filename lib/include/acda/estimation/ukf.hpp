@@ -255,10 +255,8 @@ class UnscentedKalmanFilter {
     for (const MeasurementPrediction<M>& prediction : predictions) {
       if (!prediction.valid)
         continue;
-      const PartSquares squares = part_innovation_squares<M>(
-          prediction.innovation,
-          gate_.tested_covariance<M>(prediction.innovation_covariance, prediction.noise_covariance, parts),
-          parts);
+      const PartSquares squares = gate_.part_squares<M>(
+          prediction.innovation, prediction.innovation_covariance, prediction.noise_covariance, parts);
       for (std::size_t p = 0; p < smallest.size(); ++p)
         smallest[p] = any_valid ? std::min(smallest[p], squares[p]) : squares[p];
       any_valid = true;
