@@ -1,5 +1,6 @@
 #include "acda/estimation/particle_filter.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -256,9 +257,12 @@ void ParticleFilter::reweight(const Model& model, const Vector<Model::kSize>& z)
     auto spread = whitened_.topRows<kSize>();
     spread = residuals.array().isFinite().select(residuals.array(), 0.0).matrix();
     const Vector<kSize> innovation = spread * masked_weights_ / finite_weight;
-    spread.colwise() -= innovation;
-    const Matrix<kSize> innovation_covariance =
-        model.noise_covariance() + weighted_outer_sum<kSize>(spread, masked_weights_) / finite_weight;
+    // Its covariance over the cloud only where the gate's bound does not decide (innovation_gate.hpp).
+    const auto innovation_covariance = [&] {
+      spread.colwise() -= innovation;
+      return Matrix<kSize>(model.noise_covariance() +
+                           weighted_outer_sum<kSize>(spread, masked_weights_) / finite_weight);
+    };
     decision = gate_.decide<kSize>(
         gate_.part_squares<kSize>(innovation, innovation_covariance, model.noise_covariance(), parts), parts,
         summary_.gated_measurements, summary_.gate_recoveries);
@@ -282,13 +286,22 @@ void ParticleFilter::reweight(const Model& model, const Vector<Model::kSize>& z)
       whiten(row, column) = admitted_whiten(row, column);
   whitened_.topRows<kSize>().noalias() = whiten * residuals;
   log_likelihood_ = -0.5 * whitened_.topRows<kSize>().colwise().squaredNorm().transpose();
-  const auto nonfinite = log_likelihood_.array().isNaN();
-  summary_.nonfinite_likelihoods += nonfinite.count();
-  constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
   // In logs, so that no product of small weights and likelihoods underflows before it is normalised; the
-  // log-weights are kept beside the weights, so that no log is taken here.
-  log_likelihood_ = nonfinite.select(kMinusInfinity, log_likelihood_.array() + log_weights_.array());
-  const double log_top = log_likelihood_.maxCoeff();
+  // log-weights are kept beside the weights, so that no log is taken here. One pass: a NaN likelihood
+  // counted and made -inf, the log-weight added, the largest kept.
+  double log_top = -std::numeric_limits<double>::infinity();
+  long nonfinite = 0;
+  for (Eigen::Index i = 0; i < log_likelihood_.size(); ++i) {
+    double& value = log_likelihood_[i];
+    if (std::isnan(value)) {
+      ++nonfinite;
+      value = -std::numeric_limits<double>::infinity();
+    } else {
+      value += log_weights_[i];
+    }
+    log_top = std::max(log_top, value);
+  }
+  summary_.nonfinite_likelihoods += nonfinite;
   // The GPS rows (the first two of the GPS and fused models), when admitted: what a regeneration centres on.
   std::optional<Eigen::Vector2d> fix;
   if constexpr (kSize >= 2)
@@ -301,9 +314,11 @@ void ParticleFilter::reweight(const Model& model, const Vector<Model::kSize>& z)
   }
   log_likelihood_.array() -= log_top;
   uq::batch_exp(log_likelihood_.data(), weights_.data(), weights_.size());
-  const double total = weights_.sum();
-  weights_ /= total;
-  log_weights_ = log_likelihood_.array() - std::log(total);
+  const double total = weights_.sum(), log_total = std::log(total);
+  for (Eigen::Index i = 0; i < weights_.size(); ++i) {
+    weights_[i] /= total;
+    log_weights_[i] = log_likelihood_[i] - log_total;
+  }
   if (fix && regenerate_if_unreachable(*fix, false))
     return;
   const double effective_sample_size = 1.0 / weights_.squaredNorm();

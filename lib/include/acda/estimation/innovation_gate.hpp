@@ -20,6 +20,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -164,14 +165,19 @@ class InnovationGate {
   /// threshold only, and computes an excess only of a part gated under every hypothesis, so its decisions
   /// are those of the exact squares wherever their rounding is within kBoundMargin (a tested covariance
   /// whose condition number is below about 1e9).
-  template <int M>
-  PartSquares part_squares(const Vector<M>& innovation, const Matrix<M>& innovation_covariance,
+  /// `innovation_covariance`: S, or a callable that gives it, called only where the bound does not decide.
+  template <int M, class InnovationCovariance>
+  PartSquares part_squares(const Vector<M>& innovation, const InnovationCovariance& innovation_covariance,
                            const Matrix<M>& noise_covariance, const GateParts<M>& parts) const {
     PartSquares bound{};
     if (!enabled_ || inside_by_bound<M>(innovation, noise_covariance, parts, bound))
       return bound;
-    return part_innovation_squares<M>(
-        innovation, tested_covariance<M>(innovation_covariance, noise_covariance, parts), parts);
+    Matrix<M> s;
+    if constexpr (std::is_invocable_v<const InnovationCovariance&>)
+      s = innovation_covariance();
+    else
+      s = innovation_covariance;
+    return part_innovation_squares<M>(innovation, tested_covariance<M>(s, noise_covariance, parts), parts);
   }
   /// The relative margin between a part's bound and its threshold within which part_squares() computes d^2.
   static constexpr double kBoundMargin = 1e-6;
