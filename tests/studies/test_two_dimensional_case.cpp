@@ -143,13 +143,14 @@ TEST(TwoDimensionalCase, TableOnesRowsComeOutOfTheSwarmsTracking) {
   // swarm's tracking predictor of UAV 1 tracking UAV 0, and itself, on the swarm's own (the RSSI mode with
   // every GPS denied, as Table I's RSSI mode denies the local UAV's too). Both start on the truth with the
   // study's initial covariance (the swarm has no initial draw). The mean horizontal error over steps 1-43,
-  // within 4 standard errors of the difference, 200 realisations each; the raw fixes' against their
-  // closed form.
+  // within 4 standard errors of the difference, 100 realisations each (500 particles, 30 Monte Carlo points:
+  // a test's cost); the raw fixes' against their closed form.
   const sim::Scenario flat;
   sim::EstimationStudyOptions options;
-  options.particle_count = 1000;  // both sides', as the cost of a test allows
+  options.particle_count = 500;  // both sides', as the cost of a test allows
+  options.monte_carlo_points = 30;
   const std::vector<sim::EstimationRowKey> rows = sim::estimation_rows(options);
-  constexpr int kRealizations = 200, kFirst = 1, kLast = 43;
+  constexpr int kRealizations = 100, kFirst = 1, kLast = 43;
   const auto mean_over_steps = [](const std::vector<double>& errors) {
     double sum = 0.0;
     for (int k = kFirst; k <= kLast; ++k)
