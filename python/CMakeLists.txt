@@ -44,7 +44,7 @@ endif()
 pybind11_add_module(acda_python MODULE src/module.cpp src/bind_uq.cpp src/bind_config_sim.cpp src/bind_control.cpp
                     src/bind_model.cpp src/bind_estimation.cpp src/bind_studies.cpp src/study_tables.cpp
                     src/bind_maneuver_process.cpp src/bind_uq_compare.cpp src/python_expectation.cpp src/bind_uq_backends.cpp
-                    src/bind_network.cpp)
+                    src/bind_network.cpp src/bind_python_estimator.cpp)
 # The suite compares simulate() with `acda simulate` when it is told where the command is, and the tutorial's
 # printed numbers with the page's when the build is the page's (ACDA_BUILD: compiler, build type, sanitizers).
 set(build_description "${CMAKE_CXX_COMPILER_ID} ${CMAKE_BUILD_TYPE}")

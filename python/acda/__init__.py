@@ -11,7 +11,8 @@ Submodules:
                   (OneStepPrediction, MultiStepPrediction) for uq.expectation; MobilityModel;
                   register_maneuver_process(name, description, factory): how a UAV of yours maneuvers
     acda.estimation  LocalFilter, remote_estimator(name, config, seed) (Table I's estimators), IntentionEstimator,
-                  stepped with numpy inputs; study_inputs(config, seed): the data Table I runs them on
+                  stepped with numpy inputs; study_inputs(config, seed): the data Table I runs them on;
+                  register_remote_estimator(name, description, factory, modes): an estimator of yours
     acda.sim      simulate(config, seed, controller): trajectory.csv as a numpy record array
     acda.control  ControllerInput; register_controller(name, description, factory): a controller of yours;
                   learned_trace(config, seed, controller): the learned controller's trace

@@ -115,16 +115,22 @@ py::dict reproduce(const app::Config& config, int realizations, std::uint64_t se
 void bind_studies(py::module_ studies) {
   studies.def(
       "table1",
-      [](const app::Config& config, int realizations, std::uint64_t seed, int jobs) {
+      [](const app::Config& config, int realizations, std::uint64_t seed, int jobs,
+         const std::optional<std::vector<std::string>>& estimators) {
         sim::EstimationStudyOptions study = config.estimation;
         study.first_seed = seed;
         study.realizations = realizations;
         study.jobs = jobs;
+        if (estimators)
+          study.remote_estimators = *estimators;
         return table1_arrays(unlocked([&] { return sim::run_estimation_study(config.scenario, study); }));
       },
       py::arg("config"), py::arg("realizations") = 10, py::arg("seed") = 1, py::arg("jobs") = 1,
-      "Table I (acda estimate): every remote estimator in each of its modes, and the local filter, on the "
-      "same seeds. Returns {'seeds': (R,), 'rows': [{'estimator', 'mode', 'description', 'mean_error_m', "
+      py::arg("estimators") = py::none(),
+      "Table I (acda estimate): every remote estimator named in `estimators` (None: Table I's; "
+      "acda.estimation.remote_estimators() lists them, yours among them) in each of its modes, and the local "
+      "filter, on the same seeds. Returns {'seeds': (R,), 'rows': [{'estimator', 'mode', 'description', "
+      "'mean_error_m', "
       "'standard_error_m', 'worst_error_over_separation', 'diverged_realizations', 'errors_m': (R,), "
       "'traced_estimates': (K, 3)}]} (table1.csv's columns, the per-realisation errors, the first seed's "
       "estimates step by step).");

@@ -26,6 +26,9 @@ void bind_model(pybind11::module_ model, pybind11::module_ uq);
 /// with numpy inputs.
 void bind_estimation(pybind11::module_ estimation);
 
+/// acda.estimation.register_remote_estimator: a remote estimator written in Python, by name.
+void bind_python_estimator(pybind11::module_ estimation);
+
 /// acda: Config and its loaders (the command line's keys, defaults and messages).
 void bind_config(pybind11::module_ acda);
 

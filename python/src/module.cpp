@@ -23,8 +23,10 @@ PYBIND11_MODULE(_core, m) {
   acda::python::bind_model(model, uq);
   acda::python::bind_maneuver_process(model);
   acda::python::bind_config(m);
-  acda::python::bind_estimation(
-      m.def_submodule("estimation", "The local UKF, the remote estimators, the intention estimator"));
+  pybind11::module_ estimation =
+      m.def_submodule("estimation", "The local UKF, the remote estimators, the intention estimator");
+  acda::python::bind_estimation(estimation);
+  acda::python::bind_python_estimator(estimation);
   pybind11::module_ sim =
       m.def_submodule("sim", "One simulated realisation of the two UAVs; the swarm's predictors");
   acda::python::bind_sim(sim);
