@@ -95,6 +95,7 @@ TrackedRun fly(const NeighbourTracking& tracking, double believed_shift_rad) {
   const std::vector<model::Pointing> believed = {{believed_shift_rad, 0.0}};
   trackers[1]->set_antenna_shifts(believed);
   TrackedRun run;
+  const Eigen::Vector2d neighbour_start = simulation.states()[0].head<2>();
   while (!simulation.done()) {
     run.own_axis_azimuth_rad.push_back(simulation.axes()[1].azimuth_rad);
     run.neighbour_axis_azimuth_rad.push_back(simulation.axes()[0].azimuth_rad);
@@ -104,10 +105,8 @@ TrackedRun fly(const NeighbourTracking& tracking, double believed_shift_rad) {
     run.neighbour_estimate_m.push_back(trackers[1]->estimated_positions()[0].head<2>());
   }
   // UAV 1's estimator is the one started at UAV 0's place.
-  const NetworkRealization start =
-      simulate_network(pair_with_a_gap(), 5, [] { return std::make_unique<TrackingNetworkPredictor>(); });
   for (const auto& log : logs())
-    if (log->initial.head<2>() == start.states[0].head<2>())
+    if (log->initial.head<2>() == neighbour_start)
       run.log = *log;
   EXPECT_EQ(run.log.observations.size() + 1, run.own_axis_azimuth_rad.size());  // no step at step 0
   return run;

@@ -2,6 +2,7 @@
 // simulator set up as the 2-D study's (level flight, the same start, pdfs, GPS, antenna and environment
 // shifts, one antenna each, pan only) against the 2-D studies' own rows, realisation means on independent
 // draws.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -207,6 +208,10 @@ TEST(TwoDimensionalCase, TableOnesRowsComeOutOfTheSwarmsTracking) {
     tracker_of_row.emplace_back(flight, trackings[flight].size());
     trackings[flight].push_back(tracking);
   }
+  // And in the GPS-denied flight the default MPCM-UKF without the RSSI: predicting on the pdfs alone.
+  const std::size_t blind = trackings[0].size();
+  trackings[0].emplace_back();
+  std::vector<double> blind_errors(kRealizations);
   std::vector<std::vector<double>> swarm_errors(rows.size(), std::vector<double>(kRealizations));
   sim::for_each_index(kRealizations, 2, [&](int r) {
     for (std::size_t flight = 0; flight < 2; ++flight) {
@@ -218,9 +223,13 @@ TEST(TwoDimensionalCase, TableOnesRowsComeOutOfTheSwarmsTracking) {
             return predictor;
           });
       std::vector<std::vector<double>> errors(rows.size());
+      std::vector<double> blind_track;
       while (!simulation.done()) {
         const std::vector<model::UavState3d> truth = simulation.states();
         simulation.step();  // the trackers take step k's observation and estimate step k
+        if (flight == 0)
+          blind_track.push_back(
+              (uavs[1]->tracker(blind).estimated_positions()[0].head<2>() - truth[0].head<2>()).norm());
         for (std::size_t i = 0; i < rows.size(); ++i) {
           if (tracker_of_row[i].first != flight)
             continue;
@@ -234,11 +243,28 @@ TEST(TwoDimensionalCase, TableOnesRowsComeOutOfTheSwarmsTracking) {
       for (std::size_t i = 0; i < rows.size(); ++i)
         if (tracker_of_row[i].first == flight)
           swarm_errors[i][r] = mean_over_steps(errors[i]);
+      if (flight == 0)
+        blind_errors[r] = mean_over_steps(blind_track);
     }
   });
   for (std::size_t i = 0; i < rows.size(); ++i)
     expect_the_same((rows[i].estimator + " " + sim::mode_label(rows[i])).c_str(), flat_errors[i],
                     swarm_errors[i]);
+  // With the antennas on the oracle the RSSI is worth much to the MPCM-UKF: its RSSI row far below the same
+  // filter predicting on the pdfs alone (paired on the same flights, by more than 4 standard errors).
+  const auto weighing = static_cast<std::size_t>(
+      std::find(rows.begin(), rows.end(),
+                sim::EstimationRowKey{"mpcm-ukf moment-matched", MeasurementMode::kRssi}) -
+      rows.begin());
+  ASSERT_LT(weighing, rows.size());
+  std::vector<double> gain;
+  for (int r = 0; r < kRealizations; ++r)
+    gain.push_back(blind_errors[static_cast<std::size_t>(r)] -
+                   swarm_errors[weighing][static_cast<std::size_t>(r)]);
+  const Estimate blind_estimate = estimate_of(blind_errors), rssi_gain = estimate_of(gain);
+  std::printf("pdfs alone, no gps (m)         swarm %8.3f +- %.3f: the RSSI takes off %.3f +- %.3f\n",
+              blind_estimate.mean, blind_estimate.error, rssi_gain.mean, rssi_gain.error);
+  EXPECT_GT(rssi_gain.mean, 4.0 * rssi_gain.error);
   // The raw fixes' mean error is sigma sqrt(pi / 2) (Rayleigh): the 2-D study's against its closed form.
   const Estimate raw = estimate_of(flat_raw);
   EXPECT_NEAR(raw.mean, flat.uavs[1].gps.noise_std_m * std::sqrt(M_PI / 2.0), 4.0 * raw.error);

@@ -190,10 +190,10 @@ void TrackingNetworkPredictor::track_neighbour_with_estimator(std::size_t u,
     estimation::RemoteObservation remote;
     if (has_fix)
       remote.gps_m = observation.gps_m[u]->head<2>();
-    const int a = serving_antenna(u, observation);
-    const bool aim_known =
-        u < observation.neighbour_aims.size() && std::isfinite(observation.neighbour_aims[u].azimuth_rad);
-    if (tracking_.estimator_weighs_rssi && (!has_fix || tracking_.rssi_with_fix) && a >= 0 && aim_known) {
+    const bool rssi_wanted = tracking_.estimator_weighs_rssi && (!has_fix || tracking_.rssi_with_fix);
+    const int a = rssi_wanted ? serving_antenna(u, observation) : -1;
+    if (a >= 0 && u < observation.neighbour_aims.size() &&
+        std::isfinite(observation.neighbour_aims[u].azimuth_rad)) {
       // The horizontal cut of the link of step k (the header's comment). The believed shift is folded into
       // the own heading (eqs. 12-13: the gain goes by heading - bearing - shift); the neighbour's antenna
       // points its best gain along the aim it sent.
