@@ -13,6 +13,7 @@
 #include <pybind11/stl.h>
 #include <Eigen/Core>
 
+#include "acda/choice.hpp"
 #include "acda/error.hpp"
 #include "acda/estimation/remote_estimator.hpp"
 #include "acda/sim/estimation_study.hpp"
@@ -76,24 +77,19 @@ class PythonRemoteEstimator final : public estimation::RemoteEstimator {
 
 void register_remote_estimator(const std::string& name, const std::string& description,
                                const py::function& factory, const std::vector<std::string>& modes) {
+  if (modes.empty())
+    throw InvalidArgument(
+        "modes", "[]",
+        "must name at least one of " + joined_names(choice_names<estimation::MeasurementMode>()));
+  std::vector<estimation::MeasurementMode> rows;
+  for (std::size_t i = 0; i < modes.size(); ++i)
+    rows.push_back(parse_choice<estimation::MeasurementMode>("modes[" + std::to_string(i) + "]", modes[i]));
   sim::RemoteEstimatorFactory made{
       [name, make = python_factory("remote estimator", name, factory, "step")](
           const sim::RemoteEstimatorRequest& request) -> std::unique_ptr<estimation::RemoteEstimator> {
         return std::make_unique<PythonRemoteEstimator>(name, make(request.seed));
-      }};
-  if (modes.empty())
-    throw InvalidArgument("modes", "[]", "must name at least one of gps, rssi, fused");
-  made.modes.clear();
-  for (const std::string& mode : modes) {
-    if (mode == "gps")
-      made.modes.push_back(estimation::MeasurementMode::kGps);
-    else if (mode == "rssi")
-      made.modes.push_back(estimation::MeasurementMode::kRssi);
-    else if (mode == "fused")
-      made.modes.push_back(estimation::MeasurementMode::kFused);
-    else
-      throw InvalidArgument("modes", "\"" + mode + "\"", "must be gps, rssi or fused");
-  }
+      },
+      rows};
   sim::remote_estimator_registry().add(name, description, std::move(made));
 }
 

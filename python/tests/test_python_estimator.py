@@ -25,17 +25,26 @@ class LastFix:
         return "steps: %d" % self.steps
 
 
+class Broken:
+    """While on, what the bad estimators' factories make is bad; off, they make LastFix (the registry is the
+    process's: a suite that steps every registered estimator, test_estimation.py, must meet no bad one)."""
+    on = False
+
+
 class NoState(LastFix):
-    """An estimator whose state is not three numbers."""
+    """An estimator whose state is not three numbers while Broken is on."""
 
     def initialize(self, mean, covariance):
         super().initialize(mean, covariance)
-        self.state = "nowhere"
+        if Broken.on:
+            self.state = "nowhere"
 
 
-# The bad estimators are registered in the test that refuses them: a suite that steps every registered
-# estimator (test_estimation.py) must not meet them first.
 estimation.register_remote_estimator("py-last-fix", "the last fix, held (a test's)", lambda seed: LastFix(),
+                                     modes=["gps"])
+estimation.register_remote_estimator("py-no-step", "no step() while broken (a test's)",
+                                     lambda seed: object() if Broken.on else LastFix(), modes=["gps"])
+estimation.register_remote_estimator("py-no-state", "no state while broken (a test's)", lambda seed: NoState(),
                                      modes=["gps"])
 
 
@@ -52,17 +61,19 @@ def test_a_python_estimator_runs_in_table_one_beside_the_librarys():
 
 
 def test_bad_registrations_and_estimates_are_refused_naming_them():
-    with pytest.raises(acda.InvalidArgument, match="modes"):
+    with pytest.raises(acda.InvalidArgument, match=r"modes\[0\].*gps, rssi, fused"):
         estimation.register_remote_estimator("py-bad-modes", "", lambda seed: LastFix(), modes=["radar"])
     with pytest.raises(acda.InvalidArgument, match="modes"):
         estimation.register_remote_estimator("py-no-modes", "", lambda seed: LastFix(), modes=[])
     with pytest.raises(ValueError):  # a name already registered
         estimation.register_remote_estimator("py-last-fix", "again", lambda seed: LastFix())
-    estimation.register_remote_estimator("py-no-step", "", lambda seed: object(), modes=["gps"])
-    estimation.register_remote_estimator("py-no-state", "no state (a test's)", lambda seed: NoState(), modes=["gps"])
-    with pytest.raises(acda.InvalidArgument, match="step"):
-        acda.studies.table1(acda.Config(), realizations=1, estimators=["py-no-step"])
-    with pytest.raises(acda.InvalidArgument, match='remote estimator "py-no-state".*state'):
-        acda.studies.table1(acda.Config(), realizations=1, estimators=["py-no-state"])
+    Broken.on = True
+    try:
+        with pytest.raises(acda.InvalidArgument, match="step"):
+            acda.studies.table1(acda.Config(), realizations=1, estimators=["py-no-step"])
+        with pytest.raises(acda.InvalidArgument, match='remote estimator "py-no-state".*state'):
+            acda.studies.table1(acda.Config(), realizations=1, estimators=["py-no-state"])
+    finally:
+        Broken.on = False
     with pytest.raises(acda.InvalidArgument, match=r"remote_estimators\[0\]"):
         acda.studies.table1(acda.Config(), realizations=1, estimators=["no-such-estimator"])

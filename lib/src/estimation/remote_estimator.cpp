@@ -5,15 +5,7 @@
 namespace acda::estimation {
 
 std::string to_string(MeasurementMode mode) {
-  switch (mode) {
-    case MeasurementMode::kGps:
-      return "gps";
-    case MeasurementMode::kRssi:
-      return "rssi";
-    case MeasurementMode::kFused:
-      return "fused";
-  }
-  return "?";
+  return std::string(choice_text(mode));
 }
 
 std::string to_string(CovarianceMixing mixing) {

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "acda/choice.hpp"
 #include "acda/estimation/measurement_models.hpp"
 #include "acda/model/mobility.hpp"
 
@@ -20,8 +21,22 @@ namespace acda::estimation {
 /// Which of the remote's measurements an estimator may use (Table I's columns): kGps, the GPS fix only;
 /// kRssi, the RSSI only (GPS-denied); kFused, both.
 enum class MeasurementMode { kGps, kRssi, kFused };
-/// "gps", "rssi", "fused".
+/// "gps", "rssi", "fused" (the names of its ChoiceNames below).
 std::string to_string(MeasurementMode mode);
+
+}  // namespace acda::estimation
+
+template <>
+/// The names of MeasurementMode's values, as tables and the Python module write them.
+struct acda::ChoiceNames<acda::estimation::MeasurementMode> {
+  /// The enum.
+  using MeasurementMode = acda::estimation::MeasurementMode;
+  /// Each mode with its name.
+  static constexpr std::pair<MeasurementMode, std::string_view> entries[] = {
+      {MeasurementMode::kGps, "gps"}, {MeasurementMode::kRssi, "rssi"}, {MeasurementMode::kFused, "fused"}};
+};
+
+namespace acda::estimation {
 
 /// What the local UAV has at one step about the remote UAV.
 struct RemoteObservation {
